@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(seekbench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+find_package(OpenCVParts REQUIRED)  # core, imgproc, imgcodecs, videoio
+find_package(OSMesa REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+
+# Version stamped into every result row.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SEEKBENCH_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT SEEKBENCH_GIT_VERSION)
+  set(SEEKBENCH_GIT_VERSION "unknown")
+endif()
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(robots)
+add_subdirectory(scenes)
+add_subdirectory(sim)
+add_subdirectory(perception)
+add_subdirectory(planning)
+add_subdirectory(scenarios)
+add_subdirectory(eval)
