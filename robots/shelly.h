@@ -1,0 +1,96 @@
+#pragma once
+/// The Shelly-like delivery robot (thesis ch. 1.2): omnidirectional base with a base 2D laser,
+/// a 2D laser on a tilting motor, a pan-tilt head with an RGB-D camera and a 4-DOF arm with
+/// a parallel gripper. One parameter struct drives both the MJCF the simulator loads and the
+/// kinematic model the agent uses, so the two cannot disagree.
+
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace seekbench::robots {
+
+/// Collision bitmasks shared by everything written to MJCF. Static scenery never pairs with
+/// static scenery and the robot never pairs with itself (DESIGN.md: bitmasks are a design
+/// decision). Pairing rule: (a.contype & b.conaffinity) || (b.contype & a.conaffinity).
+struct CollisionBits {
+  static constexpr int kStaticType = 2, kStaticAffinity = 1;
+  static constexpr int kObjectType = 1, kObjectAffinity = 7;
+  static constexpr int kRobotType = 4, kRobotAffinity = 3;
+};
+
+/// Geom groups: the lasers see groups 0 (scenery) and 1 (object visuals), never 2 (robot)
+/// or 3 (hidden collision proxies).
+struct GeomGroups {
+  static constexpr int kScenery = 0, kObjectVisual = 1, kRobot = 2, kCollisionProxy = 3;
+};
+
+struct ShellyParams {
+  // Base.
+  double base_radius_m{0.28};
+  double base_height_m{0.30};
+  double base_clearance_m{0.02};
+  double base_mass_kg{40.0};
+  double max_speed_mps{0.6};
+  double max_accel_mps2{0.8};
+  double max_yaw_rate_radps{1.2};
+  double max_yaw_accel_radps2{2.0};
+  // Torso and head.
+  double torso_top_m{1.15};
+  double head_pan_height_m{1.40};
+  double camera_forward_m{0.08};
+  double camera_up_m{0.05};
+  double camera_fovy_rad{45.0 * M_PI / 180.0};
+  double head_tilt_min_rad{-0.5};
+  double head_tilt_max_rad{1.2};
+  double head_pan_limit_rad{2.6};
+  // Lasers.
+  double base_laser_forward_m{0.22};
+  double base_laser_height_m{0.36};
+  double tilt_laser_forward_m{0.18};
+  double tilt_laser_height_m{1.20};
+  double tilt_laser_limit_rad{0.9};
+  // Arm: shoulder yaw, shoulder pitch, elbow pitch, wrist pitch; links along x.
+  Eigen::Vector3d arm_mount_B{0.12, 0.0, 0.95};
+  double upper_arm_m{0.28};
+  double forearm_m{0.25};
+  double hand_m{0.12};
+  /// The pose the arm holds while driving (folded against the torso, inside the footprint).
+  std::array<double, 4> arm_fold_rad{{0.0, 1.7, -3.0, 2.6}};
+  double gripper_max_m{0.05};
+};
+
+/// The robot as an MJCF <body> (with joints, camera and laser sites), placed at the origin;
+/// the base joints base_x, base_y, base_yaw give its planar pose.
+std::string ShellyBodyMjcf(const ShellyParams& p);
+/// The <actuator> entries (without the enclosing element).
+std::string ShellyActuatorMjcf(const ShellyParams& p);
+
+/// Names shared with the simulator.
+struct ShellyNames {
+  static constexpr const char* kCamera = "head_rgbd";
+  static constexpr const char* kBaseLaserSite = "base_laser";
+  static constexpr const char* kTiltLaserSite = "tilt_laser";
+  static constexpr const char* kGripperSite = "gripper";
+};
+
+/// Optical frame C (x right, y down, z forward) of the head camera in the base frame B.
+Eigen::Isometry3d HeadCameraInBase(const ShellyParams& p, double pan_rad, double tilt_rad);
+/// Pan and tilt that point the optical axis at `target_B` (a point in the base frame),
+/// clamped to the joint limits.
+std::array<double, 2> HeadLookAt(const ShellyParams& p, const Eigen::Vector3d& target_B);
+/// The base laser frame L (scan in the x-y plane, x forward) in B.
+Eigen::Isometry3d BaseLaserInBase(const ShellyParams& p);
+/// The tilting laser frame in B at motor angle `tilt_rad` (positive tilts the scan plane down).
+Eigen::Isometry3d TiltLaserInBase(const ShellyParams& p, double tilt_rad);
+
+/// Forward kinematics of the arm: the gripper frame G in B.
+Eigen::Isometry3d ArmForwardKinematics(const ShellyParams& p, const std::array<double, 4>& q);
+/// Geometric Jacobian (rows: linear x,y,z then angular x,y,z, in B) of the gripper frame.
+Eigen::Matrix<double, 6, 4> ArmJacobian(const ShellyParams& p, const std::array<double, 4>& q);
+/// Yoshikawa manipulability sqrt(det(J_v J_v^T)) of the positional Jacobian.
+double ArmManipulability(const ShellyParams& p, const std::array<double, 4>& q);
+
+}  // namespace seekbench::robots

@@ -1,0 +1,126 @@
+#include <sstream>
+
+#include "robots/shelly.h"
+
+namespace seekbench::robots {
+namespace {
+
+std::string RobotGeomAttrs() {
+  std::ostringstream os;
+  os << "contype=\"" << CollisionBits::kRobotType << "\" conaffinity=\""
+     << CollisionBits::kRobotAffinity << "\" group=\"" << GeomGroups::kRobot << "\"";
+  return os.str();
+}
+
+}  // namespace
+
+std::string ShellyBodyMjcf(const ShellyParams& p) {
+  const std::string g = RobotGeomAttrs();
+  std::ostringstream os;
+  const double base_half = 0.5 * p.base_height_m;
+  os << "<body name=\"robot\" pos=\"0 0 0\">\n"
+     << "  <joint name=\"base_x\" type=\"slide\" axis=\"1 0 0\" damping=\"5\"/>\n"
+     << "  <joint name=\"base_y\" type=\"slide\" axis=\"0 1 0\" damping=\"5\"/>\n"
+     << "  <joint name=\"base_yaw\" type=\"hinge\" axis=\"0 0 1\" damping=\"1\"/>\n"
+     << "  <geom name=\"robot_base\" type=\"cylinder\" size=\"" << p.base_radius_m << " "
+     << base_half << "\" pos=\"0 0 " << p.base_clearance_m + base_half << "\" mass=\""
+     << p.base_mass_kg << "\" rgba=\"0.25 0.25 0.3 1\" " << g << "/>\n"
+     << "  <geom name=\"robot_torso\" type=\"box\" size=\"0.1 0.16 "
+     << 0.5 * (p.torso_top_m - p.base_height_m) << "\" pos=\"-0.05 0 "
+     << 0.5 * (p.torso_top_m + p.base_height_m) << "\" mass=\"8\" rgba=\"0.85 0.85 0.88 1\" " << g
+     << "/>\n"
+     << "  <geom name=\"robot_neck\" type=\"cylinder\" size=\"0.03 "
+     << 0.5 * (p.head_pan_height_m - p.torso_top_m) << "\" pos=\"0 0 "
+     << 0.5 * (p.head_pan_height_m + p.torso_top_m) << "\" mass=\"0.5\" rgba=\"0.3 0.3 0.3 1\" "
+     << g << "/>\n"
+     << "  <site name=\"" << ShellyNames::kBaseLaserSite << "\" pos=\"" << p.base_laser_forward_m
+     << " 0 " << p.base_laser_height_m << "\" size=\"0.03\" rgba=\"0.9 0.2 0.2 1\" group=\"2\"/>\n"
+     // Pan-tilt head with the RGB-D camera (MuJoCo cameras look along -z with +y up).
+     << "  <body name=\"head_pan\" pos=\"0 0 " << p.head_pan_height_m << "\">\n"
+     << "    <joint name=\"head_pan\" type=\"hinge\" axis=\"0 0 1\" range=\"" << -p.head_pan_limit_rad
+     << " " << p.head_pan_limit_rad << "\" damping=\"0.5\"/>\n"
+     << "    <geom type=\"sphere\" size=\"0.03\" mass=\"0.2\" rgba=\"0.3 0.3 0.3 1\" " << g << "/>\n"
+     << "    <body name=\"head_tilt\">\n"
+     << "      <joint name=\"head_tilt\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.head_tilt_min_rad
+     << " " << p.head_tilt_max_rad << "\" damping=\"0.5\"/>\n"
+     << "      <geom name=\"robot_head\" type=\"box\" size=\"0.035 0.14 0.025\" pos=\""
+     << p.camera_forward_m - 0.04 << " 0 " << p.camera_up_m << "\" mass=\"0.5\" rgba=\"0.1 0.1 0.1 1\" "
+     << g << "/>\n"
+     << "      <camera name=\"" << ShellyNames::kCamera << "\" pos=\"" << p.camera_forward_m << " 0 "
+     << p.camera_up_m << "\" xyaxes=\"0 -1 0 0 0 1\" fovy=\"" << p.camera_fovy_rad * 180.0 / M_PI
+     << "\"/>\n"
+     << "    </body>\n"
+     << "  </body>\n"
+     // The 2D laser on its tilting motor (thesis ch. 2).
+     << "  <body name=\"tilt_laser_body\" pos=\"" << p.tilt_laser_forward_m << " 0 "
+     << p.tilt_laser_height_m << "\">\n"
+     << "    <joint name=\"laser_tilt\" type=\"hinge\" axis=\"0 1 0\" range=\""
+     << -p.tilt_laser_limit_rad << " " << p.tilt_laser_limit_rad << "\" damping=\"0.2\"/>\n"
+     << "    <geom type=\"box\" size=\"0.03 0.03 0.03\" mass=\"0.3\" rgba=\"0.8 0.5 0.1 1\" " << g
+     << "/>\n"
+     << "    <site name=\"" << ShellyNames::kTiltLaserSite
+     << "\" pos=\"0 0 0\" size=\"0.02\" group=\"2\"/>\n"
+     << "  </body>\n"
+     // The 4-DOF arm: shoulder yaw, shoulder pitch, elbow, wrist, and a parallel gripper.
+     << "  <body name=\"arm_base\" pos=\"" << p.arm_mount_B.x() << " " << p.arm_mount_B.y() << " "
+     << p.arm_mount_B.z() << "\">\n"
+     << "    <joint name=\"shoulder_yaw\" type=\"hinge\" axis=\"0 0 1\" range=\"-1.6 1.6\" damping=\"2\"/>\n"
+     << "    <geom type=\"sphere\" size=\"0.045\" mass=\"0.5\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << "    <body name=\"upper_arm\">\n"
+     << "      <joint name=\"shoulder_pitch\" type=\"hinge\" axis=\"0 1 0\" range=\"-1.9 1.9\" damping=\"2\"/>\n"
+     << "      <geom type=\"capsule\" fromto=\"0 0 0 " << p.upper_arm_m
+     << " 0 0\" size=\"0.035\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << "      <body name=\"forearm\" pos=\"" << p.upper_arm_m << " 0 0\">\n"
+     << "        <joint name=\"elbow\" type=\"hinge\" axis=\"0 1 0\" range=\"-3.1 3.1\" damping=\"1\"/>\n"
+     << "        <geom type=\"capsule\" fromto=\"0 0 0 " << p.forearm_m
+     << " 0 0\" size=\"0.03\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << "        <body name=\"hand\" pos=\"" << p.forearm_m << " 0 0\">\n"
+     << "          <joint name=\"wrist\" type=\"hinge\" axis=\"0 1 0\" range=\"-2.8 2.8\" damping=\"0.5\"/>\n"
+     << "          <geom type=\"box\" size=\"0.03 0.05 0.02\" pos=\"0.03 0 0\" density=\"300\" rgba=\"0.3 0.3 0.3 1\" "
+     << g << "/>\n"
+     << "          <site name=\"" << ShellyNames::kGripperSite << "\" pos=\"" << p.hand_m
+     << " 0 0\" size=\"0.01\" group=\"2\"/>\n"
+     << "          <body name=\"finger_left\" pos=\"0.09 0 0\">\n"
+     << "            <joint name=\"finger_left\" type=\"slide\" axis=\"0 1 0\" range=\"0 "
+     << p.gripper_max_m << "\" damping=\"1\"/>\n"
+     << "            <geom type=\"box\" size=\"0.03 0.005 0.015\" density=\"300\" rgba=\"0.5 0.5 0.5 1\" "
+     << g << "/>\n"
+     << "          </body>\n"
+     << "          <body name=\"finger_right\" pos=\"0.09 0 0\">\n"
+     << "            <joint name=\"finger_right\" type=\"slide\" axis=\"0 -1 0\" range=\"0 "
+     << p.gripper_max_m << "\" damping=\"1\"/>\n"
+     << "            <geom type=\"box\" size=\"0.03 0.005 0.015\" density=\"300\" rgba=\"0.5 0.5 0.5 1\" "
+     << g << "/>\n"
+     << "          </body>\n"
+     << "        </body>\n"
+     << "      </body>\n"
+     << "    </body>\n"
+     << "  </body>\n"
+     << "</body>\n";
+  return os.str();
+}
+
+std::string ShellyActuatorMjcf(const ShellyParams& p) {
+  std::ostringstream os;
+  const double force = 4.0 * (p.base_mass_kg + 15.0) * p.max_accel_mps2;
+  os << "<velocity name=\"base_vx\" joint=\"base_x\" kv=\"3000\" ctrllimited=\"true\" ctrlrange=\""
+     << -p.max_speed_mps << " " << p.max_speed_mps << "\" forcelimited=\"true\" forcerange=\""
+     << -force << " " << force << "\"/>\n"
+     << "<velocity name=\"base_vy\" joint=\"base_y\" kv=\"3000\" ctrllimited=\"true\" ctrlrange=\""
+     << -p.max_speed_mps << " " << p.max_speed_mps << "\" forcelimited=\"true\" forcerange=\""
+     << -force << " " << force << "\"/>\n"
+     << "<velocity name=\"base_wz\" joint=\"base_yaw\" kv=\"150\" ctrllimited=\"true\" ctrlrange=\""
+     << -p.max_yaw_rate_radps << " " << p.max_yaw_rate_radps << "\"/>\n"
+     << "<position name=\"head_pan\" joint=\"head_pan\" kp=\"20\"/>\n"
+     << "<position name=\"head_tilt\" joint=\"head_tilt\" kp=\"20\"/>\n"
+     << "<position name=\"laser_tilt\" joint=\"laser_tilt\" kp=\"10\"/>\n"
+     << "<position name=\"shoulder_yaw\" joint=\"shoulder_yaw\" kp=\"200\"/>\n"
+     << "<position name=\"shoulder_pitch\" joint=\"shoulder_pitch\" kp=\"300\"/>\n"
+     << "<position name=\"elbow\" joint=\"elbow\" kp=\"200\"/>\n"
+     << "<position name=\"wrist\" joint=\"wrist\" kp=\"50\"/>\n"
+     << "<position name=\"finger_left\" joint=\"finger_left\" kp=\"50\"/>\n"
+     << "<position name=\"finger_right\" joint=\"finger_right\" kp=\"50\"/>\n";
+  return os.str();
+}
+
+}  // namespace seekbench::robots
