@@ -42,7 +42,7 @@ std::array<double, 2> HeadLookAt(const ShellyParams& p, const Eigen::Vector3d& t
   // The camera sits camera_up_m above the tilt axis; ignore that small offset in the aim,
   // then refine once so the optical axis passes through the target.
   double tilt = std::atan2(-d.z(), horizontal);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 8; ++i) {
     const Eigen::Isometry3d X_BC = HeadCameraInBase(p, pan, tilt);
     const Eigen::Vector3d t_C = X_BC.inverse() * target_B;
     tilt += std::atan2(t_C.y(), t_C.z());
