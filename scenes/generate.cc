@@ -1,0 +1,157 @@
+#include "scenes/generate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "scenes/catalog.h"
+
+namespace seekbench::scenes {
+namespace {
+
+void AddWall(SceneSpec* s, double ax, double ay, double bx, double by) {
+  s->walls.push_back(Wall{Eigen::Vector2d(ax, ay), Eigen::Vector2d(bx, by)});
+}
+
+// Distance from p to the table's top rectangle (0 inside).
+double DistanceToTable(const Table& t, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - t.pose.position();
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const double u = std::abs(c * d.x() + s * d.y()) - 0.5 * t.length_m;
+  const double v = std::abs(-s * d.x() + c * d.y()) - 0.5 * t.width_m;
+  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+}
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+const std::vector<std::string>& GeneratorNames() {
+  static const std::vector<std::string> kNames = {"thesis_two_rooms"};
+  return kNames;
+}
+
+SceneSpec Generate(const SceneParams& params, Rng* rng) {
+  if (params.generator == "thesis_two_rooms") return ThesisTwoRooms(params, rng);
+  throw std::invalid_argument("unknown scene generator '" + params.generator + "'");
+}
+
+void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& group, int count,
+                         const SceneParams& params, Rng* rng) {
+  const Table& t = spec->tables.at(table_index);
+  auto models = CategoriesInGroup(group);
+  // A seeded choice of `count` distinct categories from the group.
+  std::vector<int> order(models.size());
+  std::iota(order.begin(), order.end(), 0);
+  for (int i = static_cast<int>(order.size()) - 1; i > 0; --i) {
+    std::swap(order[i], order[rng->UniformInt(0, i)]);
+  }
+  count = std::min<int>(count, static_cast<int>(models.size()));
+  std::vector<const CategoryModel*> chosen;
+  for (int k = 0; k < count; ++k) chosen.push_back(models[order[k]]);
+  // Largest first: elongated objects are the hard ones to fit.
+  std::stable_sort(chosen.begin(), chosen.end(), [](const auto* a, const auto* b) {
+    return a->nominal_size_m.x() * a->nominal_size_m.y() > b->nominal_size_m.x() * b->nominal_size_m.y();
+  });
+  struct Footprint { double u, v, eu, ev; };  // centre and half-extents in the table frame
+  std::vector<Footprint> taken;
+  std::vector<ObjectInstance> placed;
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const double gap = 0.05, edge = 0.03, yaw_jitter = 0.15;
+  for (const CategoryModel* model : chosen) {
+    ObjectInstance o = SampleInstance(*model, params.size_jitter, params.color_jitter, rng);
+    o.table = table_index;
+    o.name = o.category + "_" + std::to_string(spec->objects.size() + placed.size());
+    bool ok = false;
+    for (int attempt = 0; attempt < 1000 && !ok; ++attempt) {
+      const double a = rng->UniformInt(0, 3) * 0.5 * M_PI + rng->Uniform(-yaw_jitter, yaw_jitter);
+      const double eu = 0.5 * (std::abs(std::cos(a)) * o.size_m.x() + std::abs(std::sin(a)) * o.size_m.y());
+      const double ev = 0.5 * (std::abs(std::sin(a)) * o.size_m.x() + std::abs(std::cos(a)) * o.size_m.y());
+      const double umax = 0.5 * t.length_m - eu - edge, vmax = 0.5 * t.width_m - ev - edge;
+      if (umax < 0 || vmax < 0) continue;
+      const Footprint f{rng->Uniform(-umax, umax), rng->Uniform(-vmax, vmax), eu, ev};
+      ok = true;
+      for (const auto& q : taken) {
+        if (std::abs(f.u - q.u) < f.eu + q.eu + gap && std::abs(f.v - q.v) < f.ev + q.ev + gap) {
+          ok = false;
+        }
+      }
+      if (ok) {
+        taken.push_back(f);
+        o.position_W = Eigen::Vector3d(t.pose.x_m + c * f.u - s * f.v, t.pose.y_m + s * f.u + c * f.v,
+                                       t.height_m);
+        o.yaw_rad = WrapAngle(t.pose.yaw_rad + a);
+      }
+    }
+    if (!ok) {
+      throw std::runtime_error("scene generation (seed " + std::to_string(rng->seed()) +
+                               "): no room for " + o.category + " on table " + t.name);
+    }
+    placed.push_back(o);
+  }
+  spec->objects.insert(spec->objects.end(), placed.begin(), placed.end());
+}
+
+Pose2 SampleRobotStart(const SceneSpec& spec, double clearance_m, double robot_radius_m, Rng* rng) {
+  const double keep = clearance_m + robot_radius_m;
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    const Room& room = spec.rooms[rng->UniformInt(0, static_cast<int>(spec.rooms.size()) - 1)];
+    const Eigen::Vector2d p(rng->Uniform(room.rect.x0_m + keep, room.rect.x1_m - keep),
+                            rng->Uniform(room.rect.y0_m + keep, room.rect.y1_m - keep));
+    bool free = true;
+    for (const auto& t : spec.tables) free = free && DistanceToTable(t, p) > keep;
+    for (const auto& w : spec.walls) {
+      free = free && DistanceToSegment(p, w.a, w.b) > keep + 0.5 * w.thickness_m;
+    }
+    if (free) return Pose2{p.x(), p.y(), rng->Uniform(-M_PI, M_PI)};
+  }
+  throw std::runtime_error("scene generation (seed " + std::to_string(rng->seed()) +
+                           "): no free start pose for the robot");
+}
+
+SceneSpec ThesisTwoRooms(const SceneParams& params, Rng* rng) {
+  SceneSpec s;
+  s.name = "thesis_two_rooms";
+  // Two rooms of 5.5 x 6.0 m (66 m^2 in all), a 1.0 m door in the shared wall at x = 5.5.
+  s.footprint = Rect{0.0, 0.0, 11.0, 6.0};
+  s.rooms.push_back(Room{"room_1", "office", Rect{0.0, 0.0, 5.5, 6.0}, {0.72f, 0.66f, 0.56f}});
+  s.rooms.push_back(Room{"room_2", "living_room", Rect{5.5, 0.0, 11.0, 6.0}, {0.62f, 0.66f, 0.72f}});
+  AddWall(&s, 0.0, 0.0, 11.0, 0.0);
+  AddWall(&s, 0.0, 6.0, 11.0, 6.0);
+  AddWall(&s, 0.0, 0.0, 0.0, 6.0);
+  AddWall(&s, 11.0, 0.0, 11.0, 6.0);
+  const double door_y = 3.0, door_w = 1.0;
+  AddWall(&s, 5.5, 0.0, 5.5, door_y - 0.5 * door_w);
+  AddWall(&s, 5.5, door_y + 0.5 * door_w, 5.5, 6.0);
+  s.doors.push_back(Door{"door_1_2", 0, 1, Eigen::Vector2d(5.5, door_y), door_w});
+  // Tables A-E as in ch. 4 Fig. 8: A, B, C in room 1; D, E in room 2.
+  auto table = [&](const char* name, int room, double x, double y, double yaw, double h) {
+    Table t;
+    t.name = name;
+    t.room = room;
+    t.pose = Pose2{x, y, yaw};
+    t.height_m = h;
+    s.tables.push_back(t);
+  };
+  table("A", 0, 1.2, 5.0, 0.0, 0.75);
+  table("B", 0, 4.1, 5.0, 0.0, 0.75);
+  table("C", 0, 1.0, 1.6, M_PI / 2, 0.72);
+  table("D", 1, 7.6, 5.0, 0.0, 0.85);
+  table("E", 1, 9.8, 1.4, M_PI / 2, 0.60);
+  const char* groups[] = {"tools", "tech", "office", "kitchen", "toys"};
+  Rng objects_rng = rng->Child("objects");
+  for (int i = 0; i < 5; ++i) {
+    PlaceObjectsOnTable(&s, i, groups[i], params.objects_per_table, params, &objects_rng);
+  }
+  Rng start_rng = rng->Child("robot_start");
+  s.robot_start = SampleRobotStart(s, params.robot_clearance_m, 0.3, &start_rng);
+  return s;
+}
+
+}  // namespace seekbench::scenes

@@ -1,0 +1,134 @@
+#include "scenes/mjcf_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace seekbench::scenes {
+namespace {
+
+using robots::CollisionBits;
+using robots::GeomGroups;
+
+std::string StaticBits() {
+  return "contype=\"" + std::to_string(CollisionBits::kStaticType) + "\" conaffinity=\"" +
+         std::to_string(CollisionBits::kStaticAffinity) + "\" group=\"" +
+         std::to_string(GeomGroups::kScenery) + "\"";
+}
+
+std::string Rgba(const Eigen::Vector3f& c, double a = 1.0) {
+  std::ostringstream os;
+  os << "rgba=\"" << c.x() << " " << c.y() << " " << c.z() << " " << a << "\"";
+  return os.str();
+}
+
+void WriteTable(std::ostream& os, const Table& t) {
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const std::string bits = StaticBits();
+  os << "  <geom name=\"table_" << t.name << "_top\" type=\"box\" pos=\"" << t.pose.x_m << " "
+     << t.pose.y_m << " " << t.height_m - 0.5 * t.top_thickness_m << "\" euler=\"0 0 "
+     << t.pose.yaw_rad << "\" size=\"" << 0.5 * t.length_m << " " << 0.5 * t.width_m << " "
+     << 0.5 * t.top_thickness_m << "\" " << Rgba(t.rgb) << " " << bits << "/>\n";
+  const double leg_h = t.height_m - t.top_thickness_m;
+  for (int i = 0; i < 4; ++i) {
+    const double u = (i & 1 ? 1 : -1) * (0.5 * t.length_m - 0.06);
+    const double v = (i & 2 ? 1 : -1) * (0.5 * t.width_m - 0.06);
+    os << "  <geom name=\"table_" << t.name << "_leg" << i << "\" type=\"cylinder\" pos=\""
+       << t.pose.x_m + c * u - s * v << " " << t.pose.y_m + s * u + c * v << " " << 0.5 * leg_h
+       << "\" size=\"0.025 " << 0.5 * leg_h << "\" " << Rgba(t.rgb * 0.8f) << " " << bits
+       << "/>\n";
+  }
+}
+
+void WriteObject(std::ostream& os, int i, const ObjectInstance& o) {
+  const double h = o.size_m.z();
+  const double m = o.mass_kg;
+  const Eigen::Vector3d& d = o.size_m;
+  os << "  <body name=\"obj_" << i << "\" pos=\"" << o.position_W.x() << " " << o.position_W.y()
+     << " " << o.position_W.z() + 0.5 * h + 0.001 << "\" euler=\"0 0 " << o.yaw_rad << "\">\n"
+     << "    <freejoint name=\"obj_" << i << "_free\"/>\n"
+     << "    <inertial pos=\"0 0 0\" mass=\"" << m << "\" diaginertia=\""
+     << m * (d.y() * d.y() + h * h) / 12 << " " << m * (d.x() * d.x() + h * h) / 12 << " "
+     << m * (d.x() * d.x() + d.y() * d.y()) / 12 << "\"/>\n";
+  os << "    <geom name=\"obj_" << i << "_vis\" contype=\"0\" conaffinity=\"0\" group=\""
+     << GeomGroups::kObjectVisual << "\" " << Rgba(o.rgb) << " ";
+  double proxy_x = 0.5 * d.x(), proxy_y = 0.5 * d.y();
+  switch (o.shape) {
+    case Shape::kBox:
+      os << "type=\"box\" size=\"" << 0.5 * d.x() << " " << 0.5 * d.y() << " " << 0.5 * h << "\"";
+      break;
+    case Shape::kCylinder:
+      os << "type=\"cylinder\" size=\"" << 0.5 * d.x() << " " << 0.5 * h << "\"";
+      proxy_x = proxy_y = 0.5 * d.x() / std::sqrt(2.0);
+      break;
+    case Shape::kSphere:
+      os << "type=\"sphere\" size=\"" << 0.5 * d.x() << "\"";
+      proxy_x = proxy_y = 0.25 * d.x();
+      break;
+  }
+  os << "/>\n";
+  // Contacts go through a box proxy: stable resting and few contacts (DESIGN.md).
+  os << "    <geom name=\"obj_" << i << "_col\" type=\"box\" size=\"" << proxy_x << " " << proxy_y
+     << " " << 0.5 * h << "\" contype=\"" << CollisionBits::kObjectType << "\" conaffinity=\""
+     << CollisionBits::kObjectAffinity << "\" group=\"" << GeomGroups::kCollisionProxy
+     << "\" friction=\"1 0.01 0.001\"/>\n"
+     << "  </body>\n";
+}
+
+}  // namespace
+
+std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const MjcfOptions& opt) {
+  std::ostringstream os;
+  os << std::setprecision(9);
+  const int ncon = 64 + 12 * static_cast<int>(spec.objects.size());
+  os << "<mujoco model=\"" << spec.name << "\">\n"
+     << "<compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
+     << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\"/>\n"
+     << "<size nconmax=\"" << ncon << "\" njmax=\"" << 8 * ncon << "\"/>\n"
+     << "<statistic extent=\"" << kModelExtent_m << "\" center=\"" << spec.footprint.center().x()
+     << " " << spec.footprint.center().y() << " 1\"/>\n"
+     << "<visual>\n  <global offwidth=\"" << std::max(opt.offscreen_width, 64) << "\" offheight=\""
+     << std::max(opt.offscreen_height, 64) << "\"/>\n"
+     << "  <map znear=\"" << kZnear_m / kModelExtent_m << "\" zfar=\"" << kZfar_m / kModelExtent_m
+     << "\"/>\n  <quality shadowsize=\"" << (opt.shadows ? 2048 : 0) << "\"/>\n"
+     << "  <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.4 0.4 0.4\" specular=\"0 0 0\"/>\n"
+     << "</visual>\n"
+     << "<worldbody>\n";
+  const Rect& f = spec.footprint;
+  os << "  <light name=\"ceiling\" directional=\"true\" pos=\"" << f.center().x() << " "
+     << f.center().y() << " 3\" dir=\"0.2 0.3 -1\" diffuse=\"0.5 0.5 0.5\" castshadow=\""
+     << (opt.shadows ? "true" : "false") << "\"/>\n";
+  os << "  <geom name=\"floor\" type=\"plane\" pos=\"" << f.center().x() << " " << f.center().y()
+     << " 0\" size=\"" << 0.5 * f.width() + 1 << " " << 0.5 * f.depth() + 1
+     << " 0.1\" rgba=\"0.5 0.5 0.5 1\" " << StaticBits() << "/>\n";
+  for (const auto& r : spec.rooms) {
+    os << "  <geom name=\"floor_" << r.name << "\" type=\"box\" pos=\"" << r.rect.center().x() << " "
+       << r.rect.center().y() << " 0.0005\" size=\"" << 0.5 * r.rect.width() << " "
+       << 0.5 * r.rect.depth() << " 0.0005\" " << Rgba(r.floor_rgb)
+       << " contype=\"0\" conaffinity=\"0\" group=\"0\"/>\n";
+  }
+  for (std::size_t i = 0; i < spec.walls.size(); ++i) {
+    const Wall& w = spec.walls[i];
+    const Eigen::Vector2d mid = 0.5 * (w.a + w.b), ab = w.b - w.a;
+    os << "  <geom name=\"wall_" << i << "\" type=\"box\" pos=\"" << mid.x() << " " << mid.y() << " "
+       << 0.5 * w.height_m << "\" euler=\"0 0 " << std::atan2(ab.y(), ab.x()) << "\" size=\""
+       << 0.5 * ab.norm() + 0.5 * w.thickness_m << " " << 0.5 * w.thickness_m << " "
+       << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits() << "/>\n";
+  }
+  for (const auto& t : spec.tables) WriteTable(os, t);
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    WriteObject(os, static_cast<int>(i), spec.objects[i]);
+  }
+  // A fixed top-down camera that frames the whole footprint at 4:3.
+  const double fovy_deg = 50.0;
+  const double half = std::max(0.5 * f.depth(), 0.5 * f.width() * 0.75) + 0.3;
+  const double cam_h = half / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  os << "  <camera name=\"overview\" pos=\"" << f.center().x() << " " << f.center().y() << " "
+     << cam_h << "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" << fovy_deg << "\"/>\n";
+  os << robots::ShellyBodyMjcf(robot);
+  os << "</worldbody>\n<actuator>\n" << robots::ShellyActuatorMjcf(robot) << "</actuator>\n</mujoco>\n";
+  return os.str();
+}
+
+}  // namespace seekbench::scenes

@@ -1,0 +1,92 @@
+#pragma once
+/// SceneSpec: the one description of a home (rooms, walls with door openings, doors, tables,
+/// objects). It is ground truth: the MJCF writer and the judge read it; the agent never does
+/// (it receives a PriorMap derived from it, as the scenario grants).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/types.h"
+
+namespace seekbench::scenes {
+
+enum class Shape { kBox, kCylinder, kSphere };
+const char* ShapeName(Shape s);
+
+/// Axis-aligned rectangle in W (m).
+struct Rect {
+  double x0_m{0}, y0_m{0}, x1_m{0}, y1_m{0};
+  double width() const { return x1_m - x0_m; }
+  double depth() const { return y1_m - y0_m; }
+  Eigen::Vector2d center() const { return {0.5 * (x0_m + x1_m), 0.5 * (y0_m + y1_m)}; }
+  bool Contains(const Eigen::Vector2d& p, double margin_m = 0.0) const {
+    return p.x() >= x0_m + margin_m && p.x() <= x1_m - margin_m && p.y() >= y0_m + margin_m &&
+           p.y() <= y1_m - margin_m;
+  }
+};
+
+struct Room {
+  std::string name;
+  std::string type;  // kitchen, living_room, office, ...
+  Rect rect;
+  Eigen::Vector3f floor_rgb{0.7f, 0.65f, 0.55f};
+};
+
+/// A wall segment from a to b (door openings are gaps between segments).
+struct Wall {
+  Eigen::Vector2d a, b;
+  double thickness_m{0.1};
+  double height_m{2.4};
+};
+
+/// An opening of width_m centred at center between two rooms (the topological room graph).
+struct Door {
+  std::string name;
+  int room_a{-1};
+  int room_b{-1};
+  Eigen::Vector2d center;
+  double width_m{1.0};
+};
+
+/// A table (the containers of thesis ch. 4 and 9): a box top on four legs.
+struct Table {
+  std::string name;  // "A".."E" in the thesis layout
+  int room{-1};
+  Pose2 pose;          // centre of the top, heading of its long side
+  double length_m{1.2};  // along the heading
+  double width_m{0.6};
+  double height_m{0.75};  // floor to the top surface
+  double top_thickness_m{0.03};
+  Eigen::Vector3f rgb{0.55f, 0.38f, 0.22f};
+};
+
+/// One object instance resting on a table.
+struct ObjectInstance {
+  std::string name;      // unique in the scene, e.g. "mug_0"
+  std::string category;  // catalog name, e.g. "mug"
+  Shape shape{Shape::kBox};
+  Eigen::Vector3d size_m{0.1, 0.1, 0.1};  // box: x, y, z extents; cylinder/sphere: d, d, h
+  Eigen::Vector3f rgb{0.5f, 0.5f, 0.5f};
+  int table{-1};
+  Eigen::Vector3d position_W{0, 0, 0};  // centre of the bottom face
+  double yaw_rad{0.0};
+  double mass_kg{0.3};
+};
+
+struct SceneSpec {
+  std::string name;
+  Rect footprint;
+  std::vector<Room> rooms;
+  std::vector<Wall> walls;
+  std::vector<Door> doors;
+  std::vector<Table> tables;
+  std::vector<ObjectInstance> objects;
+  Pose2 robot_start;
+};
+
+/// Index of the room containing p, or -1.
+int RoomAt(const SceneSpec& spec, const Eigen::Vector2d& p);
+
+}  // namespace seekbench::scenes
