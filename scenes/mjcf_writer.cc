@@ -83,7 +83,7 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, con
   os << std::setprecision(9);
   const int ncon = 64 + 12 * static_cast<int>(spec.objects.size());
   os << "<mujoco model=\"" << spec.name << "\">\n"
-     << "<compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
+     << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" autolimits=\"true\"/>\n"
      << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\"/>\n"
      << "<size nconmax=\"" << ncon << "\" njmax=\"" << 8 * ncon << "\"/>\n"
      << "<statistic extent=\"" << kModelExtent_m << "\" center=\"" << spec.footprint.center().x()

@@ -1,0 +1,182 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace seekbench::sim {
+namespace {
+
+// MuJoCo prints warnings on stdout by default; stdout carries JSON, so send them to stderr.
+void WarningToStderr(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+
+void InstallHandlers() {
+  static bool installed = false;
+  if (!installed) {
+    mju_user_warning = WarningToStderr;
+    installed = true;
+  }
+}
+
+mjModel* Compile(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* kName = "seekbench_scene.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MuJoCo VFS: cannot allocate the model file");
+  }
+  const int i = mj_findFileVFS(vfs.get(), kName);
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(kName, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(std::string("MuJoCo could not compile the scene: ") + error);
+  return m;
+}
+
+}  // namespace
+
+World::World(const std::string& mjcf_xml, const robots::ShellyParams& robot) : robot_(robot) {
+  InstallHandlers();
+  m_ = Compile(mjcf_xml);
+  d_ = mj_makeData(m_);
+  qx_ = JointQpos("base_x");
+  qy_ = JointQpos("base_y");
+  qyaw_ = JointQpos("base_yaw");
+  vx_ = JointDof("base_x");
+  vy_ = JointDof("base_y");
+  vyaw_ = JointDof("base_yaw");
+  a_vx_ = Actuator("base_vx");
+  a_vy_ = Actuator("base_vy");
+  a_wz_ = Actuator("base_wz");
+  a_pan_ = Actuator("head_pan");
+  a_tilt_ = Actuator("head_tilt");
+  a_laser_ = Actuator("laser_tilt");
+  const char* arm[4] = {"shoulder_yaw", "shoulder_pitch", "elbow", "wrist"};
+  for (int i = 0; i < 4; ++i) {
+    a_arm_[i] = Actuator(arm[i]);
+    q_arm_[i] = JointQpos(arm[i]);
+    d_->qpos[q_arm_[i]] = robot_.arm_fold_rad[i];
+    d_->ctrl[a_arm_[i]] = robot_.arm_fold_rad[i];
+  }
+  a_fl_ = Actuator("finger_left");
+  a_fr_ = Actuator("finger_right");
+  q_pan_ = JointQpos("head_pan");
+  q_tilt_ = JointQpos("head_tilt");
+  q_laser_ = JointQpos("laser_tilt");
+  q_fl_ = JointQpos("finger_left");
+  mj_forward(m_, d_);
+}
+
+World::~World() {
+  if (d_) mj_deleteData(d_);
+  if (m_) mj_deleteModel(m_);
+}
+
+int World::JointQpos(const char* name) const {
+  const int j = mj_name2id(m_, mjOBJ_JOINT, name);
+  if (j < 0) throw std::runtime_error(std::string("model has no joint '") + name + "'");
+  return m_->jnt_qposadr[j];
+}
+
+int World::JointDof(const char* name) const {
+  const int j = mj_name2id(m_, mjOBJ_JOINT, name);
+  if (j < 0) throw std::runtime_error(std::string("model has no joint '") + name + "'");
+  return m_->jnt_dofadr[j];
+}
+
+int World::Actuator(const char* name) const {
+  const int a = mj_name2id(m_, mjOBJ_ACTUATOR, name);
+  if (a < 0) throw std::runtime_error(std::string("model has no actuator '") + name + "'");
+  return a;
+}
+
+StepStatus World::Step(int n) {
+  static const int kFatal[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL,
+                               mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
+  static const char* kNames[] = {"bad qpos", "bad qvel", "bad qacc", "bad ctrl",
+                                 "contact buffer full", "constraint buffer full"};
+  if (!diverged_reason_.empty()) return StepStatus::kDiverged;
+  for (int i = 0; i < n; ++i) {
+    mj_step(m_, d_);
+    for (int k = 0; k < 6; ++k) {
+      if (d_->warning[kFatal[k]].number > 0) {
+        diverged_reason_ = std::string("sim_diverged: ") + kNames[k] + " at t=" +
+                           std::to_string(d_->time) + " s";
+        return StepStatus::kDiverged;
+      }
+    }
+  }
+  return StepStatus::kOk;
+}
+
+void World::SetBasePose(const Pose2& pose) {
+  d_->qpos[qx_] = pose.x_m;
+  d_->qpos[qy_] = pose.y_m;
+  d_->qpos[qyaw_] = pose.yaw_rad;
+  d_->qvel[vx_] = d_->qvel[vy_] = d_->qvel[vyaw_] = 0.0;
+  mj_forward(m_, d_);
+}
+
+Pose2 World::BasePose() const {
+  return Pose2{d_->qpos[qx_], d_->qpos[qy_], WrapAngle(d_->qpos[qyaw_])};
+}
+
+Eigen::Vector3d World::BaseVelocityWorld() const {
+  return {d_->qvel[vx_], d_->qvel[vy_], d_->qvel[vyaw_]};
+}
+
+void World::ApplyCommand(const Command& cmd) {
+  // The wheel controller turns the base-frame twist into world-frame joint velocities.
+  const double yaw = d_->qpos[qyaw_];
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  d_->ctrl[a_vx_] = c * cmd.vx_mps - s * cmd.vy_mps;
+  d_->ctrl[a_vy_] = s * cmd.vx_mps + c * cmd.vy_mps;
+  d_->ctrl[a_wz_] = cmd.wz_radps;
+  d_->ctrl[a_pan_] = cmd.head_pan_rad;
+  d_->ctrl[a_tilt_] = cmd.head_tilt_rad;
+  if (cmd.arm_rad.size() == 4) {
+    for (int i = 0; i < 4; ++i) d_->ctrl[a_arm_[i]] = cmd.arm_rad[i];
+  }
+  const double g = std::clamp(cmd.gripper_m, 0.0, robot_.gripper_max_m);
+  d_->ctrl[a_fl_] = g;
+  d_->ctrl[a_fr_] = g;
+}
+
+void World::SetLaserTiltTarget(double tilt_rad) { d_->ctrl[a_laser_] = tilt_rad; }
+
+JointState World::ReadJoints() const {
+  JointState j;
+  j.head_pan_rad = d_->qpos[q_pan_];
+  j.head_tilt_rad = d_->qpos[q_tilt_];
+  j.laser_tilt_rad = d_->qpos[q_laser_];
+  for (int i = 0; i < 4; ++i) j.arm_rad.push_back(d_->qpos[q_arm_[i]]);
+  j.gripper_m = d_->qpos[q_fl_];
+  return j;
+}
+
+int World::BodyId(const std::string& name) const { return mj_name2id(m_, mjOBJ_BODY, name.c_str()); }
+int World::GeomId(const std::string& name) const { return mj_name2id(m_, mjOBJ_GEOM, name.c_str()); }
+int World::CameraId(const std::string& name) const {
+  return mj_name2id(m_, mjOBJ_CAMERA, name.c_str());
+}
+
+BodyPose World::Body(int body_id) const {
+  BodyPose p;
+  p.position_W = Eigen::Vector3d(d_->xpos[3 * body_id], d_->xpos[3 * body_id + 1],
+                                 d_->xpos[3 * body_id + 2]);
+  const mjtNum* q = d_->xquat + 4 * body_id;
+  p.orientation_W = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  return p;
+}
+
+StepStatus World::Settle(double seconds) {
+  Command hold;
+  hold.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
+  ApplyCommand(hold);
+  return Step(static_cast<int>(std::lround(seconds / m_->opt.timestep)));
+}
+
+}  // namespace seekbench::sim

@@ -1,0 +1,81 @@
+#pragma once
+/// The simulated world: owns mjModel (constant) and mjData (state), steps at a fixed
+/// timestep, and ends an episode as diverged instead of letting MuJoCo auto-reset.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "core/types.h"
+#include "robots/shelly.h"
+
+namespace seekbench::sim {
+
+enum class StepStatus { kOk, kDiverged };
+
+/// Ground-truth pose of a free body.
+struct BodyPose {
+  Eigen::Vector3d position_W;
+  Eigen::Quaterniond orientation_W;
+};
+
+class World {
+ public:
+  /// Compiles `mjcf_xml`. @throws std::runtime_error with MuJoCo's message on a bad model.
+  World(const std::string& mjcf_xml, const robots::ShellyParams& robot);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return m_; }
+  mjData* data() { return d_; }
+  const mjData* data() const { return d_; }
+  double time_s() const { return d_->time; }
+  double timestep_s() const { return m_->opt.timestep; }
+
+  /// Advances `n` physics steps. Returns kDiverged (and stops) as soon as MuJoCo raises a
+  /// bad-qpos/qvel/qacc or contact/constraint-buffer warning; the reason is in diverged_reason().
+  StepStatus Step(int n = 1);
+  const std::string& diverged_reason() const { return diverged_reason_; }
+
+  /// Places the base (ground truth) and zeroes its velocity.
+  void SetBasePose(const Pose2& pose);
+  Pose2 BasePose() const;
+  /// True base velocity in W: vx, vy, wz.
+  Eigen::Vector3d BaseVelocityWorld() const;
+  /// Applies an agent command: the base twist (base frame) goes to the wheel controller, joint
+  /// targets to the position servos (clamped to joint limits by MuJoCo's ctrlrange/limits).
+  void ApplyCommand(const Command& cmd);
+  /// Encoder readings.
+  JointState ReadJoints() const;
+  /// Target of the tilting-laser motor (driven by sim::TiltingLaser).
+  void SetLaserTiltTarget(double tilt_rad);
+
+  /// Id of a named object or -1.
+  int BodyId(const std::string& name) const;
+  int GeomId(const std::string& name) const;
+  int CameraId(const std::string& name) const;
+  BodyPose Body(int body_id) const;
+
+  /// Settles the scene (robot holding its fold pose, objects coming to rest) for `seconds`.
+  StepStatus Settle(double seconds);
+
+ private:
+  int JointQpos(const char* name) const;
+  int JointDof(const char* name) const;
+  int Actuator(const char* name) const;
+
+  mjModel* m_{nullptr};
+  mjData* d_{nullptr};
+  robots::ShellyParams robot_;
+  std::string diverged_reason_;
+  // Cached indices.
+  int qx_{-1}, qy_{-1}, qyaw_{-1}, vx_{-1}, vy_{-1}, vyaw_{-1};
+  int a_vx_{-1}, a_vy_{-1}, a_wz_{-1}, a_pan_{-1}, a_tilt_{-1}, a_laser_{-1};
+  int a_arm_[4]{-1, -1, -1, -1}, a_fl_{-1}, a_fr_{-1};
+  int q_pan_{-1}, q_tilt_{-1}, q_laser_{-1}, q_arm_[4]{-1, -1, -1, -1}, q_fl_{-1};
+};
+
+}  // namespace seekbench::sim
