@@ -1,0 +1,110 @@
+#include "eval/stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace seekbench::eval {
+namespace {
+
+// Running sums for one policy.
+struct Tally {
+  int rows{0};
+  int successes{0};
+  int first_correct{0};
+  double time_sum_s{0.0};
+  int time_samples{0};
+  double path_sum_m{0.0};
+};
+
+PolicySummary Finish(const std::string& policy, const Tally& tally) {
+  PolicySummary summary;
+  summary.policy = policy;
+  summary.episodes = tally.rows;
+  summary.successes = tally.successes;
+  summary.success_rate_ci95 = WilsonInterval(tally.successes, tally.rows);
+  summary.p_first_correct_ci95 = WilsonInterval(tally.first_correct, tally.rows);
+  summary.time_samples = tally.time_samples;
+  if (tally.rows > 0) {
+    summary.success_rate = static_cast<double>(tally.successes) / tally.rows;
+    summary.p_first_correct = static_cast<double>(tally.first_correct) / tally.rows;
+    summary.mean_path_length_m = tally.path_sum_m / tally.rows;
+  }
+  if (tally.time_samples > 0) {
+    summary.mean_time_to_container_s = tally.time_sum_s / tally.time_samples;
+  }
+  return summary;
+}
+
+}  // namespace
+
+Interval WilsonInterval(int successes, int n, double z) {
+  if (n < 0 || successes < 0 || successes > n) {
+    throw std::invalid_argument("WilsonInterval: need 0 <= successes <= n, got successes " +
+                                std::to_string(successes) + ", n " + std::to_string(n));
+  }
+  if (!std::isfinite(z) || z <= 0.0) {
+    throw std::invalid_argument("WilsonInterval: z must be finite and > 0, got " +
+                                std::to_string(z));
+  }
+  if (n == 0) return {0.0, 1.0};
+  const double nd = n;
+  const double p = successes / nd;
+  const double z2 = z * z;
+  const double denominator = 1.0 + z2 / nd;
+  const double center = (p + z2 / (2.0 * nd)) / denominator;
+  const double half_width = z * std::sqrt(p * (1.0 - p) / nd + z2 / (4.0 * nd * nd)) / denominator;
+  // The bounds are exact at p = 0 and p = 1; rounding must not move them.
+  const double lo = successes == 0 ? 0.0 : std::max(0.0, center - half_width);
+  const double hi = successes == n ? 1.0 : std::min(1.0, center + half_width);
+  return {lo, hi};
+}
+
+std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
+                                     const std::vector<std::string>& policy_order) {
+  std::set<std::string> ordered;
+  for (const std::string& policy : policy_order) {
+    if (!ordered.insert(policy).second) {
+      throw std::invalid_argument("Summarize: policy '" + policy +
+                                  "' appears twice in policy_order");
+    }
+  }
+
+  std::map<std::string, Tally> tallies;  // Sorted by policy name.
+  for (const ResultRow& row : rows) {
+    Tally& tally = tallies[row.policy];
+    if (row.status == "success") {
+      ++tally.successes;
+    } else if (row.status != "failure") {
+      throw std::invalid_argument(
+          "Summarize: row (suite '" + row.suite + "', policy '" + row.policy + "', seed " +
+          std::to_string(row.seed) + ", query_index " + std::to_string(row.query_index) +
+          ") has status '" + row.status + "'; expected \"success\" or \"failure\"");
+    }
+    ++tally.rows;
+    if (row.first_correct) ++tally.first_correct;
+    if (row.time_to_container_s.has_value()) {
+      tally.time_sum_s += *row.time_to_container_s;
+      ++tally.time_samples;
+    }
+    tally.path_sum_m += row.path_length_m;
+  }
+
+  std::vector<PolicySummary> summaries;
+  summaries.reserve(policy_order.size() + tallies.size());
+  for (const std::string& policy : policy_order) {
+    const auto it = tallies.find(policy);
+    summaries.push_back(Finish(policy, it != tallies.end() ? it->second : Tally{}));
+  }
+  for (const auto& [policy, tally] : tallies) {
+    if (!ordered.contains(policy)) summaries.push_back(Finish(policy, tally));
+  }
+  return summaries;
+}
+
+}  // namespace seekbench::eval

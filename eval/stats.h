@@ -1,0 +1,46 @@
+#pragma once
+/// Per-policy statistics over scored query rows: rates with Wilson score intervals and means.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/result.h"
+
+namespace seekbench::eval {
+
+/// A closed interval [lo, hi].
+struct Interval {
+  double lo;
+  double hi;
+};
+
+/// Wilson score interval for a binomial proportion `successes` / `n`, clamped to [0, 1].
+/// Returns {0, 1} when n == 0 (no information). The default z gives a two-sided 95% interval.
+/// @throws std::invalid_argument unless 0 <= successes <= n and z is finite and > 0.
+Interval WilsonInterval(int successes, int n, double z = 1.959963984540054);
+
+/// What one policy achieved over a set of query rows.
+struct PolicySummary {
+  std::string policy;
+  int episodes{0};           // number of query rows
+  int successes{0};          // rows with status "success"
+  double success_rate{0.0};  // successes / episodes; 0 when episodes == 0
+  Interval success_rate_ci95{0.0, 1.0};
+  double p_first_correct{0.0};  // share of rows whose first container held the target
+  Interval p_first_correct_ci95{0.0, 1.0};
+  /// Mean over the rows that reached the right container (those with time_to_container_s);
+  /// nullopt if none did.
+  std::optional<double> mean_time_to_container_s;
+  int time_samples{0};                       // rows that have time_to_container_s
+  std::optional<double> mean_path_length_m;  // over all rows; nullopt when episodes == 0
+};
+
+/// One summary per policy in `policy_order` (in that order; a policy with no rows gets
+/// episodes == 0), then one per other policy present in `rows`, sorted by name.
+/// @throws std::invalid_argument if `policy_order` names a policy twice, or a row's status is
+///   neither "success" nor "failure".
+std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
+                                     const std::vector<std::string>& policy_order);
+
+}  // namespace seekbench::eval

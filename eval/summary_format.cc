@@ -1,0 +1,199 @@
+#include "eval/summary_format.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace seekbench::eval {
+namespace {
+
+constexpr int kColumns = 6;
+constexpr std::array<const char*, kColumns> kHeaders = {
+    "policy",       "episodes", "success", "P(first correct)", "mean time to container (s)",
+    "mean path (m)"};
+constexpr const char* kMissing = "-";
+
+std::string Fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string RateCell(double rate, const Interval& ci, int episodes) {
+  if (episodes == 0) return kMissing;
+  return Fixed(rate, 2) + " [" + Fixed(ci.lo, 2) + ", " + Fixed(ci.hi, 2) + "]";
+}
+
+std::string MeanCell(const std::optional<double>& mean) {
+  return mean.has_value() ? Fixed(*mean, 1) : kMissing;
+}
+
+// The cells of one summary, in kHeaders order; the policy name is left unescaped.
+std::array<std::string, kColumns> Cells(const PolicySummary& s) {
+  return {s.policy,
+          std::to_string(s.episodes),
+          RateCell(s.success_rate, s.success_rate_ci95, s.episodes),
+          RateCell(s.p_first_correct, s.p_first_correct_ci95, s.episodes),
+          MeanCell(s.mean_time_to_container_s),
+          MeanCell(s.mean_path_length_m)};
+}
+
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (byte < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(byte));
+          out += buffer;
+        } else {
+          out += c;  // UTF-8 passes through unchanged.
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
+
+std::string JsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string JsonNumber(const std::optional<double>& value) {
+  return value.has_value() ? JsonNumber(*value) : "null";
+}
+
+std::string JsonInterval(const Interval& interval) {
+  return "[" + JsonNumber(interval.lo) + ", " + JsonNumber(interval.hi) + "]";
+}
+
+std::string JsonPolicy(const PolicySummary& s) {
+  const bool has_rows = s.episodes > 0;
+  std::string out = "{";
+  out += "\"policy\": " + JsonString(s.policy);
+  out += ", \"episodes\": " + std::to_string(s.episodes);
+  out += ", \"successes\": " + std::to_string(s.successes);
+  out += ", \"success_rate\": " + (has_rows ? JsonNumber(s.success_rate) : "null");
+  out += ", \"success_rate_ci95\": " + JsonInterval(s.success_rate_ci95);
+  out += ", \"p_first_correct\": " + (has_rows ? JsonNumber(s.p_first_correct) : "null");
+  out += ", \"p_first_correct_ci95\": " + JsonInterval(s.p_first_correct_ci95);
+  out += ", \"mean_time_to_container_s\": " + JsonNumber(s.mean_time_to_container_s);
+  out += ", \"time_samples\": " + std::to_string(s.time_samples);
+  out += ", \"mean_path_length_m\": " + JsonNumber(s.mean_path_length_m);
+  out += "}";
+  return out;
+}
+
+// Escapes what would break a Markdown table cell.
+std::string MarkdownCell(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string MarkdownRow(const std::array<std::string, kColumns>& cells) {
+  std::string out = "|";
+  for (const std::string& cell : cells) out += " " + cell + " |";
+  out += "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries) {
+  std::vector<std::array<std::string, kColumns>> lines;
+  lines.reserve(summaries.size() + 1);
+  std::array<std::string, kColumns> header;
+  for (int c = 0; c < kColumns; ++c) header[c] = kHeaders[c];
+  lines.push_back(header);
+  for (const PolicySummary& s : summaries) lines.push_back(Cells(s));
+
+  std::array<size_t, kColumns> widths{};
+  for (const auto& line : lines) {
+    for (int c = 0; c < kColumns; ++c) widths[c] = std::max(widths[c], line[c].size());
+  }
+
+  const auto render = [&widths](const std::array<std::string, kColumns>& line) {
+    std::string out;
+    for (int c = 0; c < kColumns; ++c) {
+      const std::string padding(widths[c] - line[c].size(), ' ');
+      if (c > 0) out += "  ";
+      // The policy name is left-aligned, the numbers right-aligned.
+      out += c == 0 ? line[c] + padding : padding + line[c];
+    }
+    out += "\n";
+    return out;
+  };
+
+  std::string out = render(lines[0]);
+  size_t rule_width = 2 * static_cast<size_t>(kColumns - 1);
+  for (const size_t width : widths) rule_width += width;
+  out += std::string(rule_width, '-') + "\n";
+  for (size_t i = 1; i < lines.size(); ++i) out += render(lines[i]);
+  return out;
+}
+
+std::string SummaryJson(const std::string& suite, const std::vector<PolicySummary>& summaries) {
+  std::string out = "{\"suite\": " + JsonString(suite) + ", \"policies\": [";
+  for (size_t i = 0; i < summaries.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += JsonPolicy(summaries[i]);
+  }
+  out += "]}";
+  return out;
+}
+
+std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {
+  std::array<std::string, kColumns> header;
+  for (int c = 0; c < kColumns; ++c) header[c] = kHeaders[c];
+  std::string out = MarkdownRow(header);
+  out += "|:---|---:|---:|---:|---:|---:|\n";
+  for (const PolicySummary& s : summaries) {
+    std::array<std::string, kColumns> cells = Cells(s);
+    cells[0] = MarkdownCell(cells[0]);
+    out += MarkdownRow(cells);
+  }
+  return out;
+}
+
+}  // namespace seekbench::eval

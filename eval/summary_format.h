@@ -1,0 +1,32 @@
+#pragma once
+/// Renderings of per-policy summaries: a plain-text table for the terminal, one JSON object for
+/// machines, and a GitHub Markdown table for reports.
+///
+/// Columns everywhere: policy, episodes, success (rate [95% CI]), P(first correct) (rate
+/// [95% CI]), mean time to container (s), mean path (m). Rates are shown with two decimals,
+/// means with one; a value that is missing (no rows, or no row with a time) is shown as `-`
+/// in the tables and as null in JSON.
+
+#include <string>
+#include <vector>
+
+#include "eval/stats.h"
+
+namespace seekbench::eval {
+
+/// An aligned plain-text table, one line per summary after a header and a rule, each line
+/// ending in '\n'.
+std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries);
+
+/// Exactly one JSON object on one line (no trailing newline):
+/// {"suite": ..., "policies": [{"policy", "episodes", "successes", "success_rate",
+/// "success_rate_ci95": [lo, hi], "p_first_correct", "p_first_correct_ci95": [lo, hi],
+/// "mean_time_to_container_s", "time_samples", "mean_path_length_m"}, ...]}.
+/// Numbers are printed in their shortest round-trip form; rates of a policy with no rows, absent
+/// means and non-finite numbers are null.
+std::string SummaryJson(const std::string& suite, const std::vector<PolicySummary>& summaries);
+
+/// A GitHub Markdown table, each line ending in '\n'; `|` in policy names is escaped.
+std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries);
+
+}  // namespace seekbench::eval

@@ -1,0 +1,248 @@
+#include "eval/stats.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "eval/summary_format.h"
+
+namespace seekbench::eval {
+namespace {
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+ResultRow Row(const std::string& policy, long long seed, bool success, bool first_correct,
+              std::optional<double> time_s, double path_m) {
+  ResultRow row;
+  row.suite = "smoke";
+  row.policy = policy;
+  row.seed = seed;
+  row.status = success ? "success" : "failure";
+  row.failure_reason = success ? "" : "not_found";
+  row.first_correct = first_correct;
+  row.time_to_container_s = time_s;
+  row.path_length_m = path_m;
+  return row;
+}
+
+// random: 3 rows, 2 successes, 1 first-correct, times {10, -, 20}, paths {1, 2, 6}.
+// tsp: 2 rows, no times. zeta and alpha are not in the order.
+std::vector<ResultRow> SampleRows() {
+  return {Row("zeta", 0, true, true, 5.0, 1.0),
+          Row("random", 0, true, true, 10.0, 1.0),
+          Row("tsp", 0, false, false, std::nullopt, 4.0),
+          Row("random", 1, false, false, std::nullopt, 2.0),
+          Row("alpha", 0, false, false, std::nullopt, 3.0),
+          Row("random", 2, true, false, 20.0, 6.0),
+          Row("tsp", 1, false, false, std::nullopt, 5.0)};
+}
+
+const std::vector<std::string> kOrder = {"tsp", "oracle", "random"};
+
+TEST(WilsonIntervalTest, KnownValues) {
+  const Interval eight = WilsonInterval(8, 10);
+  EXPECT_NEAR(eight.lo, 0.4902, 1e-3);
+  EXPECT_NEAR(eight.hi, 0.9433, 1e-3);
+  const Interval none = WilsonInterval(0, 10);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_NEAR(none.hi, 0.2775, 1e-3);
+  const Interval all = WilsonInterval(10, 10);
+  EXPECT_NEAR(all.lo, 0.7225, 1e-3);
+  EXPECT_EQ(all.hi, 1.0);
+  const Interval half = WilsonInterval(50, 100);
+  EXPECT_NEAR(half.lo, 0.4038, 1e-3);
+  EXPECT_NEAR(half.hi, 0.5962, 1e-3);
+}
+
+TEST(WilsonIntervalTest, IsSymmetricAndContainsTheRate) {
+  for (int s = 0; s <= 7; ++s) {
+    const Interval a = WilsonInterval(s, 7);
+    const Interval b = WilsonInterval(7 - s, 7);
+    EXPECT_NEAR(a.lo, 1.0 - b.hi, 1e-12);
+    EXPECT_LE(a.lo, s / 7.0);
+    EXPECT_GE(a.hi, s / 7.0);
+  }
+  const Interval narrow = WilsonInterval(8, 10, 1.0);
+  const Interval wide = WilsonInterval(8, 10);
+  EXPECT_GT(narrow.lo, wide.lo);
+  EXPECT_LT(narrow.hi, wide.hi);
+}
+
+TEST(WilsonIntervalTest, NoTrialsMeansNoInformation) {
+  const Interval empty = WilsonInterval(0, 0);
+  EXPECT_EQ(empty.lo, 0.0);
+  EXPECT_EQ(empty.hi, 1.0);
+}
+
+TEST(WilsonIntervalTest, RejectsBadCounts) {
+  EXPECT_THROW(WilsonInterval(11, 10), std::invalid_argument);
+  EXPECT_THROW(WilsonInterval(-1, 10), std::invalid_argument);
+  EXPECT_THROW(WilsonInterval(0, -1), std::invalid_argument);
+  EXPECT_THROW(WilsonInterval(1, 2, 0.0), std::invalid_argument);
+  try {
+    WilsonInterval(11, 10);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(Contains(e.what(), "successes 11, n 10")) << e.what();
+  }
+}
+
+TEST(SummarizeTest, FollowsPolicyOrderThenSortedRest) {
+  const std::vector<PolicySummary> summaries = Summarize(SampleRows(), kOrder);
+  std::vector<std::string> names;
+  for (const PolicySummary& s : summaries) names.push_back(s.policy);
+  EXPECT_EQ(names, (std::vector<std::string>{"tsp", "oracle", "random", "alpha", "zeta"}));
+}
+
+TEST(SummarizeTest, CountsRatesAndMeans) {
+  const std::vector<PolicySummary> summaries = Summarize(SampleRows(), kOrder);
+  const PolicySummary& random = summaries[2];
+  EXPECT_EQ(random.episodes, 3);
+  EXPECT_EQ(random.successes, 2);
+  EXPECT_DOUBLE_EQ(random.success_rate, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(random.success_rate_ci95.lo, WilsonInterval(2, 3).lo);
+  EXPECT_DOUBLE_EQ(random.success_rate_ci95.hi, WilsonInterval(2, 3).hi);
+  EXPECT_DOUBLE_EQ(random.p_first_correct, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(random.p_first_correct_ci95.hi, WilsonInterval(1, 3).hi);
+  ASSERT_TRUE(random.mean_time_to_container_s.has_value());
+  EXPECT_DOUBLE_EQ(*random.mean_time_to_container_s, 15.0);  // the missing time is skipped
+  EXPECT_EQ(random.time_samples, 2);
+  ASSERT_TRUE(random.mean_path_length_m.has_value());
+  EXPECT_DOUBLE_EQ(*random.mean_path_length_m, 3.0);
+
+  const PolicySummary& tsp = summaries[0];
+  EXPECT_EQ(tsp.episodes, 2);
+  EXPECT_EQ(tsp.successes, 0);
+  EXPECT_EQ(tsp.mean_time_to_container_s, std::nullopt);
+  EXPECT_EQ(tsp.time_samples, 0);
+  EXPECT_DOUBLE_EQ(*tsp.mean_path_length_m, 4.5);
+}
+
+TEST(SummarizeTest, PolicyWithoutRowsIsEmpty) {
+  const PolicySummary oracle = Summarize(SampleRows(), kOrder)[1];
+  EXPECT_EQ(oracle.policy, "oracle");
+  EXPECT_EQ(oracle.episodes, 0);
+  EXPECT_EQ(oracle.successes, 0);
+  EXPECT_EQ(oracle.success_rate_ci95.lo, 0.0);
+  EXPECT_EQ(oracle.success_rate_ci95.hi, 1.0);
+  EXPECT_EQ(oracle.mean_time_to_container_s, std::nullopt);
+  EXPECT_EQ(oracle.mean_path_length_m, std::nullopt);
+  EXPECT_TRUE(Summarize({}, {}).empty());
+}
+
+TEST(SummarizeTest, RejectsBadInput) {
+  EXPECT_THROW(Summarize({}, {"tsp", "tsp"}), std::invalid_argument);
+  ResultRow odd = Row("tsp", 3, true, false, std::nullopt, 1.0);
+  odd.status = "crashed";
+  try {
+    Summarize({odd}, kOrder);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(Contains(e.what(), "status 'crashed'")) << e.what();
+  }
+}
+
+TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
+  const std::string json = SummaryJson("smoke", Summarize(SampleRows(), kOrder));
+  EXPECT_EQ(json.rfind("{\"suite\": \"smoke\", \"policies\": [{\"policy\": \"tsp\"", 0), 0u)
+      << json;
+  EXPECT_EQ(json.substr(json.size() - 2), "]}");
+  EXPECT_FALSE(Contains(json, "\n"));
+  EXPECT_TRUE(Contains(json,
+                       "{\"policy\": \"random\", \"episodes\": 3, \"successes\": 2, "
+                       "\"success_rate\": 0.6666666666666666, \"success_rate_ci95\": ["))
+      << json;
+  EXPECT_TRUE(Contains(json,
+                       "\"mean_time_to_container_s\": 15, \"time_samples\": 2, "
+                       "\"mean_path_length_m\": 3}"))
+      << json;
+  // tsp has rows but no times; oracle has no rows at all.
+  EXPECT_TRUE(Contains(json,
+                       "\"policy\": \"tsp\", \"episodes\": 2, \"successes\": 0, "
+                       "\"success_rate\": 0, \"success_rate_ci95\": [0, "))
+      << json;
+  EXPECT_TRUE(Contains(json,
+                       "\"mean_time_to_container_s\": null, \"time_samples\": 0, "
+                       "\"mean_path_length_m\": 4.5}"))
+      << json;
+  EXPECT_TRUE(Contains(json,
+                       "{\"policy\": \"oracle\", \"episodes\": 0, \"successes\": 0, "
+                       "\"success_rate\": null, \"success_rate_ci95\": [0, 1], "
+                       "\"p_first_correct\": null, \"p_first_correct_ci95\": [0, 1], "
+                       "\"mean_time_to_container_s\": null, \"time_samples\": 0, "
+                       "\"mean_path_length_m\": null}"))
+      << json;
+}
+
+TEST(SummaryJsonTest, NumbersRoundTrip) {
+  PolicySummary s;
+  s.policy = "p";
+  s.episodes = 3;
+  s.success_rate = 0.1 + 0.2;  // 0.30000000000000004
+  s.mean_path_length_m = 1.0 / 3.0;
+  const std::string json = SummaryJson("x", {s});
+  const std::string key = "\"success_rate\": ";
+  const size_t at = json.find(key);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(std::strtod(json.c_str() + at + key.size(), nullptr), 0.1 + 0.2);
+  const std::string path_key = "\"mean_path_length_m\": ";
+  const size_t path_at = json.find(path_key);
+  ASSERT_NE(path_at, std::string::npos);
+  EXPECT_EQ(std::strtod(json.c_str() + path_at + path_key.size(), nullptr), 1.0 / 3.0);
+}
+
+TEST(SummaryJsonTest, EscapesStrings) {
+  PolicySummary s;
+  s.policy = "tab\there";
+  const std::string json = SummaryJson("a\"b\\c\nd\x01", {s});
+  EXPECT_TRUE(Contains(json, "{\"suite\": \"a\\\"b\\\\c\\nd\\u0001\"")) << json;
+  EXPECT_TRUE(Contains(json, "\"policy\": \"tab\\there\"")) << json;
+}
+
+TEST(SummaryTableTest, IsAlignedAndShowsEveryPolicy) {
+  const std::string table = FormatSummaryTable(Summarize(SampleRows(), kOrder));
+  for (const char* name : {"tsp", "oracle", "random", "alpha", "zeta"}) {
+    EXPECT_TRUE(Contains(table, name)) << table;
+  }
+  for (const char* header : {"policy", "episodes", "success", "P(first correct)",
+                             "mean time to container (s)", "mean path (m)"}) {
+    EXPECT_TRUE(Contains(table, header)) << table;
+  }
+  EXPECT_TRUE(Contains(table, "0.67 [0.21, 0.94]")) << table;
+  EXPECT_TRUE(Contains(table, "15.0")) << table;
+
+  std::istringstream lines(table);
+  std::string line;
+  std::vector<std::string> all;
+  while (std::getline(lines, line)) all.push_back(line);
+  ASSERT_EQ(all.size(), 7u);  // header, rule, five policies
+  for (const std::string& l : all) EXPECT_EQ(l.size(), all[0].size()) << table;
+  // oracle has no rows: every value but the count is missing.
+  EXPECT_EQ(all[3].rfind("oracle", 0), 0u);
+  EXPECT_EQ(all[3].back(), '-');
+}
+
+TEST(SummaryMarkdownTest, IsAGithubTable) {
+  std::vector<PolicySummary> summaries = Summarize(SampleRows(), kOrder);
+  summaries[0].policy = "a|b";
+  const std::string md = SummaryMarkdown(summaries);
+  EXPECT_EQ(md.rfind("| policy | episodes | success | P(first correct) | "
+                     "mean time to container (s) | mean path (m) |\n|:---|",
+                     0),
+            0u)
+      << md;
+  EXPECT_TRUE(Contains(md, "| a\\|b | 2 | 0.00 [0.00, 0.66] | 0.00 [0.00, 0.66] | - | 4.5 |\n"))
+      << md;
+  EXPECT_TRUE(Contains(md, "| oracle | 0 | - | - | - | - |\n")) << md;
+  EXPECT_TRUE(Contains(md, "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 | 3.0 |"))
+      << md;
+}
+
+}  // namespace
+}  // namespace seekbench::eval

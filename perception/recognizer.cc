@@ -1,0 +1,45 @@
+#include "perception/recognizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace seekbench::perception {
+
+Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
+                      const RecognizerParams& params) {
+  if (db.models.empty()) throw std::invalid_argument("Recognize: empty object model database");
+  std::vector<std::pair<std::string, double>> scores;  // (label, log-likelihood)
+  for (const auto& m : db.models) {
+    double ll = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double mu = m.mean.extent_m[i];
+      const double sigma = std::max({m.stddev.extent_m[i], params.min_extent_sigma_m,
+                                     params.relative_extent_sigma * mu});
+      const double r = (measured.extent_m[i] - mu) / sigma;
+      ll += -0.5 * r * r - std::log(sigma);
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double sigma = std::max<double>(m.stddev.rgb[i], params.min_rgb_sigma);
+      const double r = (measured.rgb[i] - m.mean.rgb[i]) / sigma;
+      ll += params.color_weight * (-0.5 * r * r - std::log(sigma));
+    }
+    scores.emplace_back(m.label, ll);
+  }
+  std::stable_sort(scores.begin(), scores.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  const double best = scores.front().second;
+  double z = 0;
+  for (const auto& s : scores) z += std::exp(s.second - best);
+  Recognition r;
+  r.label = scores.front().first;
+  r.log_likelihood = best;
+  r.confidence = 1.0 / z;
+  const int k = std::min<int>(params.top_k, static_cast<int>(scores.size()));
+  for (int i = 0; i < k; ++i) {
+    r.top_k.emplace_back(scores[i].first, std::exp(scores[i].second - best) / z);
+  }
+  return r;
+}
+
+}  // namespace seekbench::perception

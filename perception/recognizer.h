@@ -1,0 +1,35 @@
+#pragma once
+/// Recognition by simple features (size and colour) against the robot's object models: each
+/// label scores by a Gaussian likelihood of the measured features under its model.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "perception/object_models.h"
+#include "perception/tabletop.h"
+
+namespace seekbench::perception {
+
+struct RecognizerParams {
+  double min_extent_sigma_m{0.012};  // floor on the model spread (noise, partial views)
+  double relative_extent_sigma{0.08};
+  double min_rgb_sigma{0.05};
+  double color_weight{1.0};
+  int top_k{3};
+};
+
+struct Recognition {
+  std::string label;   // best label
+  double confidence{0};  // posterior of the best label among the models, in [0, 1]
+  double log_likelihood{0};
+  std::vector<std::pair<std::string, double>> top_k;  // (label, posterior), best first
+};
+
+/// @throws std::invalid_argument if the database is empty.
+Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
+                      const RecognizerParams& params);
+
+inline ObjectFeatures FeaturesOf(const ObjectCandidate& c) { return {c.extent_m, c.mean_rgb}; }
+
+}  // namespace seekbench::perception

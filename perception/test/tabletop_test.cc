@@ -1,0 +1,63 @@
+#include "perception/tabletop.h"
+
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+
+namespace seekbench::perception {
+namespace {
+
+// A synthetic cloud: a 1.2 x 0.6 table top at 0.75 m (yaw 0) centred at (2, 1), a floor,
+// and two boxes standing on the top, with 2 mm noise.
+PointCloud SyntheticTable(Rng* rng) {
+  PointCloud c;
+  auto add = [&](double x, double y, double z, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    c.points.emplace_back(x + rng->Normal(0, 0.002), y + rng->Normal(0, 0.002), z + rng->Normal(0, 0.002));
+    c.colors.emplace_back(r, g, b);
+  };
+  for (double x = 1.4; x <= 2.6; x += 0.005)
+    for (double y = 0.7; y <= 1.3; y += 0.005) add(x, y, 0.75, 120, 80, 50);
+  for (double x = 0.5; x <= 3.5; x += 0.02)
+    for (double y = -0.5; y <= 2.5; y += 0.02) add(x, y, 0.0, 100, 100, 100);
+  // Box 1: 0.20 x 0.10 x 0.15 at (1.8, 1.0); box 2: 0.08 x 0.08 x 0.10 at (2.3, 1.1).
+  auto box = [&](double cx, double cy, double dx, double dy, double h, std::uint8_t r) {
+    for (double x = cx - dx / 2; x <= cx + dx / 2; x += 0.004)
+      for (double y = cy - dy / 2; y <= cy + dy / 2; y += 0.004) add(x, y, 0.75 + h, r, 20, 20);
+    for (double x = cx - dx / 2; x <= cx + dx / 2; x += 0.004)
+      for (double z = 0.76; z <= 0.75 + h; z += 0.004) add(x, cy - dy / 2, z, r, 20, 20);
+  };
+  box(1.8, 1.0, 0.20, 0.10, 0.15, 200);
+  box(2.3, 1.1, 0.08, 0.08, 0.10, 50);
+  return c;
+}
+
+TEST(TabletopTest, FindsPlaneAndTwoObjects) {
+  Rng rng(1);
+  const PointCloud c = SyntheticTable(&rng);
+  TableRegion t;
+  t.center_W = Eigen::Vector2d(2.0, 1.0);
+  t.height_m = 0.73;  // the prior is 2 cm off
+  const TabletopResult r = SegmentTabletop(c, t, TabletopParams{});
+  ASSERT_TRUE(r.plane_found);
+  EXPECT_NEAR(r.plane_height_m, 0.75, 0.003);
+  ASSERT_EQ(r.objects.size(), 2u);
+  const auto& big = r.objects[0].num_points > r.objects[1].num_points ? r.objects[0] : r.objects[1];
+  EXPECT_NEAR(big.extent_m.x(), 0.20, 0.02);
+  EXPECT_NEAR(big.extent_m.y(), 0.10, 0.02);
+  EXPECT_NEAR(big.extent_m.z(), 0.15, 0.01);
+  EXPECT_NEAR(big.centroid_W.x(), 1.8, 0.01);
+  EXPECT_NEAR(big.mean_rgb.x(), 200.0 / 255.0, 0.01);
+}
+
+TEST(TabletopTest, NoPlaneWhenTheTableIsNotInView) {
+  Rng rng(2);
+  const PointCloud c = SyntheticTable(&rng);
+  TableRegion t;
+  t.center_W = Eigen::Vector2d(8.0, 8.0);
+  const TabletopResult r = SegmentTabletop(c, t, TabletopParams{});
+  EXPECT_FALSE(r.plane_found);
+  EXPECT_TRUE(r.objects.empty());
+}
+
+}  // namespace
+}  // namespace seekbench::perception
