@@ -1,0 +1,218 @@
+#include "planning/agent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "perception/cloud.h"
+
+namespace seekbench::planning {
+
+Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb models,
+             std::unique_ptr<SearchPolicy> policy, AgentParams params, Rng rng)
+    : map_(std::move(map)),
+      robot_(robot),
+      models_(std::move(models)),
+      policy_(std::move(policy)),
+      p_(params),
+      rng_(rng),
+      grid_(map_, [&] {
+        GridParams g = params.grid;
+        g.robot_radius_m = robot.base_radius_m;
+        return g;
+      }()),
+      follower_(params.follower) {
+  // One approach pose per table: on the free side, facing the centre; long sides first, and
+  // among free candidates the one nearest the room's centre (the most open space).
+  for (const auto& t : map_.tables) {
+    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+    const Eigen::Vector2d along(c, s), across(-s, c);
+    const std::pair<Eigen::Vector2d, double> sides[4] = {
+        {across, 0.5 * t.width_m}, {-across, 0.5 * t.width_m},
+        {along, 0.5 * t.length_m}, {-along, 0.5 * t.length_m}};
+    Eigen::Vector2d room_centre = t.pose.position();
+    if (t.room >= 0 && t.room < static_cast<int>(map_.rooms.size())) {
+      const MapRect& r = map_.rooms[t.room].rect;
+      room_centre = Eigen::Vector2d(0.5 * (r.x0_m + r.x1_m), 0.5 * (r.y0_m + r.y1_m));
+    }
+    std::optional<Pose2> best;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      const auto& [n, half] = sides[k];
+      const Eigen::Vector2d p = t.pose.position() + n * (half + p_.approach_distance_m);
+      if (!grid_.Free(grid_.ToCell(p))) continue;
+      const double score = (k < 2 ? 0.0 : 100.0) + (p - room_centre).norm();
+      if (score < best_score) {
+        best_score = score;
+        best = Pose2{p.x(), p.y(), std::atan2(-n.y(), -n.x())};
+      }
+    }
+    if (!best) {
+      throw std::runtime_error("table " + t.name + " has no free approach pose on the prior map");
+    }
+    approach_.push_back(*best);
+  }
+  const int n = static_cast<int>(approach_.size());
+  table_distance_.assign(n, std::vector<double>(n, 0.0));
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      table_distance_[i][j] = table_distance_[j][i] =
+          PathLength(approach_[i].position(), approach_[j].position());
+    }
+  }
+}
+
+double Agent::PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const PlanResult r = PlanPath(grid_, a, b, p_.plan);
+  return r.status == PlanStatus::kOk ? r.length_m : std::numeric_limits<double>::infinity();
+}
+
+void Agent::Log(double t, const std::string& type, int table, const std::string& detail,
+                const Eigen::Vector3d& p) {
+  events_.push_back(AgentEvent{t, type, table, detail, p});
+}
+
+void Agent::StartQuery(const std::string& query, double stamp_s) {
+  query_ = query;
+  state_ = QueryState::kSearching;
+  phase_ = Phase::kChoose;
+  unvisited_.clear();
+  for (int i = 0; i < static_cast<int>(map_.tables.size()); ++i) unvisited_.push_back(i);
+  current_ = -1;
+  follower_.Stop();
+  if (!models_.Find(query)) {
+    Log(stamp_s, "query", -1, query + " (not a label the robot knows)");
+  } else {
+    Log(stamp_s, "query", -1, query);
+  }
+  last_stamp_s_ = stamp_s;
+}
+
+Command Agent::Hold() const {
+  Command cmd;
+  cmd.head_pan_rad = head_pan_;
+  cmd.head_tilt_rad = head_tilt_;
+  cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
+  return cmd;
+}
+
+Command Agent::Step(const Observation& obs) {
+  const double t = obs.stamp_s;
+  const double dt = std::max(1e-3, t - last_stamp_s_);
+  last_stamp_s_ = t;
+  if (state_ != QueryState::kSearching) return Hold();
+  const Pose2& pose = obs.odometry;
+  switch (phase_) {
+    case Phase::kChoose: {
+      if (unvisited_.empty()) {
+        state_ = QueryState::kNotFound;
+        Log(t, "gave_up", -1, "all tables inspected");
+        return Hold();
+      }
+      SearchContext ctx;
+      ctx.map = &map_;
+      ctx.query = query_;
+      ctx.robot = pose;
+      ctx.unvisited = unvisited_;
+      ctx.path_from_robot = [&](int i) { return PathLength(pose.position(), approach_[i].position()); };
+      ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
+      current_ = policy_->Next(ctx, &rng_);
+      const PlanResult plan = PlanPath(grid_, pose.position(), approach_[current_].position(), p_.plan);
+      if (plan.status != PlanStatus::kOk) {
+        Log(t, "unreachable", current_, PlanStatusName(plan.status));
+        unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
+        return Hold();
+      }
+      std::ostringstream detail;
+      detail << "path " << plan.length_m << " m";
+      Log(t, "choose", current_, detail.str());
+      follower_.SetPath(plan.waypoints, approach_[current_].yaw_rad);
+      nav_budget_s_ = p_.nav_timeout_factor * (plan.length_m / p_.follower.max_speed_mps + 5.0);
+      phase_start_s_ = t;
+      phase_ = Phase::kNavigate;
+      head_pan_ = 0.0;
+      head_tilt_ = 0.35;
+      [[fallthrough]];
+    }
+    case Phase::kNavigate: {
+      Command cmd = follower_.Update(pose, dt);
+      cmd.head_pan_rad = head_pan_;
+      cmd.head_tilt_rad = head_tilt_;
+      cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
+      if (follower_.arrived()) {
+        Log(t, "arrived", current_);
+        phase_ = Phase::kAim;
+        phase_start_s_ = t;
+      } else if (t - phase_start_s_ > nav_budget_s_) {
+        Log(t, "unreachable", current_, "navigation timed out");
+        follower_.Stop();
+        unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
+        phase_ = Phase::kChoose;
+        return Hold();
+      }
+      return cmd;
+    }
+    case Phase::kAim: {
+      const MapTable& table = map_.tables[current_];
+      const Eigen::Vector3d target_W(table.pose.x_m, table.pose.y_m, table.height_m);
+      const Eigen::Vector3d target_B = pose.ToIsometry().inverse() * target_W;
+      const auto [pan, tilt] = robots::HeadLookAt(robot_, target_B);
+      head_pan_ = pan;
+      head_tilt_ = tilt;
+      Command cmd = Hold();
+      const bool settled = std::abs(obs.joints.head_pan_rad - pan) < p_.head_tolerance_rad &&
+                           std::abs(obs.joints.head_tilt_rad - tilt) < p_.head_tolerance_rad;
+      if (t - phase_start_s_ >= p_.head_settle_s && settled) {
+        cmd.request_rgbd = true;
+        phase_ = Phase::kCapture;
+      }
+      return cmd;
+    }
+    case Phase::kCapture: {
+      Command cmd = Hold();
+      if (!obs.rgbd) {
+        cmd.request_rgbd = true;
+        return cmd;
+      }
+      Perceive(obs);
+      return Hold();
+    }
+  }
+  return Hold();
+}
+
+void Agent::Perceive(const Observation& obs) {
+  const double t = obs.stamp_s;
+  const MapTable& table = map_.tables[current_];
+  const Eigen::Isometry3d X_WC = obs.odometry.ToIsometry() * obs.rgbd->X_BC;
+  const PointCloud cloud = perception::DepthToCloud(*obs.rgbd, X_WC, p_.cloud_stride);
+  perception::TableRegion region;
+  region.center_W = table.pose.position();
+  region.yaw_rad = table.pose.yaw_rad;
+  region.length_m = table.length_m;
+  region.width_m = table.width_m;
+  region.height_m = table.height_m;
+  const perception::TabletopResult seg = perception::SegmentTabletop(cloud, region, p_.tabletop);
+  std::ostringstream labels;
+  labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
+  std::optional<std::pair<double, Eigen::Vector3d>> hit;
+  for (const auto& o : seg.objects) {
+    const auto r = perception::Recognize(perception::FeaturesOf(o), models_, p_.recognizer);
+    labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
+    if (r.label == query_ && r.confidence >= p_.min_confidence && (!hit || r.confidence > hit->first)) {
+      hit = std::make_pair(r.confidence, o.centroid_W);
+    }
+  }
+  Log(t, "inspected", current_, labels.str());
+  if (hit) {
+    state_ = QueryState::kFound;
+    Log(t, "found", current_, query_, hit->second);
+  } else {
+    Log(t, "miss", current_);
+    unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
+    phase_ = Phase::kChoose;
+  }
+}
+
+}  // namespace seekbench::planning

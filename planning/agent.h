@@ -1,0 +1,98 @@
+#pragma once
+/// The robot's brain for the walking skeleton: for each query it asks a SearchPolicy which
+/// table next, plans and drives to the table's approach pose on the prior map, aims the head,
+/// takes one RGB-D frame, segments the tabletop and recognizes what stands on it, and either
+/// reports the object or moves on. It sees only Observations (DESIGN.md, agent boundary).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "core/types.h"
+#include "perception/object_models.h"
+#include "perception/recognizer.h"
+#include "perception/tabletop.h"
+#include "planning/occupancy_grid.h"
+#include "planning/path_follower.h"
+#include "planning/path_planner.h"
+#include "planning/prior_map.h"
+#include "planning/search_policy.h"
+#include "robots/shelly.h"
+
+namespace seekbench::planning {
+
+struct AgentParams {
+  FollowerParams follower;
+  GridParams grid;
+  PathPlanParams plan;
+  perception::TabletopParams tabletop;
+  perception::RecognizerParams recognizer;
+  double approach_distance_m{0.75};  // table edge to the robot's centre
+  double head_settle_s{0.4};
+  double head_tolerance_rad{0.02};
+  double min_confidence{0.5};
+  int cloud_stride{2};
+  double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
+};
+
+/// One decision or outcome, for the judge, the report and the timeline.
+struct AgentEvent {
+  double stamp_s{0};
+  std::string type;  // query, choose, arrived, inspected, found, miss, unreachable, gave_up
+  int table{-1};
+  std::string detail;
+  Eigen::Vector3d position_W{0, 0, 0};  // found: the object's estimated position
+};
+
+enum class QueryState { kIdle, kSearching, kFound, kNotFound };
+
+class Agent {
+ public:
+  Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb models,
+        std::unique_ptr<SearchPolicy> policy, AgentParams params, Rng rng);
+
+  /// Begins the search for `query` (a label the robot knows). Tables are searched afresh.
+  void StartQuery(const std::string& query, double stamp_s);
+  /// One control tick.
+  Command Step(const Observation& obs);
+
+  QueryState state() const { return state_; }
+  const std::vector<AgentEvent>& events() const { return events_; }
+  const SearchPolicy& policy() const { return *policy_; }
+  /// The approach pose of table i (facing its centre), fixed for the episode.
+  const Pose2& ApproachPose(int table) const { return approach_.at(table); }
+
+ private:
+  enum class Phase { kChoose, kNavigate, kAim, kCapture };
+  void Log(double t, const std::string& type, int table, const std::string& detail = "",
+           const Eigen::Vector3d& p = Eigen::Vector3d::Zero());
+  double PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  void Perceive(const Observation& obs);
+  Command Hold() const;
+
+  PriorMap map_;
+  robots::ShellyParams robot_;
+  perception::ObjectModelDb models_;
+  std::unique_ptr<SearchPolicy> policy_;
+  AgentParams p_;
+  Rng rng_;
+  OccupancyGrid grid_;
+  PathFollower follower_;
+  std::vector<Pose2> approach_;
+  std::vector<std::vector<double>> table_distance_;  // between approach poses
+
+  QueryState state_{QueryState::kIdle};
+  Phase phase_{Phase::kChoose};
+  std::string query_;
+  std::vector<int> unvisited_;
+  int current_{-1};
+  double phase_start_s_{0};
+  double nav_budget_s_{0};
+  double last_stamp_s_{0};
+  double head_pan_{0}, head_tilt_{0.35};
+  std::vector<AgentEvent> events_;
+};
+
+}  // namespace seekbench::planning

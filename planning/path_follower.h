@@ -1,0 +1,47 @@
+#pragma once
+/// Local control of the holonomic base along a planned path: a carrot on the path ahead,
+/// speed limited by distance to the goal and by acceleration limits, heading servoed to the
+/// goal heading while driving (the omnidirectional base needs no turning in place).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/types.h"
+
+namespace seekbench::planning {
+
+struct FollowerParams {
+  double max_speed_mps{0.6};
+  double max_accel_mps2{0.8};
+  double max_yaw_rate_radps{1.2};
+  double max_yaw_accel_radps2{2.0};
+  double lookahead_m{0.4};
+  double yaw_gain{2.0};
+  double goal_tolerance_m{0.04};
+  double yaw_tolerance_rad{0.04};
+};
+
+class PathFollower {
+ public:
+  explicit PathFollower(FollowerParams params) : p_(params) {}
+  /// Starts following `waypoints` (W) and ends facing `goal_yaw_rad`.
+  void SetPath(std::vector<Eigen::Vector2d> waypoints, double goal_yaw_rad);
+  /// The base twist (base frame) for the estimated pose `pose`; dt_s since the last call.
+  Command Update(const Pose2& pose, double dt_s);
+  bool arrived() const { return arrived_; }
+  bool active() const { return !path_.empty() && !arrived_; }
+  void Stop();
+
+ private:
+  Eigen::Vector2d Carrot(const Eigen::Vector2d& p);
+  FollowerParams p_;
+  std::vector<Eigen::Vector2d> path_;
+  std::size_t segment_{0};
+  double goal_yaw_{0};
+  bool arrived_{false};
+  Eigen::Vector2d v_world_{0, 0};
+  double wz_{0};
+};
+
+}  // namespace seekbench::planning

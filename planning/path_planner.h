@@ -1,0 +1,32 @@
+#pragma once
+/// Global path planning on the inflated occupancy grid: A* (8-connected, octile heuristic,
+/// a cost for low clearance), then line-of-sight shortcutting.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/occupancy_grid.h"
+
+namespace seekbench::planning {
+
+enum class PlanStatus { kOk, kStartBlocked, kGoalBlocked, kNoPath };
+const char* PlanStatusName(PlanStatus s);
+
+struct PathPlanParams {
+  double clearance_preferred_m{0.6};  // below this (from raw obstacles) moves cost more
+  double clearance_weight{2.0};
+  double snap_radius_m{0.4};  // a start/goal in an inflated cell snaps to free space within this
+};
+
+struct PlanResult {
+  PlanStatus status{PlanStatus::kNoPath};
+  std::vector<Eigen::Vector2d> waypoints;  // start ... goal, in W
+  double length_m{0};
+  int expanded{0};
+};
+
+PlanResult PlanPath(const OccupancyGrid& grid, const Eigen::Vector2d& start_W,
+                    const Eigen::Vector2d& goal_W, const PathPlanParams& params);
+
+}  // namespace seekbench::planning

@@ -1,0 +1,51 @@
+#pragma once
+/// The map the scenario grants the agent a priori (`prior_map: rooms_and_tables`): the
+/// building plan (walls, doors, rooms) and the containers, never the objects.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/types.h"
+
+namespace seekbench::planning {
+
+struct MapRect {
+  double x0_m{0}, y0_m{0}, x1_m{0}, y1_m{0};
+};
+
+struct MapRoom {
+  std::string name;
+  std::string type;
+  MapRect rect;
+};
+
+struct MapWall {
+  Eigen::Vector2d a, b;
+  double thickness_m{0.1};
+};
+
+struct MapDoor {
+  std::string name;
+  int room_a{-1}, room_b{-1};
+  Eigen::Vector2d center;
+  double width_m{1.0};
+};
+
+struct MapTable {
+  std::string name;
+  int room{-1};
+  Pose2 pose;  // centre of the top, heading of the long side
+  double length_m{0}, width_m{0}, height_m{0};
+};
+
+struct PriorMap {
+  MapRect footprint;
+  std::vector<MapRoom> rooms;
+  std::vector<MapWall> walls;
+  std::vector<MapDoor> doors;
+  std::vector<MapTable> tables;
+};
+
+}  // namespace seekbench::planning
