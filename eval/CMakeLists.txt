@@ -1,6 +1,13 @@
-add_library(seekbench_eval result_store.cc stats.cc summary_format.cc)
+add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
+            episode.cc judge.cc train_objects.cc topdown.cc suite_runner.cc report.cc load.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
-target_link_libraries(seekbench_eval PUBLIC seekbench::core PRIVATE SQLite::SQLite3)
+target_link_libraries(seekbench_eval
+  PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
+  PRIVATE seekbench::sim SQLite::SQLite3 opencv::core opencv::imgproc opencv::imgcodecs)
+target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
+
+add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc)
+target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim CLI11::CLI11 mujoco::mujoco)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)

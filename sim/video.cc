@@ -31,7 +31,11 @@ VideoWriter::VideoWriter(const std::string& path, double fps, int width, int hei
   if (!impl_->writer.isOpened()) throw std::runtime_error("cannot open video " + path + " for writing");
 }
 
-VideoWriter::~VideoWriter() { impl_->writer.release(); }
+VideoWriter::~VideoWriter() { Close(); }
+
+void VideoWriter::Close() {
+  if (impl_->writer.isOpened()) impl_->writer.release();
+}
 
 void VideoWriter::Add(const RgbImage& frame) {
   if (frame.width != width_ || frame.height != height_) {

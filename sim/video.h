@@ -18,6 +18,8 @@ class VideoWriter {
   ~VideoWriter();
   /// @throws std::invalid_argument if the frame size differs from the video's.
   void Add(const RgbImage& frame);
+  /// Finishes the file (also done by the destructor).
+  void Close();
   int frames() const { return frames_; }
 
  private:

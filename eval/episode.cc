@@ -1,0 +1,239 @@
+#include "eval/episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "eval/scene_to_map.h"
+#include "robots/shelly.h"
+#include "scenes/generate.h"
+#include "scenes/mjcf_writer.h"
+#include "sim/sensors.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace {
+
+void HashPose(std::uint64_t* h, const Pose2& p) {
+  // Quantized to 1 um / 1 urad so the hash is stable across printing and tiny FP noise
+  // cannot matter, while any real difference in motion does.
+  const long long q[3] = {std::llround(p.x_m * 1e6), std::llround(p.y_m * 1e6),
+                          std::llround(p.yaw_rad * 1e6)};
+  *h = Fnv1a64(q, sizeof(q), *h);
+}
+
+sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
+  sim::DepthNoiseParams n;
+  n.enabled = c.depth_noise == "kinect";
+  return n;
+}
+
+}  // namespace
+
+std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec, const scenarios::QueriesConfig& q,
+                                     Rng* rng) {
+  // Tables that hold at least one object, in a seeded order.
+  std::vector<int> tables;
+  for (int t = 0; t < static_cast<int>(spec.tables.size()); ++t) {
+    for (const auto& o : spec.objects) {
+      if (o.table == t) {
+        tables.push_back(t);
+        break;
+      }
+    }
+  }
+  for (int i = static_cast<int>(tables.size()) - 1; i > 0; --i) std::swap(tables[i], tables[rng->UniformInt(0, i)]);
+  std::vector<QueryRecord> out;
+  for (int k = 0; k < q.count; ++k) {
+    int table;
+    if (q.distinct_containers) {
+      if (k >= static_cast<int>(tables.size())) break;
+      table = tables[k];
+    } else {
+      table = tables[rng->UniformInt(0, static_cast<int>(tables.size()) - 1)];
+    }
+    std::vector<int> on;
+    for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+      if (spec.objects[i].table == table) on.push_back(i);
+    }
+    const int obj = on[rng->UniformInt(0, static_cast<int>(on.size()) - 1)];
+    QueryRecord r;
+    r.index = k;
+    r.category = spec.objects[obj].category;
+    r.target_object = spec.objects[obj].name;
+    r.target_index = obj;
+    r.target_table = table;
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed) {
+  const Rng root(static_cast<std::uint64_t>(seed));
+  Rng scene_rng = root.Child("scene");
+  const scenes::SceneSpec spec = scenes::Generate(scenario.scene, &scene_rng);
+  Rng query_rng = root.Child("queries");
+  return PickQueries(spec, scenario.queries, &query_rng);
+}
+
+EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
+                        const perception::ObjectModelDb& models, const EpisodeHooks& hooks) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  EpisodeTrace trace;
+  const Rng root(static_cast<std::uint64_t>(seed));
+  Rng scene_rng = root.Child("scene");
+  trace.spec = scenes::Generate(scenario.scene, &scene_rng);
+  const scenes::SceneSpec& spec = trace.spec;
+  for (const auto& o : spec.objects) {
+    if (!models.Find(o.category)) {
+      throw std::invalid_argument("the object models have no label '" + o.category +
+                                  "'; retrain them with `seekbench train objects`");
+    }
+  }
+
+  robots::ShellyParams robot;
+  scenes::MjcfOptions mjcf;
+  mjcf.timestep_s = scenario.sim.timestep_s;
+  mjcf.offscreen_width = scenario.robot.camera.width;
+  mjcf.offscreen_height = scenario.robot.camera.height;
+  sim::World world(scenes::ToMjcf(spec, robot, mjcf), robot);
+  world.SetBasePose(spec.robot_start);
+
+  Rng noise_rng = root.Child("sensor_noise");
+  Rng odo_rng = root.Child("odometry");
+  Rng query_rng = root.Child("queries");
+  trace.queries = PickQueries(spec, scenario.queries, &query_rng);
+
+  GroundTruthOracle oracle(spec);
+  auto search = planning::MakeSearchPolicy(policy, &oracle);
+  trace.privileges = search->privileges();
+  planning::AgentParams agent_params;
+  agent_params.follower.max_speed_mps = robot.max_speed_mps;
+  agent_params.follower.max_accel_mps2 = robot.max_accel_mps2;
+  agent_params.follower.max_yaw_rate_radps = robot.max_yaw_rate_radps;
+  agent_params.follower.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2;
+  planning::Agent agent(PriorMapFromScene(spec), robot, models, std::move(search), agent_params,
+                        root.Child("policy"));
+  for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
+    trace.approach_poses.push_back(agent.ApproachPose(i));
+  }
+
+  std::uint64_t hash = Fnv1a64("seekbench-trajectory", 20);
+  auto finish = [&](const std::string& reason) {
+    trace.failure_reason = reason;
+    trace.events = agent.events();
+    trace.trajectory_hash = hash;
+    trace.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return trace;
+  };
+  auto mark_rest = [&](std::size_t from, const std::string& outcome) {
+    for (std::size_t k = from; k < trace.queries.size(); ++k) {
+      trace.queries[k].outcome = outcome;
+      trace.queries[k].start_s = trace.queries[k].end_s = world.time_s();
+      trace.queries[k].first_event = trace.queries[k].end_event = agent.events().size();
+    }
+  };
+
+  if (world.Settle(scenario.sim.settle_s) != sim::StepStatus::kOk) {
+    mark_rest(0, "sim_diverged");
+    return finish(world.diverged_reason());
+  }
+  std::unique_ptr<sim::HeadCamera> camera;  // created on the first frame the agent asks for
+  const sim::OdometryParams odometry_params{scenario.robot.odometry.translation_noise,
+                                            scenario.robot.odometry.rotation_noise,
+                                            scenario.robot.odometry.drift_yaw_per_m};
+  sim::Odometry odometry(world.BasePose(), odometry_params);
+  sim::LaserParams laser_params;
+  sim::TiltingLaser tilting(robot, laser_params);
+  const int steps_per_tick =
+      std::max(1, static_cast<int>(std::lround(scenario.sim.control_period_s / scenario.sim.timestep_s)));
+  const double laser_period = scenario.robot.base_laser_hz > 0 ? 1.0 / scenario.robot.base_laser_hz : 1e18;
+  double next_laser_s = world.time_s();
+  const double episode_start = world.time_s();
+
+  auto observe = [&](bool want_rgbd, std::vector<TiltScanLine>* lines) {
+    Observation obs;
+    obs.stamp_s = world.time_s();
+    obs.odometry = odometry.estimate();
+    obs.joints = world.ReadJoints();
+    if (obs.stamp_s + 1e-9 >= next_laser_s) {
+      next_laser_s += laser_period;
+      const Eigen::Isometry3d X_WL = world.BasePose().ToIsometry() * robots::BaseLaserInBase(robot);
+      obs.base_scan = sim::CastScan(world, X_WL, laser_params, obs.stamp_s, &noise_rng);
+    }
+    if (want_rgbd) {
+      if (!camera) {
+        camera = std::make_unique<sim::HeadCamera>(
+            world, robot, sim::ParseGlBackend(scenario.sim.render_backend), scenario.robot.camera.width,
+            scenario.robot.camera.height, NoiseFor(scenario.robot.camera));
+      }
+      obs.rgbd = camera->Capture(world, &noise_rng);
+    }
+    obs.tilt_lines = std::move(*lines);
+    lines->clear();
+    return obs;
+  };
+
+  std::vector<TiltScanLine> lines;
+  Rng start_rng = root.Child("query_start");
+  for (std::size_t qi = 0; qi < trace.queries.size(); ++qi) {
+    QueryRecord& q = trace.queries[qi];
+    if (qi > 0 && scenario.queries.start == "random") {
+      // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
+      const Pose2 start = scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m, robot.base_radius_m,
+                                                   &start_rng);
+      world.SetBasePose(start);
+      odometry = sim::Odometry(start, odometry_params);
+    }
+    q.start_s = world.time_s();
+    q.first_event = agent.events().size();
+    agent.StartQuery(q.category, q.start_s);
+    Observation obs = observe(false, &lines);
+    bool timed_out = false;
+    while (agent.state() == planning::QueryState::kSearching) {
+      if (world.time_s() - q.start_s > scenario.queries.timeout_s) {
+        timed_out = true;
+        break;
+      }
+      if (world.time_s() - episode_start > hooks.max_sim_s) break;
+      const Command cmd = agent.Step(obs);
+      world.ApplyCommand(cmd);
+      if (cmd.tilt_sweep_min_max_speed) {
+        const auto& s = *cmd.tilt_sweep_min_max_speed;
+        tilting.MoveToAndSweepAtSpeed(s.x(), s.y(), s.z());
+      }
+      for (int k = 0; k < steps_per_tick; ++k) {
+        if (tilting.sweeping()) tilting.Update(&world, &noise_rng, &lines);
+        if (world.Step(1) != sim::StepStatus::kOk) {
+          q.end_s = world.time_s();
+          q.end_event = agent.events().size();
+          q.outcome = "sim_diverged";
+          mark_rest(qi + 1, "sim_diverged");
+          return finish(world.diverged_reason());
+        }
+      }
+      const Pose2 truth = world.BasePose();
+      odometry.Update(truth, &odo_rng);
+      trace.trajectory.push_back({world.time_s(), static_cast<int>(qi), truth, odometry.estimate()});
+      HashPose(&hash, truth);
+      if (hooks.on_tick) hooks.on_tick(world, world.time_s());
+      obs = observe(cmd.request_rgbd, &lines);
+    }
+    q.end_s = world.time_s();
+    q.end_event = agent.events().size();
+    const int body = world.BodyId("obj_" + std::to_string(q.target_index));
+    if (body >= 0) q.target_position_W = world.Body(body).position_W;
+    if (world.time_s() - episode_start > hooks.max_sim_s) {
+      q.outcome = "stopped";
+      mark_rest(qi + 1, "stopped");
+      break;
+    }
+    q.outcome = timed_out ? "timeout"
+                : agent.state() == planning::QueryState::kFound ? "found"
+                                                                : "not_found";
+  }
+  return finish("");
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,72 @@
+#pragma once
+/// One episode: a scene from the seed, the robot, the agent with one policy, and a sequence
+/// of queries run in closed loop on simulated sensors. The trace it returns is what the
+/// judge scores and the pictures draw.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "perception/object_models.h"
+#include "planning/agent.h"
+#include "scenarios/scenario.h"
+#include "scenes/scene_spec.h"
+
+namespace seekbench::sim {
+class World;
+}
+
+namespace seekbench::eval {
+
+struct TrajectorySample {
+  double stamp_s;
+  int query;  // index of the query being searched
+  Pose2 truth;
+  Pose2 odometry;
+};
+
+struct QueryRecord {
+  int index{0};
+  std::string category;
+  std::string target_object;
+  int target_index{-1};  // into SceneSpec::objects (MuJoCo body obj_<index>)
+  int target_table{-1};
+  double start_s{0}, end_s{0};
+  std::size_t first_event{0}, end_event{0};  // agent events [first, end) of this query
+  std::string outcome;  // found | not_found | timeout | sim_diverged
+  Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered
+};
+
+struct EpisodeTrace {
+  scenes::SceneSpec spec;
+  std::vector<Pose2> approach_poses;  // the agent's, per table (for pictures)
+  std::vector<TrajectorySample> trajectory;
+  std::vector<planning::AgentEvent> events;
+  std::vector<QueryRecord> queries;
+  std::vector<std::string> privileges;
+  std::string failure_reason;  // episode-level (sim_diverged: ...), "" if none
+  double wall_time_s{0};
+  std::uint64_t trajectory_hash{0};
+};
+
+struct EpisodeHooks {
+  /// Called after every control tick (e.g. to record video frames).
+  std::function<void(const sim::World&, double stamp_s)> on_tick;
+  /// Stop after this much sim time (render --video); infinite by default.
+  double max_sim_s{1e18};
+};
+
+/// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
+std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec, const scenarios::QueriesConfig& q,
+                                     Rng* rng);
+
+/// The queries episode `seed` will ask (no simulation; for rows of an episode that crashed).
+std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed);
+
+/// Runs the episode in this process. Failures inside it (divergence) are recorded in the
+/// trace; misuse (unknown policy, models missing a label) throws.
+EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
+                        const perception::ObjectModelDb& models, const EpisodeHooks& hooks = {});
+
+}  // namespace seekbench::eval

@@ -1,0 +1,92 @@
+#include "eval/judge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace seekbench::eval {
+namespace {
+
+double DistanceToTable(const scenes::Table& t, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - t.pose.position();
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const double u = std::abs(c * d.x() + s * d.y()) - 0.5 * t.length_m;
+  const double v = std::abs(-s * d.x() + c * d.y()) - 0.5 * t.width_m;
+  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+}
+
+// The true base pose at (or just after) time t.
+const TrajectorySample* At(const EpisodeTrace& trace, double t) {
+  auto it = std::lower_bound(trace.trajectory.begin(), trace.trajectory.end(), t,
+                             [](const TrajectorySample& s, double v) { return s.stamp_s < v - 1e-9; });
+  if (it == trace.trajectory.end()) return trace.trajectory.empty() ? nullptr : &trace.trajectory.back();
+  return &*it;
+}
+
+}  // namespace
+
+std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& params) {
+  std::vector<ResultRow> rows;
+  char hash[17];
+  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(trace.trajectory_hash));
+  std::string privileges;
+  for (const auto& p : trace.privileges) privileges += (privileges.empty() ? "" : ",") + p;
+  for (const QueryRecord& q : trace.queries) {
+    ResultRow r;
+    r.query_index = q.index;
+    r.query = q.category;
+    r.privileges = privileges;
+    r.trajectory_hash = hash;
+    r.sim_time_s = q.end_s - q.start_s;
+    r.wall_time_s = trace.wall_time_s;
+    // Path length: true base motion while this query was searched.
+    const TrajectorySample* prev = nullptr;
+    for (const auto& s : trace.trajectory) {
+      if (s.query != q.index) continue;
+      if (prev) r.path_length_m += (s.truth.position() - prev->truth.position()).norm();
+      prev = &s;
+    }
+    // Arrivals, validated against the true pose, and inspection time before the right one.
+    double inspection_s = 0.0, arrived_at = -1.0;
+    bool first = true;
+    std::optional<Eigen::Vector3d> reported;
+    for (std::size_t e = q.first_event; e < q.end_event; ++e) {
+      const auto& ev = trace.events[e];
+      if (ev.type == "arrived") {
+        const TrajectorySample* s = At(trace, ev.stamp_s);
+        const bool really_there =
+            s && DistanceToTable(trace.spec.tables[ev.table], s->truth.position()) <= params.arrival_tolerance_m;
+        if (!really_there) continue;
+        ++r.containers_visited;
+        if (first) r.first_correct = ev.table == q.target_table;
+        first = false;
+        if (ev.table == q.target_table && !r.time_to_container_s) {
+          r.time_to_container_s = ev.stamp_s - q.start_s - (params.exclude_inspection_time ? inspection_s : 0.0);
+        }
+        arrived_at = ev.stamp_s;
+      } else if (ev.type == "inspected" && arrived_at >= 0) {
+        inspection_s += ev.stamp_s - arrived_at;
+        arrived_at = -1.0;
+      } else if (ev.type == "found") {
+        reported = ev.position_W;
+      }
+    }
+    if (q.outcome == "found" && reported) {
+      const double err = (*reported - q.target_position_W).head<2>().norm();
+      if (err <= params.found_tolerance_m) {
+        r.status = "success";
+      } else {
+        r.status = "failure";
+        r.failure_reason = "wrong_object";
+      }
+    } else {
+      r.status = "failure";
+      r.failure_reason = q.outcome == "sim_diverged" && !trace.failure_reason.empty() ? trace.failure_reason
+                                                                                       : q.outcome;
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,19 @@
+#pragma once
+/// report.md for a run: the summary table with intervals, failure reasons, the thesis'
+/// figures beside ours where the scenario reproduces a thesis experiment, and the per-episode
+/// top-down pictures.
+
+#include <string>
+#include <vector>
+
+#include "eval/result.h"
+#include "eval/stats.h"
+#include "scenarios/scenario.h"
+
+namespace seekbench::eval {
+
+/// Writes `<out_dir>/report.md` atomically. @throws std::runtime_error.
+void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario,
+                 const std::vector<PolicySummary>& summaries, const std::vector<ResultRow>& rows);
+
+}  // namespace seekbench::eval

@@ -1,0 +1,64 @@
+#include "eval/row_io.h"
+
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+namespace seekbench::eval {
+
+std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& episode_failure) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap << YAML::Key << "episode_failure" << YAML::Value << episode_failure;
+  e << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
+  for (const auto& r : rows) {
+    e << YAML::BeginMap;
+    e << YAML::Key << "query_index" << YAML::Value << r.query_index;
+    e << YAML::Key << "query" << YAML::Value << r.query;
+    e << YAML::Key << "privileges" << YAML::Value << r.privileges;
+    e << YAML::Key << "status" << YAML::Value << r.status;
+    e << YAML::Key << "failure_reason" << YAML::Value << r.failure_reason;
+    e << YAML::Key << "first_correct" << YAML::Value << r.first_correct;
+    e << YAML::Key << "time_to_container_s" << YAML::Value;
+    if (r.time_to_container_s) e << *r.time_to_container_s; else e << YAML::Null;
+    e << YAML::Key << "path_length_m" << YAML::Value << r.path_length_m;
+    e << YAML::Key << "containers_visited" << YAML::Value << r.containers_visited;
+    e << YAML::Key << "sim_time_s" << YAML::Value << r.sim_time_s;
+    e << YAML::Key << "wall_time_s" << YAML::Value << r.wall_time_s;
+    e << YAML::Key << "trajectory_hash" << YAML::Value << r.trajectory_hash;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+  return e.c_str();
+}
+
+std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episode_failure) {
+  std::vector<ResultRow> rows;
+  try {
+    const YAML::Node root = YAML::Load(yaml);
+    *episode_failure = root["episode_failure"].as<std::string>("");
+    for (const auto& n : root["rows"]) {
+      ResultRow r;
+      r.query_index = n["query_index"].as<int>();
+      r.query = n["query"].as<std::string>();
+      r.privileges = n["privileges"].as<std::string>("");
+      r.status = n["status"].as<std::string>();
+      r.failure_reason = n["failure_reason"].as<std::string>("");
+      r.first_correct = n["first_correct"].as<bool>();
+      if (n["time_to_container_s"] && !n["time_to_container_s"].IsNull()) {
+        r.time_to_container_s = n["time_to_container_s"].as<double>();
+      }
+      r.path_length_m = n["path_length_m"].as<double>();
+      r.containers_visited = n["containers_visited"].as<int>();
+      r.sim_time_s = n["sim_time_s"].as<double>();
+      r.wall_time_s = n["wall_time_s"].as<double>();
+      r.trajectory_hash = n["trajectory_hash"].as<std::string>();
+      rows.push_back(r);
+    }
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("malformed episode result: ") + e.what());
+  }
+  return rows;
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,177 @@
+#include "scenarios/scenario.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <regex>
+
+#include "core/rng.h"
+#include "core/yaml_util.h"
+
+namespace seekbench::scenarios {
+namespace {
+
+void CheckName(YamlMap* m, const std::string& key, const std::string& value,
+               const std::vector<std::string>& known) {
+  if (std::find(known.begin(), known.end(), value) != known.end()) return;
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  m->Fail(key, "one of {" + list + "}, got '" + value + "'");
+}
+
+}  // namespace
+
+SeedRange ParseSeedRange(const std::string& text, const std::string& where) {
+  static const std::regex kRange(R"(^\s*(\d+)\s*\.\.\s*(\d+)\s*$)"), kOne(R"(^\s*(\d+)\s*$)");
+  std::smatch m;
+  SeedRange r;
+  try {
+    if (std::regex_match(text, m, kRange)) {
+      r.first = std::stoll(m[1]);
+      r.last = std::stoll(m[2]);
+    } else if (std::regex_match(text, m, kOne)) {
+      r.first = r.last = std::stoll(m[1]);
+    } else {
+      throw ConfigError(where + ": expected a seed range like 0..9 or a seed like 7, got '" + text + "'");
+    }
+  } catch (const std::out_of_range&) {
+    throw ConfigError(where + ": seed out of range in '" + text + "'");
+  }
+  if (r.last < r.first) throw ConfigError(where + ": empty seed range '" + text + "'");
+  return r;
+}
+
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                      const LoadOptions& options) {
+  YAML::Node root = LoadYamlFile(path);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  ApplyOverrides(&root, overrides);
+  YamlMap top(root, path);
+  Scenario s;
+  s.source_file = path;
+  top.Get("name", &s.name);
+  if (s.name.empty()) top.Fail("name", "a non-empty scenario name");
+  if (!std::regex_match(s.name, std::regex("^[A-Za-z0-9_.-]+$"))) {
+    top.Fail("name", "letters, digits, '_', '-' or '.' only (it names the output folder)");
+  }
+  {
+    YamlMap scene = top.Child("scene");
+    scene.Get("generator", &s.scene.generator);
+    CheckName(&scene, "generator", s.scene.generator, options.known_generators);
+    scene.GetInRange("objects_per_table", &s.scene.objects_per_table, 1, 4);
+    scene.GetInRange("size_jitter", &s.scene.size_jitter, 0.0, 0.3);
+    scene.GetInRange("color_jitter", &s.scene.color_jitter, 0.0, 0.3);
+    scene.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap robot = top.Child("robot");
+    YamlMap cam = robot.Child("camera");
+    cam.GetInRange("width", &s.robot.camera.width, 32, 1920);
+    cam.GetInRange("height", &s.robot.camera.height, 24, 1080);
+    cam.GetOneOf("depth_noise", &s.robot.camera.depth_noise, {"kinect", "none"});
+    cam.CheckNoUnknownKeys();
+    YamlMap odo = robot.Child("odometry");
+    odo.GetInRange("translation_noise", &s.robot.odometry.translation_noise, 0.0, 0.5);
+    odo.GetInRange("rotation_noise", &s.robot.odometry.rotation_noise, 0.0, 0.5);
+    odo.GetInRange("drift_yaw_per_m", &s.robot.odometry.drift_yaw_per_m, -0.1, 0.1);
+    odo.CheckNoUnknownKeys();
+    robot.GetInRange("base_laser_hz", &s.robot.base_laser_hz, 0.0, 50.0);
+    robot.CheckNoUnknownKeys();
+  }
+  top.GetOneOf("prior_map", &s.prior_map, {"rooms_and_tables"});
+  {
+    YamlMap q = top.Child("queries");
+    q.GetInRange("count", &s.queries.count, 1, 20);
+    q.Get("distinct_containers", &s.queries.distinct_containers);
+    q.GetInRange("timeout_s", &s.queries.timeout_s, 1.0, 36000.0);
+    q.GetOneOf("start", &s.queries.start, {"random", "continue"});
+    q.CheckNoUnknownKeys();
+  }
+  if (top.Has("policies")) {
+    const YAML::Node list = top.raw("policies");
+    s.policies.clear();
+    if (list.IsScalar()) {
+      // "random,tsp" from the command line.
+      std::string text = list.Scalar();
+      for (std::size_t a = 0; a <= text.size();) {
+        const std::size_t b = std::min(text.find(',', a), text.size());
+        if (b > a) s.policies.push_back(text.substr(a, b - a));
+        a = b + 1;
+      }
+      top.Get("policies", &text);
+    } else {
+      top.Get("policies", &s.policies);
+    }
+    if (s.policies.empty()) top.Fail("policies", "a non-empty list of policy names");
+    for (const auto& p : s.policies) CheckName(&top, "policies", p, options.known_policies);
+  }
+  if (top.Has("seeds")) {
+    std::string text;
+    top.Get("seeds", &text);
+    const YAML::Node n = top.raw("seeds");
+    s.seeds = ParseSeedRange(text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'seeds'");
+  }
+  {
+    YamlMap sim = top.Child("sim");
+    sim.GetInRange("timestep_s", &s.sim.timestep_s, 0.0002, 0.01);
+    sim.GetInRange("control_period_s", &s.sim.control_period_s, 0.01, 0.5);
+    sim.GetInRange("settle_s", &s.sim.settle_s, 0.0, 10.0);
+    sim.GetOneOf("render_backend", &s.sim.render_backend, {"osmesa", "egl"});
+    sim.CheckNoUnknownKeys();
+  }
+  top.Get("metrics_exclude_inspection_time", &s.metrics_exclude_inspection_time);
+  top.CheckNoUnknownKeys();
+  return s;
+}
+
+std::string ResolvedYaml(const Scenario& s) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << s.name;
+  e << YAML::Key << "scene" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "generator" << YAML::Value << s.scene.generator
+    << YAML::Key << "objects_per_table" << YAML::Value << s.scene.objects_per_table
+    << YAML::Key << "size_jitter" << YAML::Value << s.scene.size_jitter
+    << YAML::Key << "color_jitter" << YAML::Value << s.scene.color_jitter << YAML::EndMap;
+  e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "camera" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "width" << YAML::Value << s.robot.camera.width
+    << YAML::Key << "height" << YAML::Value << s.robot.camera.height
+    << YAML::Key << "depth_noise" << YAML::Value << s.robot.camera.depth_noise << YAML::EndMap
+    << YAML::Key << "odometry" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "translation_noise" << YAML::Value << s.robot.odometry.translation_noise
+    << YAML::Key << "rotation_noise" << YAML::Value << s.robot.odometry.rotation_noise
+    << YAML::Key << "drift_yaw_per_m" << YAML::Value << s.robot.odometry.drift_yaw_per_m
+    << YAML::EndMap
+    << YAML::Key << "base_laser_hz" << YAML::Value << s.robot.base_laser_hz << YAML::EndMap;
+  e << YAML::Key << "prior_map" << YAML::Value << s.prior_map;
+  e << YAML::Key << "queries" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "count" << YAML::Value << s.queries.count
+    << YAML::Key << "distinct_containers" << YAML::Value << s.queries.distinct_containers
+    << YAML::Key << "timeout_s" << YAML::Value << s.queries.timeout_s
+    << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::EndMap;
+  e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
+  e << YAML::Key << "seeds" << YAML::Value
+    << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));
+  e << YAML::Key << "sim" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "timestep_s" << YAML::Value << s.sim.timestep_s
+    << YAML::Key << "control_period_s" << YAML::Value << s.sim.control_period_s
+    << YAML::Key << "settle_s" << YAML::Value << s.sim.settle_s
+    << YAML::Key << "render_backend" << YAML::Value << s.sim.render_backend << YAML::EndMap;
+  e << YAML::Key << "metrics_exclude_inspection_time" << YAML::Value
+    << s.metrics_exclude_inspection_time;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::string ScenarioHash(const Scenario& s) {
+  Scenario copy = s;
+  copy.seeds = SeedRange{};
+  copy.policies.clear();
+  const std::string yaml = ResolvedYaml(copy);
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx",
+                static_cast<unsigned long long>(Fnv1a64(yaml.data(), yaml.size())));
+  return buf;
+}
+
+}  // namespace seekbench::scenarios

@@ -1,0 +1,84 @@
+#pragma once
+/// A scenario: everything one episode needs besides the seed and the policy. Strict YAML
+/// (unknown keys, wrong types and out-of-range values name file, line and key), layered as
+/// defaults in code -> file -> key=value overrides.
+
+#include <string>
+#include <vector>
+
+#include "scenes/generate.h"
+
+namespace seekbench::scenarios {
+
+struct SeedRange {
+  long long first{0};
+  long long last{9};  // inclusive
+  int count() const { return static_cast<int>(last - first + 1); }
+};
+
+/// "0..9", "7" -> SeedRange. @throws ConfigError (with `where` as the message prefix).
+SeedRange ParseSeedRange(const std::string& text, const std::string& where);
+
+struct CameraConfig {
+  int width{640};
+  int height{480};
+  std::string depth_noise{"kinect"};  // kinect | none
+};
+
+struct OdometryConfig {
+  double translation_noise{0.01};
+  double rotation_noise{0.01};
+  double drift_yaw_per_m{0.0001};  // systematic; no localization corrects it yet (issue 4)
+};
+
+struct RobotConfig {
+  CameraConfig camera;
+  OdometryConfig odometry;
+  double base_laser_hz{5.0};
+};
+
+struct QueriesConfig {
+  int count{5};
+  bool distinct_containers{true};
+  double timeout_s{300.0};  // sim time per query
+  /// Where each query starts: "random" places the robot at a new random free pose (as the
+  /// thesis did, ch. 9) and tells it that pose; "continue" starts where the last query ended.
+  std::string start{"random"};
+};
+
+struct SimConfig {
+  double timestep_s{0.002};
+  double control_period_s{0.05};
+  double settle_s{1.0};
+  std::string render_backend{"osmesa"};  // osmesa | egl
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;
+  scenes::SceneParams scene;
+  RobotConfig robot;
+  std::string prior_map{"rooms_and_tables"};
+  QueriesConfig queries;
+  std::vector<std::string> policies{"random", "tsp", "ground_truth"};
+  SeedRange seeds;
+  SimConfig sim;
+  bool metrics_exclude_inspection_time{true};
+};
+
+/// What the loader checks names against (the registries live in other modules).
+struct LoadOptions {
+  std::vector<std::string> known_policies;
+  std::vector<std::string> known_generators;
+};
+
+/// Loads `path`, applies `overrides` ("a.b=value"), validates. @throws ConfigError.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                      const LoadOptions& options);
+
+/// The fully resolved scenario as YAML (written next to every result; hashed for its key).
+std::string ResolvedYaml(const Scenario& s);
+/// Hex FNV-1a of ResolvedYaml without the seed range (seeds do not change an episode).
+std::string ScenarioHash(const Scenario& s);
+
+}  // namespace seekbench::scenarios

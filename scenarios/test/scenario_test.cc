@@ -1,0 +1,83 @@
+#include "scenarios/scenario.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace seekbench::scenarios {
+namespace {
+
+LoadOptions Known() { return {{"random", "tsp", "ground_truth"}, {"thesis_two_rooms"}}; }
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string ErrorOf(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    LoadScenario(path, overrides, Known());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioTest, LoadsTheDefaultSuite) {
+  const Scenario s =
+      LoadScenario(std::string(SEEKBENCH_SCENARIOS_DIR) + "/thesis/ch9_policies.yaml", {}, Known());
+  EXPECT_EQ(s.name, "thesis_ch9_policies");
+  EXPECT_EQ(s.policies.size(), 3u);
+  EXPECT_EQ(s.seeds.count(), 10);
+  EXPECT_EQ(s.queries.count, 5);
+}
+
+TEST(ScenarioTest, OverridesApplyOnTop) {
+  const std::string p = Write("ov.yaml", "name: x\nseeds: 0..9\n");
+  const Scenario s = LoadScenario(p, {"seeds=3..4", "queries.count=2", "policies=tsp,random"}, Known());
+  EXPECT_EQ(s.seeds.first, 3);
+  EXPECT_EQ(s.seeds.last, 4);
+  EXPECT_EQ(s.queries.count, 2);
+  ASSERT_EQ(s.policies.size(), 2u);
+  EXPECT_EQ(s.policies[1], "random");
+}
+
+TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
+  const std::string unknown = Write("unknown.yaml", "name: x\nscene:\n  generator: thesis_two_rooms\n  roooms: 3\n");
+  EXPECT_NE(ErrorOf(unknown).find("unknown.yaml:4: key 'scene.roooms': unknown key"), std::string::npos)
+      << ErrorOf(unknown);
+  const std::string range = Write("range.yaml", "name: x\nqueries: {count: 99}\n");
+  EXPECT_NE(ErrorOf(range).find("range.yaml:2: key 'queries.count': expected a value in [1, 20]"),
+            std::string::npos)
+      << ErrorOf(range);
+  const std::string policy = Write("policy.yaml", "name: x\npolicies: [random, psychic]\n");
+  EXPECT_NE(ErrorOf(policy).find("policy.yaml:2: key 'policies'"), std::string::npos);
+  EXPECT_NE(ErrorOf(policy).find("psychic"), std::string::npos);
+  const std::string type = Write("type.yaml", "name: x\nsim: {timestep_s: fast}\n");
+  EXPECT_NE(ErrorOf(type).find("key 'sim.timestep_s': expected a number, got 'fast'"), std::string::npos)
+      << ErrorOf(type);
+  const std::string seeds = Write("seeds.yaml", "name: x\nseeds: 9..2\n");
+  EXPECT_NE(ErrorOf(seeds).find("seeds.yaml:2: key 'seeds'"), std::string::npos) << ErrorOf(seeds);
+  const std::string syntax = Write("syntax.yaml", "name: [x\n");
+  EXPECT_NE(ErrorOf(syntax).find("syntax.yaml:"), std::string::npos);
+  EXPECT_NE(ErrorOf("/no/such/file.yaml").find("no such file"), std::string::npos);
+  EXPECT_NE(ErrorOf(Write("ok.yaml", "name: x\n"), {"queries.count=0"}).find("queries.count"),
+            std::string::npos);
+}
+
+TEST(ScenarioTest, HashIgnoresSeedsButNotPhysics) {
+  const std::string p = Write("h.yaml", "name: x\n");
+  const Scenario a = LoadScenario(p, {}, Known());
+  const Scenario b = LoadScenario(p, {"seeds=5..6"}, Known());
+  const Scenario c = LoadScenario(p, {"sim.timestep_s=0.001"}, Known());
+  EXPECT_EQ(ScenarioHash(a), ScenarioHash(b));
+  EXPECT_NE(ScenarioHash(a), ScenarioHash(c));
+  EXPECT_NE(ResolvedYaml(a).find("timestep_s: 0.002"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace seekbench::scenarios
