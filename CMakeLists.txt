@@ -24,14 +24,14 @@ find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(OpenCVParts REQUIRED)  # core, imgproc, imgcodecs, videoio
 find_package(OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 
 # Version stamped into every result row.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                 OUTPUT_VARIABLE SEEKBENCH_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
                 ERROR_QUIET)
 if(NOT SEEKBENCH_GIT_VERSION)
@@ -49,3 +49,13 @@ add_subdirectory(perception)
 add_subdirectory(planning)
 add_subdirectory(scenarios)
 add_subdirectory(eval)
+
+# The agent boundary, structurally: perception/ and planning/ must not link the simulator.
+foreach(agent_lib seekbench_perception seekbench_planning)
+  get_target_property(_links ${agent_lib} LINK_LIBRARIES)
+  foreach(_l IN LISTS _links)
+    if(_l MATCHES "mujoco|seekbench::sim|seekbench_sim|seekbench::scenes|seekbench_scenes")
+      message(FATAL_ERROR "${agent_lib} links ${_l}: perception/ and planning/ never see the simulator")
+    endif()
+  endforeach()
+endforeach()

@@ -12,3 +12,19 @@ target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim CLI11::CL
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
 gtest_discover_tests(eval_test)
+
+# Object models for the tests, trained once (a ctest fixture) at a small size.
+set(SEEKBENCH_TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_object_models.yaml)
+add_test(NAME train_test_object_models
+         COMMAND seekbench train objects --instances 1 --views 2 --width 320 --height 240
+                 --out ${SEEKBENCH_TEST_MODELS})
+set_tests_properties(train_test_object_models PROPERTIES FIXTURES_SETUP object_models)
+
+add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
+               test/boundary_test.cc)
+target_link_libraries(eval_scenario_test PRIVATE seekbench::eval GTest::gtest_main)
+target_compile_definitions(eval_scenario_test PRIVATE
+  SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
+  SEEKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(eval_scenario_test seekbench)
+gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED object_models DISCOVERY_TIMEOUT 60)

@@ -196,7 +196,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
         timed_out = true;
         break;
       }
-      if (world.time_s() - episode_start > hooks.max_sim_s) break;
+      if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) break;
       const Command cmd = agent.Step(obs);
       world.ApplyCommand(cmd);
       if (cmd.tilt_sweep_min_max_speed) {
@@ -224,7 +224,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
     q.end_event = agent.events().size();
     const int body = world.BodyId("obj_" + std::to_string(q.target_index));
     if (body >= 0) q.target_position_W = world.Body(body).position_W;
-    if (world.time_s() - episode_start > hooks.max_sim_s) {
+    if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) {
       q.outcome = "stopped";
       mark_rest(qi + 1, "stopped");
       break;

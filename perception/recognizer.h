@@ -17,10 +17,15 @@ struct RecognizerParams {
   double min_rgb_sigma{0.05};
   double color_weight{1.0};
   int top_k{3};
+  /// A candidate further than this many model sigmas from its best model in any feature is
+  /// "unknown" (segmentation fragments, objects the robot has no model for).
+  double max_feature_sigma{5.0};
 };
 
+inline constexpr const char* kUnknownLabel = "unknown";
+
 struct Recognition {
-  std::string label;   // best label
+  std::string label;   // best label, or kUnknownLabel
   double confidence{0};  // posterior of the best label among the models, in [0, 1]
   double log_likelihood{0};
   std::vector<std::pair<std::string, double>> top_k;  // (label, posterior), best first

@@ -163,6 +163,7 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
       b0 = std::min(b0, d.dot(minor)), b1 = std::max(b1, d.dot(minor));
     }
     o.extent_m = Eigen::Vector3d(a1 - a0, b1 - b0, zmax - h);
+    if (o.extent_m.y() < params.min_cluster_thickness_m) continue;
     o.yaw_rad = std::atan2(major.y(), major.x());
     const Eigen::Vector2d centre = mean.head<2>() + major * 0.5 * (a0 + a1) + minor * 0.5 * (b0 + b1);
     o.centroid_W = Eigen::Vector3d(centre.x(), centre.y(), h + 0.5 * (zmax - h));

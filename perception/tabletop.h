@@ -28,7 +28,8 @@ struct TabletopParams {
   double max_object_height_m{0.45};
   double footprint_margin_m{0.06};  // grow the footprint (pose error, overhangs)
   double cluster_voxel_m{0.01};  // Euclidean clustering tolerance
-  int min_cluster_points{25};
+  int min_cluster_points{40};
+  double min_cluster_thickness_m{0.01};  // thinner clusters are grazing-angle fragments
 };
 
 /// One segmented object candidate.

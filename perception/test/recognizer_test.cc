@@ -29,6 +29,13 @@ TEST(RecognizerTest, PicksTheClosestModelWithConfidence) {
   EXPECT_THROW(Recognize({}, ObjectModelDb{}, {}), std::invalid_argument);
 }
 
+TEST(RecognizerTest, FarFromEveryModelIsUnknown) {
+  const Recognition r = Recognize({{0.5, 0.5, 0.5}, {0.0f, 1.0f, 0.0f}}, TwoModels(), {});
+  EXPECT_EQ(r.label, kUnknownLabel);
+  EXPECT_EQ(r.confidence, 0.0);
+  EXPECT_FALSE(r.top_k.empty());
+}
+
 TEST(ObjectModelDbTest, YamlRoundTripAndErrors) {
   const ObjectModelDb db = TwoModels();
   const std::string path = ::testing::TempDir() + "/models.yaml";

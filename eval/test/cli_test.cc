@@ -1,0 +1,138 @@
+// The seekbench binary as a user runs it: help, bad input, a small run, resume, JSON.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "eval/test/test_paths.h"
+
+namespace seekbench::eval {
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result RunCli(const std::string& args) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "/cli_stdout.txt", err = dir + "/cli_stderr.txt";
+  const std::string cmd = std::string(testing::kSeekbench) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream is(p);
+    std::stringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CliTest, HelpExplainsEveryVerb) {
+  for (const char* verb : {"", "run", "render", "train objects", "bench sim"}) {
+    const Result r = RunCli(std::string(verb) + " --help");
+    EXPECT_EQ(r.code, 0) << verb;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
+  }
+  const Result run = RunCli("run --help");
+  for (const char* opt : {"--seeds", "--policies", "--out", "--json", "overrides"}) {
+    EXPECT_NE(run.out.find(opt), std::string::npos) << opt;
+  }
+}
+
+TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
+  const std::string out = ::testing::TempDir() + "/cli_bad_out";
+  fs::remove_all(out);
+  const std::string models = std::string(" --models ") + testing::kModels + " --out " + out;
+  struct Case {
+    std::string file, expect;
+  };
+  const Case cases[] = {
+      {Write("cli_unknown.yaml", "name: x\nqueries:\n  cont: 3\n"), "cli_unknown.yaml:3: key 'queries.cont': unknown key"},
+      {Write("cli_policy.yaml", "name: x\npolicies: [random, oracle9]\n"), "cli_policy.yaml:2: key 'policies'"},
+      {Write("cli_range.yaml", "name: x\nrobot: {camera: {width: 5}}\n"), "key 'robot.camera.width'"},
+      {Write("cli_syntax.yaml", "name: x\n  bad: [\n"), "cli_syntax.yaml:"},
+  };
+  for (const auto& c : cases) {
+    const Result r = RunCli("run " + c.file + models);
+    EXPECT_EQ(r.code, 2) << c.file << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.file;
+  }
+  const Result missing = RunCli("run /no/such.yaml" + models);
+  EXPECT_NE(missing.code, 0);
+  EXPECT_FALSE(fs::exists(out));
+  const Result bad_override = RunCli("run " + Write("cli_ok.yaml", "name: x\n") + " queries.count=0" + models);
+  EXPECT_EQ(bad_override.code, 2);
+  EXPECT_NE(bad_override.err.find("queries.count"), std::string::npos);
+  const Result bad_policy = RunCli("run " + Write("cli_ok2.yaml", "name: x\n") + " --policies tsp,nope" + models);
+  EXPECT_EQ(bad_policy.code, 2);
+  EXPECT_NE(bad_policy.err.find("nope"), std::string::npos);
+  const Result no_models = RunCli("run " + Write("cli_ok3.yaml", "name: x\n") + " --models /no/models.yaml --out " + out);
+  EXPECT_EQ(no_models.code, 1);
+  EXPECT_NE(no_models.err.find("seekbench train objects"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
+  const std::string out = ::testing::TempDir() + "/cli_run_out";
+  fs::remove_all(out);
+  const std::string scenario = Write(
+      "cli_small.yaml", "name: cli_small\nrobot: {camera: {width: 320, height: 240}}\nqueries: {count: 1}\n");
+  const std::string args = "run " + scenario + " --seeds 0..1 --policies tsp,ground_truth --json --models " +
+                           testing::kModels + " --out " + out;
+  const Result r = RunCli(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key : {"\"suite\": \"cli_small\"", "\"policy\": \"tsp\"", "\"policy\": \"ground_truth\"",
+                          "\"success_rate_ci95\": [", "\"p_first_correct\":", "\"mean_time_to_container_s\":",
+                          "\"mean_path_length_m\":", "\"episodes\": 2"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  EXPECT_EQ(r.out.find("seekbench:"), std::string::npos) << "logs must go to stderr";
+  EXPECT_TRUE(fs::exists(out + "/results.sqlite"));
+  EXPECT_TRUE(fs::exists(out + "/report.md"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.png"));
+  EXPECT_TRUE(fs::exists(out + "/scenario.resolved.yaml"));
+  // A second run finds everything stored and runs nothing, with the same summary.
+  const Result again = RunCli(args);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.err.find("4 episodes already in"), std::string::npos) << again.err;
+  EXPECT_EQ(again.out, r.out);
+}
+
+TEST(CliTest, RenderStillWithoutDisplay) {
+  const std::string png = ::testing::TempDir() + "/cli_frame.png";
+  fs::remove(png);
+  const Result r = RunCli("render " + std::string(testing::kSourceDir) +
+                       "/scenarios/thesis/ch9_policies.yaml --seed 2 --camera overview --width 320 --height 240 --out " + png);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(fs::file_size(png), 5000u);
+}
+
+TEST(CliTest, RenderVideoOfAnEpisode) {
+  const std::string mp4 = ::testing::TempDir() + "/cli_video.mp4";
+  fs::remove(mp4);
+  const Result r = RunCli("render " + std::string(testing::kSourceDir) +
+                       "/scenarios/thesis/ch9_policies.yaml robot.camera.width=320 robot.camera.height=240 --seed 0 "
+                       "--camera head --width 160 --height 120 --seconds 2 --fps 5 --video " + mp4 +
+                       " --models " + testing::kModels);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("10 frames"), std::string::npos) << r.err;
+  EXPECT_GT(fs::file_size(mp4), 1000u);
+}
+
+}  // namespace
+}  // namespace seekbench::eval

@@ -1,0 +1,67 @@
+#include "eval/episode.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "eval/judge.h"
+#include "eval/load.h"
+#include "eval/test/test_paths.h"
+
+namespace seekbench::eval {
+namespace {
+
+scenarios::Scenario Small() {
+  const std::string path = ::testing::TempDir() + "/small_episode.yaml";
+  std::ofstream(path) << "name: small\nrobot: {camera: {width: 320, height: 240}}\n"
+                         "queries: {count: 2}\nsim: {settle_s: 0.5}\n";
+  return LoadScenarioFile(path, {});
+}
+
+TEST(EpisodeTest, SameSeedSameRowsAndTrajectory) {
+  const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
+  const scenarios::Scenario s = Small();
+  const EpisodeTrace a = RunEpisode(s, 3, "random", models);
+  const EpisodeTrace b = RunEpisode(s, 3, "random", models);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  EXPECT_EQ(a.trajectory_hash, b.trajectory_hash);
+  const auto ra = Score(a, {}), rb = Score(b, {});
+  ASSERT_EQ(ra.size(), 2u);
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t i = 0; i < ra.size(); ++i) {
+    EXPECT_EQ(ra[i].status, rb[i].status);
+    EXPECT_EQ(ra[i].failure_reason, rb[i].failure_reason);
+    EXPECT_EQ(ra[i].first_correct, rb[i].first_correct);
+    EXPECT_EQ(ra[i].time_to_container_s, rb[i].time_to_container_s);
+    EXPECT_EQ(ra[i].path_length_m, rb[i].path_length_m);
+    EXPECT_EQ(ra[i].trajectory_hash, rb[i].trajectory_hash);
+  }
+  // A different seed is a different home and a different path.
+  EXPECT_NE(RunEpisode(s, 4, "random", models).trajectory_hash, a.trajectory_hash);
+}
+
+TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
+  const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
+  const EpisodeTrace t = RunEpisode(Small(), 1, "ground_truth", models);
+  const auto rows = Score(t, {});
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    EXPECT_TRUE(r.first_correct);
+    EXPECT_EQ(r.privileges, "ground_truth_container");
+    EXPECT_EQ(r.status, "success") << r.failure_reason;
+    EXPECT_EQ(r.containers_visited, 1);
+  }
+}
+
+TEST(EpisodeTest, HonestPoliciesCarryNoPrivilegesAndSearchUntilFound) {
+  const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
+  const auto rows = Score(RunEpisode(Small(), 2, "tsp", models), {});
+  for (const auto& r : rows) {
+    EXPECT_TRUE(r.privileges.empty());
+    EXPECT_GE(r.containers_visited, 1);
+    EXPECT_GT(r.path_length_m, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace seekbench::eval
