@@ -23,7 +23,9 @@ struct Result {
 
 Result RunCli(const std::string& args) {
   const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "/cli_stdout.txt", err = dir + "/cli_stderr.txt";
+  // Per-test names: ctest runs the tests of this file in parallel processes.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out = dir + "/cli_" + test + ".stdout", err = dir + "/cli_" + test + ".stderr";
   const std::string cmd = std::string(testing::kSeekbench) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {

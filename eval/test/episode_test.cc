@@ -12,7 +12,8 @@ namespace seekbench::eval {
 namespace {
 
 scenarios::Scenario Small() {
-  const std::string path = ::testing::TempDir() + "/small_episode.yaml";
+  const std::string path = ::testing::TempDir() + "/small_episode_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << "name: small\nrobot: {camera: {width: 320, height: 240}}\n"
                          "queries: {count: 2}\nsim: {settle_s: 0.5}\n";
   return LoadScenarioFile(path, {});

@@ -62,3 +62,45 @@ TEST(WorldTest, SameInputsSameState) {
 
 }  // namespace
 }  // namespace seekbench::sim
+
+namespace seekbench::sim {
+namespace {
+
+// The agent's kinematic model (robots/) and the simulated robot (MJCF) must agree.
+TEST(WorldTest, KinematicModelMatchesTheSimulatedRobot) {
+  testing::SceneFixture f;
+  const Pose2 base{3.0, 2.0, 0.7};
+  f.world->SetBasePose(base);
+  Command cmd;
+  cmd.head_pan_rad = 0.4;
+  cmd.head_tilt_rad = 0.6;
+  cmd.arm_rad = {0.3, 0.5, -0.9, 0.4};
+  f.world->ApplyCommand(cmd);
+  f.world->Step(1500);
+  f.world->SetBasePose(base);  // remove any base creep; joints keep their angles
+  const JointState j = f.world->ReadJoints();
+  const mjModel* m = f.world->model();
+  const mjData* d = f.world->data();
+  // Head camera: MuJoCo's camera frame looks along -z with +y up; ours is the optical frame.
+  const int cam = f.world->CameraId("head_rgbd");
+  const Eigen::Isometry3d X_WC =
+      base.ToIsometry() * robots::HeadCameraInBase(f.robot, j.head_pan_rad, j.head_tilt_rad);
+  const Eigen::Vector3d p_mj(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
+  EXPECT_TRUE(X_WC.translation().isApprox(p_mj, 1e-6));
+  Eigen::Matrix3d R_mj;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R_mj(r, c) = d->cam_xmat[9 * cam + 3 * r + c];
+  EXPECT_TRUE((X_WC.linear() * Eigen::Vector3d::UnitZ()).isApprox(-R_mj.col(2), 1e-6));
+  EXPECT_TRUE((X_WC.linear() * Eigen::Vector3d::UnitY()).isApprox(-R_mj.col(1), 1e-6));
+  // Gripper site.
+  const int site = mj_name2id(m, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
+  const std::array<double, 4> q{j.arm_rad[0], j.arm_rad[1], j.arm_rad[2], j.arm_rad[3]};
+  const Eigen::Vector3d tip = base.ToIsometry() * robots::ArmForwardKinematics(f.robot, q).translation();
+  const Eigen::Vector3d tip_mj(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  EXPECT_TRUE(tip.isApprox(tip_mj, 1e-6)) << tip.transpose() << " vs " << tip_mj.transpose();
+  // The arm servos track their targets.
+  EXPECT_NEAR(j.arm_rad[1], 0.5, 0.05);
+}
+
+}  // namespace
+}  // namespace seekbench::sim
