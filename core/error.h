@@ -15,11 +15,11 @@ class ConfigError : public std::runtime_error {
 };
 
 /// Throws std::logic_error with `message` unless `condition` holds (always on).
-#define SEEKBENCH_DEMAND(condition, message)                                       \
-  do {                                                                             \
-    if (!(condition))                                                              \
-      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
-                             ": " + (message));                                    \
+#define SEEKBENCH_DEMAND(condition, message)                                                 \
+  do {                                                                                       \
+    if (!(condition))                                                                        \
+      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) + ": " + \
+                             (message));                                                     \
   } while (0)
 
 }  // namespace seekbench

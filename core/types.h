@@ -2,13 +2,12 @@
 /// Plain value types that cross module boundaries: poses, images, clouds, scans, and the
 /// agent's Observation/Command. No simulator or third-party vision types appear here.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace seekbench {
 
@@ -103,13 +102,13 @@ struct Observation {
   Pose2 odometry;  // integrated wheel odometry, drifting
   JointState joints;
   LaserScan base_scan;
-  std::optional<RgbdFrame> rgbd;  // present only when the previous Command asked for it
+  std::optional<RgbdFrame> rgbd;         // present only when the previous Command asked for it
   std::vector<TiltScanLine> tilt_lines;  // lines completed since the last tick
 };
 
 /// Everything the agent sends back at one control tick.
 struct Command {
-  double vx_mps{0.0};   // base twist in the base frame
+  double vx_mps{0.0};  // base twist in the base frame
   double vy_mps{0.0};
   double wz_radps{0.0};
   double head_pan_rad{0.0};

@@ -9,8 +9,8 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix)
     : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     std::ostringstream os;
-    os << file_ << ":" << node_.Mark().line + 1 << ": key '" << (prefix_.empty() ? "<top>" : prefix_)
-       << "': expected a map of keys";
+    os << file_ << ":" << node_.Mark().line + 1 << ": key '"
+       << (prefix_.empty() ? "<top>" : prefix_) << "': expected a map of keys";
     throw ConfigError(os.str());
   }
 }
@@ -85,7 +85,8 @@ YAML::Node LoadYamlFile(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
 }
 
@@ -106,7 +107,8 @@ void ApplyOverrides(YAML::Node* root, const std::vector<std::string>& overrides)
     std::vector<std::string> parts;
     std::stringstream ss(key);
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-    if (!root->IsMap() && !root->IsNull()) throw ConfigError("command line: the scenario is not a map");
+    if (!root->IsMap() && !root->IsNull())
+      throw ConfigError("command line: the scenario is not a map");
     std::vector<YAML::Node> chain{*root};
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       YAML::Node next = chain.back()[parts[i]];

@@ -2,11 +2,11 @@
 /// Strict YAML binding: every key read is recorded, unknown keys are errors, and every error
 /// names the file, the line and the dotted key and says what was expected.
 
+#include <yaml-cpp/yaml.h>
+
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
 
@@ -27,7 +27,8 @@ class YamlMap {
   template <class T>
   void GetInRange(const std::string& key, T* value, T lo, T hi);
   /// Reads `key` and checks it is one of `allowed`.
-  void GetOneOf(const std::string& key, std::string* value, const std::vector<std::string>& allowed);
+  void GetOneOf(const std::string& key, std::string* value,
+                const std::vector<std::string>& allowed);
   /// The nested map at `key` (empty if absent).
   YamlMap Child(const std::string& key);
   /// @throws ConfigError naming the first key that was never read.
@@ -63,10 +64,10 @@ void YamlMap::Get(const std::string& key, T* value) {
   try {
     *value = n.as<T>();
   } catch (const YAML::Exception&) {
-    Fail(key, std::is_same_v<T, bool>     ? "true or false"
-              : std::is_integral_v<T>     ? "an integer"
+    Fail(key, std::is_same_v<T, bool>       ? "true or false"
+              : std::is_integral_v<T>       ? "an integer"
               : std::is_floating_point_v<T> ? "a number"
-              : "a value of the right type");
+                                            : "a value of the right type");
   }
 }
 

@@ -30,8 +30,8 @@ sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
 
 }  // namespace
 
-std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec, const scenarios::QueriesConfig& q,
-                                     Rng* rng) {
+std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
+                                     const scenarios::QueriesConfig& q, Rng* rng) {
   // Tables that hold at least one object, in a seeded order.
   std::vector<int> tables;
   for (int t = 0; t < static_cast<int>(spec.tables.size()); ++t) {
@@ -42,7 +42,8 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec, const scenar
       }
     }
   }
-  for (int i = static_cast<int>(tables.size()) - 1; i > 0; --i) std::swap(tables[i], tables[rng->UniformInt(0, i)]);
+  for (int i = static_cast<int>(tables.size()) - 1; i > 0; --i)
+    std::swap(tables[i], tables[rng->UniformInt(0, i)]);
   std::vector<QueryRecord> out;
   for (int k = 0; k < q.count; ++k) {
     int table;
@@ -76,8 +77,9 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
   return PickQueries(spec, scenario.queries, &query_rng);
 }
 
-EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
-                        const perception::ObjectModelDb& models, const EpisodeHooks& hooks) {
+EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
+                        const std::string& policy, const perception::ObjectModelDb& models,
+                        const EpisodeHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeTrace trace;
   const Rng root(static_cast<std::uint64_t>(seed));
@@ -146,9 +148,10 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
   sim::Odometry odometry(world.BasePose(), odometry_params);
   sim::LaserParams laser_params;
   sim::TiltingLaser tilting(robot, laser_params);
-  const int steps_per_tick =
-      std::max(1, static_cast<int>(std::lround(scenario.sim.control_period_s / scenario.sim.timestep_s)));
-  const double laser_period = scenario.robot.base_laser_hz > 0 ? 1.0 / scenario.robot.base_laser_hz : 1e18;
+  const int steps_per_tick = std::max(
+      1, static_cast<int>(std::lround(scenario.sim.control_period_s / scenario.sim.timestep_s)));
+  const double laser_period =
+      scenario.robot.base_laser_hz > 0 ? 1.0 / scenario.robot.base_laser_hz : 1e18;
   double next_laser_s = world.time_s();
   const double episode_start = world.time_s();
 
@@ -165,8 +168,9 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
     if (want_rgbd) {
       if (!camera) {
         camera = std::make_unique<sim::HeadCamera>(
-            world, robot, sim::ParseGlBackend(scenario.sim.render_backend), scenario.robot.camera.width,
-            scenario.robot.camera.height, NoiseFor(scenario.robot.camera));
+            world, robot, sim::ParseGlBackend(scenario.sim.render_backend),
+            scenario.robot.camera.width, scenario.robot.camera.height,
+            NoiseFor(scenario.robot.camera));
       }
       obs.rgbd = camera->Capture(world, &noise_rng);
     }
@@ -181,8 +185,8 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
     QueryRecord& q = trace.queries[qi];
     if (qi > 0 && scenario.queries.start == "random") {
       // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
-      const Pose2 start = scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m, robot.base_radius_m,
-                                                   &start_rng);
+      const Pose2 start = scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m,
+                                                   robot.base_radius_m, &start_rng);
       world.SetBasePose(start);
       odometry = sim::Odometry(start, odometry_params);
     }
@@ -215,7 +219,8 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
       }
       const Pose2 truth = world.BasePose();
       odometry.Update(truth, &odo_rng);
-      trace.trajectory.push_back({world.time_s(), static_cast<int>(qi), truth, odometry.estimate()});
+      trace.trajectory.push_back(
+          {world.time_s(), static_cast<int>(qi), truth, odometry.estimate()});
       HashPose(&hash, truth);
       if (hooks.on_tick) hooks.on_tick(world, world.time_s());
       obs = observe(cmd.request_rgbd, &lines);
@@ -229,7 +234,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, con
       mark_rest(qi + 1, "stopped");
       break;
     }
-    q.outcome = timed_out ? "timeout"
+    q.outcome = timed_out                                       ? "timeout"
                 : agent.state() == planning::QueryState::kFound ? "found"
                                                                 : "not_found";
   }

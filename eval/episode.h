@@ -33,8 +33,8 @@ struct QueryRecord {
   int target_index{-1};  // into SceneSpec::objects (MuJoCo body obj_<index>)
   int target_table{-1};
   double start_s{0}, end_s{0};
-  std::size_t first_event{0}, end_event{0};  // agent events [first, end) of this query
-  std::string outcome;  // found | not_found | timeout | sim_diverged
+  std::size_t first_event{0}, end_event{0};    // agent events [first, end) of this query
+  std::string outcome;                         // found | not_found | timeout | sim_diverged
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered
 };
 
@@ -58,15 +58,16 @@ struct EpisodeHooks {
 };
 
 /// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
-std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec, const scenarios::QueriesConfig& q,
-                                     Rng* rng);
+std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
+                                     const scenarios::QueriesConfig& q, Rng* rng);
 
 /// The queries episode `seed` will ask (no simulation; for rows of an episode that crashed).
 std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed);
 
 /// Runs the episode in this process. Failures inside it (divergence) are recorded in the
 /// trace; misuse (unknown policy, models missing a label) throws.
-EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
-                        const perception::ObjectModelDb& models, const EpisodeHooks& hooks = {});
+EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
+                        const std::string& policy, const perception::ObjectModelDb& models,
+                        const EpisodeHooks& hooks = {});
 
 }  // namespace seekbench::eval

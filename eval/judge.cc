@@ -17,9 +17,11 @@ double DistanceToTable(const scenes::Table& t, const Eigen::Vector2d& p) {
 
 // The true base pose at (or just after) time t.
 const TrajectorySample* At(const EpisodeTrace& trace, double t) {
-  auto it = std::lower_bound(trace.trajectory.begin(), trace.trajectory.end(), t,
-                             [](const TrajectorySample& s, double v) { return s.stamp_s < v - 1e-9; });
-  if (it == trace.trajectory.end()) return trace.trajectory.empty() ? nullptr : &trace.trajectory.back();
+  auto it =
+      std::lower_bound(trace.trajectory.begin(), trace.trajectory.end(), t,
+                       [](const TrajectorySample& s, double v) { return s.stamp_s < v - 1e-9; });
+  if (it == trace.trajectory.end())
+    return trace.trajectory.empty() ? nullptr : &trace.trajectory.back();
   return &*it;
 }
 
@@ -28,7 +30,8 @@ const TrajectorySample* At(const EpisodeTrace& trace, double t) {
 std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& params) {
   std::vector<ResultRow> rows;
   char hash[17];
-  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(trace.trajectory_hash));
+  std::snprintf(hash, sizeof(hash), "%016llx",
+                static_cast<unsigned long long>(trace.trajectory_hash));
   std::string privileges;
   for (const auto& p : trace.privileges) privileges += (privileges.empty() ? "" : ",") + p;
   for (const QueryRecord& q : trace.queries) {
@@ -55,13 +58,15 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       if (ev.type == "arrived") {
         const TrajectorySample* s = At(trace, ev.stamp_s);
         const bool really_there =
-            s && DistanceToTable(trace.spec.tables[ev.table], s->truth.position()) <= params.arrival_tolerance_m;
+            s && DistanceToTable(trace.spec.tables[ev.table], s->truth.position()) <=
+                     params.arrival_tolerance_m;
         if (!really_there) continue;
         ++r.containers_visited;
         if (first) r.first_correct = ev.table == q.target_table;
         first = false;
         if (ev.table == q.target_table && !r.time_to_container_s) {
-          r.time_to_container_s = ev.stamp_s - q.start_s - (params.exclude_inspection_time ? inspection_s : 0.0);
+          r.time_to_container_s =
+              ev.stamp_s - q.start_s - (params.exclude_inspection_time ? inspection_s : 0.0);
         }
         arrived_at = ev.stamp_s;
       } else if (ev.type == "inspected" && arrived_at >= 0) {
@@ -81,8 +86,9 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       }
     } else {
       r.status = "failure";
-      r.failure_reason = q.outcome == "sim_diverged" && !trace.failure_reason.empty() ? trace.failure_reason
-                                                                                       : q.outcome;
+      r.failure_reason = q.outcome == "sim_diverged" && !trace.failure_reason.empty()
+                             ? trace.failure_reason
+                             : q.outcome;
     }
     rows.push_back(r);
   }

@@ -5,7 +5,8 @@
 
 namespace seekbench::eval {
 
-scenarios::Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
+scenarios::Scenario LoadScenarioFile(const std::string& path,
+                                     const std::vector<std::string>& overrides) {
   scenarios::LoadOptions opt;
   opt.known_policies = planning::SearchPolicyNames();
   opt.known_generators = scenes::GeneratorNames();

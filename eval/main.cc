@@ -1,8 +1,7 @@
 // The seekbench command line.
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "core/error.h"
 #include "eval/suite_runner.h"
@@ -10,34 +9,48 @@
 
 int main(int argc, char** argv) {
   using namespace seekbench::eval;
-  CLI::App app{"seekbench: a physics-simulation test bench for household robots that search for, "
-               "grasp and deliver objects"};
+  CLI::App app{
+      "seekbench: a physics-simulation test bench for household robots that search for, "
+      "grasp and deliver objects"};
   app.set_version_flag("--version", std::string("seekbench ") + CodeVersion());
   app.require_subcommand(1);
 
   RunArgs run;
-  auto* run_cmd = app.add_subcommand("run", "Run a scenario's episodes (seeds x policies) headless, store the "
-                                            "results and print a summary per policy");
-  run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  run_cmd->add_option("overrides", run.overrides, "Scenario overrides key=value (e.g. queries.count=3)");
+  auto* run_cmd =
+      app.add_subcommand("run",
+                         "Run a scenario's episodes (seeds x policies) headless, store the "
+                         "results and print a summary per policy");
+  run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("overrides", run.overrides,
+                      "Scenario overrides key=value (e.g. queries.count=3)");
   run_cmd->add_option("--seeds", run.seeds, "Seed range, e.g. 0..9 (overrides the file's seeds)");
-  run_cmd->add_option("--policies", run.policies, "Comma-separated policies: random,tsp,ground_truth");
+  run_cmd->add_option("--policies", run.policies,
+                      "Comma-separated policies: random,tsp,ground_truth");
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>)");
   run_cmd->add_option("--models", run.models, "Object models from `seekbench train objects`")
       ->capture_default_str();
   run_cmd->add_option("--workers", run.workers, "Episodes run in parallel, one process each")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
-  run_cmd->add_flag("--json", run.json, "Print the summary as one JSON object on stdout (logs go to stderr)");
+  run_cmd->add_flag("--json", run.json,
+                    "Print the summary as one JSON object on stdout (logs go to stderr)");
   run_cmd->add_flag("--no-pictures", run.no_pictures, "Skip the per-episode top-down pictures");
 
   RenderArgs render;
-  auto* render_cmd = app.add_subcommand("render", "Render a scene off-screen (OSMesa or EGL, no display): a "
-                                                  "still with --out, a video of an episode with --video");
-  render_cmd->add_option("scenario", render.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  auto* render_cmd = app.add_subcommand("render",
+                                        "Render a scene off-screen (OSMesa or EGL, no display): a "
+                                        "still with --out, a video of an episode with --video");
+  render_cmd->add_option("scenario", render.scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
   render_cmd->add_option("overrides", render.overrides, "Scenario overrides key=value");
-  render_cmd->add_option("--seed", render.seed, "Episode seed (sets the scene)")->capture_default_str();
-  render_cmd->add_option("--camera", render.camera, "overview (fixed, top-down) or head (the robot's RGB-D)")
+  render_cmd->add_option("--seed", render.seed, "Episode seed (sets the scene)")
+      ->capture_default_str();
+  render_cmd
+      ->add_option("--camera", render.camera,
+                   "overview (fixed, top-down) or head (the robot's RGB-D)")
       ->check(CLI::IsMember({"overview", "head"}))
       ->capture_default_str();
   render_cmd->add_option("--out", render.out, "Write a still PNG of the settled scene");
@@ -45,25 +58,39 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--seconds", render.seconds, "Video length in sim seconds")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  render_cmd->add_option("--fps", render.fps, "Video frame rate")->capture_default_str()->check(CLI::PositiveNumber);
-  render_cmd->add_option("--policy", render.policy, "Policy the robot runs in the video")->capture_default_str();
-  render_cmd->add_option("--models", render.models, "Object models (for --video)")->capture_default_str();
-  render_cmd->add_option("--width", render.width, "Image width")->capture_default_str()->check(CLI::Range(16, 4096));
-  render_cmd->add_option("--height", render.height, "Image height")->capture_default_str()->check(CLI::Range(16, 4096));
-  render_cmd->add_option("--backend", render.backend, "osmesa or egl (default: the scenario's sim.render_backend)")
+  render_cmd->add_option("--fps", render.fps, "Video frame rate")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  render_cmd->add_option("--policy", render.policy, "Policy the robot runs in the video")
+      ->capture_default_str();
+  render_cmd->add_option("--models", render.models, "Object models (for --video)")
+      ->capture_default_str();
+  render_cmd->add_option("--width", render.width, "Image width")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
+  render_cmd->add_option("--height", render.height, "Image height")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
+  render_cmd
+      ->add_option("--backend", render.backend,
+                   "osmesa or egl (default: the scenario's sim.render_backend)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
 
-  auto* train_cmd = app.add_subcommand("train", "Build the robot's recognition data offline from rendered views");
+  auto* train_cmd =
+      app.add_subcommand("train", "Build the robot's recognition data offline from rendered views");
   train_cmd->require_subcommand(1);
   TrainArgs train;
   auto* train_objects = train_cmd->add_subcommand(
-      "objects", "Object models (size and colour per label) measured by the agent's own segmentation on "
-                 "seeded renders of every catalog category");
+      "objects",
+      "Object models (size and colour per label) measured by the agent's own segmentation on "
+      "seeded renders of every catalog category");
   train_objects->add_option("--out", train.out, "Output YAML")->capture_default_str();
   train_objects->add_option("--instances", train.instances, "Instances per category")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  train_objects->add_option("--views", train.views, "Views per instance")->capture_default_str()->check(CLI::Range(1, 100));
+  train_objects->add_option("--views", train.views, "Views per instance")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   train_objects->add_option("--seed", train.seed, "Training seed")->capture_default_str();
   train_objects->add_option("--width", train.width, "Camera width")->capture_default_str();
   train_objects->add_option("--height", train.height, "Camera height")->capture_default_str();
@@ -72,18 +99,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   train_objects->add_flag("--json", train.json, "Print what was written as JSON");
 
-  auto* bench_cmd = app.add_subcommand("bench", "Benchmarks: the harness against bare baselines, side by side");
+  auto* bench_cmd =
+      app.add_subcommand("bench", "Benchmarks: the harness against bare baselines, side by side");
   bench_cmd->require_subcommand(1);
   BenchSimArgs bench;
   bool no_episode = false;
   auto* bench_sim = bench_cmd->add_subcommand(
-      "sim", "Physics steps/s vs a bare mj_step loop (and mujoco-testspeed), rendered RGB-D frames/s vs a bare "
-             "mjr_render+mjr_readPixels loop, and a full episode's real-time factor");
-  bench_sim->add_option("--scenario", bench.scenario, "Scenario whose scene is measured")->capture_default_str();
-  bench_sim->add_option("--models", bench.models, "Object models (for the episode)")->capture_default_str();
+      "sim",
+      "Physics steps/s vs a bare mj_step loop (and mujoco-testspeed), rendered RGB-D frames/s vs a "
+      "bare "
+      "mjr_render+mjr_readPixels loop, and a full episode's real-time factor");
+  bench_sim->add_option("--scenario", bench.scenario, "Scenario whose scene is measured")
+      ->capture_default_str();
+  bench_sim->add_option("--models", bench.models, "Object models (for the episode)")
+      ->capture_default_str();
   bench_sim->add_option("--seed", bench.seed, "Scene seed")->capture_default_str();
-  bench_sim->add_option("--steps", bench.steps, "Physics steps per measurement")->capture_default_str();
-  bench_sim->add_option("--frames", bench.frames, "Frames per rendering measurement")->capture_default_str();
+  bench_sim->add_option("--steps", bench.steps, "Physics steps per measurement")
+      ->capture_default_str();
+  bench_sim->add_option("--frames", bench.frames, "Frames per rendering measurement")
+      ->capture_default_str();
   bench_sim->add_flag("--no-episode", no_episode, "Skip the full-episode measurement");
   bench_sim->add_flag("--json", bench.json, "Print the figures as one JSON object on stdout");
   bench_sim->add_option("--json-out", bench.json_out, "Also write the JSON figures to this file");

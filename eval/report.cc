@@ -5,8 +5,8 @@
 #include <fstream>
 #include <map>
 
-#include "eval/summary_format.h"
 #include "eval/suite_runner.h"
+#include "eval/summary_format.h"
 
 namespace seekbench::eval {
 namespace {
@@ -37,25 +37,30 @@ void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario
   std::ofstream os(path + ".tmp");
   os << "# seekbench report: " << scenario.name << "\n\n"
      << "- scenario file: `" << scenario.source_file << "` (resolved: `scenario.resolved.yaml`)\n"
-     << "- seeds " << scenario.seeds.first << ".." << scenario.seeds.last << ", " << scenario.queries.count
-     << " queries per episode, policies: ";
-  for (std::size_t i = 0; i < scenario.policies.size(); ++i) os << (i ? ", " : "") << scenario.policies[i];
+     << "- seeds " << scenario.seeds.first << ".." << scenario.seeds.last << ", "
+     << scenario.queries.count << " queries per episode, policies: ";
+  for (std::size_t i = 0; i < scenario.policies.size(); ++i)
+    os << (i ? ", " : "") << scenario.policies[i];
   os << "\n- code version `" << CodeVersion() << "`, results in `results.sqlite`\n"
      << "- time to container is sim time"
-     << (scenario.metrics_exclude_inspection_time ? ", table inspection excluded (as in the thesis)" : "")
+     << (scenario.metrics_exclude_inspection_time ? ", table inspection excluded (as in the thesis)"
+                                                  : "")
      << "; intervals are 95% Wilson intervals\n\n";
   os << "## Summary\n\n" << SummaryMarkdown(summaries) << "\n";
   bool privileged = false;
   for (const auto& r : rows) privileged = privileged || !r.privileges.empty();
   if (privileged) {
-    os << "Rows of `ground_truth` use the privileged `ground_truth_container` oracle: an upper bound, "
+    os << "Rows of `ground_truth` use the privileged `ground_truth_container` oracle: an upper "
+          "bound, "
           "not a policy a robot could run.\n\n";
   }
   if (scenario.scene.generator == "thesis_two_rooms") {
     os << "## Beside the thesis (ch. 9)\n\n"
-       << "The thesis ran a real robot (wall-clock seconds); we run sim time. Its informed policy is "
+       << "The thesis ran a real robot (wall-clock seconds); we run sim time. Its informed policy "
+          "is "
           "the PLSA oracle, which later issues add.\n\n"
-       << "| policy | P(first correct), thesis | P(first correct), here | time to container (s), thesis | "
+       << "| policy | P(first correct), thesis | P(first correct), here | time to container (s), "
+          "thesis | "
           "time to container (s), here |\n|---|---|---|---|---|\n";
     for (const auto& [name, fig] : Ch9Figures()) {
       const PolicySummary* ours = nullptr;
@@ -63,8 +68,10 @@ void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario
         if (s.policy == name) ours = &s;
       }
       os << "| " << name << " | " << Fmt(fig.p_first) << " | "
-         << (ours && ours->episodes ? Fmt(ours->p_first_correct) : "-") << " | " << Fmt(fig.time_s) << " | "
-         << (ours && ours->mean_time_to_container_s ? Fmt(*ours->mean_time_to_container_s, "%.1f") : "-")
+         << (ours && ours->episodes ? Fmt(ours->p_first_correct) : "-") << " | " << Fmt(fig.time_s)
+         << " | "
+         << (ours && ours->mean_time_to_container_s ? Fmt(*ours->mean_time_to_container_s, "%.1f")
+                                                    : "-")
          << " |\n";
     }
     os << "\n";

@@ -14,17 +14,18 @@ struct ResultRow {
   long long seed{0};
   std::string policy;
   int query_index{0};
-  std::string query;          // the requested category, e.g. "mug"
+  std::string query;  // the requested category, e.g. "mug"
   std::string code_version;
-  std::string privileges;     // comma-separated, "" when none ("ground_truth_container")
-  std::string status;         // "success" | "failure"
-  std::string failure_reason; // "" on success; e.g. "not_found", "timeout", "sim_diverged", "crash: SIGSEGV"
-  bool first_correct{false};  // first container visited holds the target
+  std::string privileges;      // comma-separated, "" when none ("ground_truth_container")
+  std::string status;          // "success" | "failure"
+  std::string failure_reason;  // "" on success; e.g. "not_found", "timeout", "sim_diverged",
+                               // "crash: SIGSEGV"
+  bool first_correct{false};   // first container visited holds the target
   std::optional<double> time_to_container_s;  // sim time to reach the right container
   double path_length_m{0.0};
   int containers_visited{0};
-  double sim_time_s{0.0};     // sim time the query took
-  double wall_time_s{0.0};    // wall-clock time of the whole episode (not compared in tests)
+  double sim_time_s{0.0};       // sim time the query took
+  double wall_time_s{0.0};      // wall-clock time of the whole episode (not compared in tests)
   std::string trajectory_hash;  // hex FNV-1a of the quantized true base trajectory
 };
 

@@ -1,8 +1,8 @@
 #include "eval/row_io.h"
 
-#include <stdexcept>
-
 #include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
 
 namespace seekbench::eval {
 
@@ -20,7 +20,10 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
     e << YAML::Key << "failure_reason" << YAML::Value << r.failure_reason;
     e << YAML::Key << "first_correct" << YAML::Value << r.first_correct;
     e << YAML::Key << "time_to_container_s" << YAML::Value;
-    if (r.time_to_container_s) e << *r.time_to_container_s; else e << YAML::Null;
+    if (r.time_to_container_s)
+      e << *r.time_to_container_s;
+    else
+      e << YAML::Null;
     e << YAML::Key << "path_length_m" << YAML::Value << r.path_length_m;
     e << YAML::Key << "containers_visited" << YAML::Value << r.containers_visited;
     e << YAML::Key << "sim_time_s" << YAML::Value << r.sim_time_s;

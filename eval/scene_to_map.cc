@@ -4,12 +4,14 @@ namespace seekbench::eval {
 
 planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec) {
   planning::PriorMap m;
-  m.footprint = {spec.footprint.x0_m, spec.footprint.y0_m, spec.footprint.x1_m, spec.footprint.y1_m};
+  m.footprint = {spec.footprint.x0_m, spec.footprint.y0_m, spec.footprint.x1_m,
+                 spec.footprint.y1_m};
   for (const auto& r : spec.rooms) {
     m.rooms.push_back({r.name, r.type, {r.rect.x0_m, r.rect.y0_m, r.rect.x1_m, r.rect.y1_m}});
   }
   for (const auto& w : spec.walls) m.walls.push_back({w.a, w.b, w.thickness_m});
-  for (const auto& d : spec.doors) m.doors.push_back({d.name, d.room_a, d.room_b, d.center, d.width_m});
+  for (const auto& d : spec.doors)
+    m.doors.push_back({d.name, d.room_a, d.room_b, d.center, d.width_m});
   for (const auto& t : spec.tables) {
     m.tables.push_back({t.name, t.room, t.pose, t.length_m, t.width_m, t.height_m});
   }

@@ -50,9 +50,12 @@ std::string EpisodeName(const Job& j) { return j.policy + "_seed" + std::to_stri
 
 std::string FormatDuration(double s) {
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
-  else if (s >= 60) std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
-  else std::snprintf(buf, sizeof(buf), "%.0fs", s);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
+  else if (s >= 60)
+    std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
+  else
+    std::snprintf(buf, sizeof(buf), "%.0fs", s);
   return buf;
 }
 
@@ -71,8 +74,9 @@ std::string FormatDuration(double s) {
       // The executive's timeline, one event a line, next to the picture.
       std::ofstream tl(out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
       for (const auto& q : trace.queries) {
-        tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object << " on table "
-           << trace.spec.tables[q.target_table].name << ") -> " << q.outcome << "\n";
+        tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object
+           << " on table " << trace.spec.tables[q.target_table].name << ") -> " << q.outcome
+           << "\n";
         for (std::size_t e = q.first_event; e < q.end_event; ++e) {
           const auto& ev = trace.events[e];
           char buf[64];
@@ -92,8 +96,8 @@ std::string FormatDuration(double s) {
             }
           }
           if (ev.type == "found") {
-            std::snprintf(buf, sizeof(buf), " at (%.3f, %.3f, %.3f)", ev.position_W.x(), ev.position_W.y(),
-                          ev.position_W.z());
+            std::snprintf(buf, sizeof(buf), " at (%.3f, %.3f, %.3f)", ev.position_W.x(),
+                          ev.position_W.y(), ev.position_W.z());
             tl << buf;
           }
           tl << "\n";
@@ -101,7 +105,8 @@ std::string FormatDuration(double s) {
       }
     }
     if (opt.pictures) {
-      WriteTopDown(trace, scenario.name + " / " + job.policy + " / seed " + std::to_string(job.seed),
+      WriteTopDown(trace,
+                   scenario.name + " / " + job.policy + " / seed " + std::to_string(job.seed),
                    out_dir + "/episodes/" + EpisodeName(job) + ".png");
     }
     text = RowsToYaml(rows, trace.failure_reason);
@@ -139,7 +144,8 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
   const perception::ObjectModelDb models = [&] {
     if (!fs::exists(options.models_path)) {
       throw std::runtime_error("no object models at " + options.models_path +
-                               "; make them with `seekbench train objects --out " + options.models_path + "`");
+                               "; make them with `seekbench train objects --out " +
+                               options.models_path + "`");
     }
     return perception::ObjectModelDb::LoadYaml(options.models_path);
   }();
@@ -170,8 +176,8 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
   const bool tty = isatty(STDERR_FILENO);
   const int total = static_cast<int>(jobs.size());
   if (outcome.episodes_skipped > 0) {
-    std::cerr << "seekbench: " << outcome.episodes_skipped << " episodes already in " << store.path()
-              << ", skipping them\n";
+    std::cerr << "seekbench: " << outcome.episodes_skipped << " episodes already in "
+              << store.path() << ", skipping them\n";
   }
   const auto suite_start = std::chrono::steady_clock::now();
   std::vector<Running> running;
@@ -179,14 +185,15 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
   int done = 0;
   auto report = [&](const Job& job, const std::string& status, double wall) {
     ++done;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
     const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
     std::ostringstream line;
     line << "[" << done << "/" << total << "] " << EpisodeName(job) << ": " << status << " ("
          << FormatDuration(wall) << ")";
     if (tty) {
-      std::cerr << "\r\033[K" << line.str() << "  ETA " << FormatDuration(eta) << (done == total ? "\n" : "")
-                << std::flush;
+      std::cerr << "\r\033[K" << line.str() << "  ETA " << FormatDuration(eta)
+                << (done == total ? "\n" : "") << std::flush;
     } else {
       std::cerr << line.str() << "\n";
     }
@@ -208,7 +215,8 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
     for (auto it = running.begin(); it != running.end() && !reaped;) {
       int status = 0;
       const pid_t r = waitpid(it->pid, &status, WNOHANG);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
       if (r == 0 && wall > options.episode_wall_timeout_s) {
         kill(it->pid, SIGKILL);
         waitpid(it->pid, &status, 0);
@@ -229,7 +237,8 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
         std::stringstream ss;
         ss << is.rdbuf();
         if (!is) {
-          episode_failure = "crash: exit " + std::to_string(WEXITSTATUS(status)) + " without a result";
+          episode_failure =
+              "crash: exit " + std::to_string(WEXITSTATUS(status)) + " without a result";
         } else {
           rows = RowsFromYaml(ss.str(), &episode_failure);
         }
@@ -272,7 +281,9 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
   for (const auto& r : store.Rows(scenario.name)) {
     if (r.scenario_hash != hash || r.code_version != CodeVersion()) continue;
     if (r.seed < scenario.seeds.first || r.seed > scenario.seeds.last) continue;
-    if (std::find(scenario.policies.begin(), scenario.policies.end(), r.policy) == scenario.policies.end()) continue;
+    if (std::find(scenario.policies.begin(), scenario.policies.end(), r.policy) ==
+        scenario.policies.end())
+      continue;
     outcome.rows.push_back(r);
   }
   return outcome;

@@ -17,14 +17,14 @@ struct SuiteOptions {
   std::string models_path;  // object models (seekbench train objects)
   int workers{1};
   double episode_wall_timeout_s{1800.0};
-  bool pictures{true};      // a top-down trajectory picture per episode
+  bool pictures{true};  // a top-down trajectory picture per episode
 };
 
 struct SuiteOutcome {
   std::string out_dir;
   std::vector<ResultRow> rows;  // this run's rows (requested seeds and policies), from the store
   int episodes_run{0};
-  int episodes_skipped{0};      // already in the store
+  int episodes_skipped{0};  // already in the store
 };
 
 /// The code version stamped into rows (git describe at configure time).

@@ -2,15 +2,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <stdexcept>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace seekbench::eval {
 namespace {
 
-const cv::Scalar kQueryColors[] = {{200, 80, 30}, {40, 150, 40}, {30, 60, 200}, {160, 40, 160},
+const cv::Scalar kQueryColors[] = {{200, 80, 30},  {40, 150, 40},  {30, 60, 200}, {160, 40, 160},
                                    {20, 160, 200}, {120, 120, 20}, {90, 90, 90}};
 
 }  // namespace
@@ -25,7 +24,9 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
     return cv::Point(static_cast<int>(margin + (p.x() - s.footprint.x0_m) * ppm),
                      static_cast<int>(margin + (s.footprint.y1_m - p.y()) * ppm));
   };
-  auto bgr = [](const Eigen::Vector3f& c) { return cv::Scalar(255 * c.z(), 255 * c.y(), 255 * c.x()); };
+  auto bgr = [](const Eigen::Vector3f& c) {
+    return cv::Scalar(255 * c.z(), 255 * c.y(), 255 * c.x());
+  };
   for (const auto& r : s.rooms) {
     cv::rectangle(img, px({r.rect.x0_m, r.rect.y1_m}), px({r.rect.x1_m, r.rect.y0_m}),
                   bgr(r.floor_rgb * 0.3f + Eigen::Vector3f::Constant(0.7f)), cv::FILLED);
@@ -33,7 +34,8 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
                 cv::FONT_HERSHEY_SIMPLEX, 0.4, {90, 90, 90}, 1, cv::LINE_AA);
   }
   for (const auto& wall : s.walls) {
-    cv::line(img, px(wall.a), px(wall.b), {40, 40, 40}, std::max(2, static_cast<int>(wall.thickness_m * ppm)));
+    cv::line(img, px(wall.a), px(wall.b), {40, 40, 40},
+             std::max(2, static_cast<int>(wall.thickness_m * ppm)));
   }
   for (std::size_t i = 0; i < s.tables.size(); ++i) {
     const auto& t = s.tables[i];
@@ -44,8 +46,8 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
       poly.push_back(px(t.pose.position() + Eigen::Vector2d(c * x - sn * y, sn * x + c * y)));
     }
     cv::fillConvexPoly(img, poly, {110, 150, 190}, cv::LINE_AA);
-    cv::putText(img, t.name, px(t.pose.position() + Eigen::Vector2d(-0.1, -0.1)), cv::FONT_HERSHEY_SIMPLEX,
-                0.6, {30, 30, 30}, 2, cv::LINE_AA);
+    cv::putText(img, t.name, px(t.pose.position() + Eigen::Vector2d(-0.1, -0.1)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.6, {30, 30, 30}, 2, cv::LINE_AA);
     if (i < trace.approach_poses.size()) {
       const Pose2& a = trace.approach_poses[i];
       cv::circle(img, px(a.position()), 4, {150, 150, 150}, 1, cv::LINE_AA);
@@ -79,8 +81,8 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
   for (const auto& q : trace.queries) {
     y += 22;
     cv::line(img, {10, y - 4}, {34, y - 4}, kQueryColors[q.index % 7], 3);
-    const std::string text = "query " + std::to_string(q.index + 1) + ": " + q.category + " on table " +
-                             s.tables[q.target_table].name + " -> " + q.outcome;
+    const std::string text = "query " + std::to_string(q.index + 1) + ": " + q.category +
+                             " on table " + s.tables[q.target_table].name + " -> " + q.outcome;
     cv::putText(img, text, {40, y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
   }
   const std::string tmp = path + ".tmp.png";

@@ -44,7 +44,8 @@ perception::ObjectModelDb TrainObjectModels(
       scenes::ObjectInstance o = scenes::SampleInstance(model, 0.1, 0.05, &rng);
       o.name = model.name + "_0";
       o.table = 0;
-      o.position_W = Eigen::Vector3d(3.0 + rng.Uniform(-0.3, 0.3), 3.0 + rng.Uniform(-0.1, 0.1), t.height_m);
+      o.position_W =
+          Eigen::Vector3d(3.0 + rng.Uniform(-0.3, 0.3), 3.0 + rng.Uniform(-0.1, 0.1), t.height_m);
       o.yaw_rad = rng.Uniform(-M_PI, M_PI);
       spec.objects.push_back(o);
       scenes::MjcfOptions opt;
@@ -67,7 +68,8 @@ perception::ObjectModelDb TrainObjectModels(
         cmd.arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
         world.ApplyCommand(cmd);
         if (world.Step(400) != sim::StepStatus::kOk) {
-          throw std::runtime_error("training scene for " + model.name + " diverged: " + world.diverged_reason());
+          throw std::runtime_error("training scene for " + model.name +
+                                   " diverged: " + world.diverged_reason());
         }
         world.SetBasePose(base);  // hold the pose exactly (no drive during the wait)
         Rng noise = rng.Child("noise" + std::to_string(v));
@@ -86,7 +88,8 @@ perception::ObjectModelDb TrainObjectModels(
         if (best) samples.push_back(perception::FeaturesOf(*best));
       }
     }
-    if (samples.empty()) throw std::runtime_error("training: no view of " + model.name + " segmented");
+    if (samples.empty())
+      throw std::runtime_error("training: no view of " + model.name + " segmented");
     db.models.push_back(perception::FitModel(model.name, samples));
     if (progress) progress(++done, static_cast<int>(catalog.size()), model.name);
   }

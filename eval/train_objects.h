@@ -22,6 +22,7 @@ struct TrainParams {
 
 /// @param progress called after each category with (done, total, label).
 perception::ObjectModelDb TrainObjectModels(
-    const TrainParams& params, const std::function<void(int, int, const std::string&)>& progress = {});
+    const TrainParams& params,
+    const std::function<void(int, int, const std::string&)>& progress = {});
 
 }  // namespace seekbench::eval

@@ -31,7 +31,9 @@ namespace seekbench::eval {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+double Seconds(Clock::time_point a) {
+  return std::chrono::duration<double>(Clock::now() - a).count();
+}
 
 // The robot drives in a slow circle so contacts and sensors see a moving scene.
 Command Drive(const robots::ShellyParams& robot) {
@@ -83,14 +85,16 @@ double HarnessStepsPerSecond(const std::string& xml, const scenes::SceneSpec& sp
   // The harness steps in control ticks of 25 steps, re-applying the command each tick.
   for (int i = 0; i < steps; i += 25) {
     world.ApplyCommand(Drive(robot));
-    if (world.Step(25) != sim::StepStatus::kOk) throw std::runtime_error("bench: " + world.diverged_reason());
+    if (world.Step(25) != sim::StepStatus::kOk)
+      throw std::runtime_error("bench: " + world.diverged_reason());
   }
   return steps / Seconds(t0);
 }
 
 std::optional<double> TestspeedStepsPerSecond(const std::string& xml_path, int steps) {
   if (std::system("command -v mujoco-testspeed >/dev/null 2>&1") != 0) return std::nullopt;
-  const std::string cmd = "mujoco-testspeed " + xml_path + " " + std::to_string(steps) + " 1 0 2>&1";
+  const std::string cmd =
+      "mujoco-testspeed " + xml_path + " " + std::to_string(steps) + " 1 0 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return std::nullopt;
   std::string out;
@@ -98,7 +102,8 @@ std::optional<double> TestspeedStepsPerSecond(const std::string& xml_path, int s
   while (std::fgets(buf, sizeof(buf), p)) out += buf;
   pclose(p);
   std::smatch m;
-  if (std::regex_search(out, m, std::regex(R"(Steps per second\s*:\s*([0-9.]+))"))) return std::stod(m[1]);
+  if (std::regex_search(out, m, std::regex(R"(Steps per second\s*:\s*([0-9.]+))")))
+    return std::stod(m[1]);
   return std::nullopt;
 }
 
@@ -106,8 +111,8 @@ struct RenderRates {
   double bare_fps, harness_fps;
 };
 
-RenderRates RenderFps(const std::string& xml, const scenes::SceneSpec& spec, int frames, int w, int h,
-                      sim::GlBackend backend) {
+RenderRates RenderFps(const std::string& xml, const scenes::SceneSpec& spec, int frames, int w,
+                      int h, sim::GlBackend backend) {
   const robots::ShellyParams robot;
   sim::World world(xml, robot);
   world.SetBasePose(spec.robot_start);
@@ -167,8 +172,9 @@ int BenchSimVerb(const BenchSimArgs& a) {
   mjcf.offscreen_width = scenario.robot.camera.width;
   mjcf.offscreen_height = scenario.robot.camera.height;
   const std::string xml = scenes::ToMjcf(spec, robot, mjcf);
-  const std::string xml_path =
-      (std::filesystem::temp_directory_path() / ("seekbench_bench_" + std::to_string(getpid()) + ".xml")).string();
+  const std::string xml_path = (std::filesystem::temp_directory_path() /
+                                ("seekbench_bench_" + std::to_string(getpid()) + ".xml"))
+                                   .string();
   std::ofstream(xml_path) << xml;
   const sim::GlBackend backend = sim::ParseGlBackend(scenario.sim.render_backend);
 
@@ -181,13 +187,15 @@ int BenchSimVerb(const BenchSimArgs& a) {
   std::optional<double> episode_rt, episode_wall, episode_sim;
   if (a.episode) {
     if (!std::filesystem::exists(a.models)) {
-      throw std::runtime_error("bench sim: no object models at " + a.models + " (seekbench train objects), or --no-episode");
+      throw std::runtime_error("bench sim: no object models at " + a.models +
+                               " (seekbench train objects), or --no-episode");
     }
     const auto models = perception::ObjectModelDb::LoadYaml(a.models);
     const auto t0 = Clock::now();
     const EpisodeTrace trace = RunEpisode(scenario, a.seed, "tsp", models);
     episode_wall = Seconds(t0);
-    episode_sim = trace.queries.empty() ? 0.0 : trace.queries.back().end_s - trace.queries.front().start_s;
+    episode_sim =
+        trace.queries.empty() ? 0.0 : trace.queries.back().end_s - trace.queries.front().start_s;
     episode_rt = *episode_sim / *episode_wall;
   }
   std::ostringstream text, json;
@@ -198,30 +206,36 @@ int BenchSimVerb(const BenchSimArgs& a) {
                 spec.name.c_str(), spec.objects.size(), a.steps, bare, harness, harness / bare);
   text << buf;
   if (testspeed) {
-    std::snprintf(buf, sizeof(buf), "  mujoco-testspeed    %10.0f steps/s (same MJCF, no controls)\n", *testspeed);
+    std::snprintf(buf, sizeof(buf),
+                  "  mujoco-testspeed    %10.0f steps/s (same MJCF, no controls)\n", *testspeed);
     text << buf;
   }
   std::snprintf(buf, sizeof(buf),
-                "rendering (head camera %dx%d RGB + depth, %s, %d frames):\n  bare mjr_render     %10.1f frames/s\n"
+                "rendering (head camera %dx%d RGB + depth, %s, %d frames):\n  bare mjr_render     "
+                "%10.1f frames/s\n"
                 "  seekbench Renderer  %10.1f frames/s  ratio %.3f (target >= 0.9)\n",
-                scenario.robot.camera.width, scenario.robot.camera.height, sim::GlBackendName(backend), a.frames,
-                render.bare_fps, render.harness_fps, render.harness_fps / render.bare_fps);
+                scenario.robot.camera.width, scenario.robot.camera.height,
+                sim::GlBackendName(backend), a.frames, render.bare_fps, render.harness_fps,
+                render.harness_fps / render.bare_fps);
   text << buf;
   if (episode_rt) {
-    std::snprintf(buf, sizeof(buf),
-                  "episode (tsp, seed %lld, %d queries): %.1f s sim in %.1f s wall = %.1fx real time "
-                  "(target >= 10x)\n",
-                  a.seed, scenario.queries.count, *episode_sim, *episode_wall, *episode_rt);
+    std::snprintf(
+        buf, sizeof(buf),
+        "episode (tsp, seed %lld, %d queries): %.1f s sim in %.1f s wall = %.1fx real time "
+        "(target >= 10x)\n",
+        a.seed, scenario.queries.count, *episode_sim, *episode_wall, *episode_rt);
     text << buf;
   }
-  json << "{\"bench\": \"sim\", \"scene\": \"" << spec.name << "\", \"objects\": " << spec.objects.size()
-       << ", \"physics\": {\"bare_steps_per_s\": " << bare << ", \"harness_steps_per_s\": " << harness
-       << ", \"ratio\": " << harness / bare << ", \"testspeed_steps_per_s\": "
-       << (testspeed ? std::to_string(*testspeed) : "null") << "}, \"render\": {\"backend\": \""
-       << sim::GlBackendName(backend) << "\", \"width\": " << scenario.robot.camera.width
+  json << "{\"bench\": \"sim\", \"scene\": \"" << spec.name
+       << "\", \"objects\": " << spec.objects.size()
+       << ", \"physics\": {\"bare_steps_per_s\": " << bare
+       << ", \"harness_steps_per_s\": " << harness << ", \"ratio\": " << harness / bare
+       << ", \"testspeed_steps_per_s\": " << (testspeed ? std::to_string(*testspeed) : "null")
+       << "}, \"render\": {\"backend\": \"" << sim::GlBackendName(backend)
+       << "\", \"width\": " << scenario.robot.camera.width
        << ", \"height\": " << scenario.robot.camera.height << ", \"bare_fps\": " << render.bare_fps
-       << ", \"harness_fps\": " << render.harness_fps << ", \"ratio\": " << render.harness_fps / render.bare_fps
-       << "}, \"episode\": ";
+       << ", \"harness_fps\": " << render.harness_fps
+       << ", \"ratio\": " << render.harness_fps / render.bare_fps << "}, \"episode\": ";
   if (episode_rt) {
     json << "{\"policy\": \"tsp\", \"sim_s\": " << *episode_sim << ", \"wall_s\": " << *episode_wall
          << ", \"real_time_factor\": " << *episode_rt << "}";

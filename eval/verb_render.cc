@@ -31,8 +31,10 @@ int RenderVerb(const RenderArgs& a) {
   // The renderer's buffer must hold this picture as well as the robot's camera.
   scenario.robot.camera.width = std::max(scenario.robot.camera.width, a.width);
   scenario.robot.camera.height = std::max(scenario.robot.camera.height, a.height);
-  const sim::GlBackend backend = sim::ParseGlBackend(a.backend.empty() ? scenario.sim.render_backend : a.backend);
-  if (a.out.empty() && a.video.empty()) throw std::invalid_argument("render: give --out FILE.png or --video FILE.mp4");
+  const sim::GlBackend backend =
+      sim::ParseGlBackend(a.backend.empty() ? scenario.sim.render_backend : a.backend);
+  if (a.out.empty() && a.video.empty())
+    throw std::invalid_argument("render: give --out FILE.png or --video FILE.mp4");
 
   if (!a.out.empty()) {
     const Rng root(static_cast<std::uint64_t>(a.seed));
@@ -49,20 +51,23 @@ int RenderVerb(const RenderArgs& a) {
     cmd.head_tilt_rad = 0.35;
     cmd.arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
     world.ApplyCommand(cmd);
-    if (world.Step(static_cast<int>(std::lround(std::max(0.5, scenario.sim.settle_s) / scenario.sim.timestep_s))) !=
+    if (world.Step(static_cast<int>(
+            std::lround(std::max(0.5, scenario.sim.settle_s) / scenario.sim.timestep_s))) !=
         sim::StepStatus::kOk) {
       throw std::runtime_error("scene diverged while settling: " + world.diverged_reason());
     }
     sim::Renderer renderer(world.model(), backend, a.width, a.height);
     sim::RenderedFrame frame;
-    renderer.Render(world.data(), CameraIdOrThrow(world, a.camera), sim::RenderRequest{true, false, false}, &frame);
+    renderer.Render(world.data(), CameraIdOrThrow(world, a.camera),
+                    sim::RenderRequest{true, false, false}, &frame);
     sim::WritePng(a.out, frame.rgb);
-    std::cerr << "seekbench: wrote " << a.out << " (" << a.camera << " camera, " << a.width << "x" << a.height
-              << ", " << sim::GlBackendName(backend) << ")\n";
+    std::cerr << "seekbench: wrote " << a.out << " (" << a.camera << " camera, " << a.width << "x"
+              << a.height << ", " << sim::GlBackendName(backend) << ")\n";
   }
   if (!a.video.empty()) {
     if (!std::filesystem::exists(a.models)) {
-      throw std::runtime_error("no object models at " + a.models + "; make them with `seekbench train objects`");
+      throw std::runtime_error("no object models at " + a.models +
+                               "; make them with `seekbench train objects`");
     }
     const auto models = perception::ObjectModelDb::LoadYaml(a.models);
     scenario.sim.render_backend = sim::GlBackendName(backend);
@@ -74,11 +79,12 @@ int RenderVerb(const RenderArgs& a) {
     EpisodeHooks hooks;
     hooks.max_sim_s = a.seconds;
     hooks.on_tick = [&](const sim::World& world, double t) {
-      if (!renderer) renderer = std::make_unique<sim::Renderer>(world.model(), backend, a.width, a.height);
+      if (!renderer)
+        renderer = std::make_unique<sim::Renderer>(world.model(), backend, a.width, a.height);
       if (next_frame_s < 0) next_frame_s = t;
       while (t + 1e-9 >= next_frame_s) {
-        renderer->Render(world.data(), CameraIdOrThrow(world, a.camera), sim::RenderRequest{true, false, false},
-                         &frame);
+        renderer->Render(world.data(), CameraIdOrThrow(world, a.camera),
+                         sim::RenderRequest{true, false, false}, &frame);
         video.Add(frame.rgb);
         next_frame_s += 1.0 / a.fps;
       }
@@ -87,9 +93,10 @@ int RenderVerb(const RenderArgs& a) {
     const int frames = video.frames();
     video.Close();
     std::filesystem::rename(tmp, a.video);
-    std::cerr << "seekbench: wrote " << a.video << " (" << frames << " frames at " << a.fps << " fps, "
-              << a.camera << " camera, policy " << a.policy << ")\n";
-    if (!trace.failure_reason.empty()) std::cerr << "seekbench: episode ended early: " << trace.failure_reason << "\n";
+    std::cerr << "seekbench: wrote " << a.video << " (" << frames << " frames at " << a.fps
+              << " fps, " << a.camera << " camera, policy " << a.policy << ")\n";
+    if (!trace.failure_reason.empty())
+      std::cerr << "seekbench: episode ended early: " << trace.failure_reason << "\n";
   }
   return 0;
 }

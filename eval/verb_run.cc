@@ -28,9 +28,9 @@ int RunVerb(const RunArgs& a) {
   } else {
     std::cout << FormatSummaryTable(summaries);
   }
-  std::cerr << "seekbench: " << outcome.episodes_run << " episodes run, " << outcome.episodes_skipped
-            << " already stored; results in " << outcome.out_dir << "/results.sqlite, report in "
-            << outcome.out_dir << "/report.md\n";
+  std::cerr << "seekbench: " << outcome.episodes_run << " episodes run, "
+            << outcome.episodes_skipped << " already stored; results in " << outcome.out_dir
+            << "/results.sqlite, report in " << outcome.out_dir << "/report.md\n";
   return 0;
 }
 

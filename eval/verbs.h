@@ -52,5 +52,4 @@ struct BenchSimArgs {
 };
 int BenchSimVerb(const BenchSimArgs& a);
 
-
 }  // namespace seekbench::eval

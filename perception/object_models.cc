@@ -59,7 +59,8 @@ ObjectModelDb ObjectModelDb::LoadYaml(const std::string& path) {
   top.Get("provenance", &db.provenance);
   YAML::Node list;
   top.Get("models", &list);
-  if (!list || !list.IsSequence() || list.size() == 0) top.Fail("models", "a non-empty list of models");
+  if (!list || !list.IsSequence() || list.size() == 0)
+    top.Fail("models", "a non-empty list of models");
   for (std::size_t i = 0; i < list.size(); ++i) {
     YamlMap m(list[i], path, "models[" + std::to_string(i) + "]");
     ObjectModel om;

@@ -3,10 +3,9 @@
 /// measured on rendered training views (mean and spread). Produced offline by
 /// `seekbench train objects` and loaded here as plain data (DESIGN.md, agent boundary).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace seekbench::perception {
 

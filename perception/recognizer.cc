@@ -10,13 +10,13 @@ Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
                       const RecognizerParams& params) {
   if (db.models.empty()) throw std::invalid_argument("Recognize: empty object model database");
   std::vector<std::pair<std::string, double>> scores;  // (label, log-likelihood)
-  std::vector<double> worst_sigma;                      // per model, the largest |r|
+  std::vector<double> worst_sigma;                     // per model, the largest |r|
   for (const auto& m : db.models) {
     double ll = 0, worst = 0;
     for (int i = 0; i < 3; ++i) {
       const double mu = m.mean.extent_m[i];
-      const double sigma = std::max({m.stddev.extent_m[i], params.min_extent_sigma_m,
-                                     params.relative_extent_sigma * mu});
+      const double sigma = std::max(
+          {m.stddev.extent_m[i], params.min_extent_sigma_m, params.relative_extent_sigma * mu});
       const double r = (measured.extent_m[i] - mu) / sigma;
       worst = std::max(worst, std::abs(r));
       ll += -0.5 * r * r - std::log(sigma);
@@ -30,8 +30,9 @@ Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
     scores.emplace_back(m.label, ll);
     worst_sigma.push_back(worst);
   }
-  const auto best_it = std::max_element(scores.begin(), scores.end(),
-                                        [](const auto& a, const auto& b) { return a.second < b.second; });
+  const auto best_it =
+      std::max_element(scores.begin(), scores.end(),
+                       [](const auto& a, const auto& b) { return a.second < b.second; });
   const bool unknown = worst_sigma[best_it - scores.begin()] > params.max_feature_sigma;
   std::stable_sort(scores.begin(), scores.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });

@@ -25,7 +25,7 @@ struct RecognizerParams {
 inline constexpr const char* kUnknownLabel = "unknown";
 
 struct Recognition {
-  std::string label;   // best label, or kUnknownLabel
+  std::string label;     // best label, or kUnknownLabel
   double confidence{0};  // posterior of the best label among the models, in [0, 1]
   double log_likelihood{0};
   std::vector<std::pair<std::string, double>> top_k;  // (label, posterior), best first

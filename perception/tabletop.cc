@@ -1,10 +1,9 @@
 #include "perception/tabletop.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
-
-#include <Eigen/Eigenvalues>
 
 namespace seekbench::perception {
 namespace {
@@ -17,7 +16,8 @@ Eigen::Vector2d ToTable(const TableRegion& t, const Eigen::Vector3f& p) {
 }
 
 bool InFootprint(const TableRegion& t, const Eigen::Vector2d& uv, double margin) {
-  return std::abs(uv.x()) <= 0.5 * t.length_m + margin && std::abs(uv.y()) <= 0.5 * t.width_m + margin;
+  return std::abs(uv.x()) <= 0.5 * t.length_m + margin &&
+         std::abs(uv.y()) <= 0.5 * t.width_m + margin;
 }
 
 // Height of the horizontal plane with the most points within +-inlier of it: a 1D consensus
@@ -59,7 +59,8 @@ struct VoxelKey {
 };
 struct VoxelHash {
   std::size_t operator()(const VoxelKey& k) const {
-    return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
+    return (static_cast<std::size_t>(k.x) * 73856093u) ^
+           (static_cast<std::size_t>(k.y) * 19349663u) ^
            (static_cast<std::size_t>(k.z) * 83492791u);
   }
 };
@@ -76,9 +77,9 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
     if (!InFootprint(table, ToTable(table, p), -0.03)) continue;
     z.push_back(p.z());
   }
-  const auto [h, inliers] = FitHorizontalPlane(z, table.height_m - params.plane_search_m,
-                                               table.height_m + params.plane_search_m,
-                                               params.plane_inlier_m);
+  const auto [h, inliers] =
+      FitHorizontalPlane(z, table.height_m - params.plane_search_m,
+                         table.height_m + params.plane_search_m, params.plane_inlier_m);
   result.plane_inliers = inliers;
   if (inliers < params.min_plane_points) return result;
   result.plane_found = true;
@@ -165,7 +166,8 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
     o.extent_m = Eigen::Vector3d(a1 - a0, b1 - b0, zmax - h);
     if (o.extent_m.y() < params.min_cluster_thickness_m) continue;
     o.yaw_rad = std::atan2(major.y(), major.x());
-    const Eigen::Vector2d centre = mean.head<2>() + major * 0.5 * (a0 + a1) + minor * 0.5 * (b0 + b1);
+    const Eigen::Vector2d centre =
+        mean.head<2>() + major * 0.5 * (a0 + a1) + minor * 0.5 * (b0 + b1);
     o.centroid_W = Eigen::Vector3d(centre.x(), centre.y(), h + 0.5 * (zmax - h));
     o.mean_rgb = (rgb / idx.size()).cast<float>();
     o.point_indices = std::move(idx);

@@ -3,9 +3,8 @@
 /// plane near its prior height, keep what stands on it inside its footprint, and split that
 /// into clusters, one per object candidate.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/types.h"
 
@@ -24,10 +23,10 @@ struct TabletopParams {
   double plane_search_m{0.12};   // search the plane within prior height +- this
   double plane_inlier_m{0.012};  // half thickness of the plane slab
   double min_plane_points{200};
-  double above_plane_m{0.012};   // object points start this far above the plane
+  double above_plane_m{0.012};  // object points start this far above the plane
   double max_object_height_m{0.45};
   double footprint_margin_m{0.06};  // grow the footprint (pose error, overhangs)
-  double cluster_voxel_m{0.01};  // Euclidean clustering tolerance
+  double cluster_voxel_m{0.01};     // Euclidean clustering tolerance
   int min_cluster_points{40};
   double min_cluster_thickness_m{0.01};  // thinner clusters are grazing-angle fragments
 };
@@ -37,7 +36,7 @@ struct ObjectCandidate {
   Eigen::Vector3d centroid_W{0, 0, 0};
   /// Oriented footprint extents (major >= minor) and height above the plane, in m.
   Eigen::Vector3d extent_m{0, 0, 0};
-  double yaw_rad{0};  // direction of the major axis in W
+  double yaw_rad{0};                  // direction of the major axis in W
   Eigen::Vector3f mean_rgb{0, 0, 0};  // in [0, 1]
   int num_points{0};
   std::vector<int> point_indices;  // into the input cloud

@@ -17,20 +17,22 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
       policy_(std::move(policy)),
       p_(params),
       rng_(rng),
-      grid_(map_, [&] {
-        GridParams g = params.grid;
-        g.robot_radius_m = robot.base_radius_m;
-        return g;
-      }()),
+      grid_(map_,
+            [&] {
+              GridParams g = params.grid;
+              g.robot_radius_m = robot.base_radius_m;
+              return g;
+            }()),
       follower_(params.follower) {
   // One approach pose per table: on the free side, facing the centre; long sides first, and
   // among free candidates the one nearest the room's centre (the most open space).
   for (const auto& t : map_.tables) {
     const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
     const Eigen::Vector2d along(c, s), across(-s, c);
-    const std::pair<Eigen::Vector2d, double> sides[4] = {
-        {across, 0.5 * t.width_m}, {-across, 0.5 * t.width_m},
-        {along, 0.5 * t.length_m}, {-along, 0.5 * t.length_m}};
+    const std::pair<Eigen::Vector2d, double> sides[4] = {{across, 0.5 * t.width_m},
+                                                         {-across, 0.5 * t.width_m},
+                                                         {along, 0.5 * t.length_m},
+                                                         {-along, 0.5 * t.length_m}};
     Eigen::Vector2d room_centre = t.pose.position();
     if (t.room >= 0 && t.room < static_cast<int>(map_.rooms.size())) {
       const MapRect& r = map_.rooms[t.room].rect;
@@ -115,10 +117,13 @@ Command Agent::Step(const Observation& obs) {
       ctx.query = query_;
       ctx.robot = pose;
       ctx.unvisited = unvisited_;
-      ctx.path_from_robot = [&](int i) { return PathLength(pose.position(), approach_[i].position()); };
+      ctx.path_from_robot = [&](int i) {
+        return PathLength(pose.position(), approach_[i].position());
+      };
       ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
       current_ = policy_->Next(ctx, &rng_);
-      const PlanResult plan = PlanPath(grid_, pose.position(), approach_[current_].position(), p_.plan);
+      const PlanResult plan =
+          PlanPath(grid_, pose.position(), approach_[current_].position(), p_.plan);
       if (plan.status != PlanStatus::kOk) {
         Log(t, "unreachable", current_, PlanStatusName(plan.status));
         unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
@@ -200,7 +205,8 @@ void Agent::Perceive(const Observation& obs) {
   for (const auto& o : seg.objects) {
     const auto r = perception::Recognize(perception::FeaturesOf(o), models_, p_.recognizer);
     labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
-    if (r.label == query_ && r.confidence >= p_.min_confidence && (!hit || r.confidence > hit->first)) {
+    if (r.label == query_ && r.confidence >= p_.min_confidence &&
+        (!hit || r.confidence > hit->first)) {
       hit = std::make_pair(r.confidence, o.centroid_W);
     }
   }

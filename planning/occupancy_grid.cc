@@ -20,8 +20,10 @@ bool InRect(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double yaw, doub
 OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_(params) {
   const double pad = 0.5;
   origin_ = Eigen::Vector2d(map.footprint.x0_m - pad, map.footprint.y0_m - pad);
-  width_ = static_cast<int>(std::ceil((map.footprint.x1_m - map.footprint.x0_m + 2 * pad) / p_.resolution_m));
-  height_ = static_cast<int>(std::ceil((map.footprint.y1_m - map.footprint.y0_m + 2 * pad) / p_.resolution_m));
+  width_ = static_cast<int>(
+      std::ceil((map.footprint.x1_m - map.footprint.x0_m + 2 * pad) / p_.resolution_m));
+  height_ = static_cast<int>(
+      std::ceil((map.footprint.y1_m - map.footprint.y0_m + 2 * pad) / p_.resolution_m));
   const int n = width_ * height_;
   occupied_.assign(n, 0);
   for (int y = 0; y < height_; ++y) {

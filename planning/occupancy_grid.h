@@ -2,10 +2,9 @@
 /// A 2D occupancy grid over the prior map, inflated by the robot's footprint radius so the
 /// holonomic, round base plans as a point; with a clearance field for path costs.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "planning/prior_map.h"
 

@@ -26,7 +26,8 @@ Eigen::Vector2d PathFollower::Carrot(const Eigen::Vector2d& p) {
   }
   const Eigen::Vector2d a = path_[segment_], b = path_[std::min(segment_ + 1, path_.size() - 1)];
   const Eigen::Vector2d ab = b - a;
-  const double t = ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 1.0;
+  const double t =
+      ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 1.0;
   const Eigen::Vector2d foot = a + t * ab;
   const double remain = (b - foot).norm();
   if (remain > p_.lookahead_m) return foot + ab.normalized() * p_.lookahead_m;
@@ -54,18 +55,22 @@ Command PathFollower::Update(const Pose2& pose, double dt_s) {
   double remaining = to_goal;
   if (path_.size() > 1) {
     remaining = (path_[std::min(segment_ + 1, path_.size() - 1)] - p).norm();
-    for (std::size_t i = segment_ + 1; i + 1 < path_.size(); ++i) remaining += (path_[i + 1] - path_[i]).norm();
+    for (std::size_t i = segment_ + 1; i + 1 < path_.size(); ++i)
+      remaining += (path_[i + 1] - path_[i]).norm();
   }
   const Eigen::Vector2d carrot = Carrot(p);
   const Eigen::Vector2d dir = carrot - p;
-  const double speed = std::min({p_.max_speed_mps, std::sqrt(2.0 * 0.8 * p_.max_accel_mps2 * remaining),
-                                 2.0 * to_goal + 0.02});
-  Eigen::Vector2d v_des = dir.norm() > 1e-6 ? Eigen::Vector2d(dir.normalized() * speed) : Eigen::Vector2d::Zero();
+  const double speed =
+      std::min({p_.max_speed_mps, std::sqrt(2.0 * 0.8 * p_.max_accel_mps2 * remaining),
+                2.0 * to_goal + 0.02});
+  Eigen::Vector2d v_des =
+      dir.norm() > 1e-6 ? Eigen::Vector2d(dir.normalized() * speed) : Eigen::Vector2d::Zero();
   if (to_goal < p_.goal_tolerance_m) v_des.setZero();
   const Eigen::Vector2d dv = v_des - v_world_;
   const double max_dv = p_.max_accel_mps2 * dt_s;
   v_world_ += dv.norm() > max_dv ? Eigen::Vector2d(dv.normalized() * max_dv) : dv;
-  const double wz_des = std::clamp(p_.yaw_gain * yaw_err, -p_.max_yaw_rate_radps, p_.max_yaw_rate_radps);
+  const double wz_des =
+      std::clamp(p_.yaw_gain * yaw_err, -p_.max_yaw_rate_radps, p_.max_yaw_rate_radps);
   const double max_dw = p_.max_yaw_accel_radps2 * dt_s;
   wz_ += std::clamp(wz_des - wz_, -max_dw, max_dw);
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);

@@ -3,9 +3,8 @@
 /// speed limited by distance to the goal and by acceleration limits, heading servoed to the
 /// goal heading while driving (the omnidirectional base needs no turning in place).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/types.h"
 

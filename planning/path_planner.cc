@@ -9,7 +9,8 @@
 namespace seekbench::planning {
 namespace {
 
-std::optional<Eigen::Vector2i> Snap(const OccupancyGrid& g, const Eigen::Vector2i& c, double radius_m) {
+std::optional<Eigen::Vector2i> Snap(const OccupancyGrid& g, const Eigen::Vector2i& c,
+                                    double radius_m) {
   if (g.Free(c)) return c;
   const int r = static_cast<int>(std::ceil(radius_m / g.resolution()));
   std::optional<Eigen::Vector2i> best;
@@ -28,10 +29,14 @@ std::optional<Eigen::Vector2i> Snap(const OccupancyGrid& g, const Eigen::Vector2
 
 const char* PlanStatusName(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kStartBlocked: return "start_blocked";
-    case PlanStatus::kGoalBlocked: return "goal_blocked";
-    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartBlocked:
+      return "start_blocked";
+    case PlanStatus::kGoalBlocked:
+      return "goal_blocked";
+    case PlanStatus::kNoPath:
+      return "no_path";
   }
   return "?";
 }
@@ -46,7 +51,8 @@ PlanResult PlanPath(const OccupancyGrid& grid, const Eigen::Vector2d& start_W,
   const int w = grid.width(), h = grid.height();
   const double res = grid.resolution();
   auto idx = [w](const Eigen::Vector2i& c) { return c.y() * w + c.x(); };
-  std::vector<double> cost(static_cast<std::size_t>(w) * h, std::numeric_limits<double>::infinity());
+  std::vector<double> cost(static_cast<std::size_t>(w) * h,
+                           std::numeric_limits<double>::infinity());
   std::vector<int> parent(cost.size(), -1);
   auto heuristic = [&](const Eigen::Vector2i& c) {
     const double dx = std::abs(c.x() - g->x()), dy = std::abs(c.y() - g->y());
@@ -70,8 +76,8 @@ PlanResult PlanPath(const OccupancyGrid& grid, const Eigen::Vector2d& start_W,
         const Eigen::Vector2i n = c + Eigen::Vector2i(dx, dy);
         if (!grid.Free(n)) continue;
         const double step = res * ((dx && dy) ? std::sqrt(2.0) : 1.0);
-        const double shortfall =
-            std::max(0.0, params.clearance_preferred_m - grid.Clearance(n)) / params.clearance_preferred_m;
+        const double shortfall = std::max(0.0, params.clearance_preferred_m - grid.Clearance(n)) /
+                                 params.clearance_preferred_m;
         const double nc = cost[i] + step * (1.0 + params.clearance_weight * shortfall);
         const int j = idx(n);
         if (nc < cost[j]) {

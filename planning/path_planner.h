@@ -2,9 +2,8 @@
 /// Global path planning on the inflated occupancy grid: A* (8-connected, octile heuristic,
 /// a cost for low clearance), then line-of-sight shortcutting.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "planning/occupancy_grid.h"
 

@@ -2,10 +2,9 @@
 /// The map the scenario grants the agent a priori (`prior_map: rooms_and_tables`): the
 /// building plan (walls, doors, rooms) and the containers, never the objects.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/types.h"
 

@@ -28,7 +28,8 @@ class GroundTruthPolicy final : public SearchPolicy {
   std::vector<std::string> privileges() const override { return {"ground_truth_container"}; }
   int Next(const SearchContext& ctx, Rng*) override {
     const auto target = privileged_->TargetTable(ctx.query);
-    if (target && std::find(ctx.unvisited.begin(), ctx.unvisited.end(), *target) != ctx.unvisited.end()) {
+    if (target &&
+        std::find(ctx.unvisited.begin(), ctx.unvisited.end(), *target) != ctx.unvisited.end()) {
       return *target;
     }
     return ShortestTour(ctx).front();  // e.g. a misrecognition made it miss the right one
@@ -45,11 +46,13 @@ const std::vector<std::string>& SearchPolicyNames() {
   return kNames;
 }
 
-std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name, const Privileged* privileged) {
+std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name,
+                                               const Privileged* privileged) {
   if (name == "random") return std::make_unique<RandomPolicy>();
   if (name == "tsp") return std::make_unique<TspPolicy>();
   if (name == "ground_truth") {
-    if (!privileged) throw std::invalid_argument("policy 'ground_truth' needs the privileged interface");
+    if (!privileged)
+      throw std::invalid_argument("policy 'ground_truth' needs the privileged interface");
     return std::make_unique<GroundTruthPolicy>(privileged);
   }
   std::string known;

@@ -26,7 +26,7 @@ class Privileged {
 struct SearchContext {
   const PriorMap* map{nullptr};
   std::string query;
-  Pose2 robot;                // the agent's estimate
+  Pose2 robot;                 // the agent's estimate
   std::vector<int> unvisited;  // table indices, never empty when a policy is asked
   /// Path length (m) from the robot to table i's approach pose; infinity if unreachable.
   std::function<double(int)> path_from_robot;
@@ -49,7 +49,8 @@ const std::vector<std::string>& SearchPolicyNames();
 
 /// @param privileged required by "ground_truth" (may be null for the others).
 /// @throws std::invalid_argument for an unknown name or a missing privilege.
-std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name, const Privileged* privileged);
+std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name,
+                                               const Privileged* privileged);
 
 /// Exact shortest open tour (Held-Karp) from the robot over `ctx.unvisited`; returns the
 /// visiting order. @throws std::invalid_argument for more than 16 tables.

@@ -4,11 +4,10 @@
 /// a parallel gripper. One parameter struct drives both the MJCF the simulator loads and the
 /// kinematic model the agent uses, so the two cannot disagree.
 
-#include <array>
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <string>
 
 namespace seekbench::robots {
 

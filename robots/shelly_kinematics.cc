@@ -37,7 +37,8 @@ Eigen::Isometry3d HeadCameraInBase(const ShellyParams& p, double pan_rad, double
 
 std::array<double, 2> HeadLookAt(const ShellyParams& p, const Eigen::Vector3d& target_B) {
   const Eigen::Vector3d d = target_B - Eigen::Vector3d(0, 0, p.head_pan_height_m);
-  const double pan = std::clamp(std::atan2(d.y(), d.x()), -p.head_pan_limit_rad, p.head_pan_limit_rad);
+  const double pan =
+      std::clamp(std::atan2(d.y(), d.x()), -p.head_pan_limit_rad, p.head_pan_limit_rad);
   const double horizontal = std::hypot(d.x(), d.y());
   // The camera sits camera_up_m above the tilt axis; ignore that small offset in the aim,
   // then refine once so the optical axis passes through the target.

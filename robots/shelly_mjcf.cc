@@ -34,21 +34,23 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << 0.5 * (p.head_pan_height_m + p.torso_top_m) << "\" mass=\"0.5\" rgba=\"0.3 0.3 0.3 1\" "
      << g << "/>\n"
      << "  <site name=\"" << ShellyNames::kBaseLaserSite << "\" pos=\"" << p.base_laser_forward_m
-     << " 0 " << p.base_laser_height_m << "\" size=\"0.03\" rgba=\"0.9 0.2 0.2 1\" group=\"2\"/>\n"
+     << " 0 " << p.base_laser_height_m
+     << "\" size=\"0.03\" rgba=\"0.9 0.2 0.2 1\" group=\"2\"/>\n"
      // Pan-tilt head with the RGB-D camera (MuJoCo cameras look along -z with +y up).
      << "  <body name=\"head_pan\" pos=\"0 0 " << p.head_pan_height_m << "\">\n"
-     << "    <joint name=\"head_pan\" type=\"hinge\" axis=\"0 0 1\" range=\"" << -p.head_pan_limit_rad
-     << " " << p.head_pan_limit_rad << "\" damping=\"0.5\"/>\n"
-     << "    <geom type=\"sphere\" size=\"0.03\" mass=\"0.2\" rgba=\"0.3 0.3 0.3 1\" " << g << "/>\n"
+     << "    <joint name=\"head_pan\" type=\"hinge\" axis=\"0 0 1\" range=\""
+     << -p.head_pan_limit_rad << " " << p.head_pan_limit_rad << "\" damping=\"0.5\"/>\n"
+     << "    <geom type=\"sphere\" size=\"0.03\" mass=\"0.2\" rgba=\"0.3 0.3 0.3 1\" " << g
+     << "/>\n"
      << "    <body name=\"head_tilt\">\n"
-     << "      <joint name=\"head_tilt\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.head_tilt_min_rad
-     << " " << p.head_tilt_max_rad << "\" damping=\"0.5\"/>\n"
+     << "      <joint name=\"head_tilt\" type=\"hinge\" axis=\"0 1 0\" range=\""
+     << p.head_tilt_min_rad << " " << p.head_tilt_max_rad << "\" damping=\"0.5\"/>\n"
      << "      <geom name=\"robot_head\" type=\"box\" size=\"0.035 0.14 0.025\" pos=\""
-     << p.camera_forward_m - 0.04 << " 0 " << p.camera_up_m << "\" mass=\"0.5\" rgba=\"0.1 0.1 0.1 1\" "
-     << g << "/>\n"
-     << "      <camera name=\"" << ShellyNames::kCamera << "\" pos=\"" << p.camera_forward_m << " 0 "
-     << p.camera_up_m << "\" xyaxes=\"0 -1 0 0 0 1\" fovy=\"" << p.camera_fovy_rad * 180.0 / M_PI
-     << "\"/>\n"
+     << p.camera_forward_m - 0.04 << " 0 " << p.camera_up_m
+     << "\" mass=\"0.5\" rgba=\"0.1 0.1 0.1 1\" " << g << "/>\n"
+     << "      <camera name=\"" << ShellyNames::kCamera << "\" pos=\"" << p.camera_forward_m
+     << " 0 " << p.camera_up_m << "\" xyaxes=\"0 -1 0 0 0 1\" fovy=\""
+     << p.camera_fovy_rad * 180.0 / M_PI << "\"/>\n"
      << "    </body>\n"
      << "  </body>\n"
      // The 2D laser on its tilting motor (thesis ch. 2).
@@ -64,32 +66,40 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      // The 4-DOF arm: shoulder yaw, shoulder pitch, elbow, wrist, and a parallel gripper.
      << "  <body name=\"arm_base\" pos=\"" << p.arm_mount_B.x() << " " << p.arm_mount_B.y() << " "
      << p.arm_mount_B.z() << "\">\n"
-     << "    <joint name=\"shoulder_yaw\" type=\"hinge\" axis=\"0 0 1\" range=\"-1.6 1.6\" damping=\"2\"/>\n"
-     << "    <geom type=\"sphere\" size=\"0.045\" mass=\"0.5\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << "    <joint name=\"shoulder_yaw\" type=\"hinge\" axis=\"0 0 1\" range=\"-1.6 1.6\" "
+        "damping=\"2\"/>\n"
+     << "    <geom type=\"sphere\" size=\"0.045\" mass=\"0.5\" rgba=\"0.2 0.4 0.8 1\" " << g
+     << "/>\n"
      << "    <body name=\"upper_arm\">\n"
-     << "      <joint name=\"shoulder_pitch\" type=\"hinge\" axis=\"0 1 0\" range=\"-1.9 1.9\" damping=\"2\"/>\n"
+     << "      <joint name=\"shoulder_pitch\" type=\"hinge\" axis=\"0 1 0\" range=\"-1.9 1.9\" "
+        "damping=\"2\"/>\n"
      << "      <geom type=\"capsule\" fromto=\"0 0 0 " << p.upper_arm_m
      << " 0 0\" size=\"0.035\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
      << "      <body name=\"forearm\" pos=\"" << p.upper_arm_m << " 0 0\">\n"
-     << "        <joint name=\"elbow\" type=\"hinge\" axis=\"0 1 0\" range=\"-3.1 3.1\" damping=\"1\"/>\n"
+     << "        <joint name=\"elbow\" type=\"hinge\" axis=\"0 1 0\" range=\"-3.1 3.1\" "
+        "damping=\"1\"/>\n"
      << "        <geom type=\"capsule\" fromto=\"0 0 0 " << p.forearm_m
      << " 0 0\" size=\"0.03\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
      << "        <body name=\"hand\" pos=\"" << p.forearm_m << " 0 0\">\n"
-     << "          <joint name=\"wrist\" type=\"hinge\" axis=\"0 1 0\" range=\"-2.8 2.8\" damping=\"0.5\"/>\n"
-     << "          <geom type=\"box\" size=\"0.03 0.05 0.02\" pos=\"0.03 0 0\" density=\"300\" rgba=\"0.3 0.3 0.3 1\" "
+     << "          <joint name=\"wrist\" type=\"hinge\" axis=\"0 1 0\" range=\"-2.8 2.8\" "
+        "damping=\"0.5\"/>\n"
+     << "          <geom type=\"box\" size=\"0.03 0.05 0.02\" pos=\"0.03 0 0\" density=\"300\" "
+        "rgba=\"0.3 0.3 0.3 1\" "
      << g << "/>\n"
      << "          <site name=\"" << ShellyNames::kGripperSite << "\" pos=\"" << p.hand_m
      << " 0 0\" size=\"0.01\" group=\"2\"/>\n"
      << "          <body name=\"finger_left\" pos=\"0.09 0 0\">\n"
      << "            <joint name=\"finger_left\" type=\"slide\" axis=\"0 1 0\" range=\"0 "
      << p.gripper_max_m << "\" damping=\"1\"/>\n"
-     << "            <geom type=\"box\" size=\"0.03 0.005 0.015\" density=\"300\" rgba=\"0.5 0.5 0.5 1\" "
+     << "            <geom type=\"box\" size=\"0.03 0.005 0.015\" density=\"300\" rgba=\"0.5 0.5 "
+        "0.5 1\" "
      << g << "/>\n"
      << "          </body>\n"
      << "          <body name=\"finger_right\" pos=\"0.09 0 0\">\n"
      << "            <joint name=\"finger_right\" type=\"slide\" axis=\"0 -1 0\" range=\"0 "
      << p.gripper_max_m << "\" damping=\"1\"/>\n"
-     << "            <geom type=\"box\" size=\"0.03 0.005 0.015\" density=\"300\" rgba=\"0.5 0.5 0.5 1\" "
+     << "            <geom type=\"box\" size=\"0.03 0.005 0.015\" density=\"300\" rgba=\"0.5 0.5 "
+        "0.5 1\" "
      << g << "/>\n"
      << "          </body>\n"
      << "        </body>\n"

@@ -31,7 +31,8 @@ SeedRange ParseSeedRange(const std::string& text, const std::string& where) {
     } else if (std::regex_match(text, m, kOne)) {
       r.first = r.last = std::stoll(m[1]);
     } else {
-      throw ConfigError(where + ": expected a seed range like 0..9 or a seed like 7, got '" + text + "'");
+      throw ConfigError(where + ": expected a seed range like 0..9 or a seed like 7, got '" + text +
+                        "'");
     }
   } catch (const std::out_of_range&) {
     throw ConfigError(where + ": seed out of range in '" + text + "'");
@@ -108,7 +109,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     std::string text;
     top.Get("seeds", &text);
     const YAML::Node n = top.raw("seeds");
-    s.seeds = ParseSeedRange(text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'seeds'");
+    s.seeds =
+        ParseSeedRange(text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'seeds'");
   }
   {
     YamlMap sim = top.Child("sim");
@@ -127,35 +129,31 @@ std::string ResolvedYaml(const Scenario& s) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << s.name;
-  e << YAML::Key << "scene" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "generator" << YAML::Value << s.scene.generator
-    << YAML::Key << "objects_per_table" << YAML::Value << s.scene.objects_per_table
-    << YAML::Key << "size_jitter" << YAML::Value << s.scene.size_jitter
+  e << YAML::Key << "scene" << YAML::Value << YAML::BeginMap << YAML::Key << "generator"
+    << YAML::Value << s.scene.generator << YAML::Key << "objects_per_table" << YAML::Value
+    << s.scene.objects_per_table << YAML::Key << "size_jitter" << YAML::Value << s.scene.size_jitter
     << YAML::Key << "color_jitter" << YAML::Value << s.scene.color_jitter << YAML::EndMap;
-  e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "camera" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "width" << YAML::Value << s.robot.camera.width
-    << YAML::Key << "height" << YAML::Value << s.robot.camera.height
-    << YAML::Key << "depth_noise" << YAML::Value << s.robot.camera.depth_noise << YAML::EndMap
-    << YAML::Key << "odometry" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "translation_noise" << YAML::Value << s.robot.odometry.translation_noise
-    << YAML::Key << "rotation_noise" << YAML::Value << s.robot.odometry.rotation_noise
-    << YAML::Key << "drift_yaw_per_m" << YAML::Value << s.robot.odometry.drift_yaw_per_m
-    << YAML::EndMap
-    << YAML::Key << "base_laser_hz" << YAML::Value << s.robot.base_laser_hz << YAML::EndMap;
+  e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap << YAML::Key << "camera" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "width" << YAML::Value << s.robot.camera.width << YAML::Key
+    << "height" << YAML::Value << s.robot.camera.height << YAML::Key << "depth_noise" << YAML::Value
+    << s.robot.camera.depth_noise << YAML::EndMap << YAML::Key << "odometry" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "translation_noise" << YAML::Value
+    << s.robot.odometry.translation_noise << YAML::Key << "rotation_noise" << YAML::Value
+    << s.robot.odometry.rotation_noise << YAML::Key << "drift_yaw_per_m" << YAML::Value
+    << s.robot.odometry.drift_yaw_per_m << YAML::EndMap << YAML::Key << "base_laser_hz"
+    << YAML::Value << s.robot.base_laser_hz << YAML::EndMap;
   e << YAML::Key << "prior_map" << YAML::Value << s.prior_map;
-  e << YAML::Key << "queries" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "count" << YAML::Value << s.queries.count
-    << YAML::Key << "distinct_containers" << YAML::Value << s.queries.distinct_containers
-    << YAML::Key << "timeout_s" << YAML::Value << s.queries.timeout_s
-    << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::EndMap;
+  e << YAML::Key << "queries" << YAML::Value << YAML::BeginMap << YAML::Key << "count"
+    << YAML::Value << s.queries.count << YAML::Key << "distinct_containers" << YAML::Value
+    << s.queries.distinct_containers << YAML::Key << "timeout_s" << YAML::Value
+    << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start
+    << YAML::EndMap;
   e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
   e << YAML::Key << "seeds" << YAML::Value
     << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));
-  e << YAML::Key << "sim" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "timestep_s" << YAML::Value << s.sim.timestep_s
-    << YAML::Key << "control_period_s" << YAML::Value << s.sim.control_period_s
-    << YAML::Key << "settle_s" << YAML::Value << s.sim.settle_s
+  e << YAML::Key << "sim" << YAML::Value << YAML::BeginMap << YAML::Key << "timestep_s"
+    << YAML::Value << s.sim.timestep_s << YAML::Key << "control_period_s" << YAML::Value
+    << s.sim.control_period_s << YAML::Key << "settle_s" << YAML::Value << s.sim.settle_s
     << YAML::Key << "render_backend" << YAML::Value << s.sim.render_backend << YAML::EndMap;
   e << YAML::Key << "metrics_exclude_inspection_time" << YAML::Value
     << s.metrics_exclude_inspection_time;

@@ -3,10 +3,9 @@
 /// (ch. 4 Fig. 8: tools, tech gadgets, office supplies, kitchen utensils, toys), each with a
 /// primitive shape, nominal size and colour. Instances vary size and colour from a seed.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/rng.h"
 #include "scenes/scene_spec.h"

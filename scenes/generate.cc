@@ -57,9 +57,12 @@ void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& gr
   for (int k = 0; k < count; ++k) chosen.push_back(models[order[k]]);
   // Largest first: elongated objects are the hard ones to fit.
   std::stable_sort(chosen.begin(), chosen.end(), [](const auto* a, const auto* b) {
-    return a->nominal_size_m.x() * a->nominal_size_m.y() > b->nominal_size_m.x() * b->nominal_size_m.y();
+    return a->nominal_size_m.x() * a->nominal_size_m.y() >
+           b->nominal_size_m.x() * b->nominal_size_m.y();
   });
-  struct Footprint { double u, v, eu, ev; };  // centre and half-extents in the table frame
+  struct Footprint {
+    double u, v, eu, ev;
+  };  // centre and half-extents in the table frame
   std::vector<Footprint> taken;
   std::vector<ObjectInstance> placed;
   const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
@@ -71,8 +74,10 @@ void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& gr
     bool ok = false;
     for (int attempt = 0; attempt < 1000 && !ok; ++attempt) {
       const double a = rng->UniformInt(0, 3) * 0.5 * M_PI + rng->Uniform(-yaw_jitter, yaw_jitter);
-      const double eu = 0.5 * (std::abs(std::cos(a)) * o.size_m.x() + std::abs(std::sin(a)) * o.size_m.y());
-      const double ev = 0.5 * (std::abs(std::sin(a)) * o.size_m.x() + std::abs(std::cos(a)) * o.size_m.y());
+      const double eu =
+          0.5 * (std::abs(std::cos(a)) * o.size_m.x() + std::abs(std::sin(a)) * o.size_m.y());
+      const double ev =
+          0.5 * (std::abs(std::sin(a)) * o.size_m.x() + std::abs(std::cos(a)) * o.size_m.y());
       const double umax = 0.5 * t.length_m - eu - edge, vmax = 0.5 * t.width_m - ev - edge;
       if (umax < 0 || vmax < 0) continue;
       const Footprint f{rng->Uniform(-umax, umax), rng->Uniform(-vmax, vmax), eu, ev};
@@ -84,8 +89,8 @@ void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& gr
       }
       if (ok) {
         taken.push_back(f);
-        o.position_W = Eigen::Vector3d(t.pose.x_m + c * f.u - s * f.v, t.pose.y_m + s * f.u + c * f.v,
-                                       t.height_m);
+        o.position_W = Eigen::Vector3d(t.pose.x_m + c * f.u - s * f.v,
+                                       t.pose.y_m + s * f.u + c * f.v, t.height_m);
         o.yaw_rad = WrapAngle(t.pose.yaw_rad + a);
       }
     }
@@ -121,7 +126,8 @@ SceneSpec ThesisTwoRooms(const SceneParams& params, Rng* rng) {
   // Two rooms of 5.5 x 6.0 m (66 m^2 in all), a 1.0 m door in the shared wall at x = 5.5.
   s.footprint = Rect{0.0, 0.0, 11.0, 6.0};
   s.rooms.push_back(Room{"room_1", "office", Rect{0.0, 0.0, 5.5, 6.0}, {0.72f, 0.66f, 0.56f}});
-  s.rooms.push_back(Room{"room_2", "living_room", Rect{5.5, 0.0, 11.0, 6.0}, {0.62f, 0.66f, 0.72f}});
+  s.rooms.push_back(
+      Room{"room_2", "living_room", Rect{5.5, 0.0, 11.0, 6.0}, {0.62f, 0.66f, 0.72f}});
   AddWall(&s, 0.0, 0.0, 11.0, 0.0);
   AddWall(&s, 0.0, 6.0, 11.0, 6.0);
   AddWall(&s, 0.0, 0.0, 0.0, 6.0);

@@ -11,9 +11,9 @@ namespace seekbench::scenes {
 
 struct SceneParams {
   std::string generator{"thesis_two_rooms"};
-  int objects_per_table{3};     // 1..4
-  double size_jitter{0.10};     // relative
-  double color_jitter{0.05};    // per channel, in [0, 1] units
+  int objects_per_table{3};        // 1..4
+  double size_jitter{0.10};        // relative
+  double color_jitter{0.05};       // per channel, in [0, 1] units
   double robot_clearance_m{0.45};  // start pose distance from walls and tables
 };
 

@@ -36,8 +36,7 @@ void WriteTable(std::ostream& os, const Table& t) {
     const double v = (i & 2 ? 1 : -1) * (0.5 * t.width_m - 0.06);
     os << "  <geom name=\"table_" << t.name << "_leg" << i << "\" type=\"cylinder\" pos=\""
        << t.pose.x_m + c * u - s * v << " " << t.pose.y_m + s * u + c * v << " " << 0.5 * leg_h
-       << "\" size=\"0.025 " << 0.5 * leg_h << "\" " << Rgba(t.rgb * 0.8f) << " " << bits
-       << "/>\n";
+       << "\" size=\"0.025 " << 0.5 * leg_h << "\" " << Rgba(t.rgb * 0.8f) << " " << bits << "/>\n";
   }
 }
 
@@ -78,7 +77,8 @@ void WriteObject(std::ostream& os, int i, const ObjectInstance& o) {
 
 }  // namespace
 
-std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const MjcfOptions& opt) {
+std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
+                   const MjcfOptions& opt) {
   std::ostringstream os;
   os << std::setprecision(9);
   const int ncon = 64 + 12 * static_cast<int>(spec.objects.size());
@@ -103,16 +103,16 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, con
      << " 0\" size=\"" << 0.5 * f.width() + 1 << " " << 0.5 * f.depth() + 1
      << " 0.1\" rgba=\"0.5 0.5 0.5 1\" " << StaticBits() << "/>\n";
   for (const auto& r : spec.rooms) {
-    os << "  <geom name=\"floor_" << r.name << "\" type=\"box\" pos=\"" << r.rect.center().x() << " "
-       << r.rect.center().y() << " 0.0005\" size=\"" << 0.5 * r.rect.width() << " "
+    os << "  <geom name=\"floor_" << r.name << "\" type=\"box\" pos=\"" << r.rect.center().x()
+       << " " << r.rect.center().y() << " 0.0005\" size=\"" << 0.5 * r.rect.width() << " "
        << 0.5 * r.rect.depth() << " 0.0005\" " << Rgba(r.floor_rgb)
        << " contype=\"0\" conaffinity=\"0\" group=\"0\"/>\n";
   }
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     const Wall& w = spec.walls[i];
     const Eigen::Vector2d mid = 0.5 * (w.a + w.b), ab = w.b - w.a;
-    os << "  <geom name=\"wall_" << i << "\" type=\"box\" pos=\"" << mid.x() << " " << mid.y() << " "
-       << 0.5 * w.height_m << "\" euler=\"0 0 " << std::atan2(ab.y(), ab.x()) << "\" size=\""
+    os << "  <geom name=\"wall_" << i << "\" type=\"box\" pos=\"" << mid.x() << " " << mid.y()
+       << " " << 0.5 * w.height_m << "\" euler=\"0 0 " << std::atan2(ab.y(), ab.x()) << "\" size=\""
        << 0.5 * ab.norm() + 0.5 * w.thickness_m << " " << 0.5 * w.thickness_m << " "
        << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits() << "/>\n";
   }
@@ -127,7 +127,8 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, con
   os << "  <camera name=\"overview\" pos=\"" << f.center().x() << " " << f.center().y() << " "
      << cam_h << "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" << fovy_deg << "\"/>\n";
   os << robots::ShellyBodyMjcf(robot);
-  os << "</worldbody>\n<actuator>\n" << robots::ShellyActuatorMjcf(robot) << "</actuator>\n</mujoco>\n";
+  os << "</worldbody>\n<actuator>\n"
+     << robots::ShellyActuatorMjcf(robot) << "</actuator>\n</mujoco>\n";
   return os.str();
 }
 

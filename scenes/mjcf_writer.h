@@ -10,7 +10,7 @@ namespace seekbench::scenes {
 
 struct MjcfOptions {
   double timestep_s{0.002};
-  int offscreen_width{640};   // the largest image any camera will render
+  int offscreen_width{640};  // the largest image any camera will render
   int offscreen_height{480};
   bool shadows{false};
 };
@@ -22,6 +22,7 @@ inline constexpr double kZfar_m = 50.0;
 
 /// Names: objects are bodies "obj_<i>" with a visual geom "obj_<i>_vis"; tables are geoms
 /// "table_<name>_top"; the fixed top-down camera is "overview".
-std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const MjcfOptions& opt);
+std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
+                   const MjcfOptions& opt);
 
 }  // namespace seekbench::scenes

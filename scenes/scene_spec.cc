@@ -4,9 +4,12 @@ namespace seekbench::scenes {
 
 const char* ShapeName(Shape s) {
   switch (s) {
-    case Shape::kBox: return "box";
-    case Shape::kCylinder: return "cylinder";
-    case Shape::kSphere: return "sphere";
+    case Shape::kBox:
+      return "box";
+    case Shape::kCylinder:
+      return "cylinder";
+    case Shape::kSphere:
+      return "sphere";
   }
   return "?";
 }

@@ -3,10 +3,9 @@
 /// objects). It is ground truth: the MJCF writer and the judge read it; the agent never does
 /// (it receives a PriorMap derived from it, as the scenario grants).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/types.h"
 
@@ -54,7 +53,7 @@ struct Door {
 struct Table {
   std::string name;  // "A".."E" in the thesis layout
   int room{-1};
-  Pose2 pose;          // centre of the top, heading of its long side
+  Pose2 pose;            // centre of the top, heading of its long side
   double length_m{1.2};  // along the heading
   double width_m{0.6};
   double height_m{0.75};  // floor to the top surface

@@ -1,11 +1,11 @@
 #pragma once
 /// Off-screen rendering of model cameras: RGB, metric depth and instance segmentation.
 
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "core/types.h"
 #include "sim/gl_context.h"

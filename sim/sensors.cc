@@ -73,7 +73,8 @@ LaserScan CastScan(const World& world, const Eigen::Isometry3d& X_WL, const Lase
   return scan;
 }
 
-TiltingLaser::TiltingLaser(const robots::ShellyParams& robot, LaserParams params, double line_period_s)
+TiltingLaser::TiltingLaser(const robots::ShellyParams& robot, LaserParams params,
+                           double line_period_s)
     : robot_(robot), params_(params), line_period_s_(line_period_s) {}
 
 void TiltingLaser::MoveToAndSweepAtSpeed(double min_rad, double max_rad, double speed_rad_s) {

@@ -88,7 +88,8 @@ struct OdometryParams {
 
 class Odometry {
  public:
-  Odometry(const Pose2& start, OdometryParams params) : estimate_(start), last_true_(start), p_(params) {}
+  Odometry(const Pose2& start, OdometryParams params)
+      : estimate_(start), last_true_(start), p_(params) {}
   /// Integrates the motion from the last true pose to `true_pose`.
   void Update(const Pose2& true_pose, Rng* rng);
   const Pose2& estimate() const { return estimate_; }

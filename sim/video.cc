@@ -1,10 +1,9 @@
 #include "sim/video.h"
 
-#include <stdexcept>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <stdexcept>
 
 namespace seekbench::sim {
 namespace {
@@ -28,7 +27,8 @@ VideoWriter::VideoWriter(const std::string& path, double fps, int width, int hei
     : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   impl_->writer.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
                      cv::Size(width, height));
-  if (!impl_->writer.isOpened()) throw std::runtime_error("cannot open video " + path + " for writing");
+  if (!impl_->writer.isOpened())
+    throw std::runtime_error("cannot open video " + path + " for writing");
 }
 
 VideoWriter::~VideoWriter() { Close(); }

@@ -94,17 +94,21 @@ int World::Actuator(const char* name) const {
 }
 
 StepStatus World::Step(int n) {
-  static const int kFatal[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL,
-                               mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
-  static const char* kNames[] = {"bad qpos", "bad qvel", "bad qacc", "bad ctrl",
-                                 "contact buffer full", "constraint buffer full"};
+  static const int kFatal[] = {mjWARN_BADQPOS, mjWARN_BADQVEL,     mjWARN_BADQACC,
+                               mjWARN_BADCTRL, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
+  static const char* kNames[] = {"bad qpos",
+                                 "bad qvel",
+                                 "bad qacc",
+                                 "bad ctrl",
+                                 "contact buffer full",
+                                 "constraint buffer full"};
   if (!diverged_reason_.empty()) return StepStatus::kDiverged;
   for (int i = 0; i < n; ++i) {
     mj_step(m_, d_);
     for (int k = 0; k < 6; ++k) {
       if (d_->warning[kFatal[k]].number > 0) {
-        diverged_reason_ = std::string("sim_diverged: ") + kNames[k] + " at t=" +
-                           std::to_string(d_->time) + " s";
+        diverged_reason_ =
+            std::string("sim_diverged: ") + kNames[k] + " at t=" + std::to_string(d_->time) + " s";
         return StepStatus::kDiverged;
       }
     }
@@ -157,16 +161,20 @@ JointState World::ReadJoints() const {
   return j;
 }
 
-int World::BodyId(const std::string& name) const { return mj_name2id(m_, mjOBJ_BODY, name.c_str()); }
-int World::GeomId(const std::string& name) const { return mj_name2id(m_, mjOBJ_GEOM, name.c_str()); }
+int World::BodyId(const std::string& name) const {
+  return mj_name2id(m_, mjOBJ_BODY, name.c_str());
+}
+int World::GeomId(const std::string& name) const {
+  return mj_name2id(m_, mjOBJ_GEOM, name.c_str());
+}
 int World::CameraId(const std::string& name) const {
   return mj_name2id(m_, mjOBJ_CAMERA, name.c_str());
 }
 
 BodyPose World::Body(int body_id) const {
   BodyPose p;
-  p.position_W = Eigen::Vector3d(d_->xpos[3 * body_id], d_->xpos[3 * body_id + 1],
-                                 d_->xpos[3 * body_id + 2]);
+  p.position_W =
+      Eigen::Vector3d(d_->xpos[3 * body_id], d_->xpos[3 * body_id + 1], d_->xpos[3 * body_id + 2]);
   const mjtNum* q = d_->xquat + 4 * body_id;
   p.orientation_W = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
   return p;

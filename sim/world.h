@@ -2,11 +2,11 @@
 /// The simulated world: owns mjModel (constant) and mjData (state), steps at a fixed
 /// timestep, and ends an episode as diverged instead of letting MuJoCo auto-reset.
 
+#include <mujoco/mujoco.h>
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "core/types.h"
 #include "robots/shelly.h"

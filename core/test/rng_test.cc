@@ -1,8 +1,8 @@
 #include "core/rng.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace seekbench {
 namespace {

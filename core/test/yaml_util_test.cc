@@ -39,8 +39,9 @@ TEST(YamlMapTest, WrongTypeAndRange) {
     m.GetInRange("r", &r, 0, 10);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("f.yaml:2: key 'r': expected a value in [0, 10], got '12'"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("f.yaml:2: key 'r': expected a value in [0, 10], got '12'"),
+        std::string::npos)
         << e.what();
   }
 }

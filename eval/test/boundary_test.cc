@@ -1,19 +1,20 @@
 // The agent boundary (DESIGN.md): perception/ and planning/ never see the simulator or the
 // ground-truth scene. CMake enforces the link side at configure time; this checks sources.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "eval/test/test_paths.h"
 
 namespace {
 
 TEST(AgentBoundaryTest, PerceptionAndPlanningIncludeNoSimulatorOrScene) {
-  const std::regex forbidden(R"(#include\s*[<"](mujoco/|sim/|scenes/|eval/)|\bmj(Model|Data)\b|\bmj_(step|ray|forward)\b)");
+  const std::regex forbidden(
+      R"(#include\s*[<"](mujoco/|sim/|scenes/|eval/)|\bmj(Model|Data)\b|\bmj_(step|ray|forward)\b)");
   int files = 0;
   for (const char* dir : {"perception", "planning"}) {
     for (const auto& e : std::filesystem::recursive_directory_iterator(

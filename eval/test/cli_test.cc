@@ -1,5 +1,6 @@
 // The seekbench binary as a user runs it: help, bad input, a small run, resume, JSON.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -7,8 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "eval/test/test_paths.h"
 
@@ -63,9 +62,12 @@ TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
     std::string file, expect;
   };
   const Case cases[] = {
-      {Write("cli_unknown.yaml", "name: x\nqueries:\n  cont: 3\n"), "cli_unknown.yaml:3: key 'queries.cont': unknown key"},
-      {Write("cli_policy.yaml", "name: x\npolicies: [random, oracle9]\n"), "cli_policy.yaml:2: key 'policies'"},
-      {Write("cli_range.yaml", "name: x\nrobot: {camera: {width: 5}}\n"), "key 'robot.camera.width'"},
+      {Write("cli_unknown.yaml", "name: x\nqueries:\n  cont: 3\n"),
+       "cli_unknown.yaml:3: key 'queries.cont': unknown key"},
+      {Write("cli_policy.yaml", "name: x\npolicies: [random, oracle9]\n"),
+       "cli_policy.yaml:2: key 'policies'"},
+      {Write("cli_range.yaml", "name: x\nrobot: {camera: {width: 5}}\n"),
+       "key 'robot.camera.width'"},
       {Write("cli_syntax.yaml", "name: x\n  bad: [\n"), "cli_syntax.yaml:"},
   };
   for (const auto& c : cases) {
@@ -77,13 +79,16 @@ TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
   const Result missing = RunCli("run /no/such.yaml" + models);
   EXPECT_NE(missing.code, 0);
   EXPECT_FALSE(fs::exists(out));
-  const Result bad_override = RunCli("run " + Write("cli_ok.yaml", "name: x\n") + " queries.count=0" + models);
+  const Result bad_override =
+      RunCli("run " + Write("cli_ok.yaml", "name: x\n") + " queries.count=0" + models);
   EXPECT_EQ(bad_override.code, 2);
   EXPECT_NE(bad_override.err.find("queries.count"), std::string::npos);
-  const Result bad_policy = RunCli("run " + Write("cli_ok2.yaml", "name: x\n") + " --policies tsp,nope" + models);
+  const Result bad_policy =
+      RunCli("run " + Write("cli_ok2.yaml", "name: x\n") + " --policies tsp,nope" + models);
   EXPECT_EQ(bad_policy.code, 2);
   EXPECT_NE(bad_policy.err.find("nope"), std::string::npos);
-  const Result no_models = RunCli("run " + Write("cli_ok3.yaml", "name: x\n") + " --models /no/models.yaml --out " + out);
+  const Result no_models = RunCli("run " + Write("cli_ok3.yaml", "name: x\n") +
+                                  " --models /no/models.yaml --out " + out);
   EXPECT_EQ(no_models.code, 1);
   EXPECT_NE(no_models.err.find("seekbench train objects"), std::string::npos);
   EXPECT_FALSE(fs::exists(out));
@@ -92,15 +97,18 @@ TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
 TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
   const std::string out = ::testing::TempDir() + "/cli_run_out";
   fs::remove_all(out);
-  const std::string scenario = Write(
-      "cli_small.yaml", "name: cli_small\nrobot: {camera: {width: 320, height: 240}}\nqueries: {count: 1}\n");
-  const std::string args = "run " + scenario + " --seeds 0..1 --policies tsp,ground_truth --json --models " +
+  const std::string scenario =
+      Write("cli_small.yaml",
+            "name: cli_small\nrobot: {camera: {width: 320, height: 240}}\nqueries: {count: 1}\n");
+  const std::string args = "run " + scenario +
+                           " --seeds 0..1 --policies tsp,ground_truth --json --models " +
                            testing::kModels + " --out " + out;
   const Result r = RunCli(args);
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* key : {"\"suite\": \"cli_small\"", "\"policy\": \"tsp\"", "\"policy\": \"ground_truth\"",
-                          "\"success_rate_ci95\": [", "\"p_first_correct\":", "\"mean_time_to_container_s\":",
-                          "\"mean_path_length_m\":", "\"episodes\": 2"}) {
+  for (const char* key :
+       {"\"suite\": \"cli_small\"", "\"policy\": \"tsp\"", "\"policy\": \"ground_truth\"",
+        "\"success_rate_ci95\": [", "\"p_first_correct\":", "\"mean_time_to_container_s\":",
+        "\"mean_path_length_m\":", "\"episodes\": 2"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
   EXPECT_EQ(r.out.find("seekbench:"), std::string::npos) << "logs must go to stderr";
@@ -119,7 +127,9 @@ TEST(CliTest, RenderStillWithoutDisplay) {
   const std::string png = ::testing::TempDir() + "/cli_frame.png";
   fs::remove(png);
   const Result r = RunCli("render " + std::string(testing::kSourceDir) +
-                       "/scenarios/thesis/ch9_policies.yaml --seed 2 --camera overview --width 320 --height 240 --out " + png);
+                          "/scenarios/thesis/ch9_policies.yaml --seed 2 --camera overview --width "
+                          "320 --height 240 --out " +
+                          png);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GT(fs::file_size(png), 5000u);
 }
@@ -127,10 +137,11 @@ TEST(CliTest, RenderStillWithoutDisplay) {
 TEST(CliTest, RenderVideoOfAnEpisode) {
   const std::string mp4 = ::testing::TempDir() + "/cli_video.mp4";
   fs::remove(mp4);
-  const Result r = RunCli("render " + std::string(testing::kSourceDir) +
-                       "/scenarios/thesis/ch9_policies.yaml robot.camera.width=320 robot.camera.height=240 --seed 0 "
-                       "--camera head --width 160 --height 120 --seconds 2 --fps 5 --video " + mp4 +
-                       " --models " + testing::kModels);
+  const Result r = RunCli(
+      "render " + std::string(testing::kSourceDir) +
+      "/scenarios/thesis/ch9_policies.yaml robot.camera.width=320 robot.camera.height=240 --seed 0 "
+      "--camera head --width 160 --height 120 --seconds 2 --fps 5 --video " +
+      mp4 + " --models " + testing::kModels);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("10 frames"), std::string::npos) << r.err;
   EXPECT_GT(fs::file_size(mp4), 1000u);

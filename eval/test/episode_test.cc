@@ -1,8 +1,8 @@
 #include "eval/episode.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "eval/judge.h"
 #include "eval/load.h"
@@ -13,7 +13,8 @@ namespace {
 
 scenarios::Scenario Small() {
   const std::string path = ::testing::TempDir() + "/small_episode_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           ".yaml";
   std::ofstream(path) << "name: small\nrobot: {camera: {width: 320, height: 240}}\n"
                          "queries: {count: 2}\nsim: {settle_s: 0.5}\n";
   return LoadScenarioFile(path, {});

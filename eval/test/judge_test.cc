@@ -14,12 +14,14 @@ EpisodeTrace Trace(const Eigen::Vector3d& reported) {
   b.name = "B";
   b.pose = Pose2{5, 0, 0};
   t.spec.tables = {a, b};
-  auto sample = [&](double s, double x) { t.trajectory.push_back({s, 0, Pose2{x, -1.0, 0}, Pose2{x, -1.0, 0}}); };
+  auto sample = [&](double s, double x) {
+    t.trajectory.push_back({s, 0, Pose2{x, -1.0, 0}, Pose2{x, -1.0, 0}});
+  };
   for (int i = 0; i <= 100; ++i) sample(0.1 * i, 0.05 * i);  // 0..5 m in 10 s
   using E = planning::AgentEvent;
-  t.events = {E{0.0, "query", -1, "mug", {}},     E{1.0, "arrived", 0, "", {}},
-              E{3.0, "inspected", 0, "", {}},     E{3.0, "miss", 0, "", {}},
-              E{10.0, "arrived", 1, "", {}},      E{11.0, "inspected", 1, "", {}},
+  t.events = {E{0.0, "query", -1, "mug", {}},      E{1.0, "arrived", 0, "", {}},
+              E{3.0, "inspected", 0, "", {}},      E{3.0, "miss", 0, "", {}},
+              E{10.0, "arrived", 1, "", {}},       E{11.0, "inspected", 1, "", {}},
               E{11.0, "found", 1, "mug", reported}};
   QueryRecord q;
   q.category = "mug";

@@ -1,8 +1,8 @@
 #include "perception/laser_cloud.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace seekbench::perception {
 namespace {
@@ -10,9 +10,8 @@ namespace {
 TEST(LaserCloudTest, SphericalRouteEqualsRotatingTheScanPlane) {
   for (double tilt : {-0.6, 0.0, 0.3}) {
     for (double phi : {-2.0, -0.5, 0.0, 1.1, 2.3}) {
-      const Eigen::Vector3d direct =
-          Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()) *
-          Eigen::Vector3d(2.0 * std::cos(phi), 2.0 * std::sin(phi), 0.0);
+      const Eigen::Vector3d direct = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()) *
+                                     Eigen::Vector3d(2.0 * std::cos(phi), 2.0 * std::sin(phi), 0.0);
       const Eigen::Vector3d via = SphericalToCartesian(PolarToSpherical(2.0, phi, tilt));
       EXPECT_TRUE(via.isApprox(direct, 1e-9)) << tilt << " " << phi;
     }

@@ -1,9 +1,9 @@
 #include "perception/recognizer.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 

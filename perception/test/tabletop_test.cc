@@ -12,7 +12,8 @@ namespace {
 PointCloud SyntheticTable(Rng* rng) {
   PointCloud c;
   auto add = [&](double x, double y, double z, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-    c.points.emplace_back(x + rng->Normal(0, 0.002), y + rng->Normal(0, 0.002), z + rng->Normal(0, 0.002));
+    c.points.emplace_back(x + rng->Normal(0, 0.002), y + rng->Normal(0, 0.002),
+                          z + rng->Normal(0, 0.002));
     c.colors.emplace_back(r, g, b);
   };
   for (double x = 1.4; x <= 2.6; x += 0.005)

@@ -1,8 +1,8 @@
 #include "planning/path_follower.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace seekbench::planning {
 namespace {

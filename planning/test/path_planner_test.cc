@@ -38,7 +38,8 @@ TEST(PathPlannerTest, RoutesThroughTheDoor) {
 TEST(PathPlannerTest, BlockedGoalIsAnOutcomeNotAThrow) {
   const OccupancyGrid g(testing::TwoRoomMap(), GridParams{});
   EXPECT_EQ(PlanPath(g, {1.0, 1.0}, {2.0, 3.2}, PathPlanParams{}).status, PlanStatus::kGoalBlocked);
-  EXPECT_EQ(PlanPath(g, {-3.0, 1.0}, {1.0, 1.0}, PathPlanParams{}).status, PlanStatus::kStartBlocked);
+  EXPECT_EQ(PlanPath(g, {-3.0, 1.0}, {1.0, 1.0}, PathPlanParams{}).status,
+            PlanStatus::kStartBlocked);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "planning/search_policy.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 namespace seekbench::planning {
 namespace {

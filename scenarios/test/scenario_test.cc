@@ -1,9 +1,9 @@
 #include "scenarios/scenario.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 
@@ -38,7 +38,8 @@ TEST(ScenarioTest, LoadsTheDefaultSuite) {
 
 TEST(ScenarioTest, OverridesApplyOnTop) {
   const std::string p = Write("ov.yaml", "name: x\nseeds: 0..9\n");
-  const Scenario s = LoadScenario(p, {"seeds=3..4", "queries.count=2", "policies=tsp,random"}, Known());
+  const Scenario s =
+      LoadScenario(p, {"seeds=3..4", "queries.count=2", "policies=tsp,random"}, Known());
   EXPECT_EQ(s.seeds.first, 3);
   EXPECT_EQ(s.seeds.last, 4);
   EXPECT_EQ(s.queries.count, 2);
@@ -47,8 +48,10 @@ TEST(ScenarioTest, OverridesApplyOnTop) {
 }
 
 TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
-  const std::string unknown = Write("unknown.yaml", "name: x\nscene:\n  generator: thesis_two_rooms\n  roooms: 3\n");
-  EXPECT_NE(ErrorOf(unknown).find("unknown.yaml:4: key 'scene.roooms': unknown key"), std::string::npos)
+  const std::string unknown =
+      Write("unknown.yaml", "name: x\nscene:\n  generator: thesis_two_rooms\n  roooms: 3\n");
+  EXPECT_NE(ErrorOf(unknown).find("unknown.yaml:4: key 'scene.roooms': unknown key"),
+            std::string::npos)
       << ErrorOf(unknown);
   const std::string range = Write("range.yaml", "name: x\nqueries: {count: 99}\n");
   EXPECT_NE(ErrorOf(range).find("range.yaml:2: key 'queries.count': expected a value in [1, 20]"),
@@ -58,7 +61,8 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(ErrorOf(policy).find("policy.yaml:2: key 'policies'"), std::string::npos);
   EXPECT_NE(ErrorOf(policy).find("psychic"), std::string::npos);
   const std::string type = Write("type.yaml", "name: x\nsim: {timestep_s: fast}\n");
-  EXPECT_NE(ErrorOf(type).find("key 'sim.timestep_s': expected a number, got 'fast'"), std::string::npos)
+  EXPECT_NE(ErrorOf(type).find("key 'sim.timestep_s': expected a number, got 'fast'"),
+            std::string::npos)
       << ErrorOf(type);
   const std::string seeds = Write("seeds.yaml", "name: x\nseeds: 9..2\n");
   EXPECT_NE(ErrorOf(seeds).find("seeds.yaml:2: key 'seeds'"), std::string::npos) << ErrorOf(seeds);

@@ -1,8 +1,8 @@
 #include "scenes/generate.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "scenes/mjcf_writer.h"
 

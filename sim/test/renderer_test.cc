@@ -1,8 +1,8 @@
 #include "sim/renderer.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "sim/sensors.h"
 #include "sim/test/sim_fixture.h"
@@ -47,7 +47,8 @@ TEST_P(RendererBackendTest, TableObjectsAppearInSegmentation) {
   f.world->Step(1000);
   Renderer r(f.world->model(), GetParam(), 160, 120);
   RenderedFrame out;
-  r.Render(f.world->data(), f.world->CameraId("head_rgbd"), RenderRequest{false, false, true}, &out);
+  r.Render(f.world->data(), f.world->CameraId("head_rgbd"), RenderRequest{false, false, true},
+           &out);
   int object_pixels = 0;
   for (int g : out.segmentation) {
     if (g >= 0 && std::string(mj_id2name(f.world->model(), mjOBJ_GEOM, g)).rfind("obj_", 0) == 0) {

@@ -1,8 +1,8 @@
 #include "sim/sensors.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "sim/test/sim_fixture.h"
 
@@ -40,12 +40,14 @@ TEST(BaseLaserTest, SeesWallsNotTheRobot) {
   Rng rng(2);
   LaserParams p;
   p.range_sigma_m = 0.0;
-  const Eigen::Isometry3d X_WL = f.world->BasePose().ToIsometry() * robots::BaseLaserInBase(f.robot);
+  const Eigen::Isometry3d X_WL =
+      f.world->BasePose().ToIsometry() * robots::BaseLaserInBase(f.robot);
   const LaserScan s = CastScan(*f.world, X_WL, p, 0.0, &rng);
   ASSERT_EQ(s.ranges_m.size(), 1081u);
   // Straight back (-x) is outside the 270 degree fan; straight left (+y) sees the wall at
   // y = 5.95 unless table A/B is in the way: check the right-hand wall at y = 0.05 instead.
-  const int right = static_cast<int>(std::lround((-M_PI / 2 - s.angle_min_rad) / s.angle_increment_rad));
+  const int right =
+      static_cast<int>(std::lround((-M_PI / 2 - s.angle_min_rad) / s.angle_increment_rad));
   EXPECT_NEAR(s.ranges_m[right], 3.0 - 0.05, 0.01);
   for (float r : s.ranges_m) EXPECT_GT(r, 0.1f);  // never its own body
 }

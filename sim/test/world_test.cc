@@ -1,8 +1,8 @@
 #include "sim/world.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "sim/test/sim_fixture.h"
 
@@ -85,7 +85,8 @@ TEST(WorldTest, KinematicModelMatchesTheSimulatedRobot) {
   const int cam = f.world->CameraId("head_rgbd");
   const Eigen::Isometry3d X_WC =
       base.ToIsometry() * robots::HeadCameraInBase(f.robot, j.head_pan_rad, j.head_tilt_rad);
-  const Eigen::Vector3d p_mj(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
+  const Eigen::Vector3d p_mj(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1],
+                             d->cam_xpos[3 * cam + 2]);
   EXPECT_TRUE(X_WC.translation().isApprox(p_mj, 1e-6));
   Eigen::Matrix3d R_mj;
   for (int r = 0; r < 3; ++r)
@@ -95,8 +96,10 @@ TEST(WorldTest, KinematicModelMatchesTheSimulatedRobot) {
   // Gripper site.
   const int site = mj_name2id(m, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
   const std::array<double, 4> q{j.arm_rad[0], j.arm_rad[1], j.arm_rad[2], j.arm_rad[3]};
-  const Eigen::Vector3d tip = base.ToIsometry() * robots::ArmForwardKinematics(f.robot, q).translation();
-  const Eigen::Vector3d tip_mj(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  const Eigen::Vector3d tip =
+      base.ToIsometry() * robots::ArmForwardKinematics(f.robot, q).translation();
+  const Eigen::Vector3d tip_mj(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                               d->site_xpos[3 * site + 2]);
   EXPECT_TRUE(tip.isApprox(tip_mj, 1e-6)) << tip.transpose() << " vs " << tip_mj.transpose();
   // The arm servos track their targets.
   EXPECT_NEAR(j.arm_rad[1], 0.5, 0.05);
