@@ -30,6 +30,19 @@ sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
 
 }  // namespace
 
+scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed) {
+  Rng scene_rng = Rng(static_cast<std::uint64_t>(seed)).Child("scene");
+  return scenes::Generate(scenario.scene, &scene_rng);
+}
+
+std::string EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec) {
+  scenes::MjcfOptions mjcf;
+  mjcf.timestep_s = scenario.sim.timestep_s;
+  mjcf.offscreen_width = scenario.robot.camera.width;
+  mjcf.offscreen_height = scenario.robot.camera.height;
+  return scenes::ToMjcf(spec, robots::ShellyParams{}, mjcf);
+}
+
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
                                      const scenarios::QueriesConfig& q, Rng* rng) {
   // Tables that hold at least one object, in a seeded order.
@@ -71,8 +84,7 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
 
 std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed) {
   const Rng root(static_cast<std::uint64_t>(seed));
-  Rng scene_rng = root.Child("scene");
-  const scenes::SceneSpec spec = scenes::Generate(scenario.scene, &scene_rng);
+  const scenes::SceneSpec spec = EpisodeScene(scenario, seed);
   Rng query_rng = root.Child("queries");
   return PickQueries(spec, scenario.queries, &query_rng);
 }
@@ -83,8 +95,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeTrace trace;
   const Rng root(static_cast<std::uint64_t>(seed));
-  Rng scene_rng = root.Child("scene");
-  trace.spec = scenes::Generate(scenario.scene, &scene_rng);
+  trace.spec = EpisodeScene(scenario, seed);
   const scenes::SceneSpec& spec = trace.spec;
   for (const auto& o : spec.objects) {
     if (!models.Find(o.category)) {
@@ -93,12 +104,8 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     }
   }
 
-  robots::ShellyParams robot;
-  scenes::MjcfOptions mjcf;
-  mjcf.timestep_s = scenario.sim.timestep_s;
-  mjcf.offscreen_width = scenario.robot.camera.width;
-  mjcf.offscreen_height = scenario.robot.camera.height;
-  sim::World world(scenes::ToMjcf(spec, robot, mjcf), robot);
+  const robots::ShellyParams robot;
+  sim::World world(EpisodeMjcf(scenario, spec), robot);
   world.SetBasePose(spec.robot_start);
 
   Rng noise_rng = root.Child("sensor_noise");

@@ -57,6 +57,11 @@ struct EpisodeHooks {
   double max_sim_s{1e18};
 };
 
+/// The home of episode `seed`: the scene generated from the seed's "scene" stream.
+scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed);
+/// The scene and the robot as MJCF, sized for the scenario's camera and timestep.
+std::string EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
+
 /// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
                                      const scenarios::QueriesConfig& q, Rng* rng);

@@ -163,15 +163,8 @@ RenderRates RenderFps(const std::string& xml, const scenes::SceneSpec& spec, int
 
 int BenchSimVerb(const BenchSimArgs& a) {
   const scenarios::Scenario scenario = LoadScenarioFile(a.scenario, {});
-  const Rng root(static_cast<std::uint64_t>(a.seed));
-  Rng scene_rng = root.Child("scene");
-  const scenes::SceneSpec spec = scenes::Generate(scenario.scene, &scene_rng);
-  const robots::ShellyParams robot;
-  scenes::MjcfOptions mjcf;
-  mjcf.timestep_s = scenario.sim.timestep_s;
-  mjcf.offscreen_width = scenario.robot.camera.width;
-  mjcf.offscreen_height = scenario.robot.camera.height;
-  const std::string xml = scenes::ToMjcf(spec, robot, mjcf);
+  const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
+  const std::string xml = EpisodeMjcf(scenario, spec);
   const std::string xml_path = (std::filesystem::temp_directory_path() /
                                 ("seekbench_bench_" + std::to_string(getpid()) + ".xml"))
                                    .string();

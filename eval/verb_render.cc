@@ -37,15 +37,9 @@ int RenderVerb(const RenderArgs& a) {
     throw std::invalid_argument("render: give --out FILE.png or --video FILE.mp4");
 
   if (!a.out.empty()) {
-    const Rng root(static_cast<std::uint64_t>(a.seed));
-    Rng scene_rng = root.Child("scene");
-    const scenes::SceneSpec spec = scenes::Generate(scenario.scene, &scene_rng);
+    const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
     const robots::ShellyParams robot;
-    scenes::MjcfOptions mjcf;
-    mjcf.timestep_s = scenario.sim.timestep_s;
-    mjcf.offscreen_width = scenario.robot.camera.width;
-    mjcf.offscreen_height = scenario.robot.camera.height;
-    sim::World world(scenes::ToMjcf(spec, robot, mjcf), robot);
+    sim::World world(EpisodeMjcf(scenario, spec), robot);
     world.SetBasePose(spec.robot_start);
     Command cmd;
     cmd.head_tilt_rad = 0.35;
