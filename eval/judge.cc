@@ -69,12 +69,12 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
               ev.stamp_s - q.start_s - (params.exclude_inspection_time ? inspection_s : 0.0);
         }
         arrived_at = ev.stamp_s;
-      } else if (ev.type == "inspected" && arrived_at >= 0) {
+      } else if ((ev.type == "miss" || ev.type == "found") && arrived_at >= 0) {
+        // The visit lasts from arrival to its decision (views from both sides included).
         inspection_s += ev.stamp_s - arrived_at;
         arrived_at = -1.0;
-      } else if (ev.type == "found") {
-        reported = ev.position_W;
       }
+      if (ev.type == "found") reported = ev.position_W;
     }
     if (q.outcome == "found" && reported) {
       const double err = (*reported - q.target_position_W).head<2>().norm();

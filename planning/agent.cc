@@ -24,8 +24,9 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
               return g;
             }()),
       follower_(params.follower) {
-  // One approach pose per table: on the free side, facing the centre; long sides first, and
-  // among free candidates the one nearest the room's centre (the most open space).
+  // Views of each table, facing its centre: the approach pose on a free side (long sides
+  // first, and among free candidates the one nearest the room's centre, the most open space),
+  // then a second one from another free side.
   for (const auto& t : map_.tables) {
     const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
     const Eigen::Vector2d along(c, s), across(-s, c);
@@ -38,31 +39,64 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
       const MapRect& r = map_.rooms[t.room].rect;
       room_centre = Eigen::Vector2d(0.5 * (r.x0_m + r.x1_m), 0.5 * (r.y0_m + r.y1_m));
     }
-    std::optional<Pose2> best;
-    double best_score = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 4; ++k) {
+    auto view = [&](int k) -> std::optional<Pose2> {
       const auto& [n, half] = sides[k];
       const Eigen::Vector2d p = t.pose.position() + n * (half + p_.approach_distance_m);
-      if (!grid_.Free(grid_.ToCell(p))) continue;
-      const double score = (k < 2 ? 0.0 : 100.0) + (p - room_centre).norm();
-      if (score < best_score) {
-        best_score = score;
-        best = Pose2{p.x(), p.y(), std::atan2(-n.y(), -n.x())};
-      }
+      if (!grid_.Free(grid_.ToCell(p))) return std::nullopt;
+      return Pose2{p.x(), p.y(), std::atan2(-n.y(), -n.x())};
+    };
+    int best = -1;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      const auto v = view(k);
+      if (!v) continue;
+      const double score = (k < 2 ? 0.0 : 100.0) + (v->position() - room_centre).norm();
+      if (score < best_score) best_score = score, best = k;
     }
-    if (!best) {
+    if (best < 0) {
       throw std::runtime_error("table " + t.name + " has no free approach pose on the prior map");
     }
-    approach_.push_back(*best);
+    views_.push_back({*view(best)});
+    // The second view: the opposite side, else the free end nearer the room's centre.
+    std::optional<Pose2> second = view(best ^ 1);
+    if (!second && best < 2) {
+      const auto a = view(2), b = view(3);
+      if (a && b) {
+        second =
+            (a->position() - room_centre).norm() <= (b->position() - room_centre).norm() ? a : b;
+      } else {
+        second = a ? a : b;
+      }
+    }
+    if (second) views_.back().push_back(*second);
   }
-  const int n = static_cast<int>(approach_.size());
+  const int n = static_cast<int>(views_.size());
   table_distance_.assign(n, std::vector<double>(n, 0.0));
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       table_distance_[i][j] = table_distance_[j][i] =
-          PathLength(approach_[i].position(), approach_[j].position());
+          PathLength(ApproachPose(i).position(), ApproachPose(j).position());
     }
   }
+}
+
+bool Agent::DriveToView(const Pose2& pose, double t) {
+  const Pose2& goal = views_[current_][view_];
+  const PlanResult plan = PlanPath(grid_, pose.position(), goal.position(), p_.plan);
+  if (plan.status != PlanStatus::kOk) {
+    Log(t, "unreachable", current_, PlanStatusName(plan.status));
+    return false;
+  }
+  follower_.SetPath(plan.waypoints, goal.yaw_rad);
+  nav_budget_s_ = p_.nav_timeout_factor * (plan.length_m / p_.follower.max_speed_mps + 5.0);
+  phase_start_s_ = t;
+  phase_ = Phase::kNavigate;
+  head_pan_ = 0.0;
+  head_tilt_ = 0.35;
+  std::ostringstream detail;
+  detail << "path " << plan.length_m << " m";
+  Log(t, view_ == 0 ? "choose" : "second_view", current_, detail.str());
+  return true;
 }
 
 double Agent::PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
@@ -118,26 +152,15 @@ Command Agent::Step(const Observation& obs) {
       ctx.robot = pose;
       ctx.unvisited = unvisited_;
       ctx.path_from_robot = [&](int i) {
-        return PathLength(pose.position(), approach_[i].position());
+        return PathLength(pose.position(), ApproachPose(i).position());
       };
       ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
       current_ = policy_->Next(ctx, &rng_);
-      const PlanResult plan =
-          PlanPath(grid_, pose.position(), approach_[current_].position(), p_.plan);
-      if (plan.status != PlanStatus::kOk) {
-        Log(t, "unreachable", current_, PlanStatusName(plan.status));
+      view_ = 0;
+      if (!DriveToView(pose, t)) {
         unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
         return Hold();
       }
-      std::ostringstream detail;
-      detail << "path " << plan.length_m << " m";
-      Log(t, "choose", current_, detail.str());
-      follower_.SetPath(plan.waypoints, approach_[current_].yaw_rad);
-      nav_budget_s_ = p_.nav_timeout_factor * (plan.length_m / p_.follower.max_speed_mps + 5.0);
-      phase_start_s_ = t;
-      phase_ = Phase::kNavigate;
-      head_pan_ = 0.0;
-      head_tilt_ = 0.35;
       [[fallthrough]];
     }
     case Phase::kNavigate: {
@@ -146,7 +169,7 @@ Command Agent::Step(const Observation& obs) {
       cmd.head_tilt_rad = head_tilt_;
       cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
       if (follower_.arrived()) {
-        Log(t, "arrived", current_);
+        if (view_ == 0) Log(t, "arrived", current_);
         phase_ = Phase::kAim;
         phase_start_s_ = t;
       } else if (t - phase_start_s_ > nav_budget_s_) {
@@ -202,9 +225,11 @@ void Agent::Perceive(const Observation& obs) {
   std::ostringstream labels;
   labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
   std::optional<std::pair<double, Eigen::Vector3d>> hit;
+  bool unrecognized = false;
   for (const auto& o : seg.objects) {
     const auto r = perception::Recognize(perception::FeaturesOf(o), models_, p_.recognizer);
     labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
+    unrecognized = unrecognized || r.label == perception::kUnknownLabel;
     if (r.label == query_ && r.confidence >= p_.min_confidence &&
         (!hit || r.confidence > hit->first)) {
       hit = std::make_pair(r.confidence, o.centroid_W);
@@ -214,11 +239,15 @@ void Agent::Perceive(const Observation& obs) {
   if (hit) {
     state_ = QueryState::kFound;
     Log(t, "found", current_, query_, hit->second);
-  } else {
-    Log(t, "miss", current_);
-    unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
-    phase_ = Phase::kChoose;
+    return;
   }
+  if (p_.second_view && unrecognized && view_ + 1 < views_[current_].size()) {
+    ++view_;
+    if (DriveToView(obs.odometry, t)) return;
+  }
+  Log(t, "miss", current_);
+  unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
+  phase_ = Phase::kChoose;
 }
 
 }  // namespace seekbench::planning

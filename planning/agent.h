@@ -35,12 +35,17 @@ struct AgentParams {
   double min_confidence{0.5};
   int cloud_stride{2};
   double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
+  /// When a view of a table shows something the robot cannot recognize (a partly occluded or
+  /// cut-off object), look again from the table's other free side before moving on.
+  bool second_view{true};
 };
 
 /// One decision or outcome, for the judge, the report and the timeline.
 struct AgentEvent {
   double stamp_s{0};
-  std::string type;  // query, choose, arrived, inspected, found, miss, unreachable, gave_up
+  /// query, choose, arrived, inspected, second_view, found, miss, unreachable, gave_up.
+  /// "arrived" is logged once per table visit; the visit ends with "found" or "miss".
+  std::string type;
   int table{-1};
   std::string detail;
   Eigen::Vector3d position_W{0, 0, 0};  // found: the object's estimated position
@@ -62,13 +67,17 @@ class Agent {
   const std::vector<AgentEvent>& events() const { return events_; }
   const SearchPolicy& policy() const { return *policy_; }
   /// The approach pose of table i (facing its centre), fixed for the episode.
-  const Pose2& ApproachPose(int table) const { return approach_.at(table); }
+  const Pose2& ApproachPose(int table) const { return views_.at(table).front(); }
+  /// All views of table i: the approach pose first, then the other free side, if any.
+  const std::vector<Pose2>& Views(int table) const { return views_.at(table); }
 
  private:
   enum class Phase { kChoose, kNavigate, kAim, kCapture };
   void Log(double t, const std::string& type, int table, const std::string& detail = "",
            const Eigen::Vector3d& p = Eigen::Vector3d::Zero());
   double PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  /// Plans to views_[current_][view_] and starts driving; false (logged) if unreachable.
+  bool DriveToView(const Pose2& pose, double t);
   void Perceive(const Observation& obs);
   Command Hold() const;
 
@@ -80,7 +89,7 @@ class Agent {
   Rng rng_;
   OccupancyGrid grid_;
   PathFollower follower_;
-  std::vector<Pose2> approach_;
+  std::vector<std::vector<Pose2>> views_;
   std::vector<std::vector<double>> table_distance_;  // between approach poses
 
   QueryState state_{QueryState::kIdle};
@@ -88,6 +97,7 @@ class Agent {
   std::string query_;
   std::vector<int> unvisited_;
   int current_{-1};
+  std::size_t view_{0};  // index into views_[current_]
   double phase_start_s_{0};
   double nav_budget_s_{0};
   double last_stamp_s_{0};
