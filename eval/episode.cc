@@ -144,9 +144,23 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     }
   };
 
+  std::vector<Eigen::Vector3d> placed;
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    placed.push_back(world.Body(world.BodyId("obj_" + std::to_string(i))).position_W);
+  }
   if (world.Settle(scenario.sim.settle_s) != sim::StepStatus::kOk) {
     mark_rest(0, "sim_diverged");
     return finish(world.diverged_reason());
+  }
+  // Every object must rest where the scene put it (scene validity under physics).
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const double moved =
+        (world.Body(world.BodyId("obj_" + std::to_string(i))).position_W - placed[i]).norm();
+    if (moved > 0.02) {
+      mark_rest(0, "unstable_scene");
+      return finish("unstable_scene: " + spec.objects[i].name + " moved " + std::to_string(moved) +
+                    " m while settling");
+    }
   }
   std::unique_ptr<sim::HeadCamera> camera;  // created on the first frame the agent asks for
   const sim::OdometryParams odometry_params{scenario.robot.odometry.translation_noise,
@@ -190,10 +204,12 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   Rng start_rng = root.Child("query_start");
   for (std::size_t qi = 0; qi < trace.queries.size(); ++qi) {
     QueryRecord& q = trace.queries[qi];
-    if (qi > 0 && scenario.queries.start == "random") {
+    if (qi > 0 && scenario.queries.start != "continue") {
       // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
-      const Pose2 start = scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m,
-                                                   robot.base_radius_m, &start_rng);
+      const Pose2 start = scenario.queries.start == "home"
+                              ? spec.robot_start
+                              : scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m,
+                                                         robot.base_radius_m, &start_rng);
       world.SetBasePose(start);
       odometry = sim::Odometry(start, odometry_params);
     }

@@ -86,7 +86,8 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       }
     } else {
       r.status = "failure";
-      r.failure_reason = q.outcome == "sim_diverged" && !trace.failure_reason.empty()
+      r.failure_reason = (q.outcome == "sim_diverged" || q.outcome == "unstable_scene") &&
+                                 !trace.failure_reason.empty()
                              ? trace.failure_reason
                              : q.outcome;
     }

@@ -15,6 +15,7 @@ planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec) {
   for (const auto& t : spec.tables) {
     m.tables.push_back({t.name, t.room, t.pose, t.length_m, t.width_m, t.height_m});
   }
+  for (const auto& f : spec.furniture) m.obstacles.push_back({f.pose, f.length_m, f.width_m});
   return m;
 }
 

@@ -37,15 +37,27 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
     cv::line(img, px(wall.a), px(wall.b), {40, 40, 40},
              std::max(2, static_cast<int>(wall.thickness_m * ppm)));
   }
-  for (std::size_t i = 0; i < s.tables.size(); ++i) {
-    const auto& t = s.tables[i];
-    const double c = std::cos(t.pose.yaw_rad), sn = std::sin(t.pose.yaw_rad);
+  auto rect = [&](const Pose2& pose, double l, double w) {
+    const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
     std::vector<cv::Point> poly;
     for (const auto& [u, v] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-      const double x = 0.5 * u * t.length_m, y = 0.5 * v * t.width_m;
-      poly.push_back(px(t.pose.position() + Eigen::Vector2d(c * x - sn * y, sn * x + c * y)));
+      const double x = 0.5 * u * l, y = 0.5 * v * w;
+      poly.push_back(px(pose.position() + Eigen::Vector2d(c * x - sn * y, sn * x + c * y)));
     }
-    cv::fillConvexPoly(img, poly, {110, 150, 190}, cv::LINE_AA);
+    return poly;
+  };
+  for (const auto& f : s.furniture) {
+    cv::fillConvexPoly(img, rect(f.pose, f.length_m, f.width_m), {170, 170, 170}, cv::LINE_AA);
+    cv::putText(img, f.kind, px(f.pose.position() + Eigen::Vector2d(-0.3, -0.05)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.35, {60, 60, 60}, 1, cv::LINE_AA);
+  }
+  for (const auto& d : s.doors) {
+    cv::circle(img, px(d.center), static_cast<int>(0.5 * d.width_m * ppm), {255, 255, 255}, 2,
+               cv::LINE_AA);
+  }
+  for (std::size_t i = 0; i < s.tables.size(); ++i) {
+    const auto& t = s.tables[i];
+    cv::fillConvexPoly(img, rect(t.pose, t.length_m, t.width_m), {110, 150, 190}, cv::LINE_AA);
     cv::putText(img, t.name, px(t.pose.position() + Eigen::Vector2d(-0.1, -0.1)),
                 cv::FONT_HERSHEY_SIMPLEX, 0.6, {30, 30, 30}, 2, cv::LINE_AA);
     if (i < trace.approach_poses.size()) {

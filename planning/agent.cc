@@ -39,11 +39,23 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
       const MapRect& r = map_.rooms[t.room].rect;
       room_centre = Eigen::Vector2d(0.5 * (r.x0_m + r.x1_m), 0.5 * (r.y0_m + r.y1_m));
     }
+    // A side's view: the first free spot of a few distances from the edge and offsets along
+    // it, facing the table's centre.
     auto view = [&](int k) -> std::optional<Pose2> {
       const auto& [n, half] = sides[k];
-      const Eigen::Vector2d p = t.pose.position() + n * (half + p_.approach_distance_m);
-      if (!grid_.Free(grid_.ToCell(p))) return std::nullopt;
-      return Pose2{p.x(), p.y(), std::atan2(-n.y(), -n.x())};
+      const Eigen::Vector2d tangent(-n.y(), n.x());
+      const double side_half = k < 2 ? 0.5 * t.length_m : 0.5 * t.width_m;
+      for (double extra : {0.0, -0.1, 0.1, 0.2}) {
+        for (double offset : {0.0, 0.5, -0.5}) {
+          const Eigen::Vector2d p = t.pose.position() +
+                                    n * (half + p_.approach_distance_m + extra) +
+                                    tangent * (offset * side_half);
+          if (!grid_.Free(grid_.ToCell(p))) continue;
+          const Eigen::Vector2d to_centre = t.pose.position() - p;
+          return Pose2{p.x(), p.y(), std::atan2(to_centre.y(), to_centre.x())};
+        }
+      }
+      return std::nullopt;
     };
     int best = -1;
     double best_score = std::numeric_limits<double>::infinity();

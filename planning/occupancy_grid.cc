@@ -41,6 +41,10 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
         if (occ) break;
         occ = InRect(p, t.pose.position(), t.pose.yaw_rad, 0.5 * t.length_m, 0.5 * t.width_m);
       }
+      for (const auto& o : map.obstacles) {
+        if (occ) break;
+        occ = InRect(p, o.pose.position(), o.pose.yaw_rad, 0.5 * o.length_m, 0.5 * o.width_m);
+      }
       occupied_[y * width_ + x] = occ;
     }
   }

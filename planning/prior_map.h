@@ -39,12 +39,19 @@ struct MapTable {
   double length_m{0}, width_m{0}, height_m{0};
 };
 
+/// Furniture that is not a container: an obstacle on the floor plan.
+struct MapObstacle {
+  Pose2 pose;  // centre of the footprint
+  double length_m{0}, width_m{0};
+};
+
 struct PriorMap {
   MapRect footprint;
   std::vector<MapRoom> rooms;
   std::vector<MapWall> walls;
   std::vector<MapDoor> doors;
   std::vector<MapTable> tables;
+  std::vector<MapObstacle> obstacles;
 };
 
 }  // namespace seekbench::planning

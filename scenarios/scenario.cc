@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 
 #include "core/rng.h"
@@ -61,6 +62,28 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     scene.GetInRange("objects_per_table", &s.scene.objects_per_table, 1, 4);
     scene.GetInRange("size_jitter", &s.scene.size_jitter, 0.0, 0.3);
     scene.GetInRange("color_jitter", &s.scene.color_jitter, 0.0, 0.3);
+    scene.GetInRange("rooms", &s.scene.rooms, 1, 12);
+    scene.Get("room_types", &s.scene.room_types);
+    if (!s.scene.room_types.empty() &&
+        static_cast<int>(s.scene.room_types.size()) != s.scene.rooms) {
+      scene.Fail("room_types",
+                 "one type per room (scene.rooms = " + std::to_string(s.scene.rooms) + ")");
+    }
+    if (scene.Has("tables_per_room")) {
+      std::vector<int> range;
+      scene.Get("tables_per_room", &range);
+      if (range.size() != 2 || range[0] < 0 || range[0] > range[1] || range[1] > 6) {
+        scene.Fail("tables_per_room", "[min, max] with 0 <= min <= max <= 6");
+      }
+      s.scene.min_tables_per_room = range[0];
+      s.scene.max_tables_per_room = range[1];
+    }
+    scene.GetInRange("misplaced_rate", &s.scene.misplaced_rate, 0.0, 1.0);
+    scene.Get("prior", &s.scene.prior);
+    if (!s.scene.prior.empty() && !std::filesystem::is_regular_file(s.scene.prior)) {
+      scene.Fail("prior", "a home prior YAML file that exists");
+    }
+    scene.GetInRange("door_width_m", &s.scene.door_width_m, 0.76, 3.0);
     scene.CheckNoUnknownKeys();
   }
   {
@@ -84,7 +107,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     q.GetInRange("count", &s.queries.count, 1, 20);
     q.Get("distinct_containers", &s.queries.distinct_containers);
     q.GetInRange("timeout_s", &s.queries.timeout_s, 1.0, 36000.0);
-    q.GetOneOf("start", &s.queries.start, {"random", "continue"});
+    q.GetOneOf("start", &s.queries.start, {"random", "home", "continue"});
     q.CheckNoUnknownKeys();
   }
   if (top.Has("policies")) {
@@ -132,7 +155,16 @@ std::string ResolvedYaml(const Scenario& s) {
   e << YAML::Key << "scene" << YAML::Value << YAML::BeginMap << YAML::Key << "generator"
     << YAML::Value << s.scene.generator << YAML::Key << "objects_per_table" << YAML::Value
     << s.scene.objects_per_table << YAML::Key << "size_jitter" << YAML::Value << s.scene.size_jitter
-    << YAML::Key << "color_jitter" << YAML::Value << s.scene.color_jitter << YAML::EndMap;
+    << YAML::Key << "color_jitter" << YAML::Value << s.scene.color_jitter << YAML::Key << "rooms"
+    << YAML::Value << s.scene.rooms << YAML::Key << "room_types" << YAML::Value << YAML::Flow
+    << s.scene.room_types << YAML::Key << "misplaced_rate" << YAML::Value << s.scene.misplaced_rate
+    << YAML::Key << "prior" << YAML::Value << s.scene.prior << YAML::Key << "door_width_m"
+    << YAML::Value << s.scene.door_width_m;
+  if (s.scene.min_tables_per_room >= 0) {
+    e << YAML::Key << "tables_per_room" << YAML::Value << YAML::Flow
+      << std::vector<int>{s.scene.min_tables_per_room, s.scene.max_tables_per_room};
+  }
+  e << YAML::EndMap;
   e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap << YAML::Key << "camera" << YAML::Value
     << YAML::BeginMap << YAML::Key << "width" << YAML::Value << s.robot.camera.width << YAML::Key
     << "height" << YAML::Value << s.robot.camera.height << YAML::Key << "depth_noise" << YAML::Value

@@ -42,7 +42,8 @@ struct QueriesConfig {
   bool distinct_containers{true};
   double timeout_s{300.0};  // sim time per query
   /// Where each query starts: "random" places the robot at a new random free pose (as the
-  /// thesis did, ch. 9) and tells it that pose; "continue" starts where the last query ended.
+  /// thesis did, ch. 9) and tells it that pose; "home" puts it back at the scene's start pose
+  /// (ch. 8: every search from the entrance); "continue" starts where the last query ended.
   std::string start{"random"};
 };
 

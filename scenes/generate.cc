@@ -14,32 +14,61 @@ void AddWall(SceneSpec* s, double ax, double ay, double bx, double by) {
   s->walls.push_back(Wall{Eigen::Vector2d(ax, ay), Eigen::Vector2d(bx, by)});
 }
 
-// Distance from p to the table's top rectangle (0 inside).
-double DistanceToTable(const Table& t, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d d = p - t.pose.position();
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-  const double u = std::abs(c * d.x() + s * d.y()) - 0.5 * t.length_m;
-  const double v = std::abs(-s * d.x() + c * d.y()) - 0.5 * t.width_m;
-  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
-}
-
-double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-  return (a + t * ab - p).norm();
-}
-
 }  // namespace
 
 const std::vector<std::string>& GeneratorNames() {
-  static const std::vector<std::string> kNames = {"thesis_two_rooms"};
+  static const std::vector<std::string> kNames = {"thesis_two_rooms", "thesis_apartment",
+                                                  "procedural"};
   return kNames;
 }
 
 SceneSpec Generate(const SceneParams& params, Rng* rng) {
   if (params.generator == "thesis_two_rooms") return ThesisTwoRooms(params, rng);
+  if (params.generator == "thesis_apartment") return ThesisApartment(params, rng);
+  if (params.generator == "procedural") return ProceduralHome(params, rng);
   throw std::invalid_argument("unknown scene generator '" + params.generator + "'");
+}
+
+bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table, ObjectInstance* o,
+                     Rng* rng) {
+  // Footprints as centre and half-extents in the table frame; yaws are the table's plus a
+  // quarter turn and a small jitter, so the extents stay tight.
+  struct Footprint {
+    double u, v, eu, ev;
+  };
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  auto footprint = [&](const ObjectInstance& x, double a, double u, double v) {
+    return Footprint{
+        u, v, 0.5 * (std::abs(std::cos(a)) * x.size_m.x() + std::abs(std::sin(a)) * x.size_m.y()),
+        0.5 * (std::abs(std::sin(a)) * x.size_m.x() + std::abs(std::cos(a)) * x.size_m.y())};
+  };
+  std::vector<Footprint> taken;
+  for (const auto& q : on_table) {
+    const Eigen::Vector2d d = q.position_W.head<2>() - t.pose.position();
+    taken.push_back(footprint(q, WrapAngle(q.yaw_rad - t.pose.yaw_rad), c * d.x() + s * d.y(),
+                              -s * d.x() + c * d.y()));
+  }
+  const double gap = 0.05, edge = 0.03, yaw_jitter = 0.15;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const double a = rng->UniformInt(0, 3) * 0.5 * M_PI + rng->Uniform(-yaw_jitter, yaw_jitter);
+    Footprint f = footprint(*o, a, 0, 0);
+    const double umax = 0.5 * t.length_m - f.eu - edge, vmax = 0.5 * t.width_m - f.ev - edge;
+    if (umax < 0 || vmax < 0) continue;
+    f.u = rng->Uniform(-umax, umax);
+    f.v = rng->Uniform(-vmax, vmax);
+    bool ok = true;
+    for (const auto& q : taken) {
+      ok = ok &&
+           !(std::abs(f.u - q.u) < f.eu + q.eu + gap && std::abs(f.v - q.v) < f.ev + q.ev + gap);
+    }
+    if (ok) {
+      o->position_W = Eigen::Vector3d(t.pose.x_m + c * f.u - s * f.v,
+                                      t.pose.y_m + s * f.u + c * f.v, t.height_m);
+      o->yaw_rad = WrapAngle(t.pose.yaw_rad + a);
+      return true;
+    }
+  }
+  return false;
 }
 
 void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& group, int count,
@@ -60,41 +89,12 @@ void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& gr
     return a->nominal_size_m.x() * a->nominal_size_m.y() >
            b->nominal_size_m.x() * b->nominal_size_m.y();
   });
-  struct Footprint {
-    double u, v, eu, ev;
-  };  // centre and half-extents in the table frame
-  std::vector<Footprint> taken;
   std::vector<ObjectInstance> placed;
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-  const double gap = 0.05, edge = 0.03, yaw_jitter = 0.15;
   for (const CategoryModel* model : chosen) {
     ObjectInstance o = SampleInstance(*model, params.size_jitter, params.color_jitter, rng);
     o.table = table_index;
     o.name = o.category + "_" + std::to_string(spec->objects.size() + placed.size());
-    bool ok = false;
-    for (int attempt = 0; attempt < 1000 && !ok; ++attempt) {
-      const double a = rng->UniformInt(0, 3) * 0.5 * M_PI + rng->Uniform(-yaw_jitter, yaw_jitter);
-      const double eu =
-          0.5 * (std::abs(std::cos(a)) * o.size_m.x() + std::abs(std::sin(a)) * o.size_m.y());
-      const double ev =
-          0.5 * (std::abs(std::sin(a)) * o.size_m.x() + std::abs(std::cos(a)) * o.size_m.y());
-      const double umax = 0.5 * t.length_m - eu - edge, vmax = 0.5 * t.width_m - ev - edge;
-      if (umax < 0 || vmax < 0) continue;
-      const Footprint f{rng->Uniform(-umax, umax), rng->Uniform(-vmax, vmax), eu, ev};
-      ok = true;
-      for (const auto& q : taken) {
-        if (std::abs(f.u - q.u) < f.eu + q.eu + gap && std::abs(f.v - q.v) < f.ev + q.ev + gap) {
-          ok = false;
-        }
-      }
-      if (ok) {
-        taken.push_back(f);
-        o.position_W = Eigen::Vector3d(t.pose.x_m + c * f.u - s * f.v,
-                                       t.pose.y_m + s * f.u + c * f.v, t.height_m);
-        o.yaw_rad = WrapAngle(t.pose.yaw_rad + a);
-      }
-    }
-    if (!ok) {
+    if (!TryPlaceOnTable(t, placed, &o, rng)) {
       throw std::runtime_error("scene generation (seed " + std::to_string(rng->seed()) +
                                "): no room for " + o.category + " on table " + t.name);
     }
@@ -110,7 +110,10 @@ Pose2 SampleRobotStart(const SceneSpec& spec, double clearance_m, double robot_r
     const Eigen::Vector2d p(rng->Uniform(room.rect.x0_m + keep, room.rect.x1_m - keep),
                             rng->Uniform(room.rect.y0_m + keep, room.rect.y1_m - keep));
     bool free = true;
-    for (const auto& t : spec.tables) free = free && DistanceToTable(t, p) > keep;
+    for (const auto& t : spec.tables)
+      free = free && DistanceToRect(t.pose, t.length_m, t.width_m, p) > keep;
+    for (const auto& f : spec.furniture)
+      free = free && DistanceToRect(f.pose, f.length_m, f.width_m, p) > keep;
     for (const auto& w : spec.walls) {
       free = free && DistanceToSegment(p, w.a, w.b) > keep + 0.5 * w.thickness_m;
     }

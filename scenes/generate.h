@@ -15,7 +15,20 @@ struct SceneParams {
   double size_jitter{0.10};        // relative
   double color_jitter{0.05};       // per channel, in [0, 1] units
   double robot_clearance_m{0.45};  // start pose distance from walls and tables
+  // generator: procedural (and the furnishing of thesis_apartment).
+  int rooms{5};                         // 1..12
+  std::vector<std::string> room_types;  // empty: the first `rooms` of DefaultRoomTypes()
+  int min_tables_per_room{-1};          // -1: the prior's count for the room type
+  int max_tables_per_room{-1};
+  double misplaced_rate{0.0};  // share of objects drawn from unlikely groups
+  std::string prior;           // home prior YAML; "": HomePrior::DefaultPath()
+  double min_room_side_m{2.6};
+  double door_width_m{1.0};
+  double extra_door_probability{0.25};  // doors beyond the spanning tree
 };
+
+/// Room types a procedural home gets, in order, when the scenario names none.
+const std::vector<std::string>& DefaultRoomTypes();
 
 /// The generators `Generate` knows.
 const std::vector<std::string>& GeneratorNames();
@@ -28,6 +41,20 @@ SceneSpec Generate(const SceneParams& params, Rng* rng);
 /// Thesis ch. 4 Fig. 8 / ch. 9: two rooms of a 65 m^2 flat joined by a door, tables A-E
 /// holding tools, tech gadgets, office supplies, kitchen utensils and toys.
 SceneSpec ThesisTwoRooms(const SceneParams& params, Rng* rng);
+
+/// A procedural home: the footprint partitioned into rectangular rooms (guillotine cuts),
+/// doors along a random spanning tree of the adjacency graph plus extras, furniture and
+/// tables by room type and objects by the home prior. Retries (bounded) until Validate passes.
+SceneSpec ProceduralHome(const SceneParams& params, Rng* rng);
+
+/// Thesis ch. 8 Fig. 6 (ch. 1 Fig. 1.12): entrance, living room, patio, bathroom, hallway,
+/// kitchen and bedroom; furnished from the home prior; the robot starts at the entrance.
+SceneSpec ThesisApartment(const SceneParams& params, Rng* rng);
+
+/// Puts `o` somewhere free on table `t` (5 cm from the objects already on it, 3 cm from the
+/// edge), setting its position and yaw. False if there is no room after bounded tries.
+bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table, ObjectInstance* o,
+                     Rng* rng);
 
 /// Places `count` instances from `group` on `table_index` without overlap (5 cm gaps).
 void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& group, int count,

@@ -117,6 +117,12 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
        << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits() << "/>\n";
   }
   for (const auto& t : spec.tables) WriteTable(os, t);
+  for (const auto& fu : spec.furniture) {
+    os << "  <geom name=\"furniture_" << fu.name << "\" type=\"box\" pos=\"" << fu.pose.x_m << " "
+       << fu.pose.y_m << " " << 0.5 * fu.height_m << "\" euler=\"0 0 " << fu.pose.yaw_rad
+       << "\" size=\"" << 0.5 * fu.length_m << " " << 0.5 * fu.width_m << " " << 0.5 * fu.height_m
+       << "\" " << Rgba(fu.rgb) << " " << StaticBits() << "/>\n";
+  }
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     WriteObject(os, static_cast<int>(i), spec.objects[i]);
   }

@@ -31,6 +31,7 @@ struct Room {
   std::string type;  // kitchen, living_room, office, ...
   Rect rect;
   Eigen::Vector3f floor_rgb{0.7f, 0.65f, 0.55f};
+  Eigen::Vector3f wall_rgb{0.93f, 0.92f, 0.88f};
 };
 
 /// A wall segment from a to b (door openings are gaps between segments).
@@ -51,7 +52,8 @@ struct Door {
 
 /// A table (the containers of thesis ch. 4 and 9): a box top on four legs.
 struct Table {
-  std::string name;  // "A".."E" in the thesis layout
+  std::string name;           // "A".."E" in the thesis layout
+  std::string kind{"table"};  // desk, counter, coffee_table, ... (home_prior.yaml)
   int room{-1};
   Pose2 pose;            // centre of the top, heading of its long side
   double length_m{1.2};  // along the heading
@@ -59,6 +61,16 @@ struct Table {
   double height_m{0.75};  // floor to the top surface
   double top_thickness_m{0.03};
   Eigen::Vector3f rgb{0.55f, 0.38f, 0.22f};
+};
+
+/// Furniture that is not a container (sofas, beds, shelves, cabinets): a static box obstacle.
+struct Furniture {
+  std::string name;
+  std::string kind;
+  int room{-1};
+  Pose2 pose;  // centre of the footprint on the floor, heading of the long side
+  double length_m{1.0}, width_m{0.5}, height_m{0.8};
+  Eigen::Vector3f rgb{0.45f, 0.42f, 0.40f};
 };
 
 /// One object instance resting on a table.
@@ -72,6 +84,7 @@ struct ObjectInstance {
   Eigen::Vector3d position_W{0, 0, 0};  // centre of the bottom face
   double yaw_rad{0.0};
   double mass_kg{0.3};
+  bool misplaced{false};  // drawn from a group its room type is unlikely to hold
 };
 
 struct SceneSpec {
@@ -81,9 +94,17 @@ struct SceneSpec {
   std::vector<Wall> walls;
   std::vector<Door> doors;
   std::vector<Table> tables;
+  std::vector<Furniture> furniture;
   std::vector<ObjectInstance> objects;
   Pose2 robot_start;
 };
+
+/// Distance (m) from p to an oriented rectangle (centre, yaw, full length and width); 0 inside.
+double DistanceToRect(const Pose2& centre, double length_m, double width_m,
+                      const Eigen::Vector2d& p);
+/// Distance (m) from p to the segment a-b.
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b);
 
 /// Index of the room containing p, or -1.
 int RoomAt(const SceneSpec& spec, const Eigen::Vector2d& p);

@@ -35,6 +35,15 @@ TEST(PathPlannerTest, RoutesThroughTheDoor) {
   EXPECT_TRUE(through_door);
 }
 
+TEST(OccupancyGridTest, FurnitureIsAnObstacle) {
+  PriorMap m = testing::TwoRoomMap();
+  EXPECT_TRUE(
+      OccupancyGrid(m, GridParams{}).Free(OccupancyGrid(m, GridParams{}).ToCell({2.5, 1.5})));
+  m.obstacles.push_back({Pose2{2.5, 1.5, 0.3}, 1.0, 0.6});
+  const OccupancyGrid g(m, GridParams{});
+  EXPECT_FALSE(g.Free(g.ToCell({2.5, 1.5})));
+}
+
 TEST(PathPlannerTest, BlockedGoalIsAnOutcomeNotAThrow) {
   const OccupancyGrid g(testing::TwoRoomMap(), GridParams{});
   EXPECT_EQ(PlanPath(g, {1.0, 1.0}, {2.0, 3.2}, PathPlanParams{}).status, PlanStatus::kGoalBlocked);

@@ -73,6 +73,22 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
             std::string::npos);
 }
 
+TEST(ScenarioTest, ResolvedYamlLoadsBackToTheSameScenario) {
+  const std::string p =
+      Write("procedural.yaml",
+            "name: homes\nscene: {generator: thesis_two_rooms, rooms: 4, tables_per_room: [1, 2],"
+            " misplaced_rate: 0.2}\n");
+  const Scenario a = LoadScenario(p, {}, Known());
+  EXPECT_EQ(a.scene.rooms, 4);
+  EXPECT_EQ(a.scene.max_tables_per_room, 2);
+  const std::string back = Write("resolved.yaml", ResolvedYaml(a));
+  const Scenario b = LoadScenario(back, {}, Known());
+  EXPECT_EQ(ResolvedYaml(a), ResolvedYaml(b));
+  EXPECT_NE(ErrorOf(Write("types.yaml", "name: x\nscene: {rooms: 2, room_types: [kitchen]}\n"))
+                .find("key 'scene.room_types': expected one type per room"),
+            std::string::npos);
+}
+
 TEST(ScenarioTest, HashIgnoresSeedsButNotPhysics) {
   const std::string p = Write("h.yaml", "name: x\n");
   const Scenario a = LoadScenario(p, {}, Known());
