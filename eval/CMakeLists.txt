@@ -6,7 +6,8 @@ target_link_libraries(seekbench_eval
   PRIVATE seekbench::sim SQLite::SQLite3 opencv::core opencv::imgproc opencv::imgcodecs)
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
-add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc)
+add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
+               verb_bench_scenes.cc verb_scene.cc)
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim CLI11::CLI11 mujoco::mujoco)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc)

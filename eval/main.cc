@@ -122,11 +122,69 @@ int main(int argc, char** argv) {
   bench_sim->add_flag("--json", bench.json, "Print the figures as one JSON object on stdout");
   bench_sim->add_option("--json-out", bench.json_out, "Also write the JSON figures to this file");
 
+  auto* bench_scenes =
+      bench_cmd->add_subcommand("scenes",
+                                "Generate + compile time of a procedural home, and physics steps/s "
+                                "with its resting objects vs the "
+                                "same home without them");
+  BenchScenesArgs bench_sc;
+  bench_scenes->add_option("--rooms", bench_sc.rooms, "Rooms")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 12));
+  bench_scenes->add_option("--objects", bench_sc.objects, "Objects aimed for (as many as fit)")
+      ->capture_default_str();
+  bench_scenes->add_option("--steps", bench_sc.steps, "Physics steps per measurement")
+      ->capture_default_str();
+  bench_scenes->add_option("--seed", bench_sc.seed, "Home seed")->capture_default_str();
+  bench_scenes->add_flag("--json", bench_sc.json, "Print the figures as one JSON object on stdout");
+  bench_scenes->add_option("--json-out", bench_sc.json_out,
+                           "Also write the JSON figures to this file");
+
+  auto* scene_cmd = app.add_subcommand("scene", "Look at the homes a scenario generates");
+  scene_cmd->require_subcommand(1);
+  SceneArgs scene;
+  auto* preview = scene_cmd->add_subcommand(
+      "preview",
+      "Write a labelled top-down map, a rendered three-quarter view, scene.json and scene.xml");
+  preview->add_option("scenario", scene.scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  preview->add_option("overrides", scene.overrides, "Scenario overrides key=value");
+  preview->add_option("--seed", scene.seed, "Seed")->capture_default_str();
+  preview->add_option("--out", scene.out, "Output folder")->required();
+  auto* stats = scene_cmd->add_subcommand(
+      "stats", "Counts by room type, container, object group and category");
+  stats->add_option("scenario", scene.scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  stats->add_option("overrides", scene.overrides, "Scenario overrides key=value");
+  stats->add_option("--seed", scene.seed, "Seed")->capture_default_str();
+  stats->add_flag("--json", scene.json, "Print the counts as one JSON object");
+
+  auto* catalog_cmd = app.add_subcommand("catalog", "The household object catalog");
+  catalog_cmd->require_subcommand(1);
+  CatalogArgs catalog;
+  auto* catalog_list =
+      catalog_cmd->add_subcommand("list", "Every object model: group, shape, size, mass, synonyms");
+  catalog_list->add_flag("--json", catalog.json, "Print the catalog as JSON");
+  auto* catalog_render =
+      catalog_cmd->add_subcommand("render", "Render a few views of one object model");
+  catalog_render->add_option("name", catalog.name, "Category name (see catalog list)")->required();
+  catalog_render->add_option("--out", catalog.out, "Output folder")->required();
+  catalog_render->add_option("--views", catalog.views, "Views")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 36));
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (run_cmd->parsed()) return RunVerb(run);
     if (render_cmd->parsed()) return RenderVerb(render);
     if (train_objects->parsed()) return TrainObjectsVerb(train);
+    if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
+    if (preview->parsed()) return ScenePreviewVerb(scene);
+    if (stats->parsed()) return SceneStatsVerb(scene);
+    if (catalog_list->parsed()) return CatalogListVerb(catalog);
+    if (catalog_render->parsed()) return CatalogRenderVerb(catalog);
     if (bench_sim->parsed()) {
       bench.episode = !no_episode;
       return BenchSimVerb(bench);

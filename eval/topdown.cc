@@ -14,7 +14,8 @@ const cv::Scalar kQueryColors[] = {{200, 80, 30},  {40, 150, 40},  {30, 60, 200}
 
 }  // namespace
 
-void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std::string& path) {
+void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std::string& path,
+                  bool label_objects) {
   const scenes::SceneSpec& s = trace.spec;
   const double ppm = 70.0, margin = 30.0, legend = 22.0 * (trace.queries.size() + 2);
   const int w = static_cast<int>(s.footprint.width() * ppm + 2 * margin);
@@ -67,6 +68,11 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
   }
   for (const auto& o : s.objects) {
     cv::circle(img, px(o.position_W.head<2>()), 3, bgr(o.rgb), cv::FILLED, cv::LINE_AA);
+    if (label_objects) {
+      cv::putText(img, o.category + (o.misplaced ? " (misplaced)" : ""),
+                  px(o.position_W.head<2>()) + cv::Point(5, 3), cv::FONT_HERSHEY_SIMPLEX, 0.32,
+                  o.misplaced ? cv::Scalar(0, 0, 200) : cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+    }
   }
   // Trajectories, one colour per query, with the visiting order at each arrival.
   for (const auto& q : trace.queries) {

@@ -9,6 +9,8 @@
 namespace seekbench::eval {
 
 /// Writes a PNG (atomically: temporary file, then rename). @throws std::runtime_error.
-void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std::string& path);
+/// With `label_objects`, every object is labelled with its category (misplaced ones marked).
+void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std::string& path,
+                  bool label_objects = false);
 
 }  // namespace seekbench::eval

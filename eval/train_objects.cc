@@ -8,6 +8,7 @@
 #include "perception/tabletop.h"
 #include "robots/shelly.h"
 #include "scenes/catalog.h"
+#include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
 #include "sim/sensors.h"
 #include "sim/world.h"
@@ -30,24 +31,8 @@ perception::ObjectModelDb TrainObjectModels(
     Rng rng = root.Child(model.name);
     std::vector<perception::ObjectFeatures> samples;
     for (int inst = 0; inst < params.instances_per_category; ++inst) {
-      // A 6 x 6 m room with one table and one instance on it.
-      scenes::SceneSpec spec;
-      spec.name = "train_" + model.name;
-      spec.footprint = scenes::Rect{0, 0, 6, 6};
-      spec.rooms.push_back(scenes::Room{"room", "office", spec.footprint});
-      scenes::Table t;
-      t.name = "T";
-      t.room = 0;
-      t.pose = Pose2{3.0, 3.0, 0.0};
-      t.height_m = rng.Uniform(0.6, 0.9);
-      spec.tables.push_back(t);
-      scenes::ObjectInstance o = scenes::SampleInstance(model, 0.1, 0.05, &rng);
-      o.name = model.name + "_0";
-      o.table = 0;
-      o.position_W =
-          Eigen::Vector3d(3.0 + rng.Uniform(-0.3, 0.3), 3.0 + rng.Uniform(-0.1, 0.1), t.height_m);
-      o.yaw_rad = rng.Uniform(-M_PI, M_PI);
-      spec.objects.push_back(o);
+      const scenes::SceneSpec spec = scenes::SingleObjectScene(model, 0.1, 0.05, &rng);
+      const scenes::Table& t = spec.tables[0];
       scenes::MjcfOptions opt;
       opt.offscreen_width = params.camera_width;
       opt.offscreen_height = params.camera_height;

@@ -18,7 +18,7 @@ namespace seekbench::eval {
 namespace {
 
 int CameraIdOrThrow(const sim::World& world, const std::string& camera) {
-  const std::string name = camera == "head" ? robots::ShellyNames::kCamera : "overview";
+  const std::string name = camera == "head" ? robots::ShellyNames::kCamera : camera;
   const int id = world.CameraId(name);
   if (id < 0) throw std::runtime_error("model has no camera '" + name + "'");
   return id;

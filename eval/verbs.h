@@ -52,4 +52,36 @@ struct BenchSimArgs {
 };
 int BenchSimVerb(const BenchSimArgs& a);
 
+struct SceneArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  long long seed{0};
+  std::string out;  // preview: output folder
+  bool json{false};
+};
+/// `scene preview`: top-down map with labels, a rendered three-quarter view, scene.json, scene.xml.
+int ScenePreviewVerb(const SceneArgs& a);
+/// `scene stats`: counts by room type, category, container kind; misplaced objects.
+int SceneStatsVerb(const SceneArgs& a);
+
+struct CatalogArgs {
+  std::string name;  // render: the category
+  std::string out;
+  int views{3};
+  bool json{false};
+};
+int CatalogListVerb(const CatalogArgs& a);
+int CatalogRenderVerb(const CatalogArgs& a);
+
+struct BenchScenesArgs {
+  int rooms{7};
+  int objects{100};
+  int steps{5000};
+  long long seed{0};
+  bool json{false};
+  std::string json_out;
+};
+/// `bench scenes`: generation and compile time of a home, and physics with vs without objects.
+int BenchScenesVerb(const BenchScenesArgs& a);
+
 }  // namespace seekbench::eval

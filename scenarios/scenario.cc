@@ -84,6 +84,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       scene.Fail("prior", "a home prior YAML file that exists");
     }
     scene.GetInRange("door_width_m", &s.scene.door_width_m, 0.76, 3.0);
+    scene.Get("unique_categories", &s.scene.unique_categories);
     scene.CheckNoUnknownKeys();
   }
   {

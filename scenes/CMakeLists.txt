@@ -1,5 +1,5 @@
 add_library(seekbench_scenes scene_spec.cc catalog.cc home_prior.cc generate.cc procedural.cc validate.cc
-            mjcf_writer.cc)
+            mjcf_writer.cc scene_json.cc)
 add_library(seekbench::scenes ALIAS seekbench_scenes)
 target_link_libraries(seekbench_scenes PUBLIC seekbench::core seekbench::robots)
 target_compile_definitions(seekbench_scenes PRIVATE SEEKBENCH_SCENES_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

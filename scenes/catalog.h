@@ -19,6 +19,7 @@ struct CategoryModel {
   Eigen::Vector3d nominal_size_m;  // as ObjectInstance::size_m
   Eigen::Vector3f rgb;
   double mass_kg;
+  std::vector<std::string> synonyms;  // other words people use for it (the semantic model's)
 };
 
 /// All categories, in a fixed order.

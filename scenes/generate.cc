@@ -29,6 +29,29 @@ SceneSpec Generate(const SceneParams& params, Rng* rng) {
   throw std::invalid_argument("unknown scene generator '" + params.generator + "'");
 }
 
+SceneSpec SingleObjectScene(const CategoryModel& model, double size_jitter, double color_jitter,
+                            Rng* rng) {
+  SceneSpec spec;
+  spec.name = "single_" + model.name;
+  spec.footprint = Rect{0, 0, 6, 6};
+  spec.rooms.push_back(Room{"room", "office", spec.footprint});
+  Table t;
+  t.name = "T";
+  t.room = 0;
+  t.pose = Pose2{3.0, 3.0, 0.0};
+  t.height_m = rng->Uniform(0.6, 0.9);
+  spec.tables.push_back(t);
+  ObjectInstance o = SampleInstance(model, size_jitter, color_jitter, rng);
+  o.name = model.name + "_0";
+  o.table = 0;
+  o.position_W =
+      Eigen::Vector3d(3.0 + rng->Uniform(-0.3, 0.3), 3.0 + rng->Uniform(-0.1, 0.1), t.height_m);
+  o.yaw_rad = rng->Uniform(-M_PI, M_PI);
+  spec.objects.push_back(o);
+  spec.robot_start = Pose2{3.0, 1.5, M_PI / 2};
+  return spec;
+}
+
 bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table, ObjectInstance* o,
                      Rng* rng) {
   // Footprints as centre and half-extents in the table frame; yaws are the table's plus a

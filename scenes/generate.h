@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/rng.h"
+#include "scenes/catalog.h"
 #include "scenes/scene_spec.h"
 
 namespace seekbench::scenes {
@@ -25,6 +26,8 @@ struct SceneParams {
   double min_room_side_m{2.6};
   double door_width_m{1.0};
   double extra_door_probability{0.25};  // doors beyond the spanning tree
+  /// One instance per category per home, so a query by category has one answer.
+  bool unique_categories{true};
 };
 
 /// Room types a procedural home gets, in order, when the scenario names none.
@@ -50,6 +53,10 @@ SceneSpec ProceduralHome(const SceneParams& params, Rng* rng);
 /// Thesis ch. 8 Fig. 6 (ch. 1 Fig. 1.12): entrance, living room, patio, bathroom, hallway,
 /// kitchen and bedroom; furnished from the home prior; the robot starts at the entrance.
 SceneSpec ThesisApartment(const SceneParams& params, Rng* rng);
+
+/// A 6 x 6 m room with one table (height drawn in 0.6-0.9 m) and one seeded instance of
+/// `model` near its centre: training views and catalog pictures.
+SceneSpec SingleObjectScene(const CategoryModel& model, double size_jitter, double color_jitter, Rng* rng);
 
 /// Puts `o` somewhere free on table `t` (5 cm from the objects already on it, 3 cm from the
 /// edge), setting its position and yaw. False if there is no room after bounded tries.

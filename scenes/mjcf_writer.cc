@@ -81,11 +81,14 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
                    const MjcfOptions& opt) {
   std::ostringstream os;
   os << std::setprecision(9);
-  const int ncon = 64 + 12 * static_cast<int>(spec.objects.size());
+  // Contact and constraint buffers sized from the scene (DESIGN.md): a resting box proxy
+  // makes up to 4 contacts; the robot brushing furniture a few dozen. MuJoCo 2.2 allocates
+  // dense njmax x njmax matrices, so oversizing costs memory and compile time.
+  const int ncon = 48 + 6 * static_cast<int>(spec.objects.size());
   os << "<mujoco model=\"" << spec.name << "\">\n"
      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" autolimits=\"true\"/>\n"
      << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\"/>\n"
-     << "<size nconmax=\"" << ncon << "\" njmax=\"" << 8 * ncon << "\"/>\n"
+     << "<size nconmax=\"" << ncon << "\" njmax=\"" << 4 * ncon + 64 << "\"/>\n"
      << "<statistic extent=\"" << kModelExtent_m << "\" center=\"" << spec.footprint.center().x()
      << " " << spec.footprint.center().y() << " 1\"/>\n"
      << "<visual>\n  <global offwidth=\"" << std::max(opt.offscreen_width, 64) << "\" offheight=\""
@@ -132,6 +135,18 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   const double cam_h = half / std::tan(0.5 * fovy_deg * M_PI / 180.0);
   os << "  <camera name=\"overview\" pos=\"" << f.center().x() << " " << f.center().y() << " "
      << cam_h << "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" << fovy_deg << "\"/>\n";
+  {
+    // A three-quarter view from the footprint's south-west, looking at its centre.
+    const Eigen::Vector3d c(f.center().x(), f.center().y(), 0.5);
+    const double span = std::max(f.width(), f.depth());
+    const Eigen::Vector3d eye(f.x0_m - 0.15 * f.width(), f.y0_m - 0.35 * f.depth(), 0.75 * span);
+    const Eigen::Vector3d fwd = (c - eye).normalized();
+    const Eigen::Vector3d right = fwd.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d up = right.cross(fwd);
+    os << "  <camera name=\"three_quarter\" pos=\"" << eye.x() << " " << eye.y() << " " << eye.z()
+       << "\" xyaxes=\"" << right.x() << " " << right.y() << " " << right.z() << " " << up.x()
+       << " " << up.y() << " " << up.z() << "\" fovy=\"50\"/>\n";
+  }
   os << robots::ShellyBodyMjcf(robot);
   os << "</worldbody>\n<actuator>\n"
      << robots::ShellyActuatorMjcf(robot) << "</actuator>\n</mujoco>\n";

@@ -21,7 +21,7 @@ inline constexpr double kZnear_m = 0.05;
 inline constexpr double kZfar_m = 50.0;
 
 /// Names: objects are bodies "obj_<i>" with a visual geom "obj_<i>_vis"; tables are geoms
-/// "table_<name>_top"; the fixed top-down camera is "overview".
+/// "table_<name>_top"; the fixed cameras are "overview" (top-down) and "three_quarter".
 std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
                    const MjcfOptions& opt);
 

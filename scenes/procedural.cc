@@ -317,8 +317,10 @@ void Furnish(SceneSpec* s, const HomePrior& prior, const SceneParams& p, Rng* rn
       std::vector<const CategoryModel*> options;
       for (const auto* c : CategoriesInGroup(groups[g])) {
         bool in_home = false;  // one instance per category per home keeps queries unambiguous
-        for (const auto& o : s->objects) in_home = in_home || o.category == c->name;
         for (const auto& o : on) in_home = in_home || o.category == c->name;
+        if (p.unique_categories) {
+          for (const auto& o : s->objects) in_home = in_home || o.category == c->name;
+        }
         if (!in_home) options.push_back(c);
       }
       if (options.empty()) continue;

@@ -43,7 +43,8 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 TEST(CliTest, HelpExplainsEveryVerb) {
-  for (const char* verb : {"", "run", "render", "train objects", "bench sim"}) {
+  for (const char* verb : {"", "run", "render", "train objects", "bench sim", "bench scenes",
+                           "scene preview", "scene stats", "catalog list", "catalog render"}) {
     const Result r = RunCli(std::string(verb) + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
@@ -145,6 +146,54 @@ TEST(CliTest, RenderVideoOfAnEpisode) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("10 frames"), std::string::npos) << r.err;
   EXPECT_GT(fs::file_size(mp4), 1000u);
+}
+
+}  // namespace
+}  // namespace seekbench::eval
+
+namespace seekbench::eval {
+namespace {
+
+std::string Slurp(const std::string& p) {
+  std::ifstream is(p);
+  std::stringstream ss;
+  ss << is.rdbuf();
+  return ss.str();
+}
+
+TEST(CliSceneTest, PreviewIsDeterministicAndComplete) {
+  const std::string scenario =
+      std::string(testing::kSourceDir) + "/scenarios/procedural/homes.yaml";
+  const std::string a = ::testing::TempDir() + "/preview_a",
+                    b = ::testing::TempDir() + "/preview_b";
+  ASSERT_EQ(RunCli("scene preview " + scenario + " --seed 5 --out " + a).code, 0);
+  ASSERT_EQ(RunCli("scene preview " + scenario + " --seed 5 --out " + b).code, 0);
+  for (const char* f : {"/topdown.png", "/view.png", "/scene.json", "/scene.xml"}) {
+    EXPECT_TRUE(fs::exists(a + f)) << f;
+  }
+  EXPECT_EQ(Slurp(a + "/scene.json"), Slurp(b + "/scene.json"));
+  EXPECT_EQ(Slurp(a + "/scene.xml"), Slurp(b + "/scene.xml"));
+  EXPECT_NE(Slurp(a + "/scene.json").find("\"furniture\": ["), std::string::npos);
+}
+
+TEST(CliSceneTest, StatsAndCatalog) {
+  const Result stats = RunCli("scene stats " + std::string(testing::kSourceDir) +
+                              "/scenarios/thesis/ch8_apartment.yaml --seed 1 --json");
+  ASSERT_EQ(stats.code, 0) << stats.err;
+  for (const char* key : {"\"rooms\": 7", "\"by_room_type\": {", "\"entrance\": 1",
+                          "\"by_container\": {", "\"misplaced\": "}) {
+    EXPECT_NE(stats.out.find(key), std::string::npos) << key << " in " << stats.out;
+  }
+  const Result list = RunCli("catalog list --json");
+  ASSERT_EQ(list.code, 0);
+  EXPECT_NE(list.out.find("{\"name\": \"mug\", \"group\": \"kitchen\""), std::string::npos);
+  EXPECT_NE(list.out.find("\"cup\""), std::string::npos);
+  const std::string out = ::testing::TempDir() + "/catalog_mug";
+  ASSERT_EQ(RunCli("catalog render mug --views 2 --out " + out).code, 0);
+  EXPECT_TRUE(fs::exists(out + "/mug_1.png"));
+  const Result unknown = RunCli("catalog render unicorn --out " + out);
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("unknown object category 'unicorn'"), std::string::npos);
 }
 
 }  // namespace
