@@ -23,21 +23,25 @@ std::string Rgba(const Eigen::Vector3f& c, double a = 1.0) {
   return os.str();
 }
 
+// Each table is its own static body, so the body-level broadphase prunes it for objects and
+// the robot far away (geoms directly in the world body are tested against every free body).
 void WriteTable(std::ostream& os, const Table& t) {
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
   const std::string bits = StaticBits();
-  os << "  <geom name=\"table_" << t.name << "_top\" type=\"box\" pos=\"" << t.pose.x_m << " "
-     << t.pose.y_m << " " << t.height_m - 0.5 * t.top_thickness_m << "\" euler=\"0 0 "
-     << t.pose.yaw_rad << "\" size=\"" << 0.5 * t.length_m << " " << 0.5 * t.width_m << " "
-     << 0.5 * t.top_thickness_m << "\" " << Rgba(t.rgb) << " " << bits << "/>\n";
+  os << "  <body name=\"table_" << t.name << "\" pos=\"" << t.pose.x_m << " " << t.pose.y_m
+     << " 0\" euler=\"0 0 " << t.pose.yaw_rad << "\">\n"
+     << "    <geom name=\"table_" << t.name << "_top\" type=\"box\" pos=\"0 0 "
+     << t.height_m - 0.5 * t.top_thickness_m << "\" size=\"" << 0.5 * t.length_m << " "
+     << 0.5 * t.width_m << " " << 0.5 * t.top_thickness_m << "\" " << Rgba(t.rgb) << " " << bits
+     << "/>\n";
   const double leg_h = t.height_m - t.top_thickness_m;
   for (int i = 0; i < 4; ++i) {
     const double u = (i & 1 ? 1 : -1) * (0.5 * t.length_m - 0.06);
     const double v = (i & 2 ? 1 : -1) * (0.5 * t.width_m - 0.06);
-    os << "  <geom name=\"table_" << t.name << "_leg" << i << "\" type=\"cylinder\" pos=\""
-       << t.pose.x_m + c * u - s * v << " " << t.pose.y_m + s * u + c * v << " " << 0.5 * leg_h
-       << "\" size=\"0.025 " << 0.5 * leg_h << "\" " << Rgba(t.rgb * 0.8f) << " " << bits << "/>\n";
+    os << "    <geom name=\"table_" << t.name << "_leg" << i << "\" type=\"cylinder\" pos=\"" << u
+       << " " << v << " " << 0.5 * leg_h << "\" size=\"0.025 " << 0.5 * leg_h << "\" "
+       << Rgba(t.rgb * 0.8f) << " " << bits << "/>\n";
   }
+  os << "  </body>\n";
 }
 
 void WriteObject(std::ostream& os, int i, const ObjectInstance& o) {
@@ -114,17 +118,19 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     const Wall& w = spec.walls[i];
     const Eigen::Vector2d mid = 0.5 * (w.a + w.b), ab = w.b - w.a;
-    os << "  <geom name=\"wall_" << i << "\" type=\"box\" pos=\"" << mid.x() << " " << mid.y()
-       << " " << 0.5 * w.height_m << "\" euler=\"0 0 " << std::atan2(ab.y(), ab.x()) << "\" size=\""
-       << 0.5 * ab.norm() + 0.5 * w.thickness_m << " " << 0.5 * w.thickness_m << " "
-       << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits() << "/>\n";
+    os << "  <body name=\"wall_" << i << "\" pos=\"" << mid.x() << " " << mid.y() << " 0\" euler=\"0 0 "
+       << std::atan2(ab.y(), ab.x()) << "\">\n    <geom name=\"wall_" << i << "\" type=\"box\" pos=\"0 0 "
+       << 0.5 * w.height_m << "\" size=\"" << 0.5 * ab.norm() + 0.5 * w.thickness_m << " "
+       << 0.5 * w.thickness_m << " " << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits()
+       << "/>\n  </body>\n";
   }
   for (const auto& t : spec.tables) WriteTable(os, t);
   for (const auto& fu : spec.furniture) {
-    os << "  <geom name=\"furniture_" << fu.name << "\" type=\"box\" pos=\"" << fu.pose.x_m << " "
-       << fu.pose.y_m << " " << 0.5 * fu.height_m << "\" euler=\"0 0 " << fu.pose.yaw_rad
-       << "\" size=\"" << 0.5 * fu.length_m << " " << 0.5 * fu.width_m << " " << 0.5 * fu.height_m
-       << "\" " << Rgba(fu.rgb) << " " << StaticBits() << "/>\n";
+    os << "  <body name=\"furniture_" << fu.name << "\" pos=\"" << fu.pose.x_m << " " << fu.pose.y_m
+       << " 0\" euler=\"0 0 " << fu.pose.yaw_rad << "\">\n    <geom name=\"furniture_" << fu.name
+       << "\" type=\"box\" pos=\"0 0 " << 0.5 * fu.height_m << "\" size=\"" << 0.5 * fu.length_m << " "
+       << 0.5 * fu.width_m << " " << 0.5 * fu.height_m << "\" " << Rgba(fu.rgb) << " " << StaticBits()
+       << "/>\n  </body>\n";
   }
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     WriteObject(os, static_cast<int>(i), spec.objects[i]);
