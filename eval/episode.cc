@@ -152,6 +152,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     mark_rest(0, "sim_diverged");
     return finish(world.diverged_reason());
   }
+  world.SetSleepRadius(scenario.sim.sleep_radius_m);
   // Every object must rest where the scene put it (scene validity under physics).
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     const double moved =

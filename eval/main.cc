@@ -136,6 +136,10 @@ int main(int argc, char** argv) {
   bench_scenes->add_option("--steps", bench_sc.steps, "Physics steps per measurement")
       ->capture_default_str();
   bench_scenes->add_option("--seed", bench_sc.seed, "Home seed")->capture_default_str();
+  bench_scenes
+      ->add_option("--sleep-radius", bench_sc.sleep_radius_m,
+                   "Objects farther than this from the robot sleep")
+      ->capture_default_str();
   bench_scenes->add_flag("--json", bench_sc.json, "Print the figures as one JSON object on stdout");
   bench_scenes->add_option("--json-out", bench_sc.json_out,
                            "Also write the JSON figures to this file");

@@ -78,6 +78,7 @@ struct BenchScenesArgs {
   int objects{100};
   int steps{5000};
   long long seed{0};
+  double sleep_radius_m{1.5};
   bool json{false};
   std::string json_out;
 };

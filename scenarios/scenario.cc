@@ -142,6 +142,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     sim.GetInRange("control_period_s", &s.sim.control_period_s, 0.01, 0.5);
     sim.GetInRange("settle_s", &s.sim.settle_s, 0.0, 10.0);
     sim.GetOneOf("render_backend", &s.sim.render_backend, {"osmesa", "egl"});
+    sim.GetInRange("sleep_radius_m", &s.sim.sleep_radius_m, 0.0, 100.0);
     sim.CheckNoUnknownKeys();
   }
   top.Get("metrics_exclude_inspection_time", &s.metrics_exclude_inspection_time);
@@ -187,7 +188,8 @@ std::string ResolvedYaml(const Scenario& s) {
   e << YAML::Key << "sim" << YAML::Value << YAML::BeginMap << YAML::Key << "timestep_s"
     << YAML::Value << s.sim.timestep_s << YAML::Key << "control_period_s" << YAML::Value
     << s.sim.control_period_s << YAML::Key << "settle_s" << YAML::Value << s.sim.settle_s
-    << YAML::Key << "render_backend" << YAML::Value << s.sim.render_backend << YAML::EndMap;
+    << YAML::Key << "sleep_radius_m" << YAML::Value << s.sim.sleep_radius_m << YAML::Key
+    << "render_backend" << YAML::Value << s.sim.render_backend << YAML::EndMap;
   e << YAML::Key << "metrics_exclude_inspection_time" << YAML::Value
     << s.metrics_exclude_inspection_time;
   e << YAML::EndMap;

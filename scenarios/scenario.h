@@ -52,6 +52,8 @@ struct SimConfig {
   double control_period_s{0.05};
   double settle_s{1.0};
   std::string render_backend{"osmesa"};  // osmesa | egl
+  /// Objects at rest farther than this from the robot sleep (sim::World::SetSleepRadius); 0: off.
+  double sleep_radius_m{1.5};
 };
 
 struct Scenario {

@@ -62,7 +62,23 @@ class World {
   /// Settles the scene (robot holding its fold pose, objects coming to rest) for `seconds`.
   StepStatus Settle(double seconds);
 
+  /// Sleeping, as physics engines do for bodies at rest: an object (a body "obj_<i>") that is
+  /// at rest and farther than `radius_m` from the robot's base and gripper stops colliding and
+  /// has its weight held by an applied force, so it costs neither contacts nor constraints;
+  /// it wakes as soon as the robot comes within the radius. 0 (the default) disables it.
+  /// Deterministic: sleep and wake depend only on the state.
+  void SetSleepRadius(double radius_m);
+  /// Objects asleep now.
+  int sleeping() const;
+
  private:
+  struct Sleeper {
+    int body, dof;
+    std::vector<int> geoms;
+    std::vector<int> contype, conaffinity;
+    bool asleep{false};
+  };
+  void UpdateSleep();
   int JointQpos(const char* name) const;
   int JointDof(const char* name) const;
   int Actuator(const char* name) const;
@@ -71,6 +87,10 @@ class World {
   mjData* d_{nullptr};
   robots::ShellyParams robot_;
   std::string diverged_reason_;
+  std::vector<Sleeper> sleepers_;
+  double sleep_radius_m_{0.0};
+  int gripper_site_{-1}, robot_body_{-1};
+  long long steps_{0};
   // Cached indices.
   int qx_{-1}, qy_{-1}, qyaw_{-1}, vx_{-1}, vy_{-1}, vyaw_{-1};
   int a_vx_{-1}, a_vy_{-1}, a_wz_{-1}, a_pan_{-1}, a_tilt_{-1}, a_laser_{-1};
