@@ -49,8 +49,7 @@ std::vector<Adjacency> Adjacencies(const std::vector<Room>& rooms, double min_ov
   for (int i = 0; i < static_cast<int>(rooms.size()); ++i) {
     for (int j = i + 1; j < static_cast<int>(rooms.size()); ++j) {
       const Rect &a = rooms[i].rect, &b = rooms[j].rect;
-      for (const auto& [x, vertical] : {std::pair{0, true}, {1, false}}) {
-        (void)x;
+      for (const bool vertical : {true, false}) {
         double line, lo, hi;
         if (vertical) {
           if (std::abs(a.x1_m - b.x0_m) < eps)
