@@ -7,8 +7,9 @@ target_link_libraries(seekbench_eval
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_scene.cc)
-target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim CLI11::CLI11 mujoco::mujoco)
+               verb_bench_scenes.cc verb_scene.cc verb_catalog.cc)
+target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim CLI11::CLI11 mujoco::mujoco
+                      opencv::core opencv::imgproc opencv::imgcodecs)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)

@@ -35,7 +35,7 @@ scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long se
   return scenes::Generate(scenario.scene, &scene_rng);
 }
 
-std::string EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec) {
+MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec) {
   scenes::MjcfOptions mjcf;
   mjcf.timestep_s = scenario.sim.timestep_s;
   mjcf.offscreen_width = scenario.robot.camera.width;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mjcf_model.h"
 #include "core/types.h"
 #include "perception/object_models.h"
 #include "planning/agent.h"
@@ -60,7 +61,7 @@ struct EpisodeHooks {
 /// The home of episode `seed`: the scene generated from the seed's "scene" stream.
 scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed);
 /// The scene and the robot as MJCF, sized for the scenario's camera and timestep.
-std::string EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
+MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
 
 /// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,

@@ -175,9 +175,18 @@ int main(int argc, char** argv) {
       catalog_cmd->add_subcommand("render", "Render a few views of one object model");
   catalog_render->add_option("name", catalog.name, "Category name (see catalog list)")->required();
   catalog_render->add_option("--out", catalog.out, "Output folder")->required();
-  catalog_render->add_option("--views", catalog.views, "Views")
+  catalog_render->add_option("--views", catalog.views, "Views per instance")
       ->capture_default_str()
       ->check(CLI::Range(1, 36));
+  catalog_render->add_option("--instances", catalog.instances, "Seeded instances")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  auto* catalog_sheet = catalog_cmd->add_subcommand(
+      "sheet", "A contact sheet (PNG) of every model, one close-up per instance");
+  catalog_sheet->add_option("--out", catalog.out, "Output PNG file")->required();
+  catalog_sheet->add_option("--instances", catalog.instances, "Seeded instances per model")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10));
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -189,6 +198,7 @@ int main(int argc, char** argv) {
     if (stats->parsed()) return SceneStatsVerb(scene);
     if (catalog_list->parsed()) return CatalogListVerb(catalog);
     if (catalog_render->parsed()) return CatalogRenderVerb(catalog);
+    if (catalog_sheet->parsed()) return CatalogSheetVerb(catalog);
     if (bench_sim->parsed()) {
       bench.episode = !no_episode;
       return BenchSimVerb(bench);

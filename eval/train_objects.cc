@@ -38,10 +38,16 @@ perception::ObjectModelDb TrainObjectModels(
       opt.offscreen_height = params.camera_height;
       sim::World world(scenes::ToMjcf(spec, robot, opt), robot);
       sim::HeadCamera camera(world, robot, backend, params.camera_width, params.camera_height, {});
-      for (int v = 0; v < params.views_per_instance; ++v) {
+      // Views until views_per_instance of them segment the object, at most three times as
+      // many; views after the first round come closer (small objects at low resolution).
+      int segmented = 0;
+      for (int v = 0; v < 3 * params.views_per_instance && segmented < params.views_per_instance;
+           ++v) {
         // An approach pose on either long side, 0.6-0.9 m from the edge, offset along it.
         const double side = rng.Uniform(0, 1) < 0.5 ? 1.0 : -1.0;
-        const double dist = 0.5 * t.width_m + rng.Uniform(0.6, 0.9);
+        const double dist = 0.5 * t.width_m + (v < params.views_per_instance
+                                                   ? rng.Uniform(0.6, 0.9)
+                                                   : rng.Uniform(0.35, 0.55));
         const Pose2 base{3.0 + rng.Uniform(-0.3, 0.3), 3.0 + side * dist, -side * M_PI / 2};
         world.SetBasePose(base);
         const Eigen::Vector3d target_B =
@@ -70,7 +76,10 @@ perception::ObjectModelDb TrainObjectModels(
         for (const auto& c : seg.objects) {
           if (!best || c.num_points > best->num_points) best = &c;
         }
-        if (best) samples.push_back(perception::FeaturesOf(*best));
+        if (best) {
+          samples.push_back(perception::FeaturesOf(*best));
+          ++segmented;
+        }
       }
     }
     if (samples.empty())

@@ -21,7 +21,7 @@ double Since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-double StepsPerSecond(const std::string& xml, const scenes::SceneSpec& spec, int steps,
+double StepsPerSecond(const MjcfModel& xml, const scenes::SceneSpec& spec, int steps,
                       double sleep_radius_m, int* asleep = nullptr) {
   const robots::ShellyParams robot;
   sim::World world(xml, robot);
@@ -54,7 +54,7 @@ int BenchScenesVerb(const BenchScenesArgs& a) {
   const double generate_s = Since(t0);
   const robots::ShellyParams robot;
   t0 = Clock::now();
-  const std::string xml = scenes::ToMjcf(spec, robot, {});
+  const MjcfModel xml = scenes::ToMjcf(spec, robot, {});
   { sim::World compiled(xml, robot); }
   const double compile_s = Since(t0);
   const double with = StepsPerSecond(xml, spec, a.steps, 0.0);

@@ -76,7 +76,7 @@ double BareStepsPerSecond(const std::string& xml_path, const scenes::SceneSpec& 
   return rate;
 }
 
-double HarnessStepsPerSecond(const std::string& xml, const scenes::SceneSpec& spec, int steps) {
+double HarnessStepsPerSecond(const MjcfModel& xml, const scenes::SceneSpec& spec, int steps) {
   const robots::ShellyParams robot;
   sim::World world(xml, robot);
   world.SetBasePose(spec.robot_start);
@@ -111,7 +111,7 @@ struct RenderRates {
   double bare_fps, harness_fps;
 };
 
-RenderRates RenderFps(const std::string& xml, const scenes::SceneSpec& spec, int frames, int w,
+RenderRates RenderFps(const MjcfModel& xml, const scenes::SceneSpec& spec, int frames, int w,
                       int h, sim::GlBackend backend) {
   const robots::ShellyParams robot;
   sim::World world(xml, robot);
@@ -164,17 +164,17 @@ RenderRates RenderFps(const std::string& xml, const scenes::SceneSpec& spec, int
 int BenchSimVerb(const BenchSimArgs& a) {
   const scenarios::Scenario scenario = LoadScenarioFile(a.scenario, {});
   const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
-  const std::string xml = EpisodeMjcf(scenario, spec);
-  const std::string xml_path = (std::filesystem::temp_directory_path() /
-                                ("seekbench_bench_" + std::to_string(getpid()) + ".xml"))
-                                   .string();
-  std::ofstream(xml_path) << xml;
+  const MjcfModel xml = EpisodeMjcf(scenario, spec);
+  const std::string xml_dir = (std::filesystem::temp_directory_path() /
+                               ("seekbench_bench_" + std::to_string(getpid())))
+                                  .string();
+  const std::string xml_path = scenes::WriteMjcfFiles(xml, xml_dir, "scene.xml");
   const sim::GlBackend backend = sim::ParseGlBackend(scenario.sim.render_backend);
 
   const double bare = BareStepsPerSecond(xml_path, spec, a.steps);
   const double harness = HarnessStepsPerSecond(xml, spec, a.steps);
   const auto testspeed = TestspeedStepsPerSecond(xml_path, a.steps);
-  std::filesystem::remove(xml_path);
+  std::filesystem::remove_all(xml_dir);
   const RenderRates render = RenderFps(xml, spec, a.frames, scenario.robot.camera.width,
                                        scenario.robot.camera.height, backend);
   std::optional<double> episode_rt, episode_wall, episode_sim;

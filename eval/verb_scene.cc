@@ -1,4 +1,4 @@
-// `seekbench scene preview|stats` and `seekbench catalog list|render`.
+// `seekbench scene preview|stats`.
 
 #include <cmath>
 #include <filesystem>
@@ -36,7 +36,7 @@ void WriteFile(const std::string& path, const std::string& text) {
 std::string JsonStr(const std::string& s) { return "\"" + s + "\""; }
 
 // A settled world of `spec` with the robot at its start, rendered from camera `name`.
-RgbImage RenderSettled(const scenes::SceneSpec& spec, const std::string& mjcf,
+RgbImage RenderSettled(const scenes::SceneSpec& spec, const MjcfModel& mjcf,
                        const std::string& camera, sim::GlBackend backend, int w, int h) {
   const robots::ShellyParams robot;
   sim::World world(mjcf, robot);
@@ -56,10 +56,10 @@ int ScenePreviewVerb(const SceneArgs& a) {
   scenario.robot.camera.width = std::max(scenario.robot.camera.width, 1024);
   scenario.robot.camera.height = std::max(scenario.robot.camera.height, 768);
   const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
-  const std::string mjcf = EpisodeMjcf(scenario, spec);
+  const MjcfModel mjcf = EpisodeMjcf(scenario, spec);
   fs::create_directories(a.out);
   WriteFile(a.out + "/scene.json", scenes::SceneToJson(spec));
-  WriteFile(a.out + "/scene.xml", mjcf);
+  scenes::WriteMjcfFiles(mjcf, a.out, "scene.xml");
   EpisodeTrace trace;
   trace.spec = spec;
   WriteTopDown(trace, scenario.name + " / seed " + std::to_string(a.seed) + " (" + spec.name + ")",
@@ -67,7 +67,8 @@ int ScenePreviewVerb(const SceneArgs& a) {
   sim::WritePng(a.out + "/view.png",
                 RenderSettled(spec, mjcf, "three_quarter",
                               sim::ParseGlBackend(scenario.sim.render_backend), 1024, 768));
-  std::cerr << "seekbench: wrote " << a.out << "/{topdown.png, view.png, scene.json, scene.xml}\n";
+  std::cerr << "seekbench: wrote " << a.out << "/{topdown.png, view.png, scene.json, scene.xml} and "
+            << mjcf.assets.size() << " mesh and texture files\n";
   return 0;
 }
 
@@ -115,75 +116,6 @@ int SceneStatsVerb(const SceneArgs& a) {
     for (const auto& [k, v] : *m) std::cout << " " << k << " " << v << ";";
     std::cout << "\n";
   }
-  return 0;
-}
-
-int CatalogListVerb(const CatalogArgs& a) {
-  const auto& catalog = scenes::Catalog();
-  const double jitter = scenes::SceneParams{}.size_jitter;
-  std::ostringstream os;
-  if (a.json) os << "{\"size_jitter\": " << jitter << ", \"models\": [";
-  for (std::size_t i = 0; i < catalog.size(); ++i) {
-    const auto& c = catalog[i];
-    if (a.json) {
-      os << (i ? ", " : "") << "{\"name\": " << JsonStr(c.name)
-         << ", \"group\": " << JsonStr(c.group)
-         << ", \"shape\": " << JsonStr(scenes::ShapeName(c.shape)) << ", \"size_m\": ["
-         << c.nominal_size_m.x() << ", " << c.nominal_size_m.y() << ", " << c.nominal_size_m.z()
-         << "], \"mass_kg\": " << c.mass_kg << ", \"synonyms\": [";
-      for (std::size_t k = 0; k < c.synonyms.size(); ++k)
-        os << (k ? ", " : "") << JsonStr(c.synonyms[k]);
-      os << "]}";
-    } else {
-      char buf[256];
-      std::snprintf(
-          buf, sizeof(buf), "%-15s %-8s %-9s %5.2f x %5.2f x %5.2f m (+-%.0f%%)  %4.2f kg  ",
-          c.name.c_str(), c.group.c_str(), scenes::ShapeName(c.shape), c.nominal_size_m.x(),
-          c.nominal_size_m.y(), c.nominal_size_m.z(), 100 * jitter, c.mass_kg);
-      os << buf;
-      for (std::size_t k = 0; k < c.synonyms.size(); ++k) os << (k ? ", " : "") << c.synonyms[k];
-      os << "\n";
-    }
-  }
-  if (a.json) os << "]}\n";
-  std::cout << os.str();
-  return 0;
-}
-
-int CatalogRenderVerb(const CatalogArgs& a) {
-  const scenes::CategoryModel& model =
-      scenes::FindCategory(a.name);  // throws naming an unknown one
-  fs::create_directories(a.out);
-  Rng rng = Rng(1).Child(model.name);
-  const scenes::SceneSpec spec = scenes::SingleObjectScene(model, 0.1, 0.05, &rng);
-  scenes::MjcfOptions opt;
-  const robots::ShellyParams robot;
-  sim::World world(scenes::ToMjcf(spec, robot, opt), robot);
-  sim::Renderer renderer(world.model(), sim::GlBackend::kOsmesa, 640, 480);
-  const auto& t = spec.tables[0];
-  const Eigen::Vector3d target = spec.objects[0].position_W;
-  for (int v = 0; v < a.views; ++v) {
-    // Views around the object at 0.9 m from the table's edge.
-    const double angle = -M_PI / 2 + v * 2 * M_PI / a.views;
-    const Eigen::Vector2d p =
-        t.pose.position() + Eigen::Vector2d(std::cos(angle), std::sin(angle)) * 1.3;
-    const Pose2 base{p.x(), p.y(), std::atan2(t.pose.y_m - p.y(), t.pose.x_m - p.x())};
-    world.SetBasePose(base);
-    const auto [pan, tilt] = robots::HeadLookAt(robot, base.ToIsometry().inverse() * target);
-    Command cmd;
-    cmd.head_pan_rad = pan;
-    cmd.head_tilt_rad = tilt;
-    cmd.arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
-    world.ApplyCommand(cmd);
-    world.Step(400);
-    world.SetBasePose(base);
-    sim::RenderedFrame frame;
-    renderer.Render(world.data(), world.CameraId(robots::ShellyNames::kCamera),
-                    sim::RenderRequest{true, false, false}, &frame);
-    sim::WritePng(a.out + "/" + model.name + "_" + std::to_string(v) + ".png", frame.rgb);
-  }
-  std::cerr << "seekbench: wrote " << a.views << " views of " << model.name << " to " << a.out
-            << "\n";
   return 0;
 }
 

@@ -68,10 +68,12 @@ struct CatalogArgs {
   std::string name;  // render: the category
   std::string out;
   int views{3};
+  int instances{1};
   bool json{false};
 };
 int CatalogListVerb(const CatalogArgs& a);
 int CatalogRenderVerb(const CatalogArgs& a);
+int CatalogSheetVerb(const CatalogArgs& a);
 
 struct BenchScenesArgs {
   int rooms{7};

@@ -23,12 +23,12 @@ struct TabletopParams {
   double plane_search_m{0.12};   // search the plane within prior height +- this
   double plane_inlier_m{0.012};  // half thickness of the plane slab
   double min_plane_points{200};
-  double above_plane_m{0.012};  // object points start this far above the plane
+  double above_plane_m{0.008};  // object points start this far above the plane
   double max_object_height_m{0.45};
   double footprint_margin_m{0.06};  // grow the footprint (pose error, overhangs)
   double cluster_voxel_m{0.01};     // Euclidean clustering tolerance
   int min_cluster_points{40};
-  double min_cluster_thickness_m{0.01};  // thinner clusters are grazing-angle fragments
+  double min_cluster_thickness_m{0.004};  // thinner clusters are grazing-angle fragments
 };
 
 /// One segmented object candidate.

@@ -1,160 +1,214 @@
 #include "scenes/catalog.h"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
+#include "core/yaml_util.h"
+
 namespace seekbench::scenes {
+namespace {
+
+std::string CatalogPath() { return std::string(SEEKBENCH_SCENES_DATA_DIR) + "/catalog.yaml"; }
+
+// Records `key` as read (its node is parsed by the caller).
+void MarkRead(YamlMap* m, const std::string& key) {
+  YAML::Node unused;
+  m->Get(key, &unused);
+}
+void MarkRead(YamlMap& m, const std::string& key) { MarkRead(&m, key); }
+
+const std::vector<std::string> kShapes = {"box",     "cylinder", "sphere",
+                                          "capsule", "revolve",  "handle"};
+
+Eigen::Vector3f ReadColor(YamlMap* m, const std::string& key, const YAML::Node& n) {
+  std::vector<float> c;
+  try {
+    c = n.as<std::vector<float>>();
+  } catch (const YAML::Exception&) {
+  }
+  if (c.size() != 3 || *std::min_element(c.begin(), c.end()) < 0 ||
+      *std::max_element(c.begin(), c.end()) > 1) {
+    m->Fail(key, "a list of [r, g, b] colours in [0, 1]");
+  }
+  return Eigen::Vector3f(c[0], c[1], c[2]);
+}
+
+std::vector<Eigen::Vector3f> ReadColors(YamlMap* m, const std::string& key) {
+  MarkRead(m, key);
+  const YAML::Node n = m->raw(key);
+  if (!n || !n.IsSequence() || n.size() == 0) m->Fail(key, "a non-empty list of [r, g, b] colours");
+  std::vector<Eigen::Vector3f> out;
+  for (const auto& c : n) out.push_back(ReadColor(m, key, c));
+  return out;
+}
+
+std::vector<Eigen::Vector2f> ReadProfile(YamlMap* m, const std::string& key, const YAML::Node& n) {
+  std::vector<std::vector<float>> pts;
+  try {
+    pts = n.as<std::vector<std::vector<float>>>();
+  } catch (const YAML::Exception&) {
+  }
+  bool ok = pts.size() >= 3;
+  std::vector<Eigen::Vector2f> out;
+  for (const auto& p : pts) {
+    ok = ok && p.size() == 2 && p[0] >= 0 && p[0] <= 1 && p[1] >= 0 && p[1] <= 1;
+    if (ok) out.emplace_back(p[0], p[1]);
+  }
+  ok = ok && out.front().x() == 0 && out.back().x() == 0;
+  if (!ok) m->Fail(key, "a profile: at least 3 [radius, z] points in [0, 1], first and last radius 0");
+  return out;
+}
+
+Eigen::Vector3d ReadVec3(YamlMap* m, const std::string& key, Eigen::Vector3d def, double lo,
+                         double hi) {
+  std::vector<double> v = {def.x(), def.y(), def.z()};
+  m->Get(key, &v);
+  if (v.size() != 3 || *std::min_element(v.begin(), v.end()) < lo ||
+      *std::max_element(v.begin(), v.end()) > hi) {
+    m->Fail(key, "three numbers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+void ReadRange(YamlMap* m, const std::string& key, double lo, double hi, double* a, double* b) {
+  std::vector<double> v;
+  m->Get(key, &v);
+  if (v.size() != 2 || v[0] < lo || v[1] > hi || v[0] > v[1]) {
+    m->Fail(key, "[min, max] with " + std::to_string(lo) + " <= min <= max <= " +
+                     std::to_string(hi));
+  }
+  *a = v[0];
+  *b = v[1];
+}
+
+PartModel ReadPart(const YAML::Node& node, const std::string& file, const std::string& prefix,
+                   const std::map<std::string, std::vector<Eigen::Vector2f>>& profiles) {
+  YamlMap m(node, file, prefix);
+  PartModel p;
+  m.GetOneOf("shape", &p.shape, kShapes);
+  if (!m.Has("shape")) m.Fail("shape", "one of box, cylinder, sphere, capsule, revolve, handle");
+  std::string axis = "z";
+  m.GetOneOf("axis", &axis, {"x", "y", "z"});
+  p.axis = axis[0];
+  p.at = ReadVec3(&m, "at", p.at, -0.5, 1.0);
+  p.extent = ReadVec3(&m, "extent", p.extent, 0.01, 1.0);
+  std::string paint = "main";
+  m.GetOneOf("paint", &paint, {"main", "accent", "dark", "light", "metal"});
+  p.paint = PaintFromName(paint);
+  m.Get("collide", &p.collide);
+  const YAML::Node prof = m.raw("profile");
+  MarkRead(m, "profile");
+  if (p.shape == "revolve") {
+    if (!prof) m.Fail("profile", "a profile name or a list of [radius, z] points");
+    if (prof.IsScalar()) {
+      const auto it = profiles.find(prof.Scalar());
+      if (it == profiles.end()) m.Fail("profile", "a profile listed under 'profiles'");
+      p.profile = it->second;
+    } else {
+      p.profile = ReadProfile(&m, "profile", prof);
+    }
+  } else if (prof) {
+    m.Fail("profile", "no profile (only revolve parts have one)");
+  }
+  m.CheckNoUnknownKeys();
+  return p;
+}
+
+}  // namespace
+
+const std::vector<std::string>& CatalogGroups() {
+  static const std::vector<std::string> kGroups = {"kitchen", "tableware", "food",
+                                                   "tools",   "tech",      "office",
+                                                   "toys",    "bathroom",  "bedroom"};
+  return kGroups;
+}
+
+std::vector<CategoryModel> LoadCatalog(const std::string& path) {
+  YamlMap top(LoadYamlFile(path), path);
+  std::map<std::string, std::vector<Eigen::Vector2f>> profiles;
+  {
+    YamlMap pm = top.Child("profiles");
+    const YAML::Node pn = top.raw("profiles");
+    if (pn && pn.IsMap()) {
+      for (const auto& kv : pn) {
+        const std::string name = kv.first.Scalar();
+        MarkRead(pm, name);
+        profiles[name] = ReadProfile(&pm, name, kv.second);
+      }
+    }
+    pm.CheckNoUnknownKeys();
+  }
+  const YAML::Node models = top.raw("models");
+  YamlMap mm = top.Child("models");
+  if (!models || !models.IsMap() || models.size() == 0) top.Fail("models", "a map of object models");
+  std::vector<CategoryModel> out;
+  for (const auto& kv : models) {
+    CategoryModel c;
+    c.name = kv.first.Scalar();
+    YamlMap m = mm.Child(c.name);
+    m.GetOneOf("category", &c.group, CatalogGroups());
+    if (!m.Has("category")) m.Fail("category", "one of the nine categories");
+    m.Get("synonyms", &c.synonyms);
+    {
+      std::vector<std::vector<double>> size;
+      m.Get("size", &size);
+      bool ok = size.size() == 3;
+      for (int i = 0; ok && i < 3; ++i) {
+        ok = size[i].size() == 2 && size[i][0] >= 0.005 && size[i][0] <= size[i][1] &&
+             size[i][1] <= 1.0;
+        if (ok) {
+          c.size_min_m[i] = size[i][0];
+          c.size_max_m[i] = size[i][1];
+        }
+      }
+      if (!ok) m.Fail("size", "[[x_min, x_max], [y_min, y_max], [z_min, z_max]] in metres");
+    }
+    m.Get("proportional", &c.proportional);
+    ReadRange(&m, "mass", 0.005, 20.0, &c.mass_min_kg, &c.mass_max_kg);
+    m.GetInRange("friction", &c.friction, 0.05, 2.0);
+    c.colors = ReadColors(&m, "colors");
+    c.accents = ReadColors(&m, "accents");
+    m.Get("patterns", &c.patterns);
+    if (c.patterns.empty()) m.Fail("patterns", "a non-empty list of texture patterns");
+    for (const auto& p : c.patterns) {
+      if (std::find(PatternNames().begin(), PatternNames().end(), p) == PatternNames().end()) {
+        m.Fail("patterns", "patterns among plain, stripes, label, logo, dots, checker, grain");
+      }
+    }
+    c.label = c.name.substr(0, c.name.find('_'));
+    m.Get("label", &c.label);
+    const YAML::Node parts = m.raw("parts");
+    MarkRead(m, "parts");
+    if (!parts || !parts.IsSequence() || parts.size() == 0) m.Fail("parts", "a list of parts");
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      c.parts.push_back(ReadPart(parts[i], path,
+                                 "models." + c.name + ".parts[" + std::to_string(i) + "]",
+                                 profiles));
+    }
+    if (std::none_of(c.parts.begin(), c.parts.end(), [](const auto& p) { return p.collide; })) {
+      m.Fail("parts", "at least one part that collides");
+    }
+    m.CheckNoUnknownKeys();
+    c.nominal_size_m = 0.5 * (c.size_min_m + c.size_max_m);
+    c.rgb = c.colors.front();
+    c.mass_kg = 0.5 * (c.mass_min_kg + c.mass_max_kg);
+    const PartModel& p0 = c.parts.front();
+    if (c.parts.size() == 1 && p0.shape == "sphere") {
+      c.shape = Shape::kSphere;
+    } else if (c.parts.size() == 1 && p0.axis == 'z' &&
+               (p0.shape == "cylinder" || p0.shape == "revolve")) {
+      c.shape = Shape::kCylinder;
+    }
+    out.push_back(std::move(c));
+  }
+  mm.CheckNoUnknownKeys();
+  top.CheckNoUnknownKeys();
+  return out;
+}
 
 const std::vector<CategoryModel>& Catalog() {
-  using V = Eigen::Vector3d;
-  using C = Eigen::Vector3f;
-  static const std::vector<CategoryModel> kCatalog = {
-      // Table A: hardware tools.
-      {"hammer",
-       "tools",
-       Shape::kBox,
-       V(0.30, 0.07, 0.04),
-       C(0.55f, 0.12f, 0.10f),
-       0.6,
-       {"mallet"}},
-      {"drill",
-       "tools",
-       Shape::kBox,
-       V(0.20, 0.08, 0.22),
-       C(0.90f, 0.75f, 0.10f),
-       1.2,
-       {"power drill", "drill driver"}},
-      {"wrench",
-       "tools",
-       Shape::kBox,
-       V(0.24, 0.06, 0.03),
-       C(0.60f, 0.60f, 0.62f),
-       0.4,
-       {"spanner"}},
-      {"tape_measure",
-       "tools",
-       Shape::kCylinder,
-       V(0.08, 0.08, 0.05),
-       C(0.95f, 0.45f, 0.05f),
-       0.3,
-       {"measuring tape", "tape rule"}},
-      // Table B: tech gadgets.
-      {"laptop",
-       "tech",
-       Shape::kBox,
-       V(0.34, 0.24, 0.03),
-       C(0.75f, 0.76f, 0.80f),
-       1.5,
-       {"notebook computer", "computer"}},
-      {"keyboard",
-       "tech",
-       Shape::kBox,
-       V(0.44, 0.14, 0.035),
-       C(0.12f, 0.12f, 0.14f),
-       0.7,
-       {"computer keyboard"}},
-      {"mouse",
-       "tech",
-       Shape::kBox,
-       V(0.11, 0.065, 0.04),
-       C(0.92f, 0.92f, 0.94f),
-       0.1,
-       {"computer mouse"}},
-      {"speaker",
-       "tech",
-       Shape::kCylinder,
-       V(0.09, 0.09, 0.17),
-       C(0.15f, 0.15f, 0.35f),
-       0.5,
-       {"loudspeaker", "bluetooth speaker"}},
-      // Table C: office supplies.
-      {"stapler",
-       "office",
-       Shape::kBox,
-       V(0.16, 0.05, 0.065),
-       C(0.10f, 0.10f, 0.10f),
-       0.3,
-       {"staple gun"}},
-      {"tape_dispenser",
-       "office",
-       Shape::kBox,
-       V(0.14, 0.06, 0.075),
-       C(0.15f, 0.35f, 0.80f),
-       0.3,
-       {"sellotape dispenser", "tape holder"}},
-      {"pen_holder",
-       "office",
-       Shape::kCylinder,
-       V(0.08, 0.08, 0.11),
-       C(0.20f, 0.60f, 0.25f),
-       0.2,
-       {"pencil cup", "pen pot"}},
-      {"book",
-       "office",
-       Shape::kBox,
-       V(0.24, 0.17, 0.045),
-       C(0.70f, 0.15f, 0.40f),
-       0.6,
-       {"novel", "notebook"}},
-      // Table D: kitchen utensils.
-      {"mug",
-       "kitchen",
-       Shape::kCylinder,
-       V(0.085, 0.085, 0.10),
-       C(0.95f, 0.95f, 0.92f),
-       0.3,
-       {"cup", "coffee mug"}},
-      {"bowl",
-       "kitchen",
-       Shape::kCylinder,
-       V(0.16, 0.16, 0.07),
-       C(0.95f, 0.55f, 0.20f),
-       0.3,
-       {"dish"}},
-      {"bottle",
-       "kitchen",
-       Shape::kCylinder,
-       V(0.07, 0.07, 0.26),
-       C(0.15f, 0.55f, 0.30f),
-       0.6,
-       {"water bottle", "flask"}},
-      {"cereal_box",
-       "kitchen",
-       Shape::kBox,
-       V(0.20, 0.07, 0.28),
-       C(0.90f, 0.85f, 0.30f),
-       0.4,
-       {"cereal", "breakfast box"}},
-      // Table E: toys.
-      {"ball",
-       "toys",
-       Shape::kSphere,
-       V(0.12, 0.12, 0.12),
-       C(0.90f, 0.15f, 0.15f),
-       0.2,
-       {"toy ball"}},
-      {"toy_car",
-       "toys",
-       Shape::kBox,
-       V(0.13, 0.06, 0.05),
-       C(0.15f, 0.30f, 0.90f),
-       0.2,
-       {"car", "toy vehicle"}},
-      {"teddy_bear",
-       "toys",
-       Shape::kBox,
-       V(0.15, 0.12, 0.21),
-       C(0.55f, 0.35f, 0.20f),
-       0.3,
-       {"plush", "stuffed animal", "teddy"}},
-      {"blocks",
-       "toys",
-       Shape::kBox,
-       V(0.07, 0.07, 0.07),
-       C(0.30f, 0.80f, 0.30f),
-       0.1,
-       {"building blocks", "toy bricks"}},
-  };
+  static const std::vector<CategoryModel> kCatalog = LoadCatalog(CatalogPath());
   return kCatalog;
 }
 
@@ -179,16 +233,36 @@ ObjectInstance SampleInstance(const CategoryModel& model, double size_jitter, do
   ObjectInstance o;
   o.category = model.name;
   o.shape = model.shape;
-  const double s_xy = 1.0 + rng->Uniform(-size_jitter, size_jitter);
-  const double s_z = 1.0 + rng->Uniform(-size_jitter, size_jitter);
-  o.size_m = Eigen::Vector3d(model.nominal_size_m.x() * s_xy, model.nominal_size_m.y() * s_xy,
-                             model.nominal_size_m.z() * s_z);
-  if (model.shape == Shape::kSphere) o.size_m = Eigen::Vector3d::Constant(o.size_m.x());
-  for (int i = 0; i < 3; ++i) {
-    o.rgb[i] = std::clamp(
-        model.rgb[i] + static_cast<float>(rng->Uniform(-color_jitter, color_jitter)), 0.0f, 1.0f);
+  const auto in = [&](int i, double t, double scale) {
+    return (model.size_min_m[i] + t * (model.size_max_m[i] - model.size_min_m[i])) * scale;
+  };
+  // Proportional models draw one fraction and one jitter for x and y, so round stays round.
+  const double tx = rng->Uniform(0, 1), sx = 1.0 + rng->Uniform(-size_jitter, size_jitter);
+  o.size_m.x() = in(0, tx, sx);
+  if (model.proportional) {
+    o.size_m.y() = in(1, tx, sx);
+  } else {
+    const double ty = rng->Uniform(0, 1);
+    o.size_m.y() = in(1, ty, 1.0 + rng->Uniform(-size_jitter, size_jitter));
   }
-  o.mass_kg = model.mass_kg;
+  const double tz = rng->Uniform(0, 1);
+  o.size_m.z() = in(2, tz, 1.0 + rng->Uniform(-size_jitter, size_jitter));
+  const auto jitter = [&](const Eigen::Vector3f& c) {
+    Eigen::Vector3f out;
+    for (int i = 0; i < 3; ++i) {
+      out[i] = std::clamp(c[i] + static_cast<float>(rng->Uniform(-color_jitter, color_jitter)),
+                          0.0f, 1.0f);
+    }
+    return out;
+  };
+  const int n_colors = static_cast<int>(model.colors.size());
+  const int n_accents = static_cast<int>(model.accents.size());
+  o.rgb = jitter(model.colors[rng->UniformInt(0, n_colors - 1)]);
+  o.accent_rgb = jitter(model.accents[rng->UniformInt(0, n_accents - 1)]);
+  o.pattern = model.patterns[rng->UniformInt(0, static_cast<int>(model.patterns.size()) - 1)];
+  o.texture_seed = rng->engine()();
+  o.mass_kg = rng->Uniform(model.mass_min_kg, model.mass_max_kg);
+  o.friction = model.friction;
   return o;
 }
 

@@ -94,10 +94,14 @@ bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table
   return false;
 }
 
-void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& group, int count,
+void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::vector<std::string>& groups,
+                         int count,
                          const SceneParams& params, Rng* rng) {
   const Table& t = spec->tables.at(table_index);
-  auto models = CategoriesInGroup(group);
+  std::vector<const CategoryModel*> models;
+  for (const auto& g : groups) {
+    for (const CategoryModel* c : CategoriesInGroup(g)) models.push_back(c);
+  }
   // A seeded choice of `count` distinct categories from the group.
   std::vector<int> order(models.size());
   std::iota(order.begin(), order.end(), 0);
@@ -176,7 +180,10 @@ SceneSpec ThesisTwoRooms(const SceneParams& params, Rng* rng) {
   table("C", 0, 1.0, 1.6, M_PI / 2, 0.72);
   table("D", 1, 7.6, 5.0, 0.0, 0.85);
   table("E", 1, 9.8, 1.4, M_PI / 2, 0.60);
-  const char* groups[] = {"tools", "tech", "office", "kitchen", "toys"};
+  // The five themes of ch. 4: tools, tech gadgets, office supplies, kitchen things (the
+  // thesis' cups, mugs, bottles and cereal boxes), toys.
+  const std::vector<std::vector<std::string>> groups = {
+      {"tools"}, {"tech"}, {"office"}, {"tableware", "food"}, {"toys"}};
   Rng objects_rng = rng->Child("objects");
   for (int i = 0; i < 5; ++i) {
     PlaceObjectsOnTable(&s, i, groups[i], params.objects_per_table, params, &objects_rng);

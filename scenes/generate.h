@@ -13,7 +13,7 @@ namespace seekbench::scenes {
 struct SceneParams {
   std::string generator{"thesis_two_rooms"};
   int objects_per_table{3};        // 1..4
-  double size_jitter{0.10};        // relative
+  double size_jitter{0.0};         // relative, beyond the catalog's size ranges
   double color_jitter{0.05};       // per channel, in [0, 1] units
   double robot_clearance_m{0.45};  // start pose distance from walls and tables
   // generator: procedural (and the furnishing of thesis_apartment).
@@ -63,8 +63,9 @@ SceneSpec SingleObjectScene(const CategoryModel& model, double size_jitter, doub
 bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table, ObjectInstance* o,
                      Rng* rng);
 
-/// Places `count` instances from `group` on `table_index` without overlap (5 cm gaps).
-void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::string& group, int count,
+/// Places `count` instances of distinct models from `groups` on `table_index` without overlap (5 cm gaps).
+void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::vector<std::string>& groups,
+                         int count,
                          const SceneParams& params, Rng* rng);
 
 /// A collision-free start pose for the robot inside some room.

@@ -67,10 +67,7 @@ HomePrior HomePrior::Load(const std::string& path) {
   const YAML::Node rooms = top.raw("room_types");
   YamlMap room_map = top.Child("room_types");
   if (!rooms || !rooms.IsMap() || rooms.size() == 0) top.Fail("room_types", "a map of room types");
-  std::vector<std::string> groups;
-  for (const auto& c : Catalog()) {
-    if (std::find(groups.begin(), groups.end(), c.group) == groups.end()) groups.push_back(c.group);
-  }
+  const std::vector<std::string>& groups = CatalogGroups();
   for (const auto& kv : rooms) {
     const std::string type = kv.first.Scalar();
     YamlMap r = room_map.Child(type);

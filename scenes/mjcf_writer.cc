@@ -2,8 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <iomanip>
 #include <sstream>
+
+#include "scenes/catalog.h"
+#include "scenes/object_geometry.h"
+#include "scenes/texture.h"
 
 namespace seekbench::scenes {
 namespace {
@@ -44,46 +51,57 @@ void WriteTable(std::ostream& os, const Table& t) {
   os << "  </body>\n";
 }
 
-void WriteObject(std::ostream& os, int i, const ObjectInstance& o) {
+std::string Num(double x) {
+  std::ostringstream os;
+  os << std::setprecision(6) << x;
+  return os.str();
+}
+
+std::string Vec(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+
+// An object: a free body with a textured visual mesh and primitive collision geoms; its mesh
+// and texture go into `assets` and its asset entries into `asset_xml`.
+void WriteObject(std::ostream& os, std::ostream& asset_xml, MjcfModel* model, int i,
+                 const ObjectInstance& o) {
+  const std::string name = "obj_" + std::to_string(i);
+  const ObjectGeometry g = BuildObjectGeometry(FindCategory(o.category), o);
+  model->assets[name + ".msh"] = ToMsh(g.visual);
+  model->assets[name + ".tex"] = ToMujocoTexture(g.texture_rgb, kTextureWidth, kTextureHeight);
+  asset_xml << "  <mesh name=\"" << name << "\" file=\"" << name << ".msh\"/>\n"
+            << "  <texture name=\"" << name << "\" type=\"2d\" file=\"" << name << ".tex\"/>\n"
+            << "  <material name=\"" << name << "\" texture=\"" << name
+            << "\" specular=\"0.15\" shininess=\"0.3\"/>\n";
   const double h = o.size_m.z();
   const double m = o.mass_kg;
   const Eigen::Vector3d& d = o.size_m;
-  os << "  <body name=\"obj_" << i << "\" pos=\"" << o.position_W.x() << " " << o.position_W.y()
+  os << "  <body name=\"" << name << "\" pos=\"" << o.position_W.x() << " " << o.position_W.y()
      << " " << o.position_W.z() + 0.5 * h + 0.001 << "\" euler=\"0 0 " << o.yaw_rad << "\">\n"
-     << "    <freejoint name=\"obj_" << i << "_free\"/>\n"
+     << "    <freejoint name=\"" << name << "_free\"/>\n"
      << "    <inertial pos=\"0 0 0\" mass=\"" << m << "\" diaginertia=\""
      << m * (d.y() * d.y() + h * h) / 12 << " " << m * (d.x() * d.x() + h * h) / 12 << " "
      << m * (d.x() * d.x() + d.y() * d.y()) / 12 << "\"/>\n";
-  os << "    <geom name=\"obj_" << i << "_vis\" contype=\"0\" conaffinity=\"0\" group=\""
-     << GeomGroups::kObjectVisual << "\" " << Rgba(o.rgb) << " ";
-  double proxy_x = 0.5 * d.x(), proxy_y = 0.5 * d.y();
-  switch (o.shape) {
-    case Shape::kBox:
-      os << "type=\"box\" size=\"" << 0.5 * d.x() << " " << 0.5 * d.y() << " " << 0.5 * h << "\"";
-      break;
-    case Shape::kCylinder:
-      os << "type=\"cylinder\" size=\"" << 0.5 * d.x() << " " << 0.5 * h << "\"";
-      proxy_x = proxy_y = 0.5 * d.x() / std::sqrt(2.0);
-      break;
-    case Shape::kSphere:
-      os << "type=\"sphere\" size=\"" << 0.5 * d.x() << "\"";
-      proxy_x = proxy_y = 0.25 * d.x();
-      break;
+  os << "    <geom name=\"" << name << "_vis\" type=\"mesh\" mesh=\"" << name << "\" material=\""
+     << name << "\" contype=\"0\" conaffinity=\"0\" group=\"" << GeomGroups::kObjectVisual
+     << "\"/>\n";
+  for (std::size_t k = 0; k < g.collision.size(); ++k) {
+    const CollisionPrimitive& c = g.collision[k];
+    const Eigen::Quaterniond& q = c.quat;
+    os << "    <geom name=\"" << name << "_col" << k << "\" type=\"" << c.type << "\" pos=\""
+       << Vec(c.pos) << "\" quat=\"" << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y())
+       << " " << Num(q.z()) << "\" size=\"" << Vec(c.size) << "\" contype=\""
+       << CollisionBits::kObjectType << "\" conaffinity=\"" << CollisionBits::kObjectAffinity
+       << "\" group=\"" << GeomGroups::kCollisionProxy << "\" friction=\"" << Num(o.friction)
+       << " 0.01 0.001\"/>\n";
   }
-  os << "/>\n";
-  // Contacts go through a box proxy: stable resting and few contacts (DESIGN.md).
-  os << "    <geom name=\"obj_" << i << "_col\" type=\"box\" size=\"" << proxy_x << " " << proxy_y
-     << " " << 0.5 * h << "\" contype=\"" << CollisionBits::kObjectType << "\" conaffinity=\""
-     << CollisionBits::kObjectAffinity << "\" group=\"" << GeomGroups::kCollisionProxy
-     << "\" friction=\"1 0.01 0.001\"/>\n"
-     << "  </body>\n";
+  os << "  </body>\n";
 }
 
 }  // namespace
 
-std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
-                   const MjcfOptions& opt) {
-  std::ostringstream os;
+MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
+                 const MjcfOptions& opt) {
+  MjcfModel model;
+  std::ostringstream os, assets;
   os << std::setprecision(9);
   // Contact and constraint buffers sized from the scene (DESIGN.md): a resting box proxy
   // makes up to 4 contacts; the robot brushing furniture a few dozen. MuJoCo 2.2 allocates
@@ -133,7 +151,7 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
        << "/>\n  </body>\n";
   }
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    WriteObject(os, static_cast<int>(i), spec.objects[i]);
+    WriteObject(os, assets, &model, static_cast<int>(i), spec.objects[i]);
   }
   // A fixed top-down camera that frames the whole footprint at 4:3.
   const double fovy_deg = 50.0;
@@ -156,7 +174,26 @@ std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   os << robots::ShellyBodyMjcf(robot);
   os << "</worldbody>\n<actuator>\n"
      << robots::ShellyActuatorMjcf(robot) << "</actuator>\n</mujoco>\n";
-  return os.str();
+  // The assets go before the world body.
+  std::string xml = os.str();
+  const std::size_t at = xml.find("<worldbody>");
+  xml.insert(at, "<asset>\n" + assets.str() + "</asset>\n");
+  model.xml = std::move(xml);
+  return model;
+}
+
+std::string WriteMjcfFiles(const MjcfModel& model, const std::string& dir,
+                           const std::string& xml_name) {
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    const std::string path = dir + "/" + name;
+    std::ofstream os(path, std::ios::binary);
+    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!os) throw std::runtime_error("cannot write " + path);
+  };
+  for (const auto& [name, bytes] : model.assets) write(name, bytes);
+  write(xml_name, model.xml);
+  return dir + "/" + xml_name;
 }
 
 }  // namespace seekbench::scenes

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/mjcf_model.h"
 #include "robots/shelly.h"
 #include "scenes/scene_spec.h"
 
@@ -20,9 +21,16 @@ inline constexpr double kModelExtent_m = 10.0;
 inline constexpr double kZnear_m = 0.05;
 inline constexpr double kZfar_m = 50.0;
 
-/// Names: objects are bodies "obj_<i>" with a visual geom "obj_<i>_vis"; tables are geoms
+/// Names: objects are bodies "obj_<i>" with a visual mesh geom "obj_<i>_vis" (assets
+/// obj_<i>.msh, obj_<i>.tex) and collision geoms "obj_<i>_col<k>"; tables are geoms
 /// "table_<name>_top"; the fixed cameras are "overview" (top-down) and "three_quarter".
-std::string ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
-                   const MjcfOptions& opt);
+MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
+                 const MjcfOptions& opt);
+
+/// Writes `model` into `dir` as `xml_name` with its asset files beside it (created if need
+/// be), so mj_loadXML and MuJoCo's viewers open it. Returns the XML's path.
+/// @throws std::runtime_error if a file cannot be written.
+std::string WriteMjcfFiles(const MjcfModel& model, const std::string& dir,
+                           const std::string& xml_name);
 
 }  // namespace seekbench::scenes

@@ -236,10 +236,7 @@ std::optional<Pose2> PlaceBox(const SceneSpec& s, int room, double length, doubl
 
 // Furniture and tables for every room, by type, then objects by the prior.
 void Furnish(SceneSpec* s, const HomePrior& prior, const SceneParams& p, Rng* rng) {
-  std::vector<std::string> groups;
-  for (const auto& c : Catalog()) {
-    if (std::find(groups.begin(), groups.end(), c.group) == groups.end()) groups.push_back(c.group);
-  }
+  const std::vector<std::string>& groups = CatalogGroups();
   int table_no = 0;
   for (int i = 0; i < static_cast<int>(s->rooms.size()); ++i) {
     const RoomTypePrior& rt = prior.Room(s->rooms[i].type);

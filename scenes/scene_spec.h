@@ -4,6 +4,7 @@
 /// (it receives a PriorMap derived from it, as the scenario grants).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -77,9 +78,13 @@ struct Furniture {
 struct ObjectInstance {
   std::string name;      // unique in the scene, e.g. "mug_0"
   std::string category;  // catalog name, e.g. "mug"
-  Shape shape{Shape::kBox};
-  Eigen::Vector3d size_m{0.1, 0.1, 0.1};  // box: x, y, z extents; cylinder/sphere: d, d, h
-  Eigen::Vector3f rgb{0.5f, 0.5f, 0.5f};
+  Shape shape{Shape::kBox};  // of the footprint (top-down maps, layout checks)
+  Eigen::Vector3d size_m{0.1, 0.1, 0.1};  // bounding box: x, y, z extents
+  Eigen::Vector3f rgb{0.5f, 0.5f, 0.5f};  // body colour
+  Eigen::Vector3f accent_rgb{0.1f, 0.1f, 0.1f};
+  std::string pattern{"plain"};  // texture pattern (scenes/texture.h)
+  std::uint64_t texture_seed{0};
+  double friction{0.8};
   int table{-1};
   Eigen::Vector3d position_W{0, 0, 0};  // centre of the bottom face
   double yaw_rad{0.0};

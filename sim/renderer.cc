@@ -36,9 +36,25 @@ Renderer::~Renderer() {
 
 void Renderer::Render(const mjData* d, int camera_id, const RenderRequest& what,
                       RenderedFrame* out) {
-  gl_->MakeCurrent();
   cam_.type = mjCAMERA_FIXED;
   cam_.fixedcamid = camera_id;
+  RenderCurrentCamera(d, what, out);
+}
+
+void Renderer::RenderOrbit(const mjData* d, const Eigen::Vector3d& lookat, double distance_m,
+                           double azimuth_deg, double elevation_deg, const RenderRequest& what,
+                           RenderedFrame* out) {
+  cam_.type = mjCAMERA_FREE;
+  for (int i = 0; i < 3; ++i) cam_.lookat[i] = lookat[i];
+  cam_.distance = distance_m;
+  cam_.azimuth = azimuth_deg;
+  cam_.elevation = elevation_deg;
+  RenderCurrentCamera(d, what, out);
+}
+
+void Renderer::RenderCurrentCamera(const mjData* d, const RenderRequest& what,
+                                   RenderedFrame* out) {
+  gl_->MakeCurrent();
   const mjrRect viewport{0, 0, width_, height_};
   // mjv_updateScene takes a non-const mjData but only reads it.
   mjv_updateScene(m_, const_cast<mjData*>(d), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);

@@ -37,11 +37,18 @@ class Renderer {
 
   /// Renders model camera `camera_id` at the state in `d`.
   void Render(const mjData* d, int camera_id, const RenderRequest& what, RenderedFrame* out);
+  /// Renders from a free camera orbiting `lookat` (MuJoCo's azimuth and elevation, degrees),
+  /// for previews; metric depth is as for model cameras.
+  void RenderOrbit(const mjData* d, const Eigen::Vector3d& lookat, double distance_m,
+                   double azimuth_deg, double elevation_deg, const RenderRequest& what,
+                   RenderedFrame* out);
   int width() const { return width_; }
   int height() const { return height_; }
   GlBackend backend() const { return backend_; }
 
  private:
+  void RenderCurrentCamera(const mjData* d, const RenderRequest& what, RenderedFrame* out);
+
   const mjModel* m_;
   GlBackend backend_;
   int width_, height_;

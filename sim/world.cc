@@ -20,15 +20,20 @@ void InstallHandlers() {
   }
 }
 
-mjModel* Compile(const std::string& xml) {
+void AddFile(mjVFS* vfs, const std::string& name, const std::string& bytes) {
+  if (mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(bytes.size())) != 0) {
+    mj_deleteVFS(vfs);
+    throw std::runtime_error("MuJoCo VFS: cannot add the model file '" + name + "'");
+  }
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs, name.c_str())], bytes.data(), bytes.size());
+}
+
+mjModel* Compile(const MjcfModel& model) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* kName = "seekbench_scene.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo VFS: cannot allocate the model file");
-  }
-  const int i = mj_findFileVFS(vfs.get(), kName);
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  AddFile(vfs.get(), kName, model.xml);
+  for (const auto& [name, bytes] : model.assets) AddFile(vfs.get(), name, bytes);
   char error[1024] = "";
   mjModel* m = mj_loadXML(kName, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
@@ -38,9 +43,12 @@ mjModel* Compile(const std::string& xml) {
 
 }  // namespace
 
-World::World(const std::string& mjcf_xml, const robots::ShellyParams& robot) : robot_(robot) {
+World::World(const std::string& mjcf_xml, const robots::ShellyParams& robot)
+    : World(MjcfModel{mjcf_xml, {}}, robot) {}
+
+World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(robot) {
   InstallHandlers();
-  m_ = Compile(mjcf_xml);
+  m_ = Compile(mjcf);
   d_ = mj_makeData(m_);
   qx_ = JointQpos("base_x");
   qy_ = JointQpos("base_y");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mjcf_model.h"
 #include "core/types.h"
 #include "robots/shelly.h"
 
@@ -24,6 +25,8 @@ struct BodyPose {
 class World {
  public:
   /// Compiles `mjcf_xml`. @throws std::runtime_error with MuJoCo's message on a bad model.
+  World(const MjcfModel& mjcf, const robots::ShellyParams& robot);
+  /// A model without asset files.
   World(const std::string& mjcf_xml, const robots::ShellyParams& robot);
   ~World();
   World(const World&) = delete;

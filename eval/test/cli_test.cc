@@ -186,11 +186,11 @@ TEST(CliSceneTest, StatsAndCatalog) {
   }
   const Result list = RunCli("catalog list --json");
   ASSERT_EQ(list.code, 0);
-  EXPECT_NE(list.out.find("{\"name\": \"mug\", \"group\": \"kitchen\""), std::string::npos);
+  EXPECT_NE(list.out.find("{\"name\": \"mug\", \"category\": \"tableware\""), std::string::npos);
   EXPECT_NE(list.out.find("\"cup\""), std::string::npos);
   const std::string out = ::testing::TempDir() + "/catalog_mug";
   ASSERT_EQ(RunCli("catalog render mug --views 2 --out " + out).code, 0);
-  EXPECT_TRUE(fs::exists(out + "/mug_1.png"));
+  EXPECT_TRUE(fs::exists(out + "/mug_0_1.png"));
   const Result unknown = RunCli("catalog render unicorn --out " + out);
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.err.find("unknown object category 'unicorn'"), std::string::npos);

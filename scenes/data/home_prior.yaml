@@ -12,27 +12,27 @@ room_types:
   living_room:
     tables: {count: [1, 2], kinds: [coffee_table, side_table]}
     furniture: [sofa, shelf]
-    groups: {toys: 0.35, tech: 0.35, office: 0.1, kitchen: 0.15, tools: 0.05}
+    groups: {toys: 0.2, tech: 0.3, office: 0.1, tableware: 0.15, food: 0.05, bedroom: 0.15, tools: 0.05}
   kitchen:
     tables: {count: [1, 2], kinds: [kitchen_table, counter]}
     furniture: [cabinet]
-    groups: {kitchen: 0.85, tech: 0.05, office: 0.05, toys: 0.05}
+    groups: {kitchen: 0.4, tableware: 0.3, food: 0.25, tech: 0.05}
   dining_room:
     tables: {count: [1, 1], kinds: [kitchen_table]}
     furniture: [cabinet]
-    groups: {kitchen: 0.8, office: 0.1, toys: 0.1}
+    groups: {tableware: 0.6, food: 0.25, kitchen: 0.1, office: 0.05}
   bedroom:
     tables: {count: [1, 2], kinds: [nightstand, desk]}
     furniture: [bed]
-    groups: {toys: 0.3, tech: 0.35, office: 0.35}
+    groups: {bedroom: 0.45, tech: 0.2, office: 0.15, toys: 0.1, bathroom: 0.1}
   kids_room:
     tables: {count: [1, 2], kinds: [desk, side_table]}
     furniture: [shelf]
-    groups: {toys: 0.9, office: 0.1}
+    groups: {toys: 0.8, office: 0.15, bedroom: 0.05}
   office:
     tables: {count: [1, 2], kinds: [desk]}
     furniture: [shelf]
-    groups: {office: 0.5, tech: 0.45, tools: 0.05}
+    groups: {office: 0.5, tech: 0.4, tools: 0.05, tableware: 0.05}
   workshop:
     tables: {count: [1, 2], kinds: [workbench]}
     furniture: [cabinet]
@@ -40,23 +40,23 @@ room_types:
   hallway:
     tables: {count: [0, 1], kinds: [console]}
     furniture: []
-    groups: {tools: 0.3, tech: 0.3, office: 0.4}
+    groups: {tools: 0.25, tech: 0.2, office: 0.3, bedroom: 0.25}
   entrance:
     tables: {count: [0, 1], kinds: [console]}
     furniture: []
-    groups: {tools: 0.4, tech: 0.3, toys: 0.3}
+    groups: {tools: 0.3, tech: 0.3, toys: 0.2, bedroom: 0.2}
   bathroom:
     tables: {count: [0, 1], kinds: [side_table]}
     furniture: [cabinet]
-    groups: {office: 0.2, toys: 0.4, kitchen: 0.4}
+    groups: {bathroom: 0.85, bedroom: 0.1, toys: 0.05}
   patio:
     tables: {count: [1, 1], kinds: [garden_table]}
     furniture: []
-    groups: {kitchen: 0.6, toys: 0.4}
+    groups: {tableware: 0.45, food: 0.3, toys: 0.25}
   laundry:
     tables: {count: [0, 1], kinds: [counter]}
     furniture: [cabinet]
-    groups: {tools: 0.5, office: 0.2, kitchen: 0.3}
+    groups: {bathroom: 0.4, tools: 0.4, office: 0.1, kitchen: 0.1}
 
 table_kinds:
   coffee_table: {length: [0.9, 1.2], width: [0.5, 0.65], height: [0.40, 0.48]}

@@ -73,7 +73,7 @@ TEST(ProceduralTest, LayoutInvariantsOver200Seeds) {
 TEST(ProceduralTest, SameSeedSameHomeAndMjcf) {
   Rng a(42), b(42), c(43);
   const robots::ShellyParams robot;
-  const std::string x = ToMjcf(Generate(Procedural(7), &a), robot, {});
+  const MjcfModel x = ToMjcf(Generate(Procedural(7), &a), robot, {});
   EXPECT_EQ(x, ToMjcf(Generate(Procedural(7), &b), robot, {}));
   EXPECT_NE(x, ToMjcf(Generate(Procedural(7), &c), robot, {}));
 }
