@@ -1,6 +1,8 @@
 #include "eval/episode.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 
@@ -35,11 +37,38 @@ scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long se
   return scenes::Generate(scenario.scene, &scene_rng);
 }
 
+std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double timestep_s) {
+  scenes::MjcfOptions opt;
+  opt.timestep_s = timestep_s;
+  opt.offscreen_width = opt.offscreen_height = 64;
+  const robots::ShellyParams robot;
+  sim::World world(scenes::ToMjcf(spec, robot, opt), robot);  // every object a free body
+  world.SetBasePose(spec.robot_start);
+  std::vector<Eigen::Vector3d> placed;
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    placed.push_back(world.Body(world.BodyId("obj_" + std::to_string(i))).position_W);
+  }
+  if (world.Settle(seconds) != sim::StepStatus::kOk) return world.diverged_reason();
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const sim::BodyPose p = world.Body(world.BodyId("obj_" + std::to_string(i)));
+    const double moved = (p.position_W - placed[i]).norm();
+    const double tilt = std::acos(std::clamp((p.orientation_W * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+    if (moved > 0.02 || tilt > 0.25) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "%s moved %.3f m and tilted %.2f rad in %.1f s of physics",
+                    spec.objects[i].name.c_str(), moved, tilt, seconds);
+      return buf;
+    }
+  }
+  return "";
+}
+
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec) {
   scenes::MjcfOptions mjcf;
   mjcf.timestep_s = scenario.sim.timestep_s;
   mjcf.offscreen_width = scenario.robot.camera.width;
   mjcf.offscreen_height = scenario.robot.camera.height;
+  if (scenario.sim.sleep_radius_m > 0) mjcf.object_carriers = scenario.sim.max_simulated_objects;
   return scenes::ToMjcf(spec, robots::ShellyParams{}, mjcf);
 }
 
@@ -144,24 +173,16 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     }
   };
 
-  std::vector<Eigen::Vector3d> placed;
-  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    placed.push_back(world.Body(world.BodyId("obj_" + std::to_string(i))).position_W);
+  // Every object must rest where the scene put it (scene validity under physics).
+  if (const std::string unstable = UnstableObject(spec, 1.0, scenario.sim.timestep_s);
+      !unstable.empty()) {
+    mark_rest(0, "unstable_scene");
+    return finish("unstable_scene: " + unstable);
   }
+  world.SetSleepRadius(scenario.sim.sleep_radius_m);
   if (world.Settle(scenario.sim.settle_s) != sim::StepStatus::kOk) {
     mark_rest(0, "sim_diverged");
     return finish(world.diverged_reason());
-  }
-  world.SetSleepRadius(scenario.sim.sleep_radius_m);
-  // Every object must rest where the scene put it (scene validity under physics).
-  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    const double moved =
-        (world.Body(world.BodyId("obj_" + std::to_string(i))).position_W - placed[i]).norm();
-    if (moved > 0.02) {
-      mark_rest(0, "unstable_scene");
-      return finish("unstable_scene: " + spec.objects[i].name + " moved " + std::to_string(moved) +
-                    " m while settling");
-    }
   }
   std::unique_ptr<sim::HeadCamera> camera;  // created on the first frame the agent asks for
   const sim::OdometryParams odometry_params{scenario.robot.odometry.translation_noise,

@@ -60,7 +60,13 @@ struct EpisodeHooks {
 
 /// The home of episode `seed`: the scene generated from the seed's "scene" stream.
 scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed);
-/// The scene and the robot as MJCF, sized for the scenario's camera and timestep.
+/// Scene validity under physics: with every object a free body, the first object that after
+/// `seconds` has moved more than 2 cm or tilted more than 0.25 rad ("name moved ... m"), or ""
+/// when all rest where the scene put them.
+std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double timestep_s);
+
+/// The scene and the robot as MJCF, sized for the scenario's camera and timestep; objects rest
+/// kinematically with sim.max_simulated_objects carriers unless sim.sleep_radius_m is 0.
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
 
 /// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.

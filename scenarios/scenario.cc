@@ -143,6 +143,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     sim.GetInRange("settle_s", &s.sim.settle_s, 0.0, 10.0);
     sim.GetOneOf("render_backend", &s.sim.render_backend, {"osmesa", "egl"});
     sim.GetInRange("sleep_radius_m", &s.sim.sleep_radius_m, 0.0, 100.0);
+    sim.GetInRange("max_simulated_objects", &s.sim.max_simulated_objects, 1, 64);
     sim.CheckNoUnknownKeys();
   }
   top.Get("metrics_exclude_inspection_time", &s.metrics_exclude_inspection_time);
@@ -189,6 +190,7 @@ std::string ResolvedYaml(const Scenario& s) {
     << YAML::Value << s.sim.timestep_s << YAML::Key << "control_period_s" << YAML::Value
     << s.sim.control_period_s << YAML::Key << "settle_s" << YAML::Value << s.sim.settle_s
     << YAML::Key << "sleep_radius_m" << YAML::Value << s.sim.sleep_radius_m << YAML::Key
+    << "max_simulated_objects" << YAML::Value << s.sim.max_simulated_objects << YAML::Key
     << "render_backend" << YAML::Value << s.sim.render_backend << YAML::EndMap;
   e << YAML::Key << "metrics_exclude_inspection_time" << YAML::Value
     << s.metrics_exclude_inspection_time;

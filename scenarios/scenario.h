@@ -52,8 +52,12 @@ struct SimConfig {
   double control_period_s{0.05};
   double settle_s{1.0};
   std::string render_backend{"osmesa"};  // osmesa | egl
-  /// Objects at rest farther than this from the robot sleep (sim::World::SetSleepRadius); 0: off.
-  double sleep_radius_m{1.5};
+  /// Objects at rest farther than this from the robot rest kinematically and cost no physics
+  /// (sim::World::SetSleepRadius); 0: every object is a free body simulated all the time.
+  double sleep_radius_m{1.0};
+  /// How many objects near the robot can be simulated at once (carriers); more near objects
+  /// are pinned (they collide but do not move).
+  int max_simulated_objects{8};
 };
 
 struct Scenario {

@@ -59,12 +59,29 @@ std::string Num(double x) {
 
 std::string Vec(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
 
-// An object: a free body with a textured visual mesh and primitive collision geoms; its mesh
-// and texture go into `assets` and its asset entries into `asset_xml`.
-void WriteObject(std::ostream& os, std::ostream& asset_xml, MjcfModel* model, int i,
-                 const ObjectInstance& o) {
+// An object's collision primitives as MuJoCo custom numeric data, for a kinematic object's
+// carrier: per primitive type (0 box, 1 sphere, 2 capsule), pos (3), quat (4), size (3),
+// friction.
+void WriteCollisionData(std::ostream& os, const std::string& name, const ObjectInstance& o,
+                        const ObjectGeometry& g) {
+  os << "  <numeric name=\"" << name << "_col\" data=\"";
+  for (std::size_t k = 0; k < g.collision.size(); ++k) {
+    const CollisionPrimitive& c = g.collision[k];
+    const Eigen::Quaterniond& q = c.quat;
+    os << (k ? " " : "") << (c.type == "box" ? 0 : c.type == "sphere" ? 1 : 2) << " " << Vec(c.pos)
+       << " " << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y()) << " " << Num(q.z()) << " "
+       << Vec(c.size) << " " << Num(o.friction);
+  }
+  os << "\"/>\n";
+}
+
+// An object: a body with a textured visual mesh, its mesh and texture in `assets` and their
+// entries in `asset_xml`. A free body has primitive collision geoms; a kinematic (mocap) one
+// has none: its primitives go into `custom_xml` for the carrier that simulates it.
+void WriteObject(std::ostream& os, std::ostream& asset_xml, std::ostream& custom_xml,
+                 MjcfModel* model, int i, const ObjectInstance& o, const ObjectGeometry& g,
+                 bool kinematic) {
   const std::string name = "obj_" + std::to_string(i);
-  const ObjectGeometry g = BuildObjectGeometry(FindCategory(o.category), o);
   model->assets[name + ".msh"] = ToMsh(g.visual);
   model->assets[name + ".tex"] = ToMujocoTexture(g.texture_rgb, kTextureWidth, kTextureHeight);
   asset_xml << "  <mesh name=\"" << name << "\" file=\"" << name << ".msh\"/>\n"
@@ -75,15 +92,16 @@ void WriteObject(std::ostream& os, std::ostream& asset_xml, MjcfModel* model, in
   const double m = o.mass_kg;
   const Eigen::Vector3d& d = o.size_m;
   os << "  <body name=\"" << name << "\" pos=\"" << o.position_W.x() << " " << o.position_W.y()
-     << " " << o.position_W.z() + 0.5 * h + 0.001 << "\" euler=\"0 0 " << o.yaw_rad << "\">\n"
-     << "    <freejoint name=\"" << name << "_free\"/>\n"
+     << " " << o.position_W.z() + 0.5 * h + 0.001 << "\" euler=\"0 0 " << o.yaw_rad << "\""
+     << (kinematic ? " mocap=\"true\">\n" : ">\n    <freejoint name=\"" + name + "_free\"/>\n")
      << "    <inertial pos=\"0 0 0\" mass=\"" << m << "\" diaginertia=\""
      << m * (d.y() * d.y() + h * h) / 12 << " " << m * (d.x() * d.x() + h * h) / 12 << " "
      << m * (d.x() * d.x() + d.y() * d.y()) / 12 << "\"/>\n";
   os << "    <geom name=\"" << name << "_vis\" type=\"mesh\" mesh=\"" << name << "\" material=\""
      << name << "\" contype=\"0\" conaffinity=\"0\" group=\"" << GeomGroups::kObjectVisual
      << "\"/>\n";
-  for (std::size_t k = 0; k < g.collision.size(); ++k) {
+  if (kinematic) WriteCollisionData(custom_xml, name, o, g);
+  for (std::size_t k = 0; k < (kinematic ? 0 : g.collision.size()); ++k) {
     const CollisionPrimitive& c = g.collision[k];
     const Eigen::Quaterniond& q = c.quat;
     os << "    <geom name=\"" << name << "_col" << k << "\" type=\"" << c.type << "\" pos=\""
@@ -96,17 +114,47 @@ void WriteObject(std::ostream& os, std::ostream& asset_xml, MjcfModel* model, in
   os << "  </body>\n";
 }
 
+// A carrier: a free body with `geoms` placeholder collision geoms (disabled, resized at run
+// time), parked below the floor until it carries an object.
+void WriteCarrier(std::ostream& os, int k, int geoms) {
+  const std::string name = "carrier_" + std::to_string(k);
+  os << "  <body name=\"" << name << "\" pos=\"" << 0.3 * k << " 0 -50\">\n"
+     << "    <freejoint name=\"" << name << "_free\"/>\n"
+     << "    <inertial pos=\"0 0 0\" mass=\"0.3\" diaginertia=\"0.0005 0.0005 0.0005\"/>\n";
+  for (int j = 0; j < geoms; ++j) {
+    os << "    <geom name=\"" << name << "_" << j
+       << "\" type=\"box\" size=\"0.01 0.01 0.01\" contype=\"0\" conaffinity=\"0\" group=\""
+       << GeomGroups::kCollisionProxy << "\"/>\n";
+  }
+  os << "  </body>\n";
+}
+
 }  // namespace
 
 MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
                  const MjcfOptions& opt) {
   MjcfModel model;
-  std::ostringstream os, assets;
+  std::ostringstream os, assets, custom;
   os << std::setprecision(9);
-  // Contact and constraint buffers sized from the scene (DESIGN.md): a resting box proxy
-  // makes up to 4 contacts; the robot brushing furniture a few dozen. MuJoCo 2.2 allocates
-  // dense njmax x njmax matrices, so oversizing costs memory and compile time.
-  const int ncon = 48 + 6 * static_cast<int>(spec.objects.size());
+  std::vector<ObjectGeometry> geometry;
+  std::size_t max_prims = 1;
+  for (const auto& o : spec.objects) {
+    geometry.push_back(BuildObjectGeometry(FindCategory(o.category), o));
+    max_prims = std::max(max_prims, geometry.back().collision.size());
+  }
+  const bool kinematic = opt.object_carriers >= 0;
+  const int dynamic = kinematic ? std::min<int>(opt.object_carriers, static_cast<int>(spec.objects.size()))
+                                : static_cast<int>(spec.objects.size());
+  // Contact and constraint buffers sized from the scene (DESIGN.md): the robot brushing
+  // furniture makes a few dozen contacts; a simulated object touches its table with at most
+  // three primitives, four contacts each. MuJoCo 2.2 allocates dense njmax x njmax matrices,
+  // so oversizing costs memory and compile time.
+  int ncon = 48;
+  if (kinematic) {
+    ncon += 12 * dynamic;
+  } else {
+    for (const auto& g : geometry) ncon += 4 * std::min<int>(3, static_cast<int>(g.collision.size()));
+  }
   os << "<mujoco model=\"" << spec.name << "\">\n"
      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" autolimits=\"true\"/>\n"
      << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\"/>\n"
@@ -151,7 +199,11 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
        << "/>\n  </body>\n";
   }
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    WriteObject(os, assets, &model, static_cast<int>(i), spec.objects[i]);
+    WriteObject(os, assets, custom, &model, static_cast<int>(i), spec.objects[i], geometry[i],
+                kinematic);
+  }
+  for (int k = 0; k < (kinematic ? dynamic : 0); ++k) {
+    WriteCarrier(os, k, static_cast<int>(max_prims));
   }
   // A fixed top-down camera that frames the whole footprint at 4:3.
   const double fovy_deg = 50.0;
@@ -177,7 +229,8 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   // The assets go before the world body.
   std::string xml = os.str();
   const std::size_t at = xml.find("<worldbody>");
-  xml.insert(at, "<asset>\n" + assets.str() + "</asset>\n");
+  xml.insert(at, "<asset>\n" + assets.str() + "</asset>\n" +
+                    (custom.str().empty() ? "" : "<custom>\n" + custom.str() + "</custom>\n"));
   model.xml = std::move(xml);
   return model;
 }

@@ -14,6 +14,10 @@ struct MjcfOptions {
   int offscreen_width{640};  // the largest image any camera will render
   int offscreen_height{480};
   bool shadows{false};
+  /// -1: every object is a free body, simulated all the time. K >= 0: objects are kinematic
+  /// (mocap) bodies that rest without costing physics, and K free "carrier" bodies take over
+  /// the dynamics of the objects the robot comes near (sim::World swaps them in and out).
+  int object_carriers{-1};
 };
 
 /// Model extent used for the near/far clip planes (MuJoCo scales them by it).
@@ -23,7 +27,8 @@ inline constexpr double kZfar_m = 50.0;
 
 /// Names: objects are bodies "obj_<i>" with a visual mesh geom "obj_<i>_vis" (assets
 /// obj_<i>.msh, obj_<i>.tex) and collision geoms "obj_<i>_col<k>"; tables are geoms
-/// "table_<name>_top"; the fixed cameras are "overview" (top-down) and "three_quarter".
+/// "table_<name>_top"; carriers are bodies "carrier_<k>" with geoms "carrier_<k>_<j>"; the
+/// fixed cameras are "overview" (top-down) and "three_quarter".
 MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
                  const MjcfOptions& opt);
 

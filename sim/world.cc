@@ -77,19 +77,7 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
   q_fl_ = JointQpos("finger_left");
   robot_body_ = mj_name2id(m_, mjOBJ_BODY, "robot");
   gripper_site_ = mj_name2id(m_, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
-  for (int b = 0; b < m_->nbody; ++b) {
-    const char* name = mj_id2name(m_, mjOBJ_BODY, b);
-    if (!name || std::strncmp(name, "obj_", 4) != 0 || m_->body_jntnum[b] != 1) continue;
-    Sleeper s;
-    s.body = b;
-    s.dof = m_->jnt_dofadr[m_->body_jntadr[b]];
-    for (int g = m_->body_geomadr[b]; g < m_->body_geomadr[b] + m_->body_geomnum[b]; ++g) {
-      s.geoms.push_back(g);
-      s.contype.push_back(m_->geom_contype[g]);
-      s.conaffinity.push_back(m_->geom_conaffinity[g]);
-    }
-    sleepers_.push_back(s);
-  }
+  resting_ = std::make_unique<RestingObjects>(m_, d_);
   mj_forward(m_, d_);
 }
 
@@ -98,44 +86,21 @@ void World::SetSleepRadius(double radius_m) {
   UpdateSleep();
 }
 
-int World::sleeping() const {
-  int n = 0;
-  for (const auto& s : sleepers_) n += s.asleep;
-  return n;
-}
+int World::sleeping() const { return resting_->resting(); }
+int World::carried() const { return resting_->carried(); }
+int World::uncarried() const { return resting_->uncarried(); }
 
 void World::UpdateSleep() {
+  if (!resting_->active()) return;
   const Eigen::Vector2d base(d_->xpos[3 * robot_body_], d_->xpos[3 * robot_body_ + 1]);
   const Eigen::Vector3d grip(d_->site_xpos[3 * gripper_site_], d_->site_xpos[3 * gripper_site_ + 1],
                              d_->site_xpos[3 * gripper_site_ + 2]);
-  for (auto& s : sleepers_) {
-    const Eigen::Vector3d p(d_->xpos[3 * s.body], d_->xpos[3 * s.body + 1],
-                            d_->xpos[3 * s.body + 2]);
-    const bool near = sleep_radius_m_ <= 0 || (p.head<2>() - base).norm() < sleep_radius_m_ ||
-                      (p - grip).norm() < sleep_radius_m_;
-    double speed = 0;
-    for (int k = 0; k < 6; ++k) speed = std::max(speed, std::abs(d_->qvel[s.dof + k]));
-    if (s.asleep && near) {
-      for (std::size_t k = 0; k < s.geoms.size(); ++k) {
-        m_->geom_contype[s.geoms[k]] = s.contype[k];
-        m_->geom_conaffinity[s.geoms[k]] = s.conaffinity[k];
-      }
-      for (int k = 0; k < 6; ++k) d_->xfrc_applied[6 * s.body + k] = 0;
-      s.asleep = false;
-    } else if (!s.asleep && !near && speed < 1e-3) {
-      for (int g : s.geoms) m_->geom_contype[g] = m_->geom_conaffinity[g] = 0;
-      for (int k = 0; k < 3; ++k)
-        d_->xfrc_applied[6 * s.body + k] = -m_->body_subtreemass[s.body] * m_->opt.gravity[k];
-      for (int k = 0; k < 6; ++k) d_->qvel[s.dof + k] = 0;
-      s.asleep = true;
-    }
-    if (s.asleep) {
-      for (int k = 0; k < 6; ++k) d_->qvel[s.dof + k] = 0;
-    }
-  }
+  resting_->Update(base, grip, sleep_radius_m_);
+  resting_->Sync();
 }
 
 World::~World() {
+  resting_.reset();
   if (d_) mj_deleteData(d_);
   if (m_) mj_deleteModel(m_);
 }
@@ -169,8 +134,9 @@ StepStatus World::Step(int n) {
                                  "constraint buffer full"};
   if (!diverged_reason_.empty()) return StepStatus::kDiverged;
   for (int i = 0; i < n; ++i) {
-    if (sleep_radius_m_ > 0 && steps_++ % 10 == 0) UpdateSleep();
+    if (steps_++ % 10 == 0) UpdateSleep();
     mj_step(m_, d_);
+    resting_->Sync();
     for (int k = 0; k < 6; ++k) {
       if (d_->warning[kFatal[k]].number > 0) {
         diverged_reason_ =

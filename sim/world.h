@@ -11,6 +11,7 @@
 #include "core/mjcf_model.h"
 #include "core/types.h"
 #include "robots/shelly.h"
+#include "sim/resting_objects.h"
 
 namespace seekbench::sim {
 
@@ -65,22 +66,18 @@ class World {
   /// Settles the scene (robot holding its fold pose, objects coming to rest) for `seconds`.
   StepStatus Settle(double seconds);
 
-  /// Sleeping, as physics engines do for bodies at rest: an object (a body "obj_<i>") that is
-  /// at rest and farther than `radius_m` from the robot's base and gripper stops colliding and
-  /// has its weight held by an applied force, so it costs neither contacts nor constraints;
-  /// it wakes as soon as the robot comes within the radius. 0 (the default) disables it.
-  /// Deterministic: sleep and wake depend only on the state.
+  /// Resting objects (sim/resting_objects.h; models written with object carriers): objects
+  /// farther than `radius_m` from the robot's base and gripper rest kinematically and cost no
+  /// physics; nearer ones are simulated. 0 simulates every object (as far as carriers go).
+  /// The default, 1.0 m, is the arm's reach from the base centre plus an object's size. No
+  /// effect on models whose objects are plain free bodies.
   void SetSleepRadius(double radius_m);
-  /// Objects asleep now.
+  /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   int sleeping() const;
+  int carried() const;
+  int uncarried() const;
 
  private:
-  struct Sleeper {
-    int body, dof;
-    std::vector<int> geoms;
-    std::vector<int> contype, conaffinity;
-    bool asleep{false};
-  };
   void UpdateSleep();
   int JointQpos(const char* name) const;
   int JointDof(const char* name) const;
@@ -90,8 +87,8 @@ class World {
   mjData* d_{nullptr};
   robots::ShellyParams robot_;
   std::string diverged_reason_;
-  std::vector<Sleeper> sleepers_;
-  double sleep_radius_m_{0.0};
+  std::unique_ptr<RestingObjects> resting_;
+  double sleep_radius_m_{1.0};
   int gripper_site_{-1}, robot_body_{-1};
   long long steps_{0};
   // Cached indices.

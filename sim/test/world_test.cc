@@ -108,32 +108,3 @@ TEST(WorldTest, KinematicModelMatchesTheSimulatedRobot) {
 
 }  // namespace
 }  // namespace seekbench::sim
-
-namespace seekbench::sim {
-namespace {
-
-TEST(WorldTest, FarObjectsSleepAndWakeWhenTheRobotComes) {
-  testing::SceneFixture f;
-  ASSERT_EQ(f.world->Settle(0.5), StepStatus::kOk);
-  const auto& t = f.spec.tables[0];
-  f.world->SetBasePose(Pose2{9.0, 3.0, 0.0});  // far from table A
-  f.world->SetSleepRadius(1.5);
-  const int body = f.world->BodyId("obj_0");  // on table A
-  const Eigen::Vector3d before = f.world->Body(body).position_W;
-  int near = 0;
-  for (const auto& o : f.spec.objects) {
-    near += (o.position_W.head<2>() - Eigen::Vector2d(9.0, 3.0)).norm() < 1.5;
-  }
-  EXPECT_EQ(f.world->sleeping(), static_cast<int>(f.spec.objects.size()) - near);
-  ASSERT_EQ(f.world->Step(2000), StepStatus::kOk);  // 4 s asleep: it must not drift
-  EXPECT_LT((f.world->Body(body).position_W - before).norm(), 1e-6);
-  const int asleep = f.world->sleeping();
-  f.world->SetBasePose(Pose2{t.pose.x_m, t.pose.y_m - 1.0, M_PI / 2});
-  ASSERT_EQ(f.world->Step(20), StepStatus::kOk);
-  EXPECT_LT(f.world->sleeping(), asleep);  // table A's objects woke
-  ASSERT_EQ(f.world->Step(500), StepStatus::kOk);
-  EXPECT_LT((f.world->Body(body).position_W - before).norm(), 0.005);  // and still rest
-}
-
-}  // namespace
-}  // namespace seekbench::sim

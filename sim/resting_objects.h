@@ -1,0 +1,67 @@
+#pragma once
+/// Objects at rest cost no physics, as in engines that put bodies to sleep: in a model written
+/// with carriers (scenes::MjcfOptions::object_carriers), every object is a kinematic (mocap)
+/// body with only its visual geom, its collision primitives kept as custom numeric data
+/// ("obj_<i>_col"); when the robot's base or gripper comes within the wake radius, a free
+/// "carrier" body takes over its pose, mass and collision primitives and MuJoCo simulates it;
+/// when it is at rest again and the robot has gone, its pose returns to the kinematic body and
+/// the carrier is parked. Carriers go to the near objects closest to the gripper first; a near
+/// object left without one (all busy) does not collide and is counted as uncarried().
+/// Decisions depend only on the state, so runs are deterministic.
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace seekbench::sim {
+
+class RestingObjects {
+ public:
+  /// Finds the objects ("obj_<i>" mocap bodies) and carriers ("carrier_<k>") of `m`.
+  /// active() is false for a model without carriers (objects are plain free bodies).
+  RestingObjects(mjModel* m, mjData* d);
+
+  bool active() const { return active_; }
+  /// Objects farther than `radius_m` from both points rest; 0 wakes every object (as far as
+  /// carriers go).
+  void Update(const Eigen::Vector2d& base_xy, const Eigen::Vector3d& gripper, double radius_m);
+  /// After each mj_step: carried objects' kinematic bodies and visual geoms follow their
+  /// carriers; parked carriers hover.
+  void Sync();
+
+  int resting() const;
+  int carried() const;
+  /// Near objects without a carrier now (more near objects than carriers).
+  int uncarried() const { return uncarried_; }
+
+ private:
+  struct Primitive {
+    int type;
+    mjtNum pos[3], quat[4], size[3], friction;
+  };
+  struct Object {
+    int body{-1}, mocap{-1};
+    std::vector<Primitive> primitives;
+    std::vector<int> visuals;
+    int carrier{-1};
+  };
+  struct Carrier {
+    int body{-1}, qpos{-1}, dof{-1};
+    std::vector<int> geoms;
+    int object{-1};
+  };
+  void Take(int object, int carrier);
+  void Release(int object);
+  void Park(Carrier* c);
+  void Follow(const Object& o, const Carrier& c);
+
+  mjModel* m_;
+  mjData* d_;
+  bool active_{false};
+  std::vector<Object> objects_;
+  std::vector<Carrier> carriers_;
+  int uncarried_{0};
+};
+
+}  // namespace seekbench::sim
