@@ -23,6 +23,7 @@ add_test(NAME train_test_object_models
 set_tests_properties(train_test_object_models PROPERTIES FIXTURES_SETUP object_models)
 
 add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
+               test/stability_test.cc
                test/boundary_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval GTest::gtest_main)
 target_compile_definitions(eval_scenario_test PRIVATE

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "eval/scene_to_map.h"
@@ -52,7 +52,8 @@ std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     const sim::BodyPose p = world.Body(world.BodyId("obj_" + std::to_string(i)));
     const double moved = (p.position_W - placed[i]).norm();
-    const double tilt = std::acos(std::clamp((p.orientation_W * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+    const double tilt =
+        std::acos(std::clamp((p.orientation_W * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
     if (moved > 0.02 || tilt > 0.25) {
       char buf[160];
       std::snprintf(buf, sizeof(buf), "%s moved %.3f m and tilted %.2f rad in %.1f s of physics",

@@ -92,7 +92,7 @@ int BenchScenesVerb(const BenchScenesArgs& a) {
                 "  without objects            %8.0f\n"
                 "  objects as free bodies     %8.0f  ratio %.3f\n"
                 "  objects resting (carriers) %8.0f  ratio %.3f (target >= 0.5; %d of %zu resting, "
-                "radius %.1f m)\n",
+                "clearance %.2f m)\n",
                 a.rooms, spec.tables.size(), spec.furniture.size(), spec.objects.size(), a.seed,
                 generate_s, compile_s, generate_s + compile_s, a.steps, without, with,
                 with / without, sleeping, sleeping / without, asleep, spec.objects.size(),

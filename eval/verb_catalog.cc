@@ -108,9 +108,9 @@ int CatalogRenderVerb(const CatalogArgs& a) {
   for (int k = 0; k < a.instances; ++k) {
     const auto views = RenderInstance(model, static_cast<std::uint64_t>(k), a.views, 640, 480);
     for (int v = 0; v < a.views; ++v) {
-      sim::WritePng(a.out + "/" + model.name + "_" + std::to_string(k) + "_" + std::to_string(v) +
-                        ".png",
-                    views[v]);
+      sim::WritePng(
+          a.out + "/" + model.name + "_" + std::to_string(k) + "_" + std::to_string(v) + ".png",
+          views[v]);
     }
   }
   std::cerr << "seekbench: wrote " << a.instances << " x " << a.views << " views of " << model.name

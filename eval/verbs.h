@@ -80,7 +80,7 @@ struct BenchScenesArgs {
   int objects{100};
   int steps{5000};
   long long seed{0};
-  double sleep_radius_m{1.0};
+  double sleep_radius_m{0.35};
   bool json{false};
   std::string json_out;
 };

@@ -54,7 +54,7 @@ struct SimConfig {
   std::string render_backend{"osmesa"};  // osmesa | egl
   /// Objects at rest farther than this from the robot rest kinematically and cost no physics
   /// (sim::World::SetSleepRadius); 0: every object is a free body simulated all the time.
-  double sleep_radius_m{1.0};
+  double sleep_radius_m{0.35};
   /// How many objects near the robot can be simulated at once (carriers); more near objects
   /// are pinned (they collide but do not move).
   int max_simulated_objects{8};

@@ -56,7 +56,8 @@ std::vector<Eigen::Vector2f> ReadProfile(YamlMap* m, const std::string& key, con
     if (ok) out.emplace_back(p[0], p[1]);
   }
   ok = ok && out.front().x() == 0 && out.back().x() == 0;
-  if (!ok) m->Fail(key, "a profile: at least 3 [radius, z] points in [0, 1], first and last radius 0");
+  if (!ok)
+    m->Fail(key, "a profile: at least 3 [radius, z] points in [0, 1], first and last radius 0");
   return out;
 }
 
@@ -75,8 +76,8 @@ void ReadRange(YamlMap* m, const std::string& key, double lo, double hi, double*
   std::vector<double> v;
   m->Get(key, &v);
   if (v.size() != 2 || v[0] < lo || v[1] > hi || v[0] > v[1]) {
-    m->Fail(key, "[min, max] with " + std::to_string(lo) + " <= min <= max <= " +
-                     std::to_string(hi));
+    m->Fail(key,
+            "[min, max] with " + std::to_string(lo) + " <= min <= max <= " + std::to_string(hi));
   }
   *a = v[0];
   *b = v[1];
@@ -118,9 +119,8 @@ PartModel ReadPart(const YAML::Node& node, const std::string& file, const std::s
 }  // namespace
 
 const std::vector<std::string>& CatalogGroups() {
-  static const std::vector<std::string> kGroups = {"kitchen", "tableware", "food",
-                                                   "tools",   "tech",      "office",
-                                                   "toys",    "bathroom",  "bedroom"};
+  static const std::vector<std::string> kGroups = {
+      "kitchen", "tableware", "food", "tools", "tech", "office", "toys", "bathroom", "bedroom"};
   return kGroups;
 }
 
@@ -141,7 +141,8 @@ std::vector<CategoryModel> LoadCatalog(const std::string& path) {
   }
   const YAML::Node models = top.raw("models");
   YamlMap mm = top.Child("models");
-  if (!models || !models.IsMap() || models.size() == 0) top.Fail("models", "a map of object models");
+  if (!models || !models.IsMap() || models.size() == 0)
+    top.Fail("models", "a map of object models");
   std::vector<CategoryModel> out;
   for (const auto& kv : models) {
     CategoryModel c;
@@ -182,9 +183,8 @@ std::vector<CategoryModel> LoadCatalog(const std::string& path) {
     MarkRead(m, "parts");
     if (!parts || !parts.IsSequence() || parts.size() == 0) m.Fail("parts", "a list of parts");
     for (std::size_t i = 0; i < parts.size(); ++i) {
-      c.parts.push_back(ReadPart(parts[i], path,
-                                 "models." + c.name + ".parts[" + std::to_string(i) + "]",
-                                 profiles));
+      c.parts.push_back(ReadPart(
+          parts[i], path, "models." + c.name + ".parts[" + std::to_string(i) + "]", profiles));
     }
     if (std::none_of(c.parts.begin(), c.parts.end(), [](const auto& p) { return p.collide; })) {
       m.Fail("parts", "at least one part that collides");

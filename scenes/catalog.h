@@ -17,10 +17,10 @@ namespace seekbench::scenes {
 
 /// One shape part of a model, in the instance's bounding box.
 struct PartModel {
-  std::string shape;  // box, cylinder, sphere, capsule, revolve, handle
-  char axis{'z'};     // the axis of round shapes
-  Eigen::Vector3d at{0, 0, 0.5};  // centre: x, y in [-0.5, 0.5], z in [0, 1] from the bottom
-  Eigen::Vector3d extent{1, 1, 1};  // as fractions of the instance size
+  std::string shape;                     // box, cylinder, sphere, capsule, revolve, handle
+  char axis{'z'};                        // the axis of round shapes
+  Eigen::Vector3d at{0, 0, 0.5};         // centre: x, y in [-0.5, 0.5], z in [0, 1] from the bottom
+  Eigen::Vector3d extent{1, 1, 1};       // as fractions of the instance size
   std::vector<Eigen::Vector2f> profile;  // revolve: (radius, z) in [0, 1]
   Paint paint{Paint::kMain};
   bool collide{true};
@@ -29,7 +29,7 @@ struct PartModel {
 struct CategoryModel {
   std::string name;
   std::string group;  // the category: kitchen, tableware, food, tools, tech, office, ...
-  std::vector<std::string> synonyms;  // other words people use for it (the semantic model's)
+  std::vector<std::string> synonyms;       // other words people use for it (the semantic model's)
   Eigen::Vector3d size_min_m, size_max_m;  // bounding box x (long side), y, z
   bool proportional{false};                // x and y scale together
   double mass_min_kg{0.1}, mass_max_kg{0.1};

@@ -95,8 +95,7 @@ bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table
 }
 
 void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::vector<std::string>& groups,
-                         int count,
-                         const SceneParams& params, Rng* rng) {
+                         int count, const SceneParams& params, Rng* rng) {
   const Table& t = spec->tables.at(table_index);
   std::vector<const CategoryModel*> models;
   for (const auto& g : groups) {

@@ -56,17 +56,18 @@ SceneSpec ThesisApartment(const SceneParams& params, Rng* rng);
 
 /// A 6 x 6 m room with one table (height drawn in 0.6-0.9 m) and one seeded instance of
 /// `model` near its centre: training views and catalog pictures.
-SceneSpec SingleObjectScene(const CategoryModel& model, double size_jitter, double color_jitter, Rng* rng);
+SceneSpec SingleObjectScene(const CategoryModel& model, double size_jitter, double color_jitter,
+                            Rng* rng);
 
 /// Puts `o` somewhere free on table `t` (5 cm from the objects already on it, 3 cm from the
 /// edge), setting its position and yaw. False if there is no room after bounded tries.
 bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table, ObjectInstance* o,
                      Rng* rng);
 
-/// Places `count` instances of distinct models from `groups` on `table_index` without overlap (5 cm gaps).
+/// Places `count` instances of distinct models from `groups` on `table_index` without overlap (5 cm
+/// gaps).
 void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::vector<std::string>& groups,
-                         int count,
-                         const SceneParams& params, Rng* rng);
+                         int count, const SceneParams& params, Rng* rng);
 
 /// A collision-free start pose for the robot inside some room.
 Pose2 SampleRobotStart(const SceneSpec& spec, double clearance_m, double robot_radius_m, Rng* rng);

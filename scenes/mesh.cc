@@ -41,7 +41,8 @@ void TriMesh::Append(const TriMesh& part, const Eigen::Affine3f& X, const Eigen:
     uv.push_back(uv0 + part.uv[i].cwiseProduct(uv1 - uv0));
   }
   for (const auto& f : part.faces) {
-    faces.emplace_back(base + f[0], base + (mirrored ? f[2] : f[1]), base + (mirrored ? f[1] : f[2]));
+    faces.emplace_back(base + f[0], base + (mirrored ? f[2] : f[1]),
+                       base + (mirrored ? f[1] : f[2]));
   }
 }
 
@@ -133,7 +134,8 @@ TriMesh ArcTubeMesh(float R, float r, float a0, float a1, int arc_segments, int 
     for (int j = 0; j <= ring_segments; ++j) {
       const float phi = 2.0f * static_cast<float>(M_PI) * j / ring_segments;
       m.vertices.push_back(centre(a) + r * (std::cos(phi) * radial + std::sin(phi) * side));
-      m.uv.emplace_back(static_cast<float>(j) / ring_segments, static_cast<float>(i) / arc_segments);
+      m.uv.emplace_back(static_cast<float>(j) / ring_segments,
+                        static_cast<float>(i) / arc_segments);
     }
   }
   const auto at = [&](int i, int j) { return i * (ring_segments + 1) + j; };
@@ -152,7 +154,8 @@ TriMesh ArcTubeMesh(float R, float r, float a0, float a1, int arc_segments, int 
     const int c = static_cast<int>(m.vertices.size());
     m.vertices.push_back(centre(a));
     m.uv.emplace_back(0.5f, end == 0 ? 0.0f : 1.0f);
-    for (int j = 0; j < ring_segments; ++j) AddTriangleFacing(&m, c, at(ring, j), at(ring, j + 1), tangent);
+    for (int j = 0; j < ring_segments; ++j)
+      AddTriangleFacing(&m, c, at(ring, j), at(ring, j + 1), tangent);
   }
   FlipIfInsideOut(&m);
   return m;

@@ -16,8 +16,8 @@ struct TriMesh {
   std::vector<Eigen::Vector2f> uv;  // one per vertex, in [0,1]^2
   std::vector<Eigen::Vector3i> faces;
 
-  /// Appends `part` transformed by X (rotation, per-axis scale, translation), with its texture coordinates mapped into the atlas
-  /// rectangle [uv0, uv1].
+  /// Appends `part` transformed by X (rotation, per-axis scale, translation), with its texture
+  /// coordinates mapped into the atlas rectangle [uv0, uv1].
   void Append(const TriMesh& part, const Eigen::Affine3f& X, const Eigen::Vector2f& uv0,
               const Eigen::Vector2f& uv1);
   /// Scales vertices per axis (a non-uniform scale keeps the winding).

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include "scenes/catalog.h"
 #include "scenes/object_geometry.h"
@@ -57,7 +57,24 @@ std::string Num(double x) {
   return os.str();
 }
 
-std::string Vec(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+std::string Vec(const Eigen::Vector3d& v) {
+  return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
+}
+
+// The centre of mass of uniformly dense collision primitives, in the body frame.
+Eigen::Vector3d CentreOfMass(const ObjectGeometry& g) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double volume = 0;
+  for (const auto& c : g.collision) {
+    const double v = c.type == "box" ? 8 * c.size.prod()
+                     : c.type == "sphere"
+                         ? 4.0 / 3 * M_PI * std::pow(c.size.x(), 3)
+                         : M_PI * c.size.x() * c.size.x() * (2 * c.size.y() + 4.0 / 3 * c.size.x());
+    sum += v * c.pos;
+    volume += v;
+  }
+  return volume > 0 ? Eigen::Vector3d(sum / volume) : Eigen::Vector3d::Zero();
+}
 
 // An object's collision primitives as MuJoCo custom numeric data, for a kinematic object's
 // carrier: per primitive type (0 box, 1 sphere, 2 capsule), pos (3), quat (4), size (3),
@@ -68,9 +85,12 @@ void WriteCollisionData(std::ostream& os, const std::string& name, const ObjectI
   for (std::size_t k = 0; k < g.collision.size(); ++k) {
     const CollisionPrimitive& c = g.collision[k];
     const Eigen::Quaterniond& q = c.quat;
-    os << (k ? " " : "") << (c.type == "box" ? 0 : c.type == "sphere" ? 1 : 2) << " " << Vec(c.pos)
-       << " " << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y()) << " " << Num(q.z()) << " "
-       << Vec(c.size) << " " << Num(o.friction);
+    os << (k ? " " : "")
+       << (c.type == "box"      ? 0
+           : c.type == "sphere" ? 1
+                                : 2)
+       << " " << Vec(c.pos) << " " << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y()) << " "
+       << Num(q.z()) << " " << Vec(c.size) << " " << Num(o.friction);
   }
   os << "\"/>\n";
 }
@@ -94,7 +114,7 @@ void WriteObject(std::ostream& os, std::ostream& asset_xml, std::ostream& custom
   os << "  <body name=\"" << name << "\" pos=\"" << o.position_W.x() << " " << o.position_W.y()
      << " " << o.position_W.z() + 0.5 * h + 0.001 << "\" euler=\"0 0 " << o.yaw_rad << "\""
      << (kinematic ? " mocap=\"true\">\n" : ">\n    <freejoint name=\"" + name + "_free\"/>\n")
-     << "    <inertial pos=\"0 0 0\" mass=\"" << m << "\" diaginertia=\""
+     << "    <inertial pos=\"" << Vec(CentreOfMass(g)) << "\" mass=\"" << m << "\" diaginertia=\""
      << m * (d.y() * d.y() + h * h) / 12 << " " << m * (d.x() * d.x() + h * h) / 12 << " "
      << m * (d.x() * d.x() + d.y() * d.y()) / 12 << "\"/>\n";
   os << "    <geom name=\"" << name << "_vis\" type=\"mesh\" mesh=\"" << name << "\" material=\""
@@ -105,11 +125,10 @@ void WriteObject(std::ostream& os, std::ostream& asset_xml, std::ostream& custom
     const CollisionPrimitive& c = g.collision[k];
     const Eigen::Quaterniond& q = c.quat;
     os << "    <geom name=\"" << name << "_col" << k << "\" type=\"" << c.type << "\" pos=\""
-       << Vec(c.pos) << "\" quat=\"" << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y())
-       << " " << Num(q.z()) << "\" size=\"" << Vec(c.size) << "\" contype=\""
-       << CollisionBits::kObjectType << "\" conaffinity=\"" << CollisionBits::kObjectAffinity
-       << "\" group=\"" << GeomGroups::kCollisionProxy << "\" friction=\"" << Num(o.friction)
-       << " 0.01 0.001\"/>\n";
+       << Vec(c.pos) << "\" quat=\"" << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y()) << " "
+       << Num(q.z()) << "\" size=\"" << Vec(c.size) << "\" contype=\"" << CollisionBits::kObjectType
+       << "\" conaffinity=\"" << CollisionBits::kObjectAffinity << "\" group=\""
+       << GeomGroups::kCollisionProxy << "\" friction=\"" << Num(o.friction) << " 0.01 0.001\"/>\n";
   }
   os << "  </body>\n";
 }
@@ -123,7 +142,8 @@ void WriteCarrier(std::ostream& os, int k, int geoms) {
      << "    <inertial pos=\"0 0 0\" mass=\"0.3\" diaginertia=\"0.0005 0.0005 0.0005\"/>\n";
   for (int j = 0; j < geoms; ++j) {
     os << "    <geom name=\"" << name << "_" << j
-       << "\" type=\"box\" size=\"0.01 0.01 0.01\" contype=\"0\" conaffinity=\"0\" group=\""
+       << "\" type=\"box\" size=\"0.01 0.01 0.01\" friction=\"1 0.01 0.001\" contype=\"0\" "
+          "conaffinity=\"0\" group=\""
        << GeomGroups::kCollisionProxy << "\"/>\n";
   }
   os << "  </body>\n";
@@ -131,8 +151,7 @@ void WriteCarrier(std::ostream& os, int k, int geoms) {
 
 }  // namespace
 
-MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
-                 const MjcfOptions& opt) {
+MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const MjcfOptions& opt) {
   MjcfModel model;
   std::ostringstream os, assets, custom;
   os << std::setprecision(9);
@@ -143,8 +162,9 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
     max_prims = std::max(max_prims, geometry.back().collision.size());
   }
   const bool kinematic = opt.object_carriers >= 0;
-  const int dynamic = kinematic ? std::min<int>(opt.object_carriers, static_cast<int>(spec.objects.size()))
-                                : static_cast<int>(spec.objects.size());
+  const int dynamic =
+      kinematic ? std::min<int>(opt.object_carriers, static_cast<int>(spec.objects.size()))
+                : static_cast<int>(spec.objects.size());
   // Contact and constraint buffers sized from the scene (DESIGN.md): the robot brushing
   // furniture makes a few dozen contacts; a simulated object touches its table with at most
   // three primitives, four contacts each. MuJoCo 2.2 allocates dense njmax x njmax matrices,
@@ -153,11 +173,12 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   if (kinematic) {
     ncon += 12 * dynamic;
   } else {
-    for (const auto& g : geometry) ncon += 4 * std::min<int>(3, static_cast<int>(g.collision.size()));
+    for (const auto& g : geometry)
+      ncon += 4 * std::min<int>(3, static_cast<int>(g.collision.size()));
   }
   os << "<mujoco model=\"" << spec.name << "\">\n"
      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" autolimits=\"true\"/>\n"
-     << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\"/>\n"
+     << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\" solver=\"CG\"/>\n"
      << "<size nconmax=\"" << ncon << "\" njmax=\"" << 4 * ncon + 64 << "\"/>\n"
      << "<statistic extent=\"" << kModelExtent_m << "\" center=\"" << spec.footprint.center().x()
      << " " << spec.footprint.center().y() << " 1\"/>\n"
@@ -184,19 +205,19 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     const Wall& w = spec.walls[i];
     const Eigen::Vector2d mid = 0.5 * (w.a + w.b), ab = w.b - w.a;
-    os << "  <body name=\"wall_" << i << "\" pos=\"" << mid.x() << " " << mid.y() << " 0\" euler=\"0 0 "
-       << std::atan2(ab.y(), ab.x()) << "\">\n    <geom name=\"wall_" << i << "\" type=\"box\" pos=\"0 0 "
-       << 0.5 * w.height_m << "\" size=\"" << 0.5 * ab.norm() + 0.5 * w.thickness_m << " "
-       << 0.5 * w.thickness_m << " " << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits()
-       << "/>\n  </body>\n";
+    os << "  <body name=\"wall_" << i << "\" pos=\"" << mid.x() << " " << mid.y()
+       << " 0\" euler=\"0 0 " << std::atan2(ab.y(), ab.x()) << "\">\n    <geom name=\"wall_" << i
+       << "\" type=\"box\" pos=\"0 0 " << 0.5 * w.height_m << "\" size=\""
+       << 0.5 * ab.norm() + 0.5 * w.thickness_m << " " << 0.5 * w.thickness_m << " "
+       << 0.5 * w.height_m << "\" rgba=\"0.93 0.92 0.88 1\" " << StaticBits() << "/>\n  </body>\n";
   }
   for (const auto& t : spec.tables) WriteTable(os, t);
   for (const auto& fu : spec.furniture) {
     os << "  <body name=\"furniture_" << fu.name << "\" pos=\"" << fu.pose.x_m << " " << fu.pose.y_m
        << " 0\" euler=\"0 0 " << fu.pose.yaw_rad << "\">\n    <geom name=\"furniture_" << fu.name
-       << "\" type=\"box\" pos=\"0 0 " << 0.5 * fu.height_m << "\" size=\"" << 0.5 * fu.length_m << " "
-       << 0.5 * fu.width_m << " " << 0.5 * fu.height_m << "\" " << Rgba(fu.rgb) << " " << StaticBits()
-       << "/>\n  </body>\n";
+       << "\" type=\"box\" pos=\"0 0 " << 0.5 * fu.height_m << "\" size=\"" << 0.5 * fu.length_m
+       << " " << 0.5 * fu.width_m << " " << 0.5 * fu.height_m << "\" " << Rgba(fu.rgb) << " "
+       << StaticBits() << "/>\n  </body>\n";
   }
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     WriteObject(os, assets, custom, &model, static_cast<int>(i), spec.objects[i], geometry[i],
@@ -230,7 +251,7 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
   std::string xml = os.str();
   const std::size_t at = xml.find("<worldbody>");
   xml.insert(at, "<asset>\n" + assets.str() + "</asset>\n" +
-                    (custom.str().empty() ? "" : "<custom>\n" + custom.str() + "</custom>\n"));
+                     (custom.str().empty() ? "" : "<custom>\n" + custom.str() + "</custom>\n"));
   model.xml = std::move(xml);
   return model;
 }

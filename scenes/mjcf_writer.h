@@ -29,8 +29,7 @@ inline constexpr double kZfar_m = 50.0;
 /// obj_<i>.msh, obj_<i>.tex) and collision geoms "obj_<i>_col<k>"; tables are geoms
 /// "table_<name>_top"; carriers are bodies "carrier_<k>" with geoms "carrier_<k>_<j>"; the
 /// fixed cameras are "overview" (top-down) and "three_quarter".
-MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot,
-                 const MjcfOptions& opt);
+MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const MjcfOptions& opt);
 
 /// Writes `model` into `dir` as `xml_name` with its asset files beside it (created if need
 /// be), so mj_loadXML and MuJoCo's viewers open it. Returns the XML's path.

@@ -43,8 +43,12 @@ std::vector<Vec2> CapsuleProfile(float cap) {
 
 // The rotation taking local z to the part's axis.
 Eigen::Matrix3f AxisRotation(char axis) {
-  if (axis == 'x') return Eigen::AngleAxisf(0.5f * static_cast<float>(M_PI), Eigen::Vector3f::UnitY()).toRotationMatrix();
-  if (axis == 'y') return Eigen::AngleAxisf(-0.5f * static_cast<float>(M_PI), Eigen::Vector3f::UnitX()).toRotationMatrix();
+  if (axis == 'x')
+    return Eigen::AngleAxisf(0.5f * static_cast<float>(M_PI), Eigen::Vector3f::UnitY())
+        .toRotationMatrix();
+  if (axis == 'y')
+    return Eigen::AngleAxisf(-0.5f * static_cast<float>(M_PI), Eigen::Vector3f::UnitX())
+        .toRotationMatrix();
   return Eigen::Matrix3f::Identity();
 }
 
@@ -87,7 +91,8 @@ std::vector<Band> Bands(const std::vector<Vec2>& profile) {
   while (bands.size() > 3) {
     std::size_t best = 0;
     for (std::size_t i = 1; i + 1 < bands.size(); ++i) {
-      if (std::abs(bands[i].r - bands[i + 1].r) < std::abs(bands[best].r - bands[best + 1].r)) best = i;
+      if (std::abs(bands[i].r - bands[i + 1].r) < std::abs(bands[best].r - bands[best + 1].r))
+        best = i;
     }
     Band& a = bands[best];
     const Band& b = bands[best + 1];
@@ -102,7 +107,8 @@ std::vector<Band> Bands(const std::vector<Vec2>& profile) {
 }
 
 void AddBox(std::vector<CollisionPrimitive>* out, const Eigen::Vector3d& pos,
-            const Eigen::Vector3d& half, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
+            const Eigen::Vector3d& half,
+            const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
   out->push_back({"box", pos, q, half});
 }
 
@@ -138,7 +144,8 @@ void AddCapsule(std::vector<CollisionPrimitive>* out, const Eigen::Vector3d& p0,
 
 ObjectGeometry BuildObjectGeometry(const CategoryModel& model, const ObjectInstance& o) {
   if (o.category != model.name) {
-    throw std::invalid_argument("object '" + o.name + "' is a " + o.category + ", not a " + model.name);
+    throw std::invalid_argument("object '" + o.name + "' is a " + o.category + ", not a " +
+                                model.name);
   }
   ObjectGeometry g;
   const Eigen::Vector3d S = o.size_m;
@@ -154,7 +161,7 @@ ObjectGeometry BuildObjectGeometry(const CategoryModel& model, const ObjectInsta
       if (part.collide) AddBox(&g.collision, c, 0.5 * E);
     } else if (part.shape == "handle") {
       const double r = 0.5 * E.y(), Rz = std::max(0.5 * E.z() - r, 1e-3);
-      const double kx = std::max(E.x() - r, 1e-3) / Rz;
+      const double kx = E.x() / (Rz + r);  // the bow's outer edge at the part's far side
       const Eigen::Vector3d base(c.x() - 0.5 * E.x(), c.y(), c.z());
       Eigen::Affine3f X = Eigen::Translation3f(base.cast<float>()) *
                           Eigen::Scaling(static_cast<float>(kx), 1.0f, 1.0f);
@@ -165,7 +172,8 @@ ObjectGeometry BuildObjectGeometry(const CategoryModel& model, const ObjectInsta
         const double angles[4] = {-0.5 * M_PI, -M_PI / 6, M_PI / 6, 0.5 * M_PI};
         for (int i = 0; i < 3; ++i) {
           const auto at = [&](double t) {
-            return Eigen::Vector3d(base.x() + kx * Rz * std::cos(t), base.y(), base.z() + Rz * std::sin(t));
+            return Eigen::Vector3d(base.x() + kx * Rz * std::cos(t), base.y(),
+                                   base.z() + Rz * std::sin(t));
           };
           AddCapsule(&g.collision, at(angles[i]), at(angles[i + 1]), r);
         }
@@ -187,16 +195,18 @@ ObjectGeometry BuildObjectGeometry(const CategoryModel& model, const ObjectInsta
       for (auto& p : unit.vertices) p = Eigen::Vector3f(0.5f * p.x(), 0.5f * p.y(), p.z() - 0.5f);
       Eigen::Vector3f Elocal;  // the part's extents in its local frame (z along the axis)
       Elocal << static_cast<float>(E[u]), static_cast<float>(E[v]), static_cast<float>(E[a]);
-      if (part.axis == 'x') Elocal << static_cast<float>(E.z()), static_cast<float>(E.y()), static_cast<float>(E.x());
-      if (part.axis == 'y') Elocal << static_cast<float>(E.x()), static_cast<float>(E.z()), static_cast<float>(E.y());
-      Eigen::Affine3f X = Eigen::Translation3f(c.cast<float>()) * Eigen::Affine3f(AxisRotation(part.axis)) *
-                          Eigen::Scaling(Elocal);
+      if (part.axis == 'x')
+        Elocal << static_cast<float>(E.z()), static_cast<float>(E.y()), static_cast<float>(E.x());
+      if (part.axis == 'y')
+        Elocal << static_cast<float>(E.x()), static_cast<float>(E.z()), static_cast<float>(E.y());
+      Eigen::Affine3f X = Eigen::Translation3f(c.cast<float>()) *
+                          Eigen::Affine3f(AxisRotation(part.axis)) * Eigen::Scaling(Elocal);
       g.visual.Append(unit, X, uv0, uv1);
       if (!part.collide) continue;
       if (part.shape == "sphere") {
         if (E.maxCoeff() - E.minCoeff() < 0.1 * E.maxCoeff()) {
-          g.collision.push_back({"sphere", c, Eigen::Quaterniond::Identity(),
-                                 Eigen::Vector3d(0.5 * E.mean(), 0, 0)});
+          g.collision.push_back(
+              {"sphere", c, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.5 * E.mean(), 0, 0)});
         } else {
           // Full height (it rests on its lowest point), three quarters across.
           AddBox(&g.collision, c, Eigen::Vector3d(0.375 * E.x(), 0.375 * E.y(), 0.5 * E.z()));

@@ -21,7 +21,8 @@ struct CollisionPrimitive {
   std::string type;  // box, sphere or capsule
   Eigen::Vector3d pos{0, 0, 0};
   Eigen::Quaterniond quat{Eigen::Quaterniond::Identity()};
-  Eigen::Vector3d size{0, 0, 0};  // MuJoCo's: box half extents; sphere radius; capsule r, half-length
+  Eigen::Vector3d size{0, 0,
+                       0};  // MuJoCo's: box half extents; sphere radius; capsule r, half-length
 };
 
 struct ObjectGeometry {

@@ -76,9 +76,9 @@ struct Furniture {
 
 /// One object instance resting on a table.
 struct ObjectInstance {
-  std::string name;      // unique in the scene, e.g. "mug_0"
-  std::string category;  // catalog name, e.g. "mug"
-  Shape shape{Shape::kBox};  // of the footprint (top-down maps, layout checks)
+  std::string name;                       // unique in the scene, e.g. "mug_0"
+  std::string category;                   // catalog name, e.g. "mug"
+  Shape shape{Shape::kBox};               // of the footprint (top-down maps, layout checks)
   Eigen::Vector3d size_m{0.1, 0.1, 0.1};  // bounding box: x, y, z extents
   Eigen::Vector3f rgb{0.5f, 0.5f, 0.5f};  // body colour
   Eigen::Vector3f accent_rgb{0.1f, 0.1f, 0.1f};

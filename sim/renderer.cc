@@ -52,8 +52,7 @@ void Renderer::RenderOrbit(const mjData* d, const Eigen::Vector3d& lookat, doubl
   RenderCurrentCamera(d, what, out);
 }
 
-void Renderer::RenderCurrentCamera(const mjData* d, const RenderRequest& what,
-                                   RenderedFrame* out) {
+void Renderer::RenderCurrentCamera(const mjData* d, const RenderRequest& what, RenderedFrame* out) {
   gl_->MakeCurrent();
   const mjrRect viewport{0, 0, width_, height_};
   // mjv_updateScene takes a non-const mjData but only reads it.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,14 @@ RestingObjects::RestingObjects(mjModel* m, mjData* d) : m_(m), d_(d) {
     }
   }
   active_ = !objects_.empty() && !carriers_.empty();
+  // A carrier takes objects whose centre of mass is off its origin, so its mass matrix is not
+  // diagonal: it must not be "simple" (MuJoCo's shortcut for diagonal bodies), nor counted in
+  // runs of simple dofs.
+  for (const auto& c : carriers_) m_->body_simple[c.body] = 0;
+  for (int i = m_->nv - 1; i >= 0; --i) {
+    const bool simple = m_->body_simple[m_->dof_bodyid[i]];
+    m_->dof_simplenum[i] = simple ? 1 + (i + 1 < m_->nv ? m_->dof_simplenum[i + 1] : 0) : 0;
+  }
   for (auto& c : carriers_) Park(&c);
 }
 
@@ -88,7 +97,7 @@ void RestingObjects::Take(int object, int carrier) {
     std::copy(p.quat, p.quat + 4, m_->geom_quat + 4 * g);
     m_->geom_sameframe[g] = 0;  // the compiler set 1 for the placeholder at the body origin
     m_->geom_friction[3 * g] = p.friction;
-    m_->geom_rbound[g] = p.type == mjGEOM_BOX       ? mju_norm3(p.size)
+    m_->geom_rbound[g] = p.type == mjGEOM_BOX      ? mju_norm3(p.size)
                          : p.type == mjGEOM_SPHERE ? p.size[0]
                                                    : p.size[0] + p.size[1];
     m_->geom_contype[g] = robots::CollisionBits::kObjectType;
@@ -97,6 +106,10 @@ void RestingObjects::Take(int object, int carrier) {
   m_->body_mass[c.body] = m_->body_mass[o.body];
   std::copy(m_->body_inertia + 3 * o.body, m_->body_inertia + 3 * o.body + 3,
             m_->body_inertia + 3 * c.body);
+  std::copy(m_->body_ipos + 3 * o.body, m_->body_ipos + 3 * o.body + 3, m_->body_ipos + 3 * c.body);
+  std::copy(m_->body_iquat + 4 * o.body, m_->body_iquat + 4 * o.body + 4,
+            m_->body_iquat + 4 * c.body);
+  m_->body_sameframe[c.body] = 0;  // the centre of mass is off the body origin
   // The constraint solver scales contacts by the inverse inertia at qpos0 (mj_setConst); for
   // a lone free body it is 1/m for translation and the mean of 1/I for rotation.
   const mjtNum* I = m_->body_inertia + 3 * c.body;
@@ -122,8 +135,7 @@ void RestingObjects::Release(int object) {
   Park(&c);
 }
 
-void RestingObjects::Update(const Eigen::Vector2d& base_xy, const Eigen::Vector3d& gripper,
-                            double radius_m) {
+void RestingObjects::Update(const Robot& robot, double clearance_m) {
   if (!active_) return;
   const int n = static_cast<int>(objects_.size());
   std::vector<char> near(n);
@@ -133,8 +145,16 @@ void RestingObjects::Update(const Eigen::Vector2d& base_xy, const Eigen::Vector3
     const mjtNum* p =
         o.carrier >= 0 ? d_->qpos + carriers_[o.carrier].qpos : d_->mocap_pos + 3 * o.mocap;
     const Eigen::Vector3d x(p[0], p[1], p[2]);
-    to_gripper[i] = (x - gripper).norm();
-    near[i] = radius_m <= 0 || (x.head<2>() - base_xy).norm() < radius_m || to_gripper[i] < radius_m;
+    double to_arm = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : robot.arm) {
+      const Eigen::Vector3d ab = b - a;
+      const double t = std::clamp((x - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+      to_arm = std::min(to_arm, (a + t * ab - x).norm());
+    }
+    to_gripper[i] = robot.arm.empty() ? 0.0 : (x - robot.arm.back().second).norm();
+    near[i] = clearance_m <= 0 ||
+              (x.head<2>() - robot.base_xy).norm() < robot.base_radius_m + clearance_m ||
+              to_arm < clearance_m;
   }
   // Rest first, so carriers freed here can take objects the robot now approaches.
   for (int i = 0; i < n; ++i) {

@@ -2,7 +2,7 @@
 /// Objects at rest cost no physics, as in engines that put bodies to sleep: in a model written
 /// with carriers (scenes::MjcfOptions::object_carriers), every object is a kinematic (mocap)
 /// body with only its visual geom, its collision primitives kept as custom numeric data
-/// ("obj_<i>_col"); when the robot's base or gripper comes within the wake radius, a free
+/// ("obj_<i>_col"); when the robot's base or arm comes within the clearance, a free
 /// "carrier" body takes over its pose, mass and collision primitives and MuJoCo simulates it;
 /// when it is at rest again and the robot has gone, its pose returns to the kinematic body and
 /// the carrier is parked. Carriers go to the near objects closest to the gripper first; a near
@@ -23,9 +23,15 @@ class RestingObjects {
   RestingObjects(mjModel* m, mjData* d);
 
   bool active() const { return active_; }
-  /// Objects farther than `radius_m` from both points rest; 0 wakes every object (as far as
-  /// carriers go).
-  void Update(const Eigen::Vector2d& base_xy, const Eigen::Vector3d& gripper, double radius_m);
+  /// Where the robot is: its base (a disc in the floor plane) and its arm as segments.
+  struct Robot {
+    Eigen::Vector2d base_xy;
+    double base_radius_m;
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> arm;  // last one ends at the gripper
+  };
+  /// Objects whose centre is more than `clearance_m` from the robot (the base disc, seen from
+  /// above, and every arm segment) rest; 0 wakes every object (as far as carriers go).
+  void Update(const Robot& robot, double clearance_m);
   /// After each mj_step: carried objects' kinematic bodies and visual geoms follow their
   /// carriers; parked carriers hover.
   void Sync();

@@ -77,6 +77,12 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
   q_fl_ = JointQpos("finger_left");
   robot_body_ = mj_name2id(m_, mjOBJ_BODY, "robot");
   gripper_site_ = mj_name2id(m_, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
+  const char* links[3] = {"upper_arm", "forearm", "hand"};
+  for (int k = 0; k < 3; ++k) {
+    arm_bodies_[k] = mj_name2id(m_, mjOBJ_BODY, links[k]);
+    if (arm_bodies_[k] < 0)
+      throw std::runtime_error(std::string("model has no body '") + links[k] + "'");
+  }
   resting_ = std::make_unique<RestingObjects>(m_, d_);
   mj_forward(m_, d_);
 }
@@ -92,10 +98,17 @@ int World::uncarried() const { return resting_->uncarried(); }
 
 void World::UpdateSleep() {
   if (!resting_->active()) return;
-  const Eigen::Vector2d base(d_->xpos[3 * robot_body_], d_->xpos[3 * robot_body_ + 1]);
-  const Eigen::Vector3d grip(d_->site_xpos[3 * gripper_site_], d_->site_xpos[3 * gripper_site_ + 1],
-                             d_->site_xpos[3 * gripper_site_ + 2]);
-  resting_->Update(base, grip, sleep_radius_m_);
+  RestingObjects::Robot r;
+  r.base_xy = Eigen::Vector2d(d_->xpos[3 * robot_body_], d_->xpos[3 * robot_body_ + 1]);
+  r.base_radius_m = robot_.base_radius_m;
+  const auto point = [&](const mjtNum* x) { return Eigen::Vector3d(x[0], x[1], x[2]); };
+  for (int k = 0; k + 1 < 3; ++k) {
+    r.arm.emplace_back(point(d_->xpos + 3 * arm_bodies_[k]),
+                       point(d_->xpos + 3 * arm_bodies_[k + 1]));
+  }
+  r.arm.emplace_back(point(d_->xpos + 3 * arm_bodies_[2]),
+                     point(d_->site_xpos + 3 * gripper_site_));
+  resting_->Update(r, sleep_radius_m_);
   resting_->Sync();
 }
 

@@ -67,10 +67,10 @@ class World {
   StepStatus Settle(double seconds);
 
   /// Resting objects (sim/resting_objects.h; models written with object carriers): objects
-  /// farther than `radius_m` from the robot's base and gripper rest kinematically and cost no
-  /// physics; nearer ones are simulated. 0 simulates every object (as far as carriers go).
-  /// The default, 1.0 m, is the arm's reach from the base centre plus an object's size. No
-  /// effect on models whose objects are plain free bodies.
+  /// whose centre is farther than `radius_m` from the robot (its base footprint and its arm's
+  /// links) rest kinematically and cost no physics; nearer ones are simulated. 0 simulates
+  /// every object (as far as carriers go). The default, 0.35 m, is more than half the largest
+  /// object. No effect on models whose objects are plain free bodies.
   void SetSleepRadius(double radius_m);
   /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   int sleeping() const;
@@ -88,8 +88,8 @@ class World {
   robots::ShellyParams robot_;
   std::string diverged_reason_;
   std::unique_ptr<RestingObjects> resting_;
-  double sleep_radius_m_{1.0};
-  int gripper_site_{-1}, robot_body_{-1};
+  double sleep_radius_m_{0.35};
+  int gripper_site_{-1}, robot_body_{-1}, arm_bodies_[3]{-1, -1, -1};
   long long steps_{0};
   // Cached indices.
   int qx_{-1}, qy_{-1}, qyaw_{-1}, vx_{-1}, vy_{-1}, vyaw_{-1};

@@ -110,24 +110,24 @@ models:
     patterns: [plain]
     parts:
       - {shape: revolve, profile: bowl, at: [-0.36, 0, 0.5], extent: [0.28, 1, 1]}
-      - {shape: capsule, axis: x, at: [0.14, 0, 0.7], extent: [0.72, 0.2, 0.3], paint: accent}
-  toaster:
+      - {shape: capsule, axis: x, at: [0.14, 0, 0.15], extent: [0.72, 0.2, 0.3], paint: accent}
+  salt_shaker:
     category: kitchen
-    synonyms: [bread toaster]
-    size: [[0.26, 0.3], [0.16, 0.19], [0.18, 0.21]]
-    mass: [1.0, 1.6]
-    friction: 0.8
-    colors: [[0.85, 0.85, 0.86], [0.15, 0.15, 0.16], [0.8, 0.15, 0.12]]
-    accents: [[0.1, 0.1, 0.1]]
-    patterns: [plain, logo]
+    synonyms: [salt, pepper shaker, cruet]
+    size: [[0.035, 0.045], [0.035, 0.045], [0.08, 0.11]]
+    proportional: true
+    mass: [0.06, 0.12]
+    friction: 0.7
+    colors: [[0.95, 0.95, 0.95], [0.15, 0.15, 0.15], [0.75, 0.8, 0.85]]
+    accents: [[0.7, 0.7, 0.72]]
+    patterns: [plain, dots]
     parts:
-      - {shape: box, at: [0, 0, 0.48], extent: [1, 1, 0.96]}
-      - {shape: box, at: [0, -0.2, 0.98], extent: [0.7, 0.12, 0.04], paint: dark, collide: false}
-      - {shape: box, at: [0, 0.2, 0.98], extent: [0.7, 0.12, 0.04], paint: dark, collide: false}
+      - {shape: revolve, profile: jar, at: [0, 0, 0.42], extent: [1, 1, 0.84]}
+      - {shape: revolve, profile: dome, at: [0, 0, 0.92], extent: [0.86, 0.86, 0.16], paint: metal}
   blender:
     category: kitchen
     synonyms: [mixer, smoothie maker]
-    size: [[0.15, 0.18], [0.15, 0.18], [0.3, 0.38]]
+    size: [[0.1, 0.12], [0.1, 0.12], [0.3, 0.38]]
     proportional: true
     mass: [1.2, 1.8]
     friction: 0.8
@@ -687,8 +687,8 @@ models:
     parts:
       - {shape: box, at: [0, 0, 0.45], extent: [1, 0.9, 0.5]}
       - {shape: box, at: [-0.05, 0, 0.85], extent: [0.5, 0.8, 0.3], paint: accent}
-      - {shape: cylinder, axis: y, at: [-0.3, 0, 0.2], extent: [0.26, 1, 0.4], paint: dark, collide: false}
-      - {shape: cylinder, axis: y, at: [0.3, 0, 0.2], extent: [0.26, 1, 0.4], paint: dark, collide: false}
+      - {shape: cylinder, axis: y, at: [-0.3, 0, 0.2], extent: [0.26, 1, 0.4], paint: dark}
+      - {shape: cylinder, axis: y, at: [0.3, 0, 0.2], extent: [0.26, 1, 0.4], paint: dark}
   teddy_bear:
     category: toys
     synonyms: [plush, stuffed animal, teddy, soft toy]
@@ -842,7 +842,7 @@ models:
   tissue_box:
     category: bathroom
     synonyms: [tissues, kleenex, tissue paper]
-    size: [[0.2, 0.24], [0.11, 0.13], [0.08, 0.11]]
+    size: [[0.2, 0.24], [0.075, 0.085], [0.08, 0.11]]
     mass: [0.1, 0.25]
     friction: 0.8
     colors: [[0.95, 0.95, 0.92], [0.6, 0.8, 0.9], [0.9, 0.75, 0.8]]
@@ -888,9 +888,9 @@ models:
     accents: [[0.4, 0.6, 0.8], [0.7, 0.5, 0.4]]
     patterns: [grain, plain]
     parts:
-      - {shape: box, at: [0, -0.3, 0.5], extent: [1, 0.2, 1]}
-      - {shape: box, at: [0, -0.42, 0.5], extent: [0.8, 0.02, 0.8], paint: accent, collide: false}
-      - {shape: box, at: [0, 0.2, 0.3], extent: [0.2, 0.6, 0.6], paint: dark}
+      - {shape: box, at: [0, -0.2, 0.5], extent: [1, 0.3, 1]}
+      - {shape: box, at: [0, -0.36, 0.5], extent: [0.8, 0.02, 0.8], paint: accent, collide: false}
+      - {shape: box, at: [0, 0.2, 0.2], extent: [0.6, 0.6, 0.4], paint: dark}
   jewelry_box:
     category: bedroom
     synonyms: [jewellery box, trinket box, casket]

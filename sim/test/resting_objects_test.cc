@@ -21,8 +21,9 @@ TEST(RestingObjectsTest, FarObjectsRestExactlyNearOnesAreSimulated) {
   testing::SceneFixture f(0, 160, 120, /*carriers=*/8);
   const Pose2 far{9.0, 3.0, 0.0};  // room 2, away from table A
   f.world->SetBasePose(far);
+  f.world->SetSleepRadius(0.7);  // objects within 0.7 m of the base footprint or the arm
   ASSERT_EQ(f.world->Settle(0.5), StepStatus::kOk);
-  const int near = Near(f.spec, far, 1.0);
+  const int near = Near(f.spec, far, f.robot.base_radius_m + 0.7);
   EXPECT_EQ(f.world->sleeping(), static_cast<int>(f.spec.objects.size()) - f.world->carried());
   EXPECT_LE(f.world->carried(), near + 1);
   const Eigen::Vector3d before = ObjectPosition(*f.world, 0);  // on table A
