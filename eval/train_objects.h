@@ -12,7 +12,7 @@
 namespace seekbench::eval {
 
 struct TrainParams {
-  int instances_per_category{3};
+  int instances_per_category{5};
   int views_per_instance{3};
   int camera_width{640};
   int camera_height{480};

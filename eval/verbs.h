@@ -32,7 +32,7 @@ int RenderVerb(const RenderArgs& a);
 
 struct TrainArgs {
   std::string out{"models/object_models.yaml"};
-  int instances{3}, views{3};
+  int instances{5}, views{3};
   unsigned long long seed{12345};
   int width{640}, height{480};
   std::string backend{"osmesa"};

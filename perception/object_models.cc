@@ -25,6 +25,7 @@ ObjectModel FitModel(const std::string& label, const std::vector<ObjectFeatures>
   }
   m.stddev.extent_m = m.stddev.extent_m.cwiseSqrt();
   m.stddev.rgb = m.stddev.rgb.cwiseSqrt();
+  m.samples = samples;
   return m;
 }
 
@@ -71,6 +72,14 @@ ObjectModelDb ObjectModelDb::LoadYaml(const std::string& path) {
     ReadVec3(&m, "extent_stddev_m", &om.stddev.extent_m);
     ReadVec3(&m, "rgb", &om.mean.rgb);
     ReadVec3(&m, "rgb_stddev", &om.stddev.rgb);
+    std::vector<std::vector<double>> samples;
+    m.Get("samples", &samples);
+    for (const auto& x : samples) {
+      if (x.size() != 6) m.Fail("samples", "a list of [major, minor, height, r, g, b] samples");
+      om.samples.push_back({Eigen::Vector3d(x[0], x[1], x[2]),
+                            Eigen::Vector3f(static_cast<float>(x[3]), static_cast<float>(x[4]),
+                                            static_cast<float>(x[5]))});
+    }
     m.CheckNoUnknownKeys();
     db.models.push_back(om);
   }
@@ -93,6 +102,16 @@ void ObjectModelDb::SaveYaml(const std::string& path) const {
          << "    extent_stddev_m: " << Vec3(m.stddev.extent_m) << "\n"
          << "    rgb: " << Vec3(m.mean.rgb) << "\n"
          << "    rgb_stddev: " << Vec3(m.stddev.rgb) << "\n";
+      if (!m.samples.empty()) {
+        os << "    samples:\n";
+        for (const auto& x : m.samples) {
+          char buf[192];
+          std::snprintf(buf, sizeof(buf), "      - [%.5g, %.5g, %.5g, %.4g, %.4g, %.4g]\n",
+                        x.extent_m[0], x.extent_m[1], x.extent_m[2], double(x.rgb[0]),
+                        double(x.rgb[1]), double(x.rgb[2]));
+          os << buf;
+        }
+      }
     }
     if (!os) throw std::runtime_error("cannot write " + tmp);
   }

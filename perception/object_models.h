@@ -20,6 +20,10 @@ struct ObjectModel {
   ObjectFeatures mean;
   ObjectFeatures stddev;
   int views{0};
+  /// The measured samples themselves: a kind comes in several colours (the catalog's
+  /// palettes), which one mean and spread blur together; the recognizer matches colour
+  /// against the nearest sample instead.
+  std::vector<ObjectFeatures> samples;
 };
 
 struct ObjectModelDb {

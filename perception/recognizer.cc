@@ -21,11 +21,32 @@ Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
       worst = std::max(worst, std::abs(r));
       ll += -0.5 * r * r - std::log(sigma);
     }
-    for (int i = 0; i < 3; ++i) {
-      const double sigma = std::max<double>(m.stddev.rgb[i], params.min_rgb_sigma);
-      const double r = (measured.rgb[i] - m.mean.rgb[i]) / sigma;
-      worst = std::max(worst, std::abs(r));
-      ll += params.color_weight * (-0.5 * r * r - std::log(sigma));
+    if (m.samples.empty()) {
+      for (int i = 0; i < 3; ++i) {
+        const double sigma = std::max<double>(m.stddev.rgb[i], params.min_rgb_sigma);
+        const double r = (measured.rgb[i] - m.mean.rgb[i]) / sigma;
+        worst = std::max(worst, std::abs(r));
+        ll += params.color_weight * (-0.5 * r * r - std::log(sigma));
+      }
+    } else {
+      // Colour against the nearest training sample (kinds come in several colours), with a
+      // fixed bandwidth.
+      double best = -1e300, best_worst = 0;
+      const double sigma = params.sample_rgb_sigma;
+      for (const auto& s : m.samples) {
+        double c = 0, w = 0;
+        for (int i = 0; i < 3; ++i) {
+          const double r = (measured.rgb[i] - s.rgb[i]) / sigma;
+          c += -0.5 * r * r - std::log(sigma);
+          w = std::max(w, std::abs(r));
+        }
+        if (c > best) {
+          best = c;
+          best_worst = w;
+        }
+      }
+      worst = std::max(worst, best_worst);
+      ll += params.color_weight * best;
     }
     scores.emplace_back(m.label, ll);
     worst_sigma.push_back(worst);

@@ -1,6 +1,7 @@
 #pragma once
 /// Recognition by simple features (size and colour) against the robot's object models: each
-/// label scores by a Gaussian likelihood of the measured features under its model.
+/// label scores by a Gaussian likelihood of the measured size under its model and of the
+/// measured colour around the nearest of its training samples.
 
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@ struct RecognizerParams {
   double min_extent_sigma_m{0.012};  // floor on the model spread (noise, partial views)
   double relative_extent_sigma{0.08};
   double min_rgb_sigma{0.05};
+  double sample_rgb_sigma{0.06};  // colour bandwidth around each training sample
   double color_weight{1.0};
   int top_k{3};
   /// A candidate further than this many model sigmas from its best model in any feature is
