@@ -56,6 +56,9 @@ int ScenePreviewVerb(const SceneArgs& a) {
   scenario.robot.camera.width = std::max(scenario.robot.camera.width, 1024);
   scenario.robot.camera.height = std::max(scenario.robot.camera.height, 768);
   const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
+  // Every object a free body, so MuJoCo's own viewer shows the home as it is (episodes rest
+  // far objects kinematically; see sim/resting_objects.h).
+  scenario.sim.sleep_radius_m = 0;
   const MjcfModel mjcf = EpisodeMjcf(scenario, spec);
   fs::create_directories(a.out);
   WriteFile(a.out + "/scene.json", scenes::SceneToJson(spec));
