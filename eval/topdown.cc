@@ -58,7 +58,12 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
   }
   for (std::size_t i = 0; i < s.tables.size(); ++i) {
     const auto& t = s.tables[i];
-    cv::fillConvexPoly(img, rect(t.pose, t.length_m, t.width_m), {110, 150, 190}, cv::LINE_AA);
+    if (t.round) {
+      cv::circle(img, px(t.pose.position()), static_cast<int>(0.5 * t.length_m * ppm),
+                 {110, 150, 190}, cv::FILLED, cv::LINE_AA);
+    } else {
+      cv::fillConvexPoly(img, rect(t.pose, t.length_m, t.width_m), {110, 150, 190}, cv::LINE_AA);
+    }
     cv::putText(img, t.name, px(t.pose.position() + Eigen::Vector2d(-0.1, -0.1)),
                 cv::FONT_HERSHEY_SIMPLEX, 0.6, {30, 30, 30}, 2, cv::LINE_AA);
     if (i < trace.approach_poses.size()) {

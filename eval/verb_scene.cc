@@ -70,8 +70,9 @@ int ScenePreviewVerb(const SceneArgs& a) {
   sim::WritePng(a.out + "/view.png",
                 RenderSettled(spec, mjcf, "three_quarter",
                               sim::ParseGlBackend(scenario.sim.render_backend), 1024, 768));
-  std::cerr << "seekbench: wrote " << a.out << "/{topdown.png, view.png, scene.json, scene.xml} and "
-            << mjcf.assets.size() << " mesh and texture files\n";
+  std::cerr << "seekbench: wrote " << a.out
+            << "/{topdown.png, view.png, scene.json, scene.xml} and " << mjcf.assets.size()
+            << " mesh and texture files\n";
   return 0;
 }
 

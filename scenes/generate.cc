@@ -75,7 +75,10 @@ bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table
   for (int attempt = 0; attempt < 1000; ++attempt) {
     const double a = rng->UniformInt(0, 3) * 0.5 * M_PI + rng->Uniform(-yaw_jitter, yaw_jitter);
     Footprint f = footprint(*o, a, 0, 0);
-    const double umax = 0.5 * t.length_m - f.eu - edge, vmax = 0.5 * t.width_m - f.ev - edge;
+    // A round top holds objects on its inscribed square (the part it collides with).
+    const double half_u = t.round ? 0.5 * t.length_m / std::sqrt(2.0) : 0.5 * t.length_m;
+    const double half_v = t.round ? 0.5 * t.length_m / std::sqrt(2.0) : 0.5 * t.width_m;
+    const double umax = half_u - f.eu - edge, vmax = half_v - f.ev - edge;
     if (umax < 0 || vmax < 0) continue;
     f.u = rng->Uniform(-umax, umax);
     f.v = rng->Uniform(-vmax, vmax);

@@ -35,6 +35,9 @@ std::map<std::string, SizeRange> ReadKinds(YamlMap* top, const std::string& key)
     r.length_m = ReadRange(&k, "length", 0.2, 4.0);
     r.width_m = ReadRange(&k, "width", 0.2, 4.0);
     r.height_m = ReadRange(&k, "height", 0.1, 3.0);
+    std::string shape = "rectangular";
+    k.GetOneOf("shape", &shape, {"rectangular", "round"});
+    r.round = shape == "round";
     k.CheckNoUnknownKeys();
     out[name] = r;
   }

@@ -11,6 +11,7 @@ namespace seekbench::scenes {
 
 struct SizeRange {
   std::pair<double, double> length_m, width_m, height_m;
+  bool round{false};  // a disc top (tables only): its diameter is the drawn length
 };
 
 struct RoomTypePrior {

@@ -18,10 +18,10 @@ namespace {
 using robots::CollisionBits;
 using robots::GeomGroups;
 
-std::string StaticBits() {
+std::string StaticBits(int group = GeomGroups::kScenery) {
   return "contype=\"" + std::to_string(CollisionBits::kStaticType) + "\" conaffinity=\"" +
-         std::to_string(CollisionBits::kStaticAffinity) + "\" group=\"" +
-         std::to_string(GeomGroups::kScenery) + "\"";
+         std::to_string(CollisionBits::kStaticAffinity) + "\" group=\"" + std::to_string(group) +
+         "\"";
 }
 
 std::string Rgba(const Eigen::Vector3f& c, double a = 1.0) {
@@ -35,12 +35,30 @@ std::string Rgba(const Eigen::Vector3f& c, double a = 1.0) {
 void WriteTable(std::ostream& os, const Table& t) {
   const std::string bits = StaticBits();
   os << "  <body name=\"table_" << t.name << "\" pos=\"" << t.pose.x_m << " " << t.pose.y_m
-     << " 0\" euler=\"0 0 " << t.pose.yaw_rad << "\">\n"
-     << "    <geom name=\"table_" << t.name << "_top\" type=\"box\" pos=\"0 0 "
-     << t.height_m - 0.5 * t.top_thickness_m << "\" size=\"" << 0.5 * t.length_m << " "
-     << 0.5 * t.width_m << " " << 0.5 * t.top_thickness_m << "\" " << Rgba(t.rgb) << " " << bits
-     << "/>\n";
-  const double leg_h = t.height_m - t.top_thickness_m;
+     << " 0\" euler=\"0 0 " << t.pose.yaw_rad << "\">\n";
+  const double top_z = t.height_m - 0.5 * t.top_thickness_m, leg_h = t.height_m - t.top_thickness_m;
+  if (t.round) {
+    // The disc is drawn (and seen by rays) but not collided: a cylinder rests objects on one
+    // contact that wanders. Objects stand on the inscribed square, a box, where they are put.
+    const double r = 0.5 * t.length_m, a = r / std::sqrt(2.0);
+    os << "    <geom name=\"table_" << t.name << "_disc\" type=\"cylinder\" pos=\"0 0 " << top_z
+       << "\" size=\"" << r << " " << 0.5 * t.top_thickness_m << "\" " << Rgba(t.rgb)
+       << " contype=\"0\" conaffinity=\"0\" group=\"" << GeomGroups::kScenery << "\"/>\n"
+       << "    <geom name=\"table_" << t.name << "_top\" type=\"box\" pos=\"0 0 " << top_z
+       << "\" size=\"" << a << " " << a << " " << 0.5 * t.top_thickness_m << "\" "
+       << StaticBits(GeomGroups::kCollisionProxy) << "/>\n"
+       << "    <geom name=\"table_" << t.name << "_leg0\" type=\"cylinder\" pos=\"0 0 "
+       << 0.5 * leg_h << "\" size=\"0.05 " << 0.5 * leg_h << "\" " << Rgba(t.rgb * 0.8f) << " "
+       << bits << "/>\n"
+       << "    <geom name=\"table_" << t.name
+       << "_foot\" type=\"cylinder\" pos=\"0 0 0.015\" size=\"" << 0.3 * t.length_m << " 0.015\" "
+       << Rgba(t.rgb * 0.8f) << " " << bits << "/>\n"
+       << "  </body>\n";
+    return;
+  }
+  os << "    <geom name=\"table_" << t.name << "_top\" type=\"box\" pos=\"0 0 " << top_z
+     << "\" size=\"" << 0.5 * t.length_m << " " << 0.5 * t.width_m << " " << 0.5 * t.top_thickness_m
+     << "\" " << Rgba(t.rgb) << " " << bits << "/>\n";
   for (int i = 0; i < 4; ++i) {
     const double u = (i & 1 ? 1 : -1) * (0.5 * t.length_m - 0.06);
     const double v = (i & 2 ? 1 : -1) * (0.5 * t.width_m - 0.06);

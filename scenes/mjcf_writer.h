@@ -27,8 +27,9 @@ inline constexpr double kZfar_m = 50.0;
 
 /// Names: objects are bodies "obj_<i>" with a visual mesh geom "obj_<i>_vis" (assets
 /// obj_<i>.msh, obj_<i>.tex) and collision geoms "obj_<i>_col<k>"; tables are geoms
-/// "table_<name>_top"; carriers are bodies "carrier_<k>" with geoms "carrier_<k>_<j>"; the
-/// fixed cameras are "overview" (top-down) and "three_quarter".
+/// "table_<name>_top" (a round table's drawn disc is "table_<name>_disc"); carriers are bodies
+/// "carrier_<k>" with geoms "carrier_<k>_<j>"; the fixed cameras are "overview" (top-down) and
+/// "three_quarter".
 MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const MjcfOptions& opt);
 
 /// Writes `model` into `dir` as `xml_name` with its asset files beside it (created if need

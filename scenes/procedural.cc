@@ -273,6 +273,8 @@ void Furnish(SceneSpec* s, const HomePrior& prior, const SceneParams& p, Rng* rn
       t.length_m = Draw(size.length_m, rng);
       t.width_m = Draw(size.width_m, rng);
       t.height_m = Draw(size.height_m, rng);
+      t.round = size.round;
+      if (t.round) t.width_m = t.length_m;
       const auto pose = PlaceBox(*s, i, t.length_m, t.width_m, true, taken, rng);
       if (!pose) {
         if (k < lo) {

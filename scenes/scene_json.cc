@@ -56,7 +56,8 @@ std::string SceneToJson(const SceneSpec& s) {
   for (std::size_t i = 0; i < s.tables.size(); ++i) {
     const auto& t = s.tables[i];
     os << (i ? "," : "") << "\n    {\"name\": " << Str(t.name) << ", \"kind\": " << Str(t.kind)
-       << ", \"room\": " << t.room << ", \"pose\": " << PoseJson(t.pose)
+       << ", \"shape\": " << Str(t.round ? "round" : "rectangular") << ", \"room\": " << t.room
+       << ", \"pose\": " << PoseJson(t.pose)
        << ", \"size_m\": " << Vec({t.length_m, t.width_m, t.height_m}) << "}";
   }
   os << "\n  ],\n  \"furniture\": [";

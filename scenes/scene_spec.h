@@ -51,7 +51,8 @@ struct Door {
   double width_m{1.0};
 };
 
-/// A table (the containers of thesis ch. 4 and 9): a box top on four legs.
+/// A table (the containers of thesis ch. 4 and 9): a box top on four legs, or a round top
+/// (diameter length_m = width_m) on a pedestal.
 struct Table {
   std::string name;           // "A".."E" in the thesis layout
   std::string kind{"table"};  // desk, counter, coffee_table, ... (home_prior.yaml)
@@ -61,6 +62,7 @@ struct Table {
   double width_m{0.6};
   double height_m{0.75};  // floor to the top surface
   double top_thickness_m{0.03};
+  bool round{false};
   Eigen::Vector3f rgb{0.55f, 0.38f, 0.22f};
 };
 

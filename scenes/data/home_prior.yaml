@@ -6,19 +6,20 @@
 #   the object groups its tables hold (normalized per room type). An object is "misplaced" when
 #   it is drawn, with probability scene.misplaced_rate, from the groups this room type is least
 #   likely to hold instead.
-# table_kinds / furniture_kinds: size ranges in metres (length >= width), drawn per instance.
+# table_kinds / furniture_kinds: size ranges in metres (length >= width), drawn per instance;
+#   a table kind with `shape: round` has a disc top of diameter `length`.
 
 room_types:
   living_room:
-    tables: {count: [1, 2], kinds: [coffee_table, side_table]}
+    tables: {count: [1, 2], kinds: [coffee_table, side_table, round_side_table]}
     furniture: [sofa, shelf]
     groups: {toys: 0.2, tech: 0.3, office: 0.1, tableware: 0.15, food: 0.05, bedroom: 0.15, tools: 0.05}
   kitchen:
-    tables: {count: [1, 2], kinds: [kitchen_table, counter]}
+    tables: {count: [1, 2], kinds: [kitchen_table, counter, round_table]}
     furniture: [cabinet]
     groups: {kitchen: 0.4, tableware: 0.3, food: 0.25, tech: 0.05}
   dining_room:
-    tables: {count: [1, 1], kinds: [kitchen_table]}
+    tables: {count: [1, 1], kinds: [kitchen_table, round_table]}
     furniture: [cabinet]
     groups: {tableware: 0.6, food: 0.25, kitchen: 0.1, office: 0.05}
   bedroom:
@@ -50,7 +51,7 @@ room_types:
     furniture: [cabinet]
     groups: {bathroom: 0.85, bedroom: 0.1, toys: 0.05}
   patio:
-    tables: {count: [1, 1], kinds: [garden_table]}
+    tables: {count: [1, 1], kinds: [garden_table, round_table]}
     furniture: []
     groups: {tableware: 0.45, food: 0.3, toys: 0.25}
   laundry:
@@ -68,6 +69,8 @@ table_kinds:
   workbench: {length: [1.4, 1.8], width: [0.65, 0.8], height: [0.88, 1.00]}
   console: {length: [0.9, 1.2], width: [0.38, 0.45], height: [0.78, 0.88]}
   garden_table: {length: [1.0, 1.4], width: [0.8, 1.0], height: [0.70, 0.76]}
+  round_table: {length: [0.9, 1.2], width: [0.9, 1.2], height: [0.72, 0.78], shape: round}
+  round_side_table: {length: [0.5, 0.7], width: [0.5, 0.7], height: [0.50, 0.65], shape: round}
 
 furniture_kinds:
   sofa: {length: [1.8, 2.2], width: [0.8, 0.95], height: [0.80, 0.90]}

@@ -40,7 +40,8 @@ bool Connected(const SceneSpec& s) {
 }
 
 TEST(ProceduralTest, LayoutInvariantsOver200Seeds) {
-  std::set<std::string> categories_seen;
+  std::set<std::string> categories_seen, table_kinds;
+  int round_tables = 0;
   for (int seed = 0; seed < 200; ++seed) {
     Rng rng(seed);
     const int rooms = 1 + seed % 12;
@@ -60,6 +61,25 @@ TEST(ProceduralTest, LayoutInvariantsOver200Seeds) {
       EXPECT_GE(t.height_m, 0.4);
       EXPECT_LE(t.height_m, 1.1);
       EXPECT_TRUE(s.rooms[t.room].rect.Contains(t.pose.position())) << "seed " << seed;
+      table_kinds.insert(t.kind);
+      round_tables += t.round;
+      if (t.round) EXPECT_EQ(t.length_m, t.width_m);
+    }
+    // Objects on a round table stand on its inscribed square (what it collides with).
+    for (const auto& o : s.objects) {
+      const Table& t = s.tables[o.table];
+      if (!t.round) continue;
+      const Eigen::Vector2d d = o.position_W.head<2>() - t.pose.position();
+      const double c = std::cos(t.pose.yaw_rad), sn = std::sin(t.pose.yaw_rad);
+      const double u = c * d.x() + sn * d.y(), v = -sn * d.x() + c * d.y();
+      const double a = o.yaw_rad - t.pose.yaw_rad;
+      const double eu =
+          0.5 * (std::abs(std::cos(a)) * o.size_m.x() + std::abs(std::sin(a)) * o.size_m.y());
+      const double ev =
+          0.5 * (std::abs(std::sin(a)) * o.size_m.x() + std::abs(std::cos(a)) * o.size_m.y());
+      const double half = 0.5 * t.length_m / std::sqrt(2.0) + 1e-9;
+      EXPECT_LE(std::abs(u) + eu, half) << o.name << ", seed " << seed;
+      EXPECT_LE(std::abs(v) + ev, half) << o.name << ", seed " << seed;
     }
     std::set<std::string> cats;
     for (const auto& o : s.objects) {
@@ -67,7 +87,9 @@ TEST(ProceduralTest, LayoutInvariantsOver200Seeds) {
       categories_seen.insert(o.category);
     }
   }
-  EXPECT_GE(categories_seen.size(), 15u);
+  EXPECT_GE(categories_seen.size(), 60u);
+  EXPECT_GE(table_kinds.size(), 10u);  // several sizes and shapes
+  EXPECT_GT(round_tables, 20);
 }
 
 TEST(ProceduralTest, SameSeedSameHomeAndMjcf) {
