@@ -51,7 +51,7 @@ void WriteTable(std::ostream& os, const Table& t) {
        << 0.5 * leg_h << "\" size=\"0.05 " << 0.5 * leg_h << "\" " << Rgba(t.rgb * 0.8f) << " "
        << bits << "/>\n"
        << "    <geom name=\"table_" << t.name
-       << "_foot\" type=\"cylinder\" pos=\"0 0 0.015\" size=\"" << 0.3 * t.length_m << " 0.015\" "
+       << "_foot\" type=\"cylinder\" pos=\"0 0 0.015\" size=\"" << 0.2 * t.length_m << " 0.015\" "
        << Rgba(t.rgb * 0.8f) << " " << bits << "/>\n"
        << "  </body>\n";
     return;
