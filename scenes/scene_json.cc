@@ -77,7 +77,9 @@ std::string SceneToJson(const SceneSpec& s) {
        << ", \"yaw_rad\": " << Num(o.yaw_rad)
        << ", \"size_m\": " << Vec({o.size_m.x(), o.size_m.y(), o.size_m.z()})
        << ", \"rgb\": " << Vec({o.rgb.x(), o.rgb.y(), o.rgb.z()})
-       << ", \"mass_kg\": " << Num(o.mass_kg) << "}";
+       << ", \"accent_rgb\": " << Vec({o.accent_rgb.x(), o.accent_rgb.y(), o.accent_rgb.z()})
+       << ", \"pattern\": " << Str(o.pattern) << ", \"texture_seed\": " << Str(std::to_string(o.texture_seed))  // > 2^53: a string
+       << ", \"mass_kg\": " << Num(o.mass_kg) << ", \"friction\": " << Num(o.friction) << "}";
   }
   os << "\n  ]\n}\n";
   return os.str();
