@@ -69,6 +69,9 @@ std::string FormatDuration(double s) {
     jp.exclude_inspection_time = scenario.metrics_exclude_inspection_time;
     const std::vector<ResultRow> rows = Score(trace, jp);
     {
+      // What the agent believed at the end: its world model.
+      std::ofstream(out_dir + "/episodes/" + EpisodeName(job) + ".world.json")
+          << trace.world_model_json << "\n";
       // The executive's timeline, one event a line, next to the picture.
       std::ofstream tl(out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
       for (const auto& q : trace.queries) {

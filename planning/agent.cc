@@ -23,7 +23,11 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
               g.robot_radius_m = robot.base_radius_m;
               return g;
             }()),
-      follower_(params.follower) {
+      follower_(params.follower),
+      world_(WorldModel::FromPriorMap(map_, Pose2{})) {
+  for (const auto& t : map_.tables) table_nodes_.push_back(*world_.Find("table_" + t.name));
+  robot_node_ = *world_.Find("robot");
+  sought_node_ = world_.AddNode(NodeKind::kObject, "sought");
   // Views of each table, facing its centre: the approach pose on a free side (long sides
   // first, and among free candidates the one nearest the room's centre, the most open space),
   // then a second one from another free side.
@@ -121,8 +125,30 @@ void Agent::Log(double t, const std::string& type, int table, const std::string&
   events_.push_back(AgentEvent{t, type, table, detail, p});
 }
 
+void Agent::UpdateRobotNode(const Pose2& pose, double t) {
+  Node& n = world_.mutable_node(robot_node_);
+  n.position_W = Eigen::Vector3d(pose.x_m, pose.y_m, 0);
+  n.yaw_rad = pose.yaw_rad;
+  n.stamp_s = t;
+  for (NodeId room : world_.Nodes(NodeKind::kRoom)) {
+    const Node& r = world_.node(room);
+    if (std::abs(pose.x_m - r.position_W.x()) <= 0.5 * r.extent_m.x() &&
+        std::abs(pose.y_m - r.position_W.y()) <= 0.5 * r.extent_m.y()) {
+      if (!world_.HasEdge(EdgeKind::kIn, robot_node_, room)) {
+        world_.RemoveEdgesFrom(EdgeKind::kIn, robot_node_);
+        world_.SetEdge(EdgeKind::kIn, robot_node_, room, 1.0, t);
+      }
+      break;
+    }
+  }
+}
+
 void Agent::StartQuery(const std::string& query, double stamp_s) {
   query_ = query;
+  // A new query: the sought object is this label, believed nowhere yet; tables not searched.
+  world_.mutable_node(sought_node_).label = query;
+  world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
+  for (NodeId t : table_nodes_) world_.mutable_node(t).searched = false;
   state_ = QueryState::kSearching;
   phase_ = Phase::kChoose;
   unvisited_.clear();
@@ -151,6 +177,7 @@ Command Agent::Step(const Observation& obs) {
   last_stamp_s_ = t;
   if (state_ != QueryState::kSearching) return Hold();
   const Pose2& pose = obs.odometry;
+  UpdateRobotNode(pose, t);
   switch (phase_) {
     case Phase::kChoose: {
       if (unvisited_.empty()) {
@@ -168,6 +195,8 @@ Command Agent::Step(const Observation& obs) {
       };
       ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
       current_ = policy_->Next(ctx, &rng_);
+      world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
+      world_.SetEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[current_], 1.0, t);
       view_ = 0;
       if (!DriveToView(pose, t)) {
         unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
@@ -242,6 +271,9 @@ void Agent::Perceive(const Observation& obs) {
     const auto r = perception::Recognize(perception::FeaturesOf(o), models_, p_.recognizer);
     labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
     unrecognized = unrecognized || r.label == perception::kUnknownLabel;
+    if (r.label != perception::kUnknownLabel && r.confidence >= p_.min_confidence) {
+      world_.Observe(r.label, o.centroid_W, r.confidence, table_nodes_[current_], t);
+    }
     if (r.label == query_ && r.confidence >= p_.min_confidence &&
         (!hit || r.confidence > hit->first)) {
       hit = std::make_pair(r.confidence, o.centroid_W);
@@ -258,6 +290,8 @@ void Agent::Perceive(const Observation& obs) {
     if (DriveToView(obs.odometry, t)) return;
   }
   Log(t, "miss", current_);
+  world_.mutable_node(table_nodes_[current_]).searched = true;
+  world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
   unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
   phase_ = Phase::kChoose;
 }

@@ -19,6 +19,7 @@
 #include "planning/path_planner.h"
 #include "planning/prior_map.h"
 #include "planning/search_policy.h"
+#include "planning/world_model.h"
 #include "robots/shelly.h"
 
 namespace seekbench::planning {
@@ -70,6 +71,10 @@ class Agent {
   const Pose2& ApproachPose(int table) const { return views_.at(table).front(); }
   /// All views of table i: the approach pose first, then the other free side, if any.
   const std::vector<Pose2>& Views(int table) const { return views_.at(table); }
+  /// What the agent knows now: the prior map's rooms, doors and tables, where it believes it
+  /// is, what it has recognized on which table, which tables it searched for the current
+  /// query and where its policy believes the sought object is.
+  const WorldModel& world() const { return world_; }
 
  private:
   enum class Phase { kChoose, kNavigate, kAim, kCapture };
@@ -80,6 +85,7 @@ class Agent {
   bool DriveToView(const Pose2& pose, double t);
   void Perceive(const Observation& obs);
   Command Hold() const;
+  void UpdateRobotNode(const Pose2& pose, double t);
 
   PriorMap map_;
   robots::ShellyParams robot_;
@@ -103,6 +109,9 @@ class Agent {
   double last_stamp_s_{0};
   double head_pan_{0}, head_tilt_{0.35};
   std::vector<AgentEvent> events_;
+  WorldModel world_;
+  std::vector<NodeId> table_nodes_;  // per map table
+  NodeId robot_node_, sought_node_;
 };
 
 }  // namespace seekbench::planning

@@ -116,6 +116,8 @@ TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
   EXPECT_TRUE(fs::exists(out + "/results.sqlite"));
   EXPECT_TRUE(fs::exists(out + "/report.md"));
   EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.png"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.timeline.txt"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.world.json"));
   EXPECT_TRUE(fs::exists(out + "/scenario.resolved.yaml"));
   // A second run finds everything stored and runs nothing, with the same summary.
   const Result again = RunCli(args);

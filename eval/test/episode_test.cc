@@ -57,7 +57,12 @@ TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
 
 TEST(EpisodeTest, HonestPoliciesCarryNoPrivilegesAndSearchUntilFound) {
   const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
-  const auto rows = Score(RunEpisode(Small(), 2, "tsp", models), {});
+  const EpisodeTrace trace = RunEpisode(Small(), 2, "tsp", models);
+  // The agent's world model holds what it recognized, on which table.
+  EXPECT_NE(trace.world_model_json.find("{\"kind\": \"on\", \"from\": "), std::string::npos)
+      << trace.world_model_json;
+  EXPECT_NE(trace.world_model_json.find("\"name\": \"sought\""), std::string::npos);
+  const auto rows = Score(trace, {});
   for (const auto& r : rows) {
     EXPECT_TRUE(r.privileges.empty());
     EXPECT_GE(r.containers_visited, 1);
