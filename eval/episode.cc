@@ -161,7 +161,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   auto finish = [&](const std::string& reason) {
     trace.failure_reason = reason;
     trace.events = agent.events();
-    trace.world_model_json = agent.world().ToJson();
+    trace.world_model = agent.world();
     trace.trajectory_hash = hash;
     trace.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

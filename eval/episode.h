@@ -11,6 +11,7 @@
 #include "core/types.h"
 #include "perception/object_models.h"
 #include "planning/agent.h"
+#include "planning/world_model.h"
 #include "scenarios/scenario.h"
 #include "scenes/scene_spec.h"
 
@@ -44,7 +45,7 @@ struct EpisodeTrace {
   std::vector<Pose2> approach_poses;  // the agent's, per table (for pictures)
   std::vector<TrajectorySample> trajectory;
   std::vector<planning::AgentEvent> events;
-  std::string world_model_json;  // the agent's world model at the end (planning/world_model.h)
+  planning::WorldModel world_model;  // the agent's, at the end (planning/world_model.h)
   std::vector<QueryRecord> queries;
   std::vector<std::string> privileges;
   std::string failure_reason;  // episode-level (sim_diverged: ...), "" if none

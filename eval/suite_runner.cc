@@ -20,6 +20,7 @@
 #include "eval/result_store.h"
 #include "eval/row_io.h"
 #include "eval/topdown.h"
+#include "eval/world_picture.h"
 
 #ifndef SEEKBENCH_GIT_VERSION
 #define SEEKBENCH_GIT_VERSION "unknown"
@@ -71,7 +72,7 @@ std::string FormatDuration(double s) {
     {
       // What the agent believed at the end: its world model.
       std::ofstream(out_dir + "/episodes/" + EpisodeName(job) + ".world.json")
-          << trace.world_model_json << "\n";
+          << trace.world_model.ToJson() << "\n";
       // The executive's timeline, one event a line, next to the picture.
       std::ofstream tl(out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
       for (const auto& q : trace.queries) {
@@ -106,6 +107,10 @@ std::string FormatDuration(double s) {
       }
     }
     if (opt.pictures) {
+      WriteWorldModelPicture(trace.world_model, trace.spec.footprint,
+                             scenario.name + " / " + job.policy + " / seed " +
+                                 std::to_string(job.seed) + ": the agent's world model",
+                             out_dir + "/episodes/" + EpisodeName(job) + ".world.png");
       WriteTopDown(trace,
                    scenario.name + " / " + job.policy + " / seed " + std::to_string(job.seed),
                    out_dir + "/episodes/" + EpisodeName(job) + ".png");

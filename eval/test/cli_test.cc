@@ -118,6 +118,7 @@ TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
   EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.png"));
   EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.timeline.txt"));
   EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.world.json"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.world.png"));
   EXPECT_TRUE(fs::exists(out + "/scenario.resolved.yaml"));
   // A second run finds everything stored and runs nothing, with the same summary.
   const Result again = RunCli(args);
