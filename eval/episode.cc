@@ -270,6 +270,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
           {world.time_s(), static_cast<int>(qi), truth, odometry.estimate()});
       HashPose(&hash, truth);
       if (hooks.on_tick) hooks.on_tick(world, world.time_s());
+      trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
       obs = observe(cmd.request_rgbd, &lines);
     }
     q.end_s = world.time_s();

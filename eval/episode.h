@@ -46,6 +46,9 @@ struct EpisodeTrace {
   std::vector<TrajectorySample> trajectory;
   std::vector<planning::AgentEvent> events;
   planning::WorldModel world_model;  // the agent's, at the end (planning/world_model.h)
+  /// The most objects near the robot at once that had no carrier (sim/resting_objects.h):
+  /// they did not collide. 0 in a sound run; the timeline says so otherwise.
+  int max_uncarried_objects{0};
   std::vector<QueryRecord> queries;
   std::vector<std::string> privileges;
   std::string failure_reason;  // episode-level (sim_diverged: ...), "" if none

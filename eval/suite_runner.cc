@@ -75,6 +75,11 @@ std::string FormatDuration(double s) {
           << trace.world_model.ToJson() << "\n";
       // The executive's timeline, one event a line, next to the picture.
       std::ofstream tl(out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
+      if (trace.max_uncarried_objects > 0) {
+        tl << "note: up to " << trace.max_uncarried_objects
+           << " objects near the robot had no carrier and did not collide"
+              " (raise sim.max_simulated_objects)\n";
+      }
       for (const auto& q : trace.queries) {
         tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object
            << " on table " << trace.spec.tables[q.target_table].name << ") -> " << q.outcome
