@@ -151,8 +151,8 @@ void WriteObject(std::ostream& os, std::ostream& asset_xml, std::ostream& custom
   os << "  </body>\n";
 }
 
-// A carrier: a free body with `geoms` placeholder collision geoms (disabled, resized at run
-// time), parked below the floor until it carries an object.
+// A carrier: a free body with `geoms` spare collision geoms (disabled; given an object's
+// shapes at run time), parked far below the floor until it first carries an object.
 void WriteCarrier(std::ostream& os, int k, int geoms) {
   const std::string name = "carrier_" + std::to_string(k);
   os << "  <body name=\"" << name << "\" pos=\"" << 0.3 * k << " 0 -50\">\n"

@@ -12,4 +12,3 @@ if [ ! -f "$models" ] || [ "$bin" -nt "$models" ]; then
   "$bin" train objects --out "$models"
 fi
 "$bin" run scenarios/thesis/ch9_policies.yaml --seeds 0..4 --workers "$(nproc)" --models "$models" "$@"
-echo "report: out/thesis_ch9_policies/report.md" >&2

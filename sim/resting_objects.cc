@@ -95,7 +95,7 @@ void RestingObjects::Take(int object, int carrier) {
     std::copy(p.size, p.size + 3, m_->geom_size + 3 * g);
     std::copy(p.pos, p.pos + 3, m_->geom_pos + 3 * g);
     std::copy(p.quat, p.quat + 4, m_->geom_quat + 4 * g);
-    m_->geom_sameframe[g] = 0;  // the compiler set 1 for the placeholder at the body origin
+    m_->geom_sameframe[g] = 0;  // the compiler set 1: the spare geom sat at the body origin
     m_->geom_friction[3 * g] = p.friction;
     m_->geom_rbound[g] = p.type == mjGEOM_BOX      ? mju_norm3(p.size)
                          : p.type == mjGEOM_SPHERE ? p.size[0]
