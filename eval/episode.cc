@@ -236,6 +236,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
                                                          robot.base_radius_m, &start_rng);
       world.SetBasePose(start);
       odometry = sim::Odometry(start, odometry_params);
+      agent.ResetLocalization();
     }
     q.start_s = world.time_s();
     q.first_event = agent.events().size();
@@ -266,8 +267,8 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       }
       const Pose2 truth = world.BasePose();
       odometry.Update(truth, &odo_rng);
-      trace.trajectory.push_back(
-          {world.time_s(), static_cast<int>(qi), truth, odometry.estimate()});
+      trace.trajectory.push_back({world.time_s(), static_cast<int>(qi), truth, odometry.estimate(),
+                                  agent.pose_estimate()});
       HashPose(&hash, truth);
       if (hooks.on_tick) hooks.on_tick(world, world.time_s());
       trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());

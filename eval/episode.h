@@ -26,6 +26,7 @@ struct TrajectorySample {
   int query;  // index of the query being searched
   Pose2 truth;
   Pose2 odometry;
+  Pose2 estimate;  // the agent's: odometry corrected by scan matching
 };
 
 struct QueryRecord {

@@ -86,7 +86,7 @@ std::string FormatDuration(double s) {
            << "\n";
         for (std::size_t e = q.first_event; e < q.end_event; ++e) {
           const auto& ev = trace.events[e];
-          char buf[64];
+          char buf[192];
           std::snprintf(buf, sizeof(buf), "  %8.2f s  ", ev.stamp_s);
           tl << buf << ev.type;
           if (ev.table >= 0) tl << " table " << trace.spec.tables[ev.table].name;
@@ -95,9 +95,13 @@ std::string FormatDuration(double s) {
             // Localization error (odometry vs truth) at this moment.
             for (const auto& smp : trace.trajectory) {
               if (smp.stamp_s + 1e-9 < ev.stamp_s) continue;
-              std::snprintf(buf, sizeof(buf), " (odometry error %.3f m, %.3f rad)",
-                            (smp.truth.position() - smp.odometry.position()).norm(),
-                            std::abs(WrapAngle(smp.truth.yaw_rad - smp.odometry.yaw_rad)));
+              std::snprintf(
+                  buf, sizeof(buf),
+                  " (odometry error %.3f m, %.3f rad; localization error %.3f m, %.3f rad)",
+                  (smp.truth.position() - smp.odometry.position()).norm(),
+                  std::abs(WrapAngle(smp.truth.yaw_rad - smp.odometry.yaw_rad)),
+                  (smp.truth.position() - smp.estimate.position()).norm(),
+                  std::abs(WrapAngle(smp.truth.yaw_rad - smp.estimate.yaw_rad)));
               tl << buf;
               break;
             }

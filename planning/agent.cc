@@ -27,6 +27,8 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
       world_(WorldModel::FromPriorMap(map_, Pose2{})) {
   for (const auto& t : map_.tables) table_nodes_.push_back(*world_.Find("table_" + t.name));
   robot_node_ = *world_.Find("robot");
+  laser_segments_ = LaserMapSegments(map_);
+  X_BL_ = robots::BaseLaserInBase(robot_);
   sought_node_ = world_.AddNode(NodeKind::kObject, "sought");
   // Views of each table, facing its centre: the approach pose on a free side (long sides
   // first, and among free candidates the one nearest the room's centre, the most open space),
@@ -143,6 +145,43 @@ void Agent::UpdateRobotNode(const Pose2& pose, double t) {
   }
 }
 
+namespace {
+
+Pose2 Compose(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
+  return Pose2{a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m,
+               WrapAngle(a.yaw_rad + b.yaw_rad)};
+}
+
+// c such that Compose(c, b) == a.
+Pose2 Between(const Pose2& a, const Pose2& b) {
+  const double yaw = WrapAngle(a.yaw_rad - b.yaw_rad), c = std::cos(yaw), s = std::sin(yaw);
+  return Pose2{a.x_m - (c * b.x_m - s * b.y_m), a.y_m - (s * b.x_m + c * b.y_m), yaw};
+}
+
+}  // namespace
+
+Pose2 Agent::Localize(const Observation& obs) {
+  estimate_ = Compose(correction_, obs.odometry);
+  if (!p_.localize || laser_segments_.empty() || obs.base_scan.ranges_m.empty() ||
+      obs.stamp_s - last_match_s_ < p_.match_period_s) {
+    return estimate_;
+  }
+  last_match_s_ = obs.stamp_s;
+  const ScanMatchResult r =
+      MatchScan(obs.base_scan, X_BL_, estimate_, laser_segments_, p_.scan_match);
+  if (r.ok && (r.pose.position() - estimate_.position()).norm() <= p_.max_jump_m) {
+    correction_ = Between(r.pose, obs.odometry);
+    estimate_ = r.pose;
+  }
+  return estimate_;
+}
+
+void Agent::ResetLocalization() {
+  correction_ = Pose2{};
+  last_match_s_ = -1e18;
+}
+
 void Agent::StartQuery(const std::string& query, double stamp_s) {
   query_ = query;
   // A new query: the sought object is this label, believed nowhere yet; tables not searched.
@@ -176,7 +215,7 @@ Command Agent::Step(const Observation& obs) {
   const double dt = std::max(1e-3, t - last_stamp_s_);
   last_stamp_s_ = t;
   if (state_ != QueryState::kSearching) return Hold();
-  const Pose2& pose = obs.odometry;
+  const Pose2 pose = Localize(obs);
   UpdateRobotNode(pose, t);
   switch (phase_) {
     case Phase::kChoose: {
@@ -254,7 +293,7 @@ Command Agent::Step(const Observation& obs) {
 void Agent::Perceive(const Observation& obs) {
   const double t = obs.stamp_s;
   const MapTable& table = map_.tables[current_];
-  const Eigen::Isometry3d X_WC = obs.odometry.ToIsometry() * obs.rgbd->X_BC;
+  const Eigen::Isometry3d X_WC = estimate_.ToIsometry() * obs.rgbd->X_BC;
   const PointCloud cloud = perception::DepthToCloud(*obs.rgbd, X_WC, p_.cloud_stride);
   perception::TableRegion region;
   region.center_W = table.pose.position();
@@ -287,7 +326,7 @@ void Agent::Perceive(const Observation& obs) {
   }
   if (p_.second_view && unrecognized && view_ + 1 < views_[current_].size()) {
     ++view_;
-    if (DriveToView(obs.odometry, t)) return;
+    if (DriveToView(estimate_, t)) return;
   }
   Log(t, "miss", current_);
   world_.mutable_node(table_nodes_[current_]).searched = true;

@@ -18,6 +18,7 @@
 #include "planning/path_follower.h"
 #include "planning/path_planner.h"
 #include "planning/prior_map.h"
+#include "planning/scan_matcher.h"
 #include "planning/search_policy.h"
 #include "planning/world_model.h"
 #include "robots/shelly.h"
@@ -39,6 +40,13 @@ struct AgentParams {
   /// When a view of a table shows something the robot cannot recognize (a partly occluded or
   /// cut-off object), look again from the table's other free side before moving on.
   bool second_view{true};
+  /// Correct odometry by matching base-laser scans to the map's walls and furniture, at most
+  /// every match_period_s; a match that would move the estimate more than max_jump_m is
+  /// distrusted.
+  bool localize{true};
+  ScanMatchParams scan_match;
+  double match_period_s{0.5};
+  double max_jump_m{0.3};
 };
 
 /// One decision or outcome, for the judge, the report and the timeline.
@@ -59,6 +67,9 @@ class Agent {
   Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb models,
         std::unique_ptr<SearchPolicy> policy, AgentParams params, Rng rng);
 
+  /// The robot was placed and its odometry restarted at its true pose (the experimenter told
+  /// it where it is): forget the scan-matching correction.
+  void ResetLocalization();
   /// Begins the search for `query` (a label the robot knows). Tables are searched afresh.
   void StartQuery(const std::string& query, double stamp_s);
   /// One control tick.
@@ -75,6 +86,8 @@ class Agent {
   /// is, what it has recognized on which table, which tables it searched for the current
   /// query and where its policy believes the sought object is.
   const WorldModel& world() const { return world_; }
+  /// Where the agent believes its base is: odometry corrected by scan matching.
+  const Pose2& pose_estimate() const { return estimate_; }
 
  private:
   enum class Phase { kChoose, kNavigate, kAim, kCapture };
@@ -86,6 +99,8 @@ class Agent {
   void Perceive(const Observation& obs);
   Command Hold() const;
   void UpdateRobotNode(const Pose2& pose, double t);
+  /// Odometry corrected by the latest accepted scan match.
+  Pose2 Localize(const Observation& obs);
 
   PriorMap map_;
   robots::ShellyParams robot_;
@@ -112,6 +127,11 @@ class Agent {
   WorldModel world_;
   std::vector<NodeId> table_nodes_;  // per map table
   NodeId robot_node_, sought_node_;
+  std::vector<Segment2> laser_segments_;
+  Eigen::Isometry3d X_BL_;
+  Pose2 correction_;  // map <- odometry: estimate = correction o odometry
+  Pose2 estimate_;
+  double last_match_s_{-1e18};
 };
 
 }  // namespace seekbench::planning

@@ -70,5 +70,23 @@ TEST(EpisodeTest, HonestPoliciesCarryNoPrivilegesAndSearchUntilFound) {
   }
 }
 
+TEST(EpisodeTest, ScanMatchingHoldsTheEstimateWhereOdometryDrifts) {
+  // Drift of 0.03 rad per metre driven: after a few metres odometry is decimetres off; the
+  // agent's estimate, corrected against the walls by the base laser, stays within centimetres.
+  const std::string path = ::testing::TempDir() + "/drift_episode.yaml";
+  std::ofstream(path) << "name: drift\nrobot: {camera: {width: 320, height: 240}, "
+                         "odometry: {drift_yaw_per_m: 0.03}}\n"
+                         "queries: {count: 2, start: continue}\nsim: {settle_s: 0.5}\n";
+  const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
+  const EpisodeTrace t = RunEpisode(LoadScenarioFile(path, {}), 2, "tsp", models);
+  double odometry = 0, estimate = 0;
+  for (const auto& s : t.trajectory) {
+    odometry = std::max(odometry, (s.truth.position() - s.odometry.position()).norm());
+    estimate = std::max(estimate, (s.truth.position() - s.estimate.position()).norm());
+  }
+  EXPECT_GT(odometry, 0.15);
+  EXPECT_LT(estimate, 0.05);
+}
+
 }  // namespace
 }  // namespace seekbench::eval
