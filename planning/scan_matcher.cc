@@ -68,7 +68,7 @@ ScanMatchResult MatchScan(const LaserScan& scan, const Eigen::Isometry3d& X_BL, 
       const Eigen::Vector2d rp = R * pb;
       const Eigen::Vector2d p = x.position() + rp;
       double best = std::numeric_limits<double>::infinity();
-      Eigen::Vector2d n, foot, bn, bfoot;
+      Eigen::Vector2d n, foot, bn = Eigen::Vector2d::Zero(), bfoot = Eigen::Vector2d::Zero();
       for (const auto& s : segments) {
         const double d = Closest(p, s, &n, &foot);
         if (d < best) {

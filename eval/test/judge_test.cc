@@ -15,7 +15,7 @@ EpisodeTrace Trace(const Eigen::Vector3d& reported) {
   b.pose = Pose2{5, 0, 0};
   t.spec.tables = {a, b};
   auto sample = [&](double s, double x) {
-    t.trajectory.push_back({s, 0, Pose2{x, -1.0, 0}, Pose2{x, -1.0, 0}});
+    t.trajectory.push_back({s, 0, Pose2{x, -1.0, 0}, Pose2{x, -1.0, 0}, Pose2{x, -1.0, 0}});
   };
   for (int i = 0; i <= 100; ++i) sample(0.1 * i, 0.05 * i);  // 0..5 m in 10 s
   using E = planning::AgentEvent;
