@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -54,13 +53,6 @@ std::vector<RgbImage> RenderInstance(const scenes::CategoryModel& model, std::ui
     out.push_back(frame.rgb);
   }
   return out;
-}
-
-cv::Mat ToMat(const RgbImage& im) {
-  cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<std::uint8_t*>(im.data.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
 }
 
 }  // namespace
@@ -123,23 +115,29 @@ int CatalogSheetVerb(const CatalogArgs& a) {
   const int tw = 200, th = 150, cols = 10;
   const int n = static_cast<int>(catalog.size()) * a.instances;
   const int rows = (n + cols - 1) / cols;
-  cv::Mat sheet(rows * th, cols * tw, CV_8UC3, cv::Scalar(40, 40, 40));
+  // The sheet is an RGB image, drawn on through an OpenCV view and written by sim::WritePng.
+  RgbImage sheet;
+  sheet.width = cols * tw;
+  sheet.height = rows * th;
+  sheet.data.assign(3 * sheet.width * sheet.height, 40);
+  cv::Mat canvas(sheet.height, sheet.width, CV_8UC3, sheet.data.data());
   int i = 0;
   for (const auto& model : catalog) {
     for (int k = 0; k < a.instances; ++k, ++i) {
-      cv::Mat tile = ToMat(RenderInstance(model, static_cast<std::uint64_t>(k), 1, tw, th)[0]);
+      RgbImage im = RenderInstance(model, static_cast<std::uint64_t>(k), 1, tw, th)[0];
+      cv::Mat tile(im.height, im.width, CV_8UC3, im.data.data());
       cv::putText(tile, model.name, cv::Point(4, th - 6), cv::FONT_HERSHEY_SIMPLEX, 0.42,
                   cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
       cv::putText(tile, model.name, cv::Point(4, th - 6), cv::FONT_HERSHEY_SIMPLEX, 0.42,
                   cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-      tile.copyTo(sheet(cv::Rect((i % cols) * tw, (i / cols) * th, tw, th)));
+      tile.copyTo(canvas(cv::Rect((i % cols) * tw, (i / cols) * th, tw, th)));
     }
     if (!isatty(2)) std::cerr << "rendered " << model.name << "\n";
   }
   if (!a.out.empty() && fs::path(a.out).has_parent_path()) {
     fs::create_directories(fs::path(a.out).parent_path());
   }
-  if (!cv::imwrite(a.out, sheet)) throw std::runtime_error("cannot write " + a.out);
+  sim::WritePng(a.out, sheet);
   std::cerr << "seekbench: wrote " << n << " renders of " << catalog.size() << " models to "
             << a.out << "\n";
   return 0;
