@@ -16,6 +16,19 @@
 namespace seekbench::eval {
 namespace {
 
+// Adds the wall time of its scope to *sum.
+class ScopeTimer {
+ public:
+  explicit ScopeTimer(double* sum) : sum_(sum), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() {
+    *sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double* sum_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 void HashPose(std::uint64_t* h, const Pose2& p) {
   // Quantized to 1 um / 1 urad so the hash is stable across printing and tiny FP noise
   // cannot matter, while any real difference in motion does.
@@ -151,6 +164,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.follower.max_accel_mps2 = robot.max_accel_mps2;
   agent_params.follower.max_yaw_rate_radps = robot.max_yaw_rate_radps;
   agent_params.follower.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2;
+  agent_params.remember_sightings = scenario.queries.remember_sightings;
   planning::Agent agent(PriorMapFromScene(spec), robot, models, std::move(search), agent_params,
                         root.Child("policy"));
   for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
@@ -176,8 +190,12 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   };
 
   // Every object must rest where the scene put it (scene validity under physics).
-  if (const std::string unstable = UnstableObject(spec, 1.0, scenario.sim.timestep_s);
-      !unstable.empty()) {
+  std::string unstable;
+  {
+    ScopeTimer timer(&trace.timings.stability_check_s);
+    unstable = UnstableObject(spec, 1.0, scenario.sim.timestep_s);
+  }
+  if (!unstable.empty()) {
     mark_rest(0, "unstable_scene");
     return finish("unstable_scene: " + unstable);
   }
@@ -208,9 +226,11 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     if (obs.stamp_s + 1e-9 >= next_laser_s) {
       next_laser_s += laser_period;
       const Eigen::Isometry3d X_WL = world.BasePose().ToIsometry() * robots::BaseLaserInBase(robot);
+      ScopeTimer timer(&trace.timings.laser_s);
       obs.base_scan = sim::CastScan(world, X_WL, laser_params, obs.stamp_s, &noise_rng);
     }
     if (want_rgbd) {
+      ScopeTimer timer(&trace.timings.render_s);
       if (!camera) {
         camera = std::make_unique<sim::HeadCamera>(
             world, robot, sim::ParseGlBackend(scenario.sim.render_backend),
@@ -239,7 +259,9 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       agent.ResetLocalization();
     }
     q.start_s = world.time_s();
+    q.start_pose = world.BasePose();
     q.first_event = agent.events().size();
+    bool touching = world.RobotContacts() > 0;
     agent.StartQuery(q.category, q.start_s);
     Observation obs = observe(false, &lines);
     bool timed_out = false;
@@ -249,15 +271,29 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
         break;
       }
       if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) break;
-      const Command cmd = agent.Step(obs);
+      Command cmd;
+      {
+        ScopeTimer timer(&trace.timings.agent_s);
+        cmd = agent.Step(obs);
+      }
+      const double localization_error_m =
+          (agent.pose_estimate().position() - world.BasePose().position()).norm();
       world.ApplyCommand(cmd);
       if (cmd.tilt_sweep_min_max_speed) {
         const auto& s = *cmd.tilt_sweep_min_max_speed;
         tilting.MoveToAndSweepAtSpeed(s.x(), s.y(), s.z());
       }
       for (int k = 0; k < steps_per_tick; ++k) {
-        if (tilting.sweeping()) tilting.Update(&world, &noise_rng, &lines);
-        if (world.Step(1) != sim::StepStatus::kOk) {
+        if (tilting.sweeping()) {
+          ScopeTimer timer(&trace.timings.laser_s);
+          tilting.Update(&world, &noise_rng, &lines);
+        }
+        sim::StepStatus status;
+        {
+          ScopeTimer timer(&trace.timings.physics_s);
+          status = world.Step(1);
+        }
+        if (status != sim::StepStatus::kOk) {
           q.end_s = world.time_s();
           q.end_event = agent.events().size();
           q.outcome = "sim_diverged";
@@ -268,10 +304,13 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       const Pose2 truth = world.BasePose();
       odometry.Update(truth, &odo_rng);
       trace.trajectory.push_back({world.time_s(), static_cast<int>(qi), truth, odometry.estimate(),
-                                  agent.pose_estimate()});
+                                  agent.pose_estimate(), localization_error_m});
       HashPose(&hash, truth);
       if (hooks.on_tick) hooks.on_tick(world, world.time_s());
       trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
+      const bool touches = world.RobotContacts() > 0;
+      if (touches && !touching) ++q.collisions;
+      touching = touches;
       obs = observe(cmd.request_rgbd, &lines);
     }
     q.end_s = world.time_s();

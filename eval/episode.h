@@ -27,6 +27,9 @@ struct TrajectorySample {
   Pose2 truth;
   Pose2 odometry;
   Pose2 estimate;  // the agent's: odometry corrected by scan matching
+  /// |estimate - truth| at the observation the estimate was made from (the samples' poses are
+  /// a control tick apart: estimate before, truth after the tick's motion).
+  double localization_error_m{0};
 };
 
 struct QueryRecord {
@@ -36,9 +39,20 @@ struct QueryRecord {
   int target_index{-1};  // into SceneSpec::objects (MuJoCo body obj_<index>)
   int target_table{-1};
   double start_s{0}, end_s{0};
+  Pose2 start_pose;   // true base pose when the query was asked
+  int collisions{0};  // contacts begun between the robot and anything but the floor
   std::size_t first_event{0}, end_event{0};    // agent events [first, end) of this query
   std::string outcome;                         // found | not_found | timeout | sim_diverged
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered
+};
+
+/// Where an episode's wall time went (s).
+struct EpisodeTimings {
+  double stability_check_s{0};  // the 1 s all-free-bodies check of the home
+  double physics_s{0};          // World::Step, with resting objects' carriers
+  double laser_s{0};            // base and tilting laser ray casts
+  double render_s{0};           // head camera RGB-D frames (off-screen GL)
+  double agent_s{0};            // Agent::Step: perception, localization, planning
 };
 
 struct EpisodeTrace {
@@ -54,6 +68,7 @@ struct EpisodeTrace {
   std::vector<std::string> privileges;
   std::string failure_reason;  // episode-level (sim_diverged: ...), "" if none
   double wall_time_s{0};
+  EpisodeTimings timings;
   std::uint64_t trajectory_hash{0};
 };
 

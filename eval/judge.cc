@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "eval/scene_to_map.h"
+#include "planning/path_planner.h"
+#include "robots/shelly.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -25,6 +29,19 @@ const TrajectorySample* At(const EpisodeTrace& trace, double t) {
   return &*it;
 }
 
+// The true floor plan as a grid: the prior map's walls, tables and furniture and the hazards
+// the prior map does not show.
+planning::OccupancyGrid TrueGrid(const scenes::SceneSpec& spec) {
+  planning::PriorMap map = PriorMapFromScene(spec);
+  planning::GridParams g;
+  // A door leaf is thinner than a cell: rasterize it a cell thick so no path slips through.
+  for (const auto& h : spec.hazards) {
+    map.obstacles.push_back({h.pose, h.length_m, std::max(h.width_m, 2 * g.resolution_m)});
+  }
+  g.robot_radius_m = robots::ShellyParams{}.base_radius_m;
+  return planning::OccupancyGrid(map, g);
+}
+
 }  // namespace
 
 std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& params) {
@@ -34,8 +51,10 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
                 static_cast<unsigned long long>(trace.trajectory_hash));
   std::string privileges;
   for (const auto& p : trace.privileges) privileges += (privileges.empty() ? "" : ",") + p;
+  const planning::OccupancyGrid truth = TrueGrid(trace.spec);
   for (const QueryRecord& q : trace.queries) {
     ResultRow r;
+    r.collisions = q.collisions;
     r.query_index = q.index;
     r.query = q.category;
     r.privileges = privileges;
@@ -44,11 +63,28 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     r.wall_time_s = trace.wall_time_s;
     // Path length: true base motion while this query was searched.
     const TrajectorySample* prev = nullptr;
+    double error_sum = 0.0, error_max = 0.0;
+    int samples = 0;
     for (const auto& s : trace.trajectory) {
       if (s.query != q.index) continue;
       if (prev) r.path_length_m += (s.truth.position() - prev->truth.position()).norm();
       prev = &s;
+      const double e = s.localization_error_m;
+      error_sum += e;
+      error_max = std::max(error_max, e);
+      ++samples;
     }
+    if (samples > 0) {
+      r.localization_error_m = error_sum / samples;
+      r.localization_error_max_m = error_max;
+    }
+    std::optional<double> shortest;
+    if (q.target_table >= 0 && q.target_table < static_cast<int>(trace.approach_poses.size())) {
+      const planning::PlanResult p = planning::PlanPath(
+          truth, q.start_pose.position(), trace.approach_poses[q.target_table].position(), {});
+      if (p.status == planning::PlanStatus::kOk) shortest = p.length_m;
+    }
+    bool target_unreachable = !shortest;
     // Arrivals, validated against the true pose, and inspection time before the right one.
     double inspection_s = 0.0, arrived_at = -1.0;
     bool first = true;
@@ -75,6 +111,8 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
         arrived_at = -1.0;
       }
       if (ev.type == "found") reported = ev.position_W;
+      if (ev.type == "replan" || ev.type == "recovery") ++r.replans;
+      if (ev.type == "unreachable" && ev.table == q.target_table) target_unreachable = true;
     }
     if (q.outcome == "found" && reported) {
       const double err = (*reported - q.target_position_W).head<2>().norm();
@@ -89,7 +127,11 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       r.failure_reason = (q.outcome == "sim_diverged" || q.outcome == "unstable_scene") &&
                                  !trace.failure_reason.empty()
                              ? trace.failure_reason
-                             : q.outcome;
+                         : q.outcome == "not_found" && target_unreachable ? "target_unreachable"
+                                                                          : q.outcome;
+    }
+    if (shortest) {
+      r.spl = r.status == "success" ? *shortest / std::max(r.path_length_m, *shortest) : 0.0;
     }
     rows.push_back(r);
   }

@@ -24,8 +24,16 @@ struct ResultRow {
   std::optional<double> time_to_container_s;  // sim time to reach the right container
   double path_length_m{0.0};
   int containers_visited{0};
-  double sim_time_s{0.0};       // sim time the query took
-  double wall_time_s{0.0};      // wall-clock time of the whole episode (not compared in tests)
+  /// Success weighted by path length (Anderson et al. 2018): success x l / max(path, l), with
+  /// l the shortest path on the true floor plan from the query's start to the right table's
+  /// approach pose; null when no path reaches it.
+  std::optional<double> spl;
+  int collisions{0};  // contacts begun between the robot and anything but the floor
+  std::optional<double> localization_error_m;      // mean |estimate - truth| over the query
+  std::optional<double> localization_error_max_m;  // and its maximum
+  int replans{0};           // paths replanned around what the laser saw, and recoveries when stuck
+  double sim_time_s{0.0};   // sim time the query took
+  double wall_time_s{0.0};  // wall-clock time of the whole episode (not compared in tests)
   std::string trajectory_hash;  // hex FNV-1a of the quantized true base trajectory
 };
 

@@ -48,6 +48,11 @@ CREATE TABLE IF NOT EXISTS results (
   sim_time_s REAL NOT NULL,
   wall_time_s REAL NOT NULL,
   trajectory_hash TEXT NOT NULL,
+  spl REAL,
+  collisions INTEGER NOT NULL DEFAULT 0,
+  localization_error_m REAL,
+  localization_error_max_m REAL,
+  replans INTEGER NOT NULL DEFAULT 0,
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   PRIMARY KEY (suite, scenario_hash, seed, policy, query_index, code_version)
 );
@@ -66,8 +71,19 @@ constexpr const char* kInsertRowSql =
     "INSERT OR REPLACE INTO results (suite, scenario, scenario_hash, seed, policy, query_index, "
     "query, code_version, privileges, status, failure_reason, first_correct, "
     "time_to_container_s, path_length_m, containers_visited, sim_time_s, wall_time_s, "
-    "trajectory_hash) "
-    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)";
+    "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
+    "?19, ?20, ?21, ?22, ?23)";
+
+// Columns added after the first schema, with their definitions: a store written by an older
+// seekbench gains them on open (older rows read NULL or 0).
+constexpr std::pair<const char*, const char*> kAddedColumns[] = {
+    {"spl", "REAL"},
+    {"collisions", "INTEGER NOT NULL DEFAULT 0"},
+    {"localization_error_m", "REAL"},
+    {"localization_error_max_m", "REAL"},
+    {"replans", "INTEGER NOT NULL DEFAULT 0"},
+};
 
 constexpr const char* kHasEpisodeSql =
     "SELECT 1 FROM episodes "
@@ -78,7 +94,8 @@ constexpr const char* kHasEpisodeSql =
 constexpr const char* kSelectRowsSql =
     "SELECT suite, scenario, scenario_hash, seed, policy, query_index, query, code_version, "
     "privileges, status, failure_reason, first_correct, time_to_container_s, path_length_m, "
-    "containers_visited, sim_time_s, wall_time_s, trajectory_hash "
+    "containers_visited, sim_time_s, wall_time_s, trajectory_hash, spl, collisions, "
+    "localization_error_m, localization_error_max_m, replans "
     "FROM results WHERE suite = ?1 "
     "ORDER BY policy, seed, query_index, scenario_hash, code_version";
 
@@ -268,6 +285,17 @@ ResultStore ResultStore::Open(const std::string& path) {
 
   Transaction transaction(db, store.path_);
   Exec(db, path, kSchemaSql, "creating the schema");
+  {
+    std::set<std::string> have;
+    Statement info(db, store.path_, "PRAGMA table_info(results)");
+    while (info.Step()) have.insert(info.Text(1));
+    for (const auto& [name, definition] : kAddedColumns) {
+      if (have.count(name)) continue;
+      const std::string sql =
+          std::string("ALTER TABLE results ADD COLUMN ") + name + " " + definition;
+      Exec(db, path, sql.c_str(), std::string("adding column ") + name);
+    }
+  }
   transaction.Commit();
   return store;
 }
@@ -329,6 +357,11 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(16, row.sim_time_s);
       insert_row.Bind(17, row.wall_time_s);
       insert_row.Bind(18, row.trajectory_hash);
+      insert_row.Bind(19, row.spl);
+      insert_row.Bind(20, row.collisions);
+      insert_row.Bind(21, row.localization_error_m);
+      insert_row.Bind(22, row.localization_error_max_m);
+      insert_row.Bind(23, row.replans);
       insert_row.Run();
     }
   }  // Statements are finalized before COMMIT.
@@ -369,6 +402,11 @@ std::vector<ResultRow> ResultStore::Rows(const std::string& suite) const {
     row.sim_time_s = query.Double(15);
     row.wall_time_s = query.Double(16);
     row.trajectory_hash = query.Text(17);
+    row.spl = query.OptionalDouble(18);
+    row.collisions = query.Int(19);
+    row.localization_error_m = query.OptionalDouble(20);
+    row.localization_error_max_m = query.OptionalDouble(21);
+    row.replans = query.Int(22);
     rows.push_back(std::move(row));
   }
   return rows;

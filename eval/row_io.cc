@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <stdexcept>
 
 namespace seekbench::eval {
@@ -26,6 +27,18 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
       e << YAML::Null;
     e << YAML::Key << "path_length_m" << YAML::Value << r.path_length_m;
     e << YAML::Key << "containers_visited" << YAML::Value << r.containers_visited;
+    auto optional = [&](const char* key, const std::optional<double>& v) {
+      e << YAML::Key << key << YAML::Value;
+      if (v)
+        e << *v;
+      else
+        e << YAML::Null;
+    };
+    optional("spl", r.spl);
+    e << YAML::Key << "collisions" << YAML::Value << r.collisions;
+    optional("localization_error_m", r.localization_error_m);
+    optional("localization_error_max_m", r.localization_error_max_m);
+    e << YAML::Key << "replans" << YAML::Value << r.replans;
     e << YAML::Key << "sim_time_s" << YAML::Value << r.sim_time_s;
     e << YAML::Key << "wall_time_s" << YAML::Value << r.wall_time_s;
     e << YAML::Key << "trajectory_hash" << YAML::Value << r.trajectory_hash;
@@ -53,6 +66,15 @@ std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episod
       }
       r.path_length_m = n["path_length_m"].as<double>();
       r.containers_visited = n["containers_visited"].as<int>();
+      auto optional = [&](const char* key) -> std::optional<double> {
+        if (n[key] && !n[key].IsNull()) return n[key].as<double>();
+        return std::nullopt;
+      };
+      r.spl = optional("spl");
+      r.collisions = n["collisions"].as<int>(0);
+      r.localization_error_m = optional("localization_error_m");
+      r.localization_error_max_m = optional("localization_error_max_m");
+      r.replans = n["replans"].as<int>(0);
       r.sim_time_s = n["sim_time_s"].as<double>();
       r.wall_time_s = n["wall_time_s"].as<double>();
       r.trajectory_hash = n["trajectory_hash"].as<std::string>();

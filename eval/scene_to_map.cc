@@ -11,7 +11,7 @@ planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec) {
   }
   for (const auto& w : spec.walls) m.walls.push_back({w.a, w.b, w.thickness_m});
   for (const auto& d : spec.doors)
-    m.doors.push_back({d.name, d.room_a, d.room_b, d.center, d.width_m});
+    m.doors.push_back({d.name, d.room_a, d.room_b, d.center, d.width_m, scenes::DoorAxis(spec, d)});
   for (const auto& t : spec.tables) {
     m.tables.push_back({t.name, t.room, t.pose, t.length_m, t.width_m, t.height_m});
   }

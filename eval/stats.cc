@@ -20,6 +20,12 @@ struct Tally {
   double time_sum_s{0.0};
   int time_samples{0};
   double path_sum_m{0.0};
+  double spl_sum{0.0};
+  int spl_samples{0};
+  int collisions{0};
+  double localization_sum_m{0.0};
+  int localization_samples{0};
+  int replans{0};
 };
 
 PolicySummary Finish(const std::string& policy, const Tally& tally) {
@@ -34,6 +40,12 @@ PolicySummary Finish(const std::string& policy, const Tally& tally) {
     summary.success_rate = static_cast<double>(tally.successes) / tally.rows;
     summary.p_first_correct = static_cast<double>(tally.first_correct) / tally.rows;
     summary.mean_path_length_m = tally.path_sum_m / tally.rows;
+    summary.collisions_per_query = static_cast<double>(tally.collisions) / tally.rows;
+    summary.replans_per_query = static_cast<double>(tally.replans) / tally.rows;
+  }
+  if (tally.spl_samples > 0) summary.mean_spl = tally.spl_sum / tally.spl_samples;
+  if (tally.localization_samples > 0) {
+    summary.mean_localization_error_m = tally.localization_sum_m / tally.localization_samples;
   }
   if (tally.time_samples > 0) {
     summary.mean_time_to_container_s = tally.time_sum_s / tally.time_samples;
@@ -93,6 +105,13 @@ std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
       ++tally.time_samples;
     }
     tally.path_sum_m += row.path_length_m;
+    if (row.spl) tally.spl_sum += *row.spl, ++tally.spl_samples;
+    tally.collisions += row.collisions;
+    if (row.localization_error_m) {
+      tally.localization_sum_m += *row.localization_error_m;
+      ++tally.localization_samples;
+    }
+    tally.replans += row.replans;
   }
 
   std::vector<PolicySummary> summaries;

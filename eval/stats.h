@@ -34,6 +34,10 @@ struct PolicySummary {
   std::optional<double> mean_time_to_container_s;
   int time_samples{0};                       // rows that have time_to_container_s
   std::optional<double> mean_path_length_m;  // over all rows; nullopt when episodes == 0
+  std::optional<double> mean_spl;            // over rows with an SPL (target reachable)
+  double collisions_per_query{0.0};
+  std::optional<double> mean_localization_error_m;
+  double replans_per_query{0.0};
 };
 
 /// One summary per policy in `policy_order` (in that order; a policy with no rows gets

@@ -12,10 +12,10 @@
 namespace seekbench::eval {
 namespace {
 
-constexpr int kColumns = 6;
+constexpr int kColumns = 10;
 constexpr std::array<const char*, kColumns> kHeaders = {
-    "policy",       "episodes", "success", "P(first correct)", "mean time to container (s)",
-    "mean path (m)"};
+    "policy",        "episodes", "success",      "P(first correct)", "mean time to container (s)",
+    "mean path (m)", "SPL",      "collisions/q", "loc. error (m)",   "replans/q"};
 constexpr const char* kMissing = "-";
 
 std::string Fixed(double value, int decimals) {
@@ -40,7 +40,11 @@ std::array<std::string, kColumns> Cells(const PolicySummary& s) {
           RateCell(s.success_rate, s.success_rate_ci95, s.episodes),
           RateCell(s.p_first_correct, s.p_first_correct_ci95, s.episodes),
           MeanCell(s.mean_time_to_container_s),
-          MeanCell(s.mean_path_length_m)};
+          MeanCell(s.mean_path_length_m),
+          s.mean_spl ? Fixed(*s.mean_spl, 2) : kMissing,
+          s.episodes ? Fixed(s.collisions_per_query, 2) : kMissing,
+          s.mean_localization_error_m ? Fixed(*s.mean_localization_error_m, 3) : kMissing,
+          s.episodes ? Fixed(s.replans_per_query, 2) : kMissing};
 }
 
 std::string JsonString(const std::string& text) {
@@ -111,6 +115,10 @@ std::string JsonPolicy(const PolicySummary& s) {
   out += ", \"mean_time_to_container_s\": " + JsonNumber(s.mean_time_to_container_s);
   out += ", \"time_samples\": " + std::to_string(s.time_samples);
   out += ", \"mean_path_length_m\": " + JsonNumber(s.mean_path_length_m);
+  out += ", \"mean_spl\": " + JsonNumber(s.mean_spl);
+  out += ", \"collisions_per_query\": " + (has_rows ? JsonNumber(s.collisions_per_query) : "null");
+  out += ", \"mean_localization_error_m\": " + JsonNumber(s.mean_localization_error_m);
+  out += ", \"replans_per_query\": " + (has_rows ? JsonNumber(s.replans_per_query) : "null");
   out += "}";
   return out;
 }
@@ -187,7 +195,7 @@ std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {
   std::array<std::string, kColumns> header;
   for (int c = 0; c < kColumns; ++c) header[c] = kHeaders[c];
   std::string out = MarkdownRow(header);
-  out += "|:---|---:|---:|---:|---:|---:|\n";
+  out += "|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PolicySummary& s : summaries) {
     std::array<std::string, kColumns> cells = Cells(s);
     cells[0] = MarkdownCell(cells[0]);

@@ -56,6 +56,16 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
     cv::circle(img, px(d.center), static_cast<int>(0.5 * d.width_m * ppm), {255, 255, 255}, 2,
                cv::LINE_AA);
   }
+  for (const auto& h : s.hazards) {
+    const cv::Scalar red(200, 60, 50);
+    if (h.kind == scenes::Hazard::Kind::kPerson) {
+      cv::circle(img, px(h.pose.position()), static_cast<int>(0.5 * h.length_m * ppm), red,
+                 cv::FILLED, cv::LINE_AA);
+    } else {
+      cv::fillConvexPoly(img, rect(h.pose, h.length_m, std::max(h.width_m, 0.08)), red,
+                         cv::LINE_AA);
+    }
+  }
   for (std::size_t i = 0; i < s.tables.size(); ++i) {
     const auto& t = s.tables[i];
     if (t.round) {

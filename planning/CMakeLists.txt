@@ -6,6 +6,6 @@ target_link_libraries(seekbench_planning PUBLIC seekbench::core seekbench::robot
 
 add_executable(planning_test test/path_planner_test.cc test/search_policy_test.cc
                test/path_follower_test.cc test/agent_test.cc test/task_planner_test.cc
-               test/scan_matcher_test.cc)
+               test/scan_matcher_test.cc test/navigation_test.cc)
 target_link_libraries(planning_test PRIVATE seekbench::planning GTest::gtest_main)
 gtest_discover_tests(planning_test)

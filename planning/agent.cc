@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "perception/cloud.h"
+#include "planning/task_planner.h"
 
 namespace seekbench::planning {
 
@@ -30,6 +31,8 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
   laser_segments_ = LaserMapSegments(map_);
   X_BL_ = robots::BaseLaserInBase(robot_);
   sought_node_ = world_.AddNode(NodeKind::kObject, "sought");
+  person_node_ = world_.AddNode(NodeKind::kPerson, "person");
+  for (const auto& d : map_.doors) door_nodes_.push_back(*world_.Find(d.name));
   // Views of each table, facing its centre: the approach pose on a free side (long sides
   // first, and among free candidates the one nearest the room's centre, the most open space),
   // then a second one from another free side.
@@ -98,22 +101,33 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
   }
 }
 
-bool Agent::DriveToView(const Pose2& pose, double t) {
+bool Agent::DriveToView(const Pose2& pose, double t, const std::string& why) {
+  const bool replan = !why.empty();
   const Pose2& goal = views_[current_][view_];
   const PlanResult plan = PlanPath(grid_, pose.position(), goal.position(), p_.plan);
   if (plan.status != PlanStatus::kOk) {
-    Log(t, "unreachable", current_, PlanStatusName(plan.status));
+    Log(t, "unreachable", current_,
+        (replan ? why + "; replanning: " : std::string()) + PlanStatusName(plan.status));
     return false;
   }
+  if (replan) {
+    std::ostringstream detail;
+    detail.precision(3);
+    detail << why << "; new path " << plan.length_m << " m";
+    Log(t, "replan", current_, detail.str());
+  }
+  replans_ = recoveries_ = 0;
   follower_.SetPath(plan.waypoints, goal.yaw_rad);
   nav_budget_s_ = p_.nav_timeout_factor * (plan.length_m / p_.follower.max_speed_mps + 5.0);
   phase_start_s_ = t;
+  progress_anchor_ = pose.position();
+  progress_anchor_s_ = t;
   phase_ = Phase::kNavigate;
   head_pan_ = 0.0;
   head_tilt_ = 0.35;
   std::ostringstream detail;
   detail << "path " << plan.length_m << " m";
-  Log(t, view_ == 0 ? "choose" : "second_view", current_, detail.str());
+  if (!replan) Log(t, view_ == 0 ? "choose" : "second_view", current_, detail.str());
   return true;
 }
 
@@ -132,16 +146,24 @@ void Agent::UpdateRobotNode(const Pose2& pose, double t) {
   n.position_W = Eigen::Vector3d(pose.x_m, pose.y_m, 0);
   n.yaw_rad = pose.yaw_rad;
   n.stamp_s = t;
+  // The room the robot is in; in a doorway it stays in the last one (or, at first, the
+  // nearest one).
+  NodeId in, nearest;
+  double nearest_d = std::numeric_limits<double>::infinity();
   for (NodeId room : world_.Nodes(NodeKind::kRoom)) {
     const Node& r = world_.node(room);
-    if (std::abs(pose.x_m - r.position_W.x()) <= 0.5 * r.extent_m.x() &&
-        std::abs(pose.y_m - r.position_W.y()) <= 0.5 * r.extent_m.y()) {
-      if (!world_.HasEdge(EdgeKind::kIn, robot_node_, room)) {
-        world_.RemoveEdgesFrom(EdgeKind::kIn, robot_node_);
-        world_.SetEdge(EdgeKind::kIn, robot_node_, room, 1.0, t);
-      }
+    const double dx = std::max(0.0, std::abs(pose.x_m - r.position_W.x()) - 0.5 * r.extent_m.x());
+    const double dy = std::max(0.0, std::abs(pose.y_m - r.position_W.y()) - 0.5 * r.extent_m.y());
+    if (dx == 0.0 && dy == 0.0) {
+      in = room;
       break;
     }
+    if (std::hypot(dx, dy) < nearest_d) nearest_d = std::hypot(dx, dy), nearest = room;
+  }
+  if (!in.valid() && !world_.RoomOf(robot_node_)) in = nearest;
+  if (in.valid() && !world_.HasEdge(EdgeKind::kIn, robot_node_, in)) {
+    world_.RemoveEdgesFrom(EdgeKind::kIn, robot_node_);
+    world_.SetEdge(EdgeKind::kIn, robot_node_, in, 1.0, t);
   }
 }
 
@@ -188,6 +210,12 @@ void Agent::StartQuery(const std::string& query, double stamp_s) {
   world_.mutable_node(sought_node_).label = query;
   world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
   for (NodeId t : table_nodes_) world_.mutable_node(t).searched = false;
+  if (!p_.remember_sightings) {
+    for (NodeId o : world_.Nodes(NodeKind::kObject)) world_.RemoveEdgesFrom(EdgeKind::kOn, o);
+  }
+  // Whoever asked stands by the robot; it is placed on the query's first tick.
+  place_person_ = true;
+  unreachable_.clear();
   state_ = QueryState::kSearching;
   phase_ = Phase::kChoose;
   unvisited_.clear();
@@ -217,34 +245,29 @@ Command Agent::Step(const Observation& obs) {
   if (state_ != QueryState::kSearching) return Hold();
   const Pose2 pose = Localize(obs);
   UpdateRobotNode(pose, t);
+  if (place_person_) {
+    place_person_ = false;
+    Node& person = world_.mutable_node(person_node_);
+    person.position_W = Eigen::Vector3d(pose.x_m, pose.y_m, 0);
+    person.stamp_s = t;
+    world_.RemoveEdgesFrom(EdgeKind::kIn, person_node_);
+    world_.SetEdge(EdgeKind::kIn, person_node_, *world_.RoomOf(robot_node_), 1.0, t);
+  }
+  SeeObstacles(obs, pose);
+  if (state_ != QueryState::kSearching) return Hold();
   switch (phase_) {
     case Phase::kChoose: {
-      if (unvisited_.empty()) {
-        state_ = QueryState::kNotFound;
-        Log(t, "gave_up", -1, "all tables inspected");
-        return Hold();
-      }
-      SearchContext ctx;
-      ctx.map = &map_;
-      ctx.query = query_;
-      ctx.robot = pose;
-      ctx.unvisited = unvisited_;
-      ctx.path_from_robot = [&](int i) {
-        return PathLength(pose.position(), ApproachPose(i).position());
-      };
-      ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
-      current_ = policy_->Next(ctx, &rng_);
-      world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
-      world_.SetEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[current_], 1.0, t);
-      view_ = 0;
-      if (!DriveToView(pose, t)) {
-        unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
-        return Hold();
-      }
+      if (!Decide(pose, t)) return Hold();
       [[fallthrough]];
     }
     case Phase::kNavigate: {
-      Command cmd = follower_.Update(pose, dt);
+      // Cautious where the laser sees something close to the footprint.
+      bool near = false;
+      for (const auto& q : scan_B_) {
+        near = near || q.norm() - robot_.base_radius_m < p_.cautious_distance_m;
+      }
+      follower_.SetCautious(near);
+      Command cmd = Guard(follower_.Update(pose, dt));
       cmd.head_pan_rad = head_pan_;
       cmd.head_tilt_rad = head_tilt_;
       cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
@@ -255,11 +278,55 @@ Command Agent::Step(const Observation& obs) {
       } else if (t - phase_start_s_ > nav_budget_s_) {
         Log(t, "unreachable", current_, "navigation timed out");
         follower_.Stop();
-        unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
+        Drop(current_);
         phase_ = Phase::kChoose;
         return Hold();
+      } else if (t - progress_anchor_s_ >= p_.stuck_window_s) {
+        const bool stuck =
+            (pose.position() - progress_anchor_).norm() < p_.stuck_distance_m &&
+            (follower_.path().back() - pose.position()).norm() > 2 * p_.follower.goal_tolerance_m;
+        progress_anchor_ = pose.position();
+        progress_anchor_s_ = t;
+        if (stuck) {
+          follower_.Stop();
+          if (++recoveries_ > p_.max_recoveries) {
+            Log(t, "unreachable", current_, "stuck");
+            Drop(current_);
+            phase_ = Phase::kChoose;
+            return Hold();
+          }
+          // Back away from the nearest thing the laser sees.
+          Eigen::Vector2d nearest(1, 0);
+          double best = std::numeric_limits<double>::infinity();
+          for (const auto& q : scan_B_) {
+            if (q.norm() < best) best = q.norm(), nearest = q;
+          }
+          backoff_dir_B_ = -nearest.normalized();
+          Log(t, "recovery", current_, "stuck; backing off");
+          phase_ = Phase::kRecover;
+          phase_start_s_ = t;
+          return Hold();
+        }
       }
       return cmd;
+    }
+    case Phase::kRecover: {
+      if (t - phase_start_s_ >= p_.backoff_s) {
+        const double budget = nav_budget_s_, started = phase_start_s_;
+        const int recoveries = recoveries_, replans = replans_;
+        if (!DriveToView(pose, t, "after backing off")) {
+          Drop(current_);
+          phase_ = Phase::kChoose;
+          return Hold();
+        }
+        recoveries_ = recoveries, replans_ = replans;
+        nav_budget_s_ = budget - (t - started);
+        return Hold();
+      }
+      Command cmd = Hold();
+      cmd.vx_mps = 0.15 * backoff_dir_B_.x();
+      cmd.vy_mps = 0.15 * backoff_dir_B_.y();
+      return Guard(cmd);
     }
     case Phase::kAim: {
       const MapTable& table = map_.tables[current_];
@@ -288,6 +355,178 @@ Command Agent::Step(const Observation& obs) {
     }
   }
   return Hold();
+}
+
+bool Agent::Decide(const Pose2& pose, double t) {
+  // Each round either ends the query, moves the robot, or changes the world model (an
+  // oracle answer, a table dropped), so the rounds are bounded by twice the tables.
+  for (std::size_t round = 0; round <= 2 * map_.tables.size() + 1; ++round) {
+    const TaskPlan plan = PlanDelivery(world_, DeliveryGoal{query_, person_node_});
+    NodeId container;
+    BeliefAbout(world_, query_, &container);
+    const auto table_it = std::find(table_nodes_.begin(), table_nodes_.end(), container);
+    const int table =
+        table_it == table_nodes_.end() ? -1 : static_cast<int>(table_it - table_nodes_.begin());
+    if (plan.status != TaskPlanStatus::kPlanned) {
+      Log(t, "unreachable", table, plan.reason);
+      world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
+      if (table >= 0) Drop(table);
+      continue;
+    }
+    const TaskAction& first = plan.actions.front();
+    if (first.kind == ActionKind::kAskOracle) {
+      if (unvisited_.empty()) {
+        state_ = QueryState::kNotFound;
+        std::string detail = "all reachable tables inspected";
+        if (!unreachable_.empty()) {
+          detail += "; unreachable:";
+          for (const auto& n : unreachable_) detail += " " + n;
+        }
+        Log(t, "gave_up", -1, detail);
+        return false;
+      }
+      SearchContext ctx;
+      ctx.map = &map_;
+      ctx.query = query_;
+      ctx.robot = pose;
+      ctx.unvisited = unvisited_;
+      ctx.path_from_robot = [&](int i) {
+        return PathLength(pose.position(), ApproachPose(i).position());
+      };
+      ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
+      const int next = policy_->Next(ctx, &rng_);
+      world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
+      world_.SetEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[next], 1.0, t);
+      Log(t, "ask_oracle", next, policy_->name());
+      continue;
+    }
+    std::string text;
+    for (const auto& a : plan.actions) text += (text.empty() ? "" : " ") + ToString(a, world_);
+    Log(t, "plan", table, text);
+    if (table < 0) {  // the object is held: nothing in this executive hands it over yet
+      state_ = QueryState::kFound;
+      return false;
+    }
+    current_ = table;
+    view_ = 0;
+    if (DriveToView(pose, t)) return true;
+    world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
+    Drop(table);
+  }
+  state_ = QueryState::kNotFound;
+  Log(t, "gave_up", -1, "the planner made no progress");
+  return false;
+}
+
+void Agent::Drop(int table) {
+  world_.RemoveEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[table]);
+  const auto it = std::find(unvisited_.begin(), unvisited_.end(), table);
+  if (it != unvisited_.end()) unvisited_.erase(it);
+  const Node& n = world_.node(table_nodes_[table]);
+  if (!n.searched && std::find(unreachable_.begin(), unreachable_.end(), map_.tables[table].name) ==
+                         unreachable_.end()) {
+    unreachable_.push_back(map_.tables[table].name);
+  }
+}
+
+void Agent::SeeObstacles(const Observation& obs, const Pose2& pose) {
+  const LaserScan& scan = obs.base_scan;
+  if (scan.ranges_m.empty()) return;
+  scan_B_.clear();
+  std::vector<Eigen::Vector2d> ends_W;
+  std::vector<std::uint8_t> hit;
+  const Eigen::Isometry3d X_WL = pose.ToIsometry() * X_BL_;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    if (!std::isfinite(r) || r < 0.05) continue;
+    const double a = scan.angle_min_rad + i * scan.angle_increment_rad;
+    const bool is_hit = r < scan.range_max_m;
+    const double range = std::min(r, scan.range_max_m);
+    const Eigen::Vector3d p_L(range * std::cos(a), range * std::sin(a), 0);
+    if (is_hit) scan_B_.push_back((X_BL_ * p_L).head<2>());
+    ends_W.push_back((X_WL * p_L).head<2>());
+    hit.push_back(is_hit);
+  }
+  if (!p_.laser_obstacles) return;
+  if (!grid_.IntegrateScan(X_WL.translation().head<2>(), ends_W, hit)) return;
+  UpdateDoors(obs.stamp_s);
+  if (phase_ != Phase::kNavigate || !follower_.active()) return;
+  const auto blocked = PathBlockedAt();
+  if (!blocked) return;
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << "path blocked at (" << blocked->x() << ", " << blocked->y() << ")";
+  if (++replans_ > p_.max_replans) {
+    Log(obs.stamp_s, "unreachable", current_, detail.str() + "; too many replans");
+    follower_.Stop();
+    Drop(current_);
+    phase_ = Phase::kChoose;
+    return;
+  }
+  const double budget = nav_budget_s_, started = phase_start_s_;
+  const int recoveries = recoveries_, replans = replans_;
+  follower_.Stop();
+  if (!DriveToView(pose, obs.stamp_s, detail.str())) {
+    Drop(current_);
+    phase_ = Phase::kChoose;
+    return;
+  }
+  recoveries_ = recoveries, replans_ = replans;
+  // The new path gets its own drive time, on top of what was spent.
+  nav_budget_s_ += budget - (obs.stamp_s - started);
+}
+
+std::optional<Eigen::Vector2d> Agent::PathBlockedAt() const {
+  const auto& path = follower_.path();
+  const double step = 0.5 * grid_.resolution();
+  for (std::size_t i = follower_.segment(); i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i], b = path[i + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
+      const Eigen::Vector2i c = grid_.ToCell(p);
+      // Only what the laser saw blocks a path planned on the prior map.
+      if (!grid_.Free(c) && (pose_estimate().position() - p).norm() > 0.05) {
+        bool seen = false;
+        const int r = static_cast<int>(std::ceil(0.35 / grid_.resolution()));
+        for (int dy = -r; dy <= r && !seen; ++dy)
+          for (int dx = -r; dx <= r && !seen; ++dx)
+            seen = grid_.SeenObstacle(c + Eigen::Vector2i(dx, dy));
+        if (seen) return p;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void Agent::UpdateDoors(double t) {
+  for (std::size_t i = 0; i < map_.doors.size(); ++i) {
+    const MapDoor& d = map_.doors[i];
+    bool passable = false;
+    for (double u = -0.5 * d.width_m; u <= 0.5 * d.width_m && !passable;
+         u += 0.5 * grid_.resolution()) {
+      passable = grid_.Free(grid_.ToCell(d.center + u * d.axis));
+    }
+    Node& n = world_.mutable_node(door_nodes_[i]);
+    if (n.blocked == !passable) continue;
+    n.blocked = !passable;
+    n.stamp_s = t;
+    Log(t, passable ? "door_open" : "door_blocked", -1, d.name);
+  }
+}
+
+Command Agent::Guard(Command cmd) const {
+  Eigen::Vector2d v(cmd.vx_mps, cmd.vy_mps);
+  for (const auto& q : scan_B_) {
+    const double d = q.norm();
+    if (d - robot_.base_radius_m > p_.safety_distance_m || d < 1e-6) continue;
+    const Eigen::Vector2d u = q / d;
+    const double toward = v.dot(u);
+    if (toward > 0) v -= toward * u;
+  }
+  cmd.vx_mps = v.x();
+  cmd.vy_mps = v.y();
+  return cmd;
 }
 
 void Agent::Perceive(const Observation& obs) {
@@ -331,7 +570,7 @@ void Agent::Perceive(const Observation& obs) {
   Log(t, "miss", current_);
   world_.mutable_node(table_nodes_[current_]).searched = true;
   world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
-  unvisited_.erase(std::find(unvisited_.begin(), unvisited_.end(), current_));
+  Drop(current_);
   phase_ = Phase::kChoose;
 }
 

@@ -1,8 +1,12 @@
 #pragma once
-/// The robot's brain for the walking skeleton: for each query it asks a SearchPolicy which
-/// table next, plans and drives to the table's approach pose on the prior map, aims the head,
-/// takes one RGB-D frame, segments the tabletop and recognizes what stands on it, and either
-/// reports the object or moves on. It sees only Observations (DESIGN.md, agent boundary).
+/// The robot's brain: an executive that, at every decision, plans the delivery from its world
+/// model (task_planner.h) and runs the plan's first action. Where the object is unknown that is
+/// ask_oracle: it asks its SearchPolicy which table next and writes the answer into the world
+/// model. It then drives to the table's approach pose on an occupancy grid of the prior map
+/// that the base laser keeps up to date (replanning when what it sees blocks the path, backing
+/// off when stuck, marking doors it finds closed), aims the head, takes one RGB-D frame,
+/// segments the tabletop and recognizes what stands on it, and either reports the object or
+/// plans again. It sees only Observations (DESIGN.md, agent boundary).
 
 #include <memory>
 #include <optional>
@@ -47,13 +51,30 @@ struct AgentParams {
   ScanMatchParams scan_match;
   double match_period_s{0.5};
   double max_jump_m{0.3};
+  /// Mark what the base laser sees that the prior map does not show and replan around it.
+  bool laser_obstacles{true};
+  /// Laser points closer than this to the footprint stop motion toward them.
+  double safety_distance_m{0.06};
+  /// Laser points closer than this to the footprint slow the robot (FollowerParams' cautious).
+  double cautious_distance_m{0.2};
+  /// Stuck: moved less than stuck_distance_m in stuck_window_s while driving. The robot backs
+  /// off for backoff_s and replans, at most max_recoveries times per view.
+  double stuck_window_s{4.0};
+  double stuck_distance_m{0.05};
+  double backoff_s{1.5};
+  int max_recoveries{2};
+  int max_replans{12};  // per view, then the view is unreachable
+  /// Keep what was recognized on tables from one query to the next (the world model's memory);
+  /// off, every query starts from the prior map alone, as the thesis' tests did (ch. 9).
+  bool remember_sightings{false};
 };
 
 /// One decision or outcome, for the judge, the report and the timeline.
 struct AgentEvent {
   double stamp_s{0};
-  /// query, choose, arrived, inspected, second_view, found, miss, unreachable, gave_up.
-  /// "arrived" is logged once per table visit; the visit ends with "found" or "miss".
+  /// query, plan, ask_oracle, choose, replan, recovery, door_blocked, door_open, arrived,
+  /// inspected, second_view, found, miss, unreachable, gave_up. "arrived" is logged once per
+  /// table visit; the visit ends with "found" or "miss".
   std::string type;
   int table{-1};
   std::string detail;
@@ -90,15 +111,27 @@ class Agent {
   const Pose2& pose_estimate() const { return estimate_; }
 
  private:
-  enum class Phase { kChoose, kNavigate, kAim, kCapture };
+  enum class Phase { kChoose, kNavigate, kRecover, kAim, kCapture };
   void Log(double t, const std::string& type, int table, const std::string& detail = "",
            const Eigen::Vector3d& p = Eigen::Vector3d::Zero());
   double PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// Plans to views_[current_][view_] and starts driving; false (logged) if unreachable.
-  bool DriveToView(const Pose2& pose, double t);
+  /// A non-empty `replan_reason` logs a replan instead of a choice.
+  bool DriveToView(const Pose2& pose, double t, const std::string& replan_reason = "");
   void Perceive(const Observation& obs);
   Command Hold() const;
   void UpdateRobotNode(const Pose2& pose, double t);
+  /// Runs the task planner until its first action moves the robot (true) or the query ends.
+  bool Decide(const Pose2& pose, double t);
+  /// Drops table `table` from this query's candidates (unreachable, or inspected).
+  void Drop(int table);
+  /// Marks the base scan in the grid; replans if the path is blocked now.
+  void SeeObstacles(const Observation& obs, const Pose2& pose);
+  void UpdateDoors(double t);
+  /// The first point of the current path from the carrot's segment on that is not free.
+  std::optional<Eigen::Vector2d> PathBlockedAt() const;
+  /// `cmd` without motion toward laser points within safety_distance_m of the footprint.
+  Command Guard(Command cmd) const;
   /// Odometry corrected by the latest accepted scan match.
   Pose2 Localize(const Observation& obs);
 
@@ -126,7 +159,15 @@ class Agent {
   std::vector<AgentEvent> events_;
   WorldModel world_;
   std::vector<NodeId> table_nodes_;  // per map table
-  NodeId robot_node_, sought_node_;
+  std::vector<NodeId> door_nodes_;   // per map door
+  NodeId robot_node_, sought_node_, person_node_;
+  bool place_person_{false};
+  std::vector<Eigen::Vector2d> scan_B_;  // the latest base scan's points, base frame
+  int replans_{0}, recoveries_{0};       // for the current view
+  Eigen::Vector2d progress_anchor_{0, 0};
+  double progress_anchor_s_{0};
+  Eigen::Vector2d backoff_dir_B_{0, 0};
+  std::vector<std::string> unreachable_;  // tables given up as unreachable this query
   std::vector<Segment2> laser_segments_;
   Eigen::Isometry3d X_BL_;
   Pose2 correction_;  // map <- odometry: estimate = correction o odometry

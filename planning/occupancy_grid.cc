@@ -78,8 +78,76 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
     }
   }
   blocked_.assign(n, 0);
-  const float inflate = static_cast<float>(p_.robot_radius_m + p_.inflation_margin_m);
-  for (int i = 0; i < n; ++i) blocked_[i] = clearance_[i] < inflate;
+  tight_.assign(n, 0);
+  const float hard = static_cast<float>(p_.robot_radius_m + p_.hard_margin_m);
+  const float soft = static_cast<float>(p_.robot_radius_m + p_.inflation_margin_m);
+  for (int i = 0; i < n; ++i) {
+    blocked_[i] = clearance_[i] < hard;
+    tight_[i] = clearance_[i] < soft;
+  }
+  evidence_.assign(n, 0);
+  seen_hard_.assign(n, 0);
+  seen_soft_.assign(n, 0);
+  const int rs = static_cast<int>(std::ceil(soft / p_.resolution_m));
+  for (int dy = -rs; dy <= rs; ++dy) {
+    for (int dx = -rs; dx <= rs; ++dx) {
+      const double d = p_.resolution_m * std::hypot(dx, dy);
+      if (d < hard) hard_disk_.push_back({dx, dy});
+      if (d < soft) soft_disk_.push_back({dx, dy});
+    }
+  }
+}
+
+void OccupancyGrid::Stamp(int i, int sign) {
+  const Eigen::Vector2i c(i % width_, i / width_);
+  auto apply = [&](const std::vector<Eigen::Vector2i>& disk, std::vector<std::uint16_t>* layer,
+                   bool report) {
+    for (const auto& o : disk) {
+      const Eigen::Vector2i n = c + o;
+      if (!InBounds(n)) continue;
+      std::uint16_t& v = (*layer)[Index(n)];
+      const bool was = v > 0;
+      v = static_cast<std::uint16_t>(v + sign);
+      if (report && was != (v > 0) && !blocked_[Index(n)]) changed_ = true;
+    }
+  };
+  apply(hard_disk_, &seen_hard_, true);
+  apply(soft_disk_, &seen_soft_, false);
+  num_seen_ += sign;
+}
+
+bool OccupancyGrid::IntegrateScan(const Eigen::Vector2d& sensor_W,
+                                  const std::vector<Eigen::Vector2d>& ends_W,
+                                  const std::vector<std::uint8_t>& hit) {
+  changed_ = false;
+  auto add = [&](int i, int delta) {
+    const bool was = evidence_[i] >= kObstacleEvidence;
+    evidence_[i] = static_cast<std::int8_t>(std::clamp(evidence_[i] + delta, 0, kMaxEvidence));
+    const bool is = evidence_[i] >= kObstacleEvidence;
+    if (was != is) Stamp(i, is ? 1 : -1);
+  };
+  const double step = 0.5 * p_.resolution_m;
+  for (std::size_t k = 0; k < ends_W.size(); ++k) {
+    const Eigen::Vector2d d = ends_W[k] - sensor_W;
+    const double range = d.norm();
+    if (range < 1e-6) continue;
+    const Eigen::Vector2d u = d / range;
+    // Clear what the beam crossed, up to a cell short of its end.
+    const double clear_to = std::min(range - 2 * p_.resolution_m, p_.laser_mark_range_m);
+    int last = -1;
+    for (double s = 0; s < clear_to; s += step) {
+      const Eigen::Vector2i c = ToCell(sensor_W + s * u);
+      if (!InBounds(c)) break;
+      const int i = Index(c);
+      if (i != last && evidence_[i] > 0) add(i, -1);
+      last = i;
+    }
+    if (!hit[k] || range > p_.laser_mark_range_m) continue;
+    const Eigen::Vector2i c = ToCell(ends_W[k]);
+    if (!InBounds(c) || clearance_[Index(c)] < p_.map_tolerance_m) continue;
+    add(Index(c), 2);
+  }
+  return changed_;
 }
 
 Eigen::Vector2i OccupancyGrid::ToCell(const Eigen::Vector2d& p_W) const {
@@ -91,11 +159,13 @@ Eigen::Vector2d OccupancyGrid::ToWorld(const Eigen::Vector2i& c) const {
   return origin_ + (c.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * p_.resolution_m;
 }
 
-bool OccupancyGrid::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+bool OccupancyGrid::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                bool comfortable) const {
   const double len = (b - a).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * p_.resolution_m))));
   for (int i = 0; i <= steps; ++i) {
-    if (!Free(ToCell(a + (b - a) * (static_cast<double>(i) / steps)))) return false;
+    const Eigen::Vector2i c = ToCell(a + (b - a) * (static_cast<double>(i) / steps));
+    if (comfortable ? !Comfortable(c) : !Free(c)) return false;
   }
   return true;
 }

@@ -21,7 +21,8 @@ void PathFollower::Stop() {
 
 Eigen::Vector2d PathFollower::Carrot(const Eigen::Vector2d& p) {
   // Advance the segment index past segments whose end is closer than the lookahead.
-  while (segment_ + 1 < path_.size() - 1 && (path_[segment_ + 1] - p).norm() < p_.lookahead_m) {
+  const double lookahead = cautious_ ? p_.cautious_lookahead_m : p_.lookahead_m;
+  while (segment_ + 1 < path_.size() - 1 && (path_[segment_ + 1] - p).norm() < lookahead) {
     ++segment_;
   }
   const Eigen::Vector2d a = path_[segment_], b = path_[std::min(segment_ + 1, path_.size() - 1)];
@@ -30,7 +31,7 @@ Eigen::Vector2d PathFollower::Carrot(const Eigen::Vector2d& p) {
       ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 1.0;
   const Eigen::Vector2d foot = a + t * ab;
   const double remain = (b - foot).norm();
-  if (remain > p_.lookahead_m) return foot + ab.normalized() * p_.lookahead_m;
+  if (remain > lookahead) return foot + ab.normalized() * lookahead;
   return b;
 }
 
@@ -61,8 +62,8 @@ Command PathFollower::Update(const Pose2& pose, double dt_s) {
   const Eigen::Vector2d carrot = Carrot(p);
   const Eigen::Vector2d dir = carrot - p;
   const double speed =
-      std::min({p_.max_speed_mps, std::sqrt(2.0 * 0.8 * p_.max_accel_mps2 * remaining),
-                2.0 * to_goal + 0.02});
+      std::min({cautious_ ? std::min(p_.max_speed_mps, p_.cautious_speed_mps) : p_.max_speed_mps,
+                std::sqrt(2.0 * 0.8 * p_.max_accel_mps2 * remaining), 2.0 * to_goal + 0.02});
   Eigen::Vector2d v_des =
       dir.norm() > 1e-6 ? Eigen::Vector2d(dir.normalized() * speed) : Eigen::Vector2d::Zero();
   if (to_goal < p_.goal_tolerance_m) v_des.setZero();

@@ -19,6 +19,9 @@ struct FollowerParams {
   double yaw_gain{2.0};
   double goal_tolerance_m{0.04};
   double yaw_tolerance_rad{0.04};
+  /// Near obstacles (SetCautious): a shorter lookahead cuts corners less, at a lower speed.
+  double cautious_lookahead_m{0.15};
+  double cautious_speed_mps{0.25};
 };
 
 class PathFollower {
@@ -30,7 +33,12 @@ class PathFollower {
   Command Update(const Pose2& pose, double dt_s);
   bool arrived() const { return arrived_; }
   bool active() const { return !path_.empty() && !arrived_; }
+  /// The path being followed and the index of the segment the carrot is on.
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  std::size_t segment() const { return segment_; }
   void Stop();
+  /// Cautious driving where obstacles are near (a narrow door): see FollowerParams.
+  void SetCautious(bool cautious) { cautious_ = cautious; }
 
  private:
   Eigen::Vector2d Carrot(const Eigen::Vector2d& p);
@@ -39,6 +47,7 @@ class PathFollower {
   std::size_t segment_{0};
   double goal_yaw_{0};
   bool arrived_{false};
+  bool cautious_{false};
   Eigen::Vector2d v_world_{0, 0};
   double wz_{0};
 };

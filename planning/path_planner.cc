@@ -78,7 +78,8 @@ PlanResult PlanPath(const OccupancyGrid& grid, const Eigen::Vector2d& start_W,
         const double step = res * ((dx && dy) ? std::sqrt(2.0) : 1.0);
         const double shortfall = std::max(0.0, params.clearance_preferred_m - grid.Clearance(n)) /
                                  params.clearance_preferred_m;
-        const double nc = cost[i] + step * (1.0 + params.clearance_weight * shortfall);
+        const double tight = grid.Comfortable(n) ? 0.0 : params.tight_weight;
+        const double nc = cost[i] + step * (1.0 + params.clearance_weight * shortfall + tight);
         const int j = idx(n);
         if (nc < cost[j]) {
           cost[j] = nc;
@@ -100,7 +101,7 @@ PlanResult PlanPath(const OccupancyGrid& grid, const Eigen::Vector2d& start_W,
   while (k + 1 < cells.size()) {
     std::size_t far = k + 1;
     for (std::size_t j = cells.size() - 1; j > k + 1; --j) {
-      if (grid.SegmentFree(cells[k], cells[j])) {
+      if (grid.SegmentFree(cells[k], cells[j], /*comfortable=*/true)) {
         far = j;
         break;
       }

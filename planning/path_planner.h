@@ -1,6 +1,8 @@
 #pragma once
 /// Global path planning on the inflated occupancy grid: A* (8-connected, octile heuristic,
-/// a cost for low clearance), then line-of-sight shortcutting.
+/// a cost for low clearance and a larger one for cells inside the full margin, which a path
+/// crosses only where it must, as in a narrow door), then line-of-sight shortcutting over
+/// comfortable cells.
 
 #include <Eigen/Core>
 #include <vector>
@@ -15,6 +17,7 @@ const char* PlanStatusName(PlanStatus s);
 struct PathPlanParams {
   double clearance_preferred_m{0.6};  // below this (from raw obstacles) moves cost more
   double clearance_weight{2.0};
+  double tight_weight{4.0};   // extra cost per metre inside radius + inflation margin
   double snap_radius_m{0.4};  // a start/goal in an inflated cell snaps to free space within this
 };
 

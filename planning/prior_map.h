@@ -30,6 +30,7 @@ struct MapDoor {
   int room_a{-1}, room_b{-1};
   Eigen::Vector2d center;
   double width_m{1.0};
+  Eigen::Vector2d axis{0, 1};  // unit vector along the opening
 };
 
 struct MapTable {

@@ -147,6 +147,7 @@ std::vector<NodeId> WorldModel::Sources(EdgeKind kind, NodeId to) const {
 std::vector<NodeId> WorldModel::AdjacentRooms(NodeId room) const {
   std::vector<NodeId> out;
   for (NodeId door : Sources(EdgeKind::kConnects, room)) {
+    if (node(door).blocked) continue;
     for (NodeId other : Targets(EdgeKind::kConnects, door)) {
       if (other != room && std::find(out.begin(), out.end(), other) == out.end()) {
         out.push_back(other);
@@ -192,6 +193,7 @@ std::string WorldModel::ToJson() const {
        << Num(n.extent_m.x()) << ", " << Num(n.extent_m.y()) << ", " << Num(n.extent_m.z())
        << "], \"confidence\": " << Num(n.confidence)
        << ", \"searched\": " << (n.searched ? "true" : "false")
+       << ", \"blocked\": " << (n.blocked ? "true" : "false")
        << ", \"semantic_dims\": " << n.semantic.size() << ", \"stamp_s\": " << Num(n.stamp_s)
        << "}";
   }
@@ -212,6 +214,7 @@ std::string WorldModel::ToText() const {
     os << NodeKindName(n.kind) << " " << n.name;
     if (!n.label.empty()) os << " (" << n.label << ")";
     if (n.searched) os << " searched";
+    if (n.blocked) os << " blocked";
     os << "\n";
   }
   for (const Edge& e : edges_) {

@@ -39,6 +39,7 @@ struct Node {
   Eigen::Vector3d extent_m{0, 0, 0};
   double confidence{1.0};
   bool searched{false};         // containers: inspected without finding what was sought
+  bool blocked{false};          // doors: the laser saw the opening closed
   std::vector<float> semantic;  // a semantic vector (the PLSA's), empty if none
   double stamp_s{0};            // sim time of the last update
 };
@@ -73,7 +74,7 @@ class WorldModel {
   std::vector<NodeId> Sources(EdgeKind kind, NodeId to) const;
   const std::vector<Edge>& edges() const { return edges_; }
 
-  /// The rooms a door joins, or rooms joined through a door, as `connects` edges.
+  /// The rooms joined to `room` through a door that is not blocked (`connects` edges).
   std::vector<NodeId> AdjacentRooms(NodeId room) const;
   /// The room a node is `in` (containers, the robot, the person), if any.
   std::optional<NodeId> RoomOf(NodeId id) const;

@@ -85,6 +85,15 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     }
     scene.GetInRange("door_width_m", &s.scene.door_width_m, 0.76, 3.0);
     scene.Get("unique_categories", &s.scene.unique_categories);
+    {
+      YamlMap hz = scene.Child("hazards");
+      scenes::HazardParams& h = s.scene.hazards;
+      hz.GetInRange("closed_doors", &h.closed_doors, 0, 20);
+      hz.Get("closed_door_names", &h.closed_door_names);
+      hz.GetInRange("people_in_doorways", &h.people_in_doorways, 0, 20);
+      hz.GetInRange("floor_boxes", &h.floor_boxes, 0, 30);
+      hz.CheckNoUnknownKeys();
+    }
     scene.CheckNoUnknownKeys();
   }
   {
@@ -109,6 +118,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     q.Get("distinct_containers", &s.queries.distinct_containers);
     q.GetInRange("timeout_s", &s.queries.timeout_s, 1.0, 36000.0);
     q.GetOneOf("start", &s.queries.start, {"random", "home", "continue"});
+    q.Get("remember_sightings", &s.queries.remember_sightings);
     q.CheckNoUnknownKeys();
   }
   if (top.Has("policies")) {
@@ -167,6 +177,14 @@ std::string ResolvedYaml(const Scenario& s) {
     e << YAML::Key << "tables_per_room" << YAML::Value << YAML::Flow
       << std::vector<int>{s.scene.min_tables_per_room, s.scene.max_tables_per_room};
   }
+  if (s.scene.hazards.any()) {
+    const scenes::HazardParams& h = s.scene.hazards;
+    e << YAML::Key << "hazards" << YAML::Value << YAML::BeginMap << YAML::Key << "closed_doors"
+      << YAML::Value << h.closed_doors << YAML::Key << "closed_door_names" << YAML::Value
+      << YAML::Flow << h.closed_door_names << YAML::Key << "people_in_doorways" << YAML::Value
+      << h.people_in_doorways << YAML::Key << "floor_boxes" << YAML::Value << h.floor_boxes
+      << YAML::EndMap;
+  }
   e << YAML::EndMap;
   e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap << YAML::Key << "camera" << YAML::Value
     << YAML::BeginMap << YAML::Key << "width" << YAML::Value << s.robot.camera.width << YAML::Key
@@ -181,8 +199,8 @@ std::string ResolvedYaml(const Scenario& s) {
   e << YAML::Key << "queries" << YAML::Value << YAML::BeginMap << YAML::Key << "count"
     << YAML::Value << s.queries.count << YAML::Key << "distinct_containers" << YAML::Value
     << s.queries.distinct_containers << YAML::Key << "timeout_s" << YAML::Value
-    << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start
-    << YAML::EndMap;
+    << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::Key
+    << "remember_sightings" << YAML::Value << s.queries.remember_sightings << YAML::EndMap;
   e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
   e << YAML::Key << "seeds" << YAML::Value
     << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));

@@ -28,7 +28,7 @@ struct CameraConfig {
 struct OdometryConfig {
   double translation_noise{0.01};
   double rotation_noise{0.01};
-  double drift_yaw_per_m{0.0001};  // systematic; no localization corrects it yet (issue 4)
+  double drift_yaw_per_m{0.0001};  // systematic; scan matching corrects it
 };
 
 struct RobotConfig {
@@ -45,6 +45,9 @@ struct QueriesConfig {
   /// thesis did, ch. 9) and tells it that pose; "home" puts it back at the scene's start pose
   /// (ch. 8: every search from the entrance); "continue" starts where the last query ended.
   std::string start{"random"};
+  /// Keep what the robot recognized on tables from one query to the next (its world model's
+  /// memory); off, each query starts from the prior map alone, as the thesis tested.
+  bool remember_sightings{false};
 };
 
 struct SimConfig {

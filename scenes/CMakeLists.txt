@@ -1,5 +1,5 @@
 add_library(seekbench_scenes scene_spec.cc catalog.cc home_prior.cc generate.cc procedural.cc validate.cc
-            mjcf_writer.cc scene_json.cc mesh.cc texture.cc object_geometry.cc)
+            hazards.cc mjcf_writer.cc scene_json.cc mesh.cc texture.cc object_geometry.cc)
 add_library(seekbench::scenes ALIAS seekbench_scenes)
 target_link_libraries(seekbench_scenes PUBLIC seekbench::core seekbench::robots
                       PRIVATE opencv::core opencv::imgproc)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "scenes/catalog.h"
+#include "scenes/hazards.h"
 
 namespace seekbench::scenes {
 namespace {
@@ -23,10 +24,21 @@ const std::vector<std::string>& GeneratorNames() {
 }
 
 SceneSpec Generate(const SceneParams& params, Rng* rng) {
-  if (params.generator == "thesis_two_rooms") return ThesisTwoRooms(params, rng);
-  if (params.generator == "thesis_apartment") return ThesisApartment(params, rng);
-  if (params.generator == "procedural") return ProceduralHome(params, rng);
-  throw std::invalid_argument("unknown scene generator '" + params.generator + "'");
+  SceneSpec s;
+  if (params.generator == "thesis_two_rooms") {
+    s = ThesisTwoRooms(params, rng);
+  } else if (params.generator == "thesis_apartment") {
+    s = ThesisApartment(params, rng);
+  } else if (params.generator == "procedural") {
+    s = ProceduralHome(params, rng);
+  } else {
+    throw std::invalid_argument("unknown scene generator '" + params.generator + "'");
+  }
+  if (params.hazards.any()) {
+    Rng hazard_rng = rng->Child("hazards");
+    AddHazards(&s, params.hazards, &hazard_rng);
+  }
+  return s;
 }
 
 SceneSpec SingleObjectScene(const CategoryModel& model, double size_jitter, double color_jitter,
@@ -143,6 +155,8 @@ Pose2 SampleRobotStart(const SceneSpec& spec, double clearance_m, double robot_r
       free = free && DistanceToRect(t.pose, t.length_m, t.width_m, p) > keep;
     for (const auto& f : spec.furniture)
       free = free && DistanceToRect(f.pose, f.length_m, f.width_m, p) > keep;
+    for (const auto& h : spec.hazards)
+      free = free && DistanceToRect(h.pose, h.length_m, h.width_m, p) > keep;
     for (const auto& w : spec.walls) {
       free = free && DistanceToSegment(p, w.a, w.b) > keep + 0.5 * w.thickness_m;
     }
@@ -164,7 +178,7 @@ SceneSpec ThesisTwoRooms(const SceneParams& params, Rng* rng) {
   AddWall(&s, 0.0, 6.0, 11.0, 6.0);
   AddWall(&s, 0.0, 0.0, 0.0, 6.0);
   AddWall(&s, 11.0, 0.0, 11.0, 6.0);
-  const double door_y = 3.0, door_w = 1.0;
+  const double door_y = 3.0, door_w = params.door_width_m;
   AddWall(&s, 5.5, 0.0, 5.5, door_y - 0.5 * door_w);
   AddWall(&s, 5.5, door_y + 0.5 * door_w, 5.5, 6.0);
   s.doors.push_back(Door{"door_1_2", 0, 1, Eigen::Vector2d(5.5, door_y), door_w});

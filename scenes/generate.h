@@ -10,6 +10,18 @@
 
 namespace seekbench::scenes {
 
+/// Hazards the prior map does not show (scenes/hazards.h), placed after the generator.
+struct HazardParams {
+  int closed_doors{0};                         // random doors closed by a leaf
+  std::vector<std::string> closed_door_names;  // and these, by name
+  int people_in_doorways{0};                   // a person stands in this many open doorways
+  int floor_boxes{0};                          // boxes left on the floor in open space
+  bool any() const {
+    return closed_doors > 0 || !closed_door_names.empty() || people_in_doorways > 0 ||
+           floor_boxes > 0;
+  }
+};
+
 struct SceneParams {
   std::string generator{"thesis_two_rooms"};
   int objects_per_table{3};        // 1..4
@@ -28,6 +40,7 @@ struct SceneParams {
   double extra_door_probability{0.25};  // doors beyond the spanning tree
   /// One instance per category per home, so a query by category has one answer.
   bool unique_categories{true};
+  HazardParams hazards;
 };
 
 /// Room types a procedural home gets, in order, when the scenario names none.

@@ -237,6 +237,26 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
        << " " << 0.5 * fu.width_m << " " << 0.5 * fu.height_m << "\" " << Rgba(fu.rgb) << " "
        << StaticBits() << "/>\n  </body>\n";
   }
+  for (const auto& h : spec.hazards) {
+    os << "  <body name=\"hazard_" << h.name << "\" pos=\"" << h.pose.x_m << " " << h.pose.y_m
+       << " 0\" euler=\"0 0 " << h.pose.yaw_rad << "\">\n";
+    if (h.kind == Hazard::Kind::kPerson) {
+      const double r = 0.5 * h.length_m, head = 0.11;
+      os << "    <geom name=\"hazard_" << h.name << "\" type=\"cylinder\" pos=\"0 0 "
+         << 0.5 * (h.height_m - 2 * head) << "\" size=\"" << r << " "
+         << 0.5 * (h.height_m - 2 * head) << "\" rgba=\"0.25 0.3 0.5 1\" " << StaticBits()
+         << "/>\n    <geom name=\"hazard_" << h.name << "_head\" type=\"sphere\" pos=\"0 0 "
+         << h.height_m - head << "\" size=\"" << head << "\" rgba=\"0.85 0.68 0.55 1\" "
+         << StaticBits() << "/>\n";
+    } else {
+      const char* rgba =
+          h.kind == Hazard::Kind::kClosedDoor ? "0.62 0.45 0.3 1" : "0.72 0.58 0.38 1";
+      os << "    <geom name=\"hazard_" << h.name << "\" type=\"box\" pos=\"0 0 " << 0.5 * h.height_m
+         << "\" size=\"" << 0.5 * h.length_m << " " << 0.5 * h.width_m << " " << 0.5 * h.height_m
+         << "\" rgba=\"" << rgba << "\" " << StaticBits() << "/>\n";
+    }
+    os << "  </body>\n";
+  }
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     WriteObject(os, assets, custom, &model, static_cast<int>(i), spec.objects[i], geometry[i],
                 kinematic);

@@ -67,6 +67,14 @@ std::string SceneToJson(const SceneSpec& s) {
        << ", \"room\": " << f.room << ", \"pose\": " << PoseJson(f.pose)
        << ", \"size_m\": " << Vec({f.length_m, f.width_m, f.height_m}) << "}";
   }
+  os << "\n  ],\n  \"hazards\": [";
+  for (std::size_t i = 0; i < s.hazards.size(); ++i) {
+    const auto& h = s.hazards[i];
+    os << (i ? "," : "") << "\n    {\"name\": " << Str(h.name)
+       << ", \"kind\": " << Str(HazardKindName(h.kind)) << ", \"door\": " << h.door
+       << ", \"pose\": " << PoseJson(h.pose)
+       << ", \"size_m\": " << Vec({h.length_m, h.width_m, h.height_m}) << "}";
+  }
   os << "\n  ],\n  \"objects\": [";
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const auto& o = s.objects[i];
@@ -78,7 +86,8 @@ std::string SceneToJson(const SceneSpec& s) {
        << ", \"size_m\": " << Vec({o.size_m.x(), o.size_m.y(), o.size_m.z()})
        << ", \"rgb\": " << Vec({o.rgb.x(), o.rgb.y(), o.rgb.z()})
        << ", \"accent_rgb\": " << Vec({o.accent_rgb.x(), o.accent_rgb.y(), o.accent_rgb.z()})
-       << ", \"pattern\": " << Str(o.pattern) << ", \"texture_seed\": " << Str(std::to_string(o.texture_seed))  // > 2^53: a string
+       << ", \"pattern\": " << Str(o.pattern)
+       << ", \"texture_seed\": " << Str(std::to_string(o.texture_seed))  // > 2^53: a string
        << ", \"mass_kg\": " << Num(o.mass_kg) << ", \"friction\": " << Num(o.friction) << "}";
   }
   os << "\n  ]\n}\n";

@@ -94,6 +94,18 @@ struct ObjectInstance {
   bool misplaced{false};  // drawn from a group its room type is unlikely to hold
 };
 
+/// Something the prior map does not show: a closed door leaf across an opening, a person
+/// standing in a doorway, a box left on the floor. Static scenery the base laser sees.
+struct Hazard {
+  enum class Kind { kClosedDoor, kPerson, kFloorBox };
+  std::string name;
+  Kind kind{Kind::kFloorBox};
+  Pose2 pose;  // centre of the footprint on the floor; a door leaf's heading runs along it
+  double length_m{0.4}, width_m{0.4}, height_m{0.5};  // a person: a cylinder of diameter length_m
+  int door{-1};  // closed doors and people: the index into SceneSpec::doors
+};
+const char* HazardKindName(Hazard::Kind k);
+
 struct SceneSpec {
   std::string name;
   Rect footprint;
@@ -103,8 +115,13 @@ struct SceneSpec {
   std::vector<Table> tables;
   std::vector<Furniture> furniture;
   std::vector<ObjectInstance> objects;
+  std::vector<Hazard> hazards;
   Pose2 robot_start;
 };
+
+/// Unit vector along door d's opening (the direction a leaf closing it runs), from the rooms
+/// it joins: along y for rooms side by side in x, along x otherwise.
+Eigen::Vector2d DoorAxis(const SceneSpec& spec, const Door& d);
 
 /// Distance (m) from p to an oriented rectangle (centre, yaw, full length and width); 0 inside.
 double DistanceToRect(const Pose2& centre, double length_m, double width_m,

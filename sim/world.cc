@@ -76,6 +76,7 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
   q_laser_ = JointQpos("laser_tilt");
   q_fl_ = JointQpos("finger_left");
   robot_body_ = mj_name2id(m_, mjOBJ_BODY, "robot");
+  floor_geom_ = mj_name2id(m_, mjOBJ_GEOM, "floor");
   gripper_site_ = mj_name2id(m_, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
   const char* links[3] = {"upper_arm", "forearm", "hand"};
   for (int k = 0; k < 3; ++k) {
@@ -230,6 +231,19 @@ StepStatus World::Settle(double seconds) {
   hold.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
   ApplyCommand(hold);
   return Step(static_cast<int>(std::lround(seconds / m_->opt.timestep)));
+}
+
+int World::RobotContacts() const {
+  int n = 0;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const bool r1 = m_->body_rootid[m_->geom_bodyid[c.geom1]] == robot_body_;
+    const bool r2 = m_->body_rootid[m_->geom_bodyid[c.geom2]] == robot_body_;
+    if (r1 == r2) continue;
+    if ((r1 ? c.geom2 : c.geom1) == floor_geom_) continue;
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace seekbench::sim

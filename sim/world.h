@@ -73,6 +73,8 @@ class World {
   /// object. No effect on models whose objects are plain free bodies.
   void SetSleepRadius(double radius_m);
   /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
+  /// Contacts between the robot and anything but the floor (walls, furniture, objects, hazards).
+  int RobotContacts() const;
   int sleeping() const;
   int carried() const;
   int uncarried() const;
@@ -89,6 +91,7 @@ class World {
   std::string diverged_reason_;
   std::unique_ptr<RestingObjects> resting_;
   double sleep_radius_m_{0.35};
+  int floor_geom_{-1};
   int gripper_site_{-1}, robot_body_{-1}, arm_bodies_[3]{-1, -1, -1};
   long long steps_{0};
   // Cached indices.

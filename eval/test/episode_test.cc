@@ -7,6 +7,7 @@
 #include "eval/judge.h"
 #include "eval/load.h"
 #include "eval/test/test_paths.h"
+#include "scenes/scene_spec.h"
 
 namespace seekbench::eval {
 namespace {
@@ -86,6 +87,67 @@ TEST(EpisodeTest, ScanMatchingHoldsTheEstimateWhereOdometryDrifts) {
   }
   EXPECT_GT(odometry, 0.15);
   EXPECT_LT(estimate, 0.05);
+}
+
+scenarios::Scenario TwoRooms(const std::string& name, const std::string& scene) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
+  std::ofstream(path) << "name: " << name << "\nscene: {generator: thesis_two_rooms, " << scene
+                      << "}\nrobot: {camera: {width: 320, height: 240}}\n"
+                         "queries: {count: 5, start: home, timeout_s: 200}\nsim: {settle_s: 0.5}\n";
+  return LoadScenarioFile(path, {});
+}
+
+// The room of the robot's start, and whether each query's table is in it.
+std::vector<bool> SameRoom(const EpisodeTrace& t) {
+  const int home = scenes::RoomAt(t.spec, t.spec.robot_start.position());
+  std::vector<bool> out;
+  for (const auto& q : t.queries) out.push_back(t.spec.tables[q.target_table].room == home);
+  return out;
+}
+
+TEST(EpisodeTest, ADoorwayBarelyWiderThanTheRobotIsDrivenThrough) {
+  // 0.76 m: the 0.56 m base with 10 cm to spare on each side.
+  const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
+  const EpisodeTrace t =
+      RunEpisode(TwoRooms("narrow", "door_width_m: 0.76"), 0, "ground_truth", models);
+  const auto rows = Score(t, {});
+  const auto same = SameRoom(t);
+  ASSERT_EQ(rows.size(), 5u);
+  int through = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    // The robot reaches the right table (recognizing what is on it is perception's part).
+    EXPECT_TRUE(rows[i].time_to_container_s.has_value()) << i << ": " << rows[i].failure_reason;
+    EXPECT_EQ(rows[i].collisions, 0) << i;
+    through += !same[i];
+  }
+  EXPECT_GE(through, 1);  // at least one query led through the door
+}
+
+TEST(EpisodeTest, AClosedDoorWithNoOtherRouteEndsTheQueryWithAReason) {
+  const auto models = perception::ObjectModelDb::LoadYaml(testing::kModels);
+  const scenarios::Scenario s = TwoRooms("closed", "hazards: {closed_doors: 1}");
+  const EpisodeTrace t = RunEpisode(s, 0, "ground_truth", models);
+  ASSERT_EQ(t.spec.hazards.size(), 1u);
+  const auto rows = Score(t, {});
+  const auto same = SameRoom(t);
+  ASSERT_EQ(rows.size(), 5u);
+  int cut_off = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (same[i]) {
+      EXPECT_TRUE(rows[i].time_to_container_s.has_value()) << i << ": " << rows[i].failure_reason;
+      continue;
+    }
+    ++cut_off;
+    EXPECT_EQ(rows[i].failure_reason, "target_unreachable") << i;
+    EXPECT_FALSE(rows[i].spl.has_value());
+    EXPECT_LT(rows[i].sim_time_s, s.queries.timeout_s);  // it gave up; it did not time out
+    bool door_seen = false;
+    for (std::size_t e = t.queries[i].first_event; e < t.queries[i].end_event; ++e) {
+      door_seen = door_seen || t.events[e].type == "door_blocked";
+    }
+    EXPECT_TRUE(door_seen || i > 0) << i;  // seen once, remembered in the world model
+  }
+  EXPECT_GE(cut_off, 1);
 }
 
 }  // namespace

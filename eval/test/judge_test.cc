@@ -67,5 +67,44 @@ TEST(JudgeTest, ArrivalFarFromTheTableDoesNotCount) {
   EXPECT_FALSE(rows[0].time_to_container_s.has_value());
 }
 
+TEST(JudgeTest, NavigationFigures) {
+  EpisodeTrace t = Trace({5.05, 0.0, 0.8});
+  // An open 9 x 6 m floor; the agent's approach poses 1 m south of the tables.
+  t.spec.footprint = scenes::Rect{-2, -3, 7, 3};
+  t.spec.rooms.push_back(scenes::Room{"r", "office", t.spec.footprint});
+  t.approach_poses = {Pose2{0, -1, M_PI / 2}, Pose2{5, -1, M_PI / 2}};
+  t.queries[0].start_pose = Pose2{0, -1, 0};
+  t.queries[0].collisions = 2;
+  for (std::size_t i = 0; i < t.trajectory.size(); ++i) {
+    t.trajectory[i].localization_error_m = i % 2 ? 0.03 : 0.01;
+  }
+  using E = planning::AgentEvent;
+  t.events.insert(t.events.begin() + 4,
+                  {E{5.0, "replan", 1, "", {}}, E{6.0, "recovery", 1, "", {}}});
+  t.queries[0].end_event = t.events.size();
+  const ResultRow r = Score(t, JudgeParams{})[0];
+  ASSERT_EQ(r.status, "success");
+  // The robot drove the 5 m straight line: as short as the shortest path.
+  ASSERT_TRUE(r.spl.has_value());
+  EXPECT_NEAR(*r.spl, 1.0, 0.02);
+  EXPECT_EQ(r.collisions, 2);
+  EXPECT_EQ(r.replans, 2);
+  EXPECT_NEAR(*r.localization_error_m, 0.02, 1e-3);
+  EXPECT_DOUBLE_EQ(*r.localization_error_max_m, 0.03);
+
+  // A table behind an obstacle the whole floor's width: no SPL, and a not-found query whose
+  // target the agent found unreachable fails as such.
+  t.spec.hazards.push_back(scenes::Hazard{"wall", scenes::Hazard::Kind::kClosedDoor,
+                                          Pose2{2.5, 0, M_PI / 2}, 6.0, 0.1, 2.0, -1});
+  t.events.resize(5);
+  t.events.push_back(E{7.0, "unreachable", 1, "no_path", {}});
+  t.events.push_back(E{8.0, "gave_up", -1, "", {}});
+  t.queries[0].end_event = t.events.size();
+  t.queries[0].outcome = "not_found";
+  const ResultRow u = Score(t, JudgeParams{})[0];
+  EXPECT_FALSE(u.spl.has_value());
+  EXPECT_EQ(u.failure_reason, "target_unreachable");
+}
+
 }  // namespace
 }  // namespace seekbench::eval

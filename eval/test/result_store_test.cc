@@ -66,6 +66,11 @@ ResultRow MakeRow(const EpisodeRecord& ep, int query_index) {
   row.sim_time_s = 60.0 / 7.0 + query_index;  // not exactly representable in decimal
   row.wall_time_s = 1.5;
   row.trajectory_hash = "84222325cbf29ce4";
+  if (query_index != 1) row.spl = 0.5 + 0.1 * query_index;
+  row.collisions = query_index;
+  row.localization_error_m = 0.004;
+  row.localization_error_max_m = 0.012;
+  row.replans = 2 * query_index;
   return row;
 }
 
@@ -88,6 +93,11 @@ void ExpectRowEq(const ResultRow& a, const ResultRow& b) {
   EXPECT_EQ(a.sim_time_s, b.sim_time_s);
   EXPECT_EQ(a.wall_time_s, b.wall_time_s);
   EXPECT_EQ(a.trajectory_hash, b.trajectory_hash);
+  EXPECT_EQ(a.spl, b.spl);
+  EXPECT_EQ(a.collisions, b.collisions);
+  EXPECT_EQ(a.localization_error_m, b.localization_error_m);
+  EXPECT_EQ(a.localization_error_max_m, b.localization_error_max_m);
+  EXPECT_EQ(a.replans, b.replans);
 }
 
 // Each test gets its own database file, removed before and after.
@@ -137,6 +147,36 @@ TEST_F(ResultStoreTest, RoundTripsThroughReopen) {
   }
   EXPECT_EQ(read[1].time_to_container_s, std::nullopt);
   EXPECT_TRUE(store.Rows("other_suite").empty());
+}
+
+TEST_F(ResultStoreTest, AStoreFromBeforeTheNavigationColumnsIsMigratedAndKeepsItsRows) {
+  // The results table as the first schema wrote it, with one row.
+  ExecRaw(
+      "CREATE TABLE results (suite TEXT NOT NULL, scenario TEXT NOT NULL, scenario_hash TEXT "
+      "NOT NULL, seed INTEGER NOT NULL, policy TEXT NOT NULL, query_index INTEGER NOT NULL, "
+      "query TEXT NOT NULL, code_version TEXT NOT NULL, privileges TEXT NOT NULL, status TEXT "
+      "NOT NULL, failure_reason TEXT NOT NULL, first_correct INTEGER NOT NULL, "
+      "time_to_container_s REAL, path_length_m REAL NOT NULL, containers_visited INTEGER NOT "
+      "NULL, sim_time_s REAL NOT NULL, wall_time_s REAL NOT NULL, trajectory_hash TEXT NOT "
+      "NULL, created_at TEXT NOT NULL DEFAULT 'then', PRIMARY KEY (suite, scenario_hash, seed, "
+      "policy, query_index, code_version));"
+      "INSERT INTO results VALUES ('smoke', 'two_rooms', 'h', 1, 'tsp', 0, 'mug', 'v0', '', "
+      "'success', '', 1, 12.5, 20.0, 2, 30.0, 1.5, 'abc', 'then');");
+  ResultStore store = ResultStore::Open(path_);
+  std::vector<ResultRow> rows = store.Rows("smoke");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].path_length_m, 20.0);
+  EXPECT_FALSE(rows[0].spl.has_value());
+  EXPECT_EQ(rows[0].collisions, 0);
+  EXPECT_FALSE(rows[0].localization_error_m.has_value());
+  EXPECT_EQ(rows[0].replans, 0);
+  // New rows go in beside it, with their navigation figures.
+  const EpisodeRecord ep = MakeEpisode(2, "tsp");
+  store.WriteEpisode(ep, {MakeRow(ep, 0), MakeRow(ep, 2)});
+  rows = ResultStore::Open(path_).Rows("smoke");
+  ASSERT_EQ(rows.size(), 3u);
+  ExpectRowEq(rows[1], MakeRow(ep, 0));
+  ExpectRowEq(rows[2], MakeRow(ep, 2));
 }
 
 TEST_F(ResultStoreTest, UsesWalAndStoresEpisodeFields) {

@@ -35,13 +35,20 @@ ResultRow Row(const std::string& policy, long long seed, bool success, bool firs
 // random: 3 rows, 2 successes, 1 first-correct, times {10, -, 20}, paths {1, 2, 6}.
 // tsp: 2 rows, no times. zeta and alpha are not in the order.
 std::vector<ResultRow> SampleRows() {
-  return {Row("zeta", 0, true, true, 5.0, 1.0),
-          Row("random", 0, true, true, 10.0, 1.0),
-          Row("tsp", 0, false, false, std::nullopt, 4.0),
-          Row("random", 1, false, false, std::nullopt, 2.0),
-          Row("alpha", 0, false, false, std::nullopt, 3.0),
-          Row("random", 2, true, false, 20.0, 6.0),
-          Row("tsp", 1, false, false, std::nullopt, 5.0)};
+  std::vector<ResultRow> rows = {Row("zeta", 0, true, true, 5.0, 1.0),
+                                 Row("random", 0, true, true, 10.0, 1.0),
+                                 Row("tsp", 0, false, false, std::nullopt, 4.0),
+                                 Row("random", 1, false, false, std::nullopt, 2.0),
+                                 Row("alpha", 0, false, false, std::nullopt, 3.0),
+                                 Row("random", 2, true, false, 20.0, 6.0),
+                                 Row("tsp", 1, false, false, std::nullopt, 5.0)};
+  // Navigation figures for random: SPL where the target was reachable, collisions, the
+  // localization error where it was measured, replans.
+  rows[1].spl = 0.5, rows[3].spl = 0.0, rows[5].spl = 0.25;
+  rows[1].collisions = 1, rows[5].collisions = 2;
+  rows[1].localization_error_m = 0.01, rows[5].localization_error_m = 0.03;
+  rows[3].replans = 3;
+  return rows;
 }
 
 const std::vector<std::string> kOrder = {"tsp", "oracle", "random"};
@@ -160,7 +167,9 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
       << json;
   EXPECT_TRUE(Contains(json,
                        "\"mean_time_to_container_s\": 15, \"time_samples\": 2, "
-                       "\"mean_path_length_m\": 3}"))
+                       "\"mean_path_length_m\": 3, \"mean_spl\": 0.25, "
+                       "\"collisions_per_query\": 1, \"mean_localization_error_m\": 0.02, "
+                       "\"replans_per_query\": 1}"))
       << json;
   // tsp has rows but no times; oracle has no rows at all.
   EXPECT_TRUE(Contains(json,
@@ -169,14 +178,18 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
       << json;
   EXPECT_TRUE(Contains(json,
                        "\"mean_time_to_container_s\": null, \"time_samples\": 0, "
-                       "\"mean_path_length_m\": 4.5}"))
+                       "\"mean_path_length_m\": 4.5, \"mean_spl\": null, "
+                       "\"collisions_per_query\": 0, \"mean_localization_error_m\": null, "
+                       "\"replans_per_query\": 0}"))
       << json;
   EXPECT_TRUE(Contains(json,
                        "{\"policy\": \"oracle\", \"episodes\": 0, \"successes\": 0, "
                        "\"success_rate\": null, \"success_rate_ci95\": [0, 1], "
                        "\"p_first_correct\": null, \"p_first_correct_ci95\": [0, 1], "
                        "\"mean_time_to_container_s\": null, \"time_samples\": 0, "
-                       "\"mean_path_length_m\": null}"))
+                       "\"mean_path_length_m\": null, \"mean_spl\": null, "
+                       "\"collisions_per_query\": null, \"mean_localization_error_m\": null, "
+                       "\"replans_per_query\": null}"))
       << json;
 }
 
@@ -233,14 +246,19 @@ TEST(SummaryMarkdownTest, IsAGithubTable) {
   summaries[0].policy = "a|b";
   const std::string md = SummaryMarkdown(summaries);
   EXPECT_EQ(md.rfind("| policy | episodes | success | P(first correct) | "
-                     "mean time to container (s) | mean path (m) |\n|:---|",
+                     "mean time to container (s) | mean path (m) | SPL | collisions/q | "
+                     "loc. error (m) | replans/q |\n|:---|",
                      0),
             0u)
       << md;
-  EXPECT_TRUE(Contains(md, "| a\\|b | 2 | 0.00 [0.00, 0.66] | 0.00 [0.00, 0.66] | - | 4.5 |\n"))
+  EXPECT_TRUE(Contains(md,
+                       "| a\\|b | 2 | 0.00 [0.00, 0.66] | 0.00 [0.00, 0.66] | - | 4.5 | - | 0.00 "
+                       "| - | 0.00 |\n"))
       << md;
-  EXPECT_TRUE(Contains(md, "| oracle | 0 | - | - | - | - |\n")) << md;
-  EXPECT_TRUE(Contains(md, "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 | 3.0 |"))
+  EXPECT_TRUE(Contains(md, "| oracle | 0 | - | - | - | - | - | - | - | - |\n")) << md;
+  EXPECT_TRUE(Contains(md,
+                       "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 | 3.0 | 0.25 "
+                       "| 1.00 | 0.020 | 1.00 |"))
       << md;
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planning/test/test_map.h"
+
 namespace seekbench::planning {
 namespace {
 
@@ -23,26 +25,7 @@ PriorMap Room() {
 
 // What a 360-beam laser at `pose` would measure against the segments.
 LaserScan Cast(const std::vector<Segment2>& segs, const Pose2& pose) {
-  LaserScan s;
-  s.angle_min_rad = -M_PI;
-  s.angle_increment_rad = 2 * M_PI / 360;
-  s.range_max_m = 10.0;
-  for (int i = 0; i < 360; ++i) {
-    const double a = pose.yaw_rad + s.angle_min_rad + i * s.angle_increment_rad;
-    const Eigen::Vector2d o = pose.position(), d(std::cos(a), std::sin(a));
-    double best = s.range_max_m;
-    for (const auto& [p, q] : segs) {
-      const Eigen::Vector2d e = q - p;
-      const double den = d.x() * e.y() - d.y() * e.x();
-      if (std::abs(den) < 1e-12) continue;
-      const Eigen::Vector2d w = p - o;
-      const double t = (w.x() * e.y() - w.y() * e.x()) / den;
-      const double u = (w.x() * d.y() - w.y() * d.x()) / den;
-      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-    }
-    s.ranges_m.push_back(static_cast<float>(best));
-  }
-  return s;
+  return testing::CastScan(segs, pose, 360, 2 * M_PI, 10.0);
 }
 
 TEST(ScanMatcherTest, RecoversOdometryDrift) {

@@ -1,7 +1,13 @@
 #pragma once
 // Two 5 x 4 m rooms joined by a 1 m door at (5, 2), one table in each.
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/types.h"
 #include "planning/prior_map.h"
+#include "planning/scan_matcher.h"
 
 namespace seekbench::planning::testing {
 
@@ -22,6 +28,32 @@ inline PriorMap TwoRoomMap() {
   m.tables.push_back({"A", 0, Pose2{2.0, 3.2, 0.0}, 1.2, 0.6, 0.75});
   m.tables.push_back({"B", 1, Pose2{8.0, 0.8, 0.0}, 1.2, 0.6, 0.75});
   return m;
+}
+
+// What a planar laser at `laser` (its pose in W) with `beams` beams over `fov_rad`, centred
+// ahead, would measure against the segments (range_max_m where nothing is hit).
+inline LaserScan CastScan(const std::vector<Segment2>& segs, const Pose2& laser, int beams,
+                          double fov_rad, double range_max_m) {
+  LaserScan s;
+  s.angle_min_rad = -0.5 * fov_rad;
+  s.angle_increment_rad = fov_rad / beams;
+  s.range_max_m = range_max_m;
+  for (int i = 0; i < beams; ++i) {
+    const double a = laser.yaw_rad + s.angle_min_rad + i * s.angle_increment_rad;
+    const Eigen::Vector2d o = laser.position(), d(std::cos(a), std::sin(a));
+    double best = s.range_max_m;
+    for (const auto& [p, q] : segs) {
+      const Eigen::Vector2d e = q - p;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (std::abs(den) < 1e-12) continue;
+      const Eigen::Vector2d w = p - o;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / den;
+      const double u = (w.x() * d.y() - w.y() * d.x()) / den;
+      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    s.ranges_m.push_back(static_cast<float>(best));
+  }
+  return s;
 }
 
 }  // namespace seekbench::planning::testing

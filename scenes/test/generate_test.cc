@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scenes/mjcf_writer.h"
+#include "scenes/scene_json.h"
 
 namespace seekbench::scenes {
 namespace {
@@ -73,6 +74,71 @@ TEST(GenerateTest, UnknownGeneratorThrows) {
   SceneParams p;
   p.generator = "castle";
   EXPECT_THROW(Generate(p, &rng), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace seekbench::scenes
+
+namespace seekbench::scenes {
+namespace {
+
+TEST(HazardsTest, AreAddedAsAskedAndKeepTheirDistances) {
+  SceneParams p;
+  p.generator = "procedural";
+  p.rooms = 6;
+  p.hazards.closed_doors = 1;
+  p.hazards.people_in_doorways = 1;
+  p.hazards.floor_boxes = 3;
+  Rng a(5), b(5);
+  const SceneSpec s = Generate(p, &a);
+  ASSERT_EQ(s.hazards.size(), 5u);
+  EXPECT_EQ(SceneToJson(s), SceneToJson(Generate(p, &b)));  // deterministic in the seed
+  int doors = 0, people = 0, boxes = 0;
+  for (const auto& h : s.hazards) {
+    if (h.kind == Hazard::Kind::kFloorBox) {
+      ++boxes;
+      for (const auto& t : s.tables) {
+        EXPECT_GT(DistanceToRect(t.pose, t.length_m, t.width_m, h.pose.position()), 1.0) << h.name;
+      }
+      EXPECT_GE(h.height_m, 0.45);  // above the base laser's 0.36 m
+    } else {
+      ASSERT_GE(h.door, 0);
+      EXPECT_LT((h.pose.position() - s.doors[h.door].center).norm(),
+                0.21 * s.doors[h.door].width_m);
+      (h.kind == Hazard::Kind::kClosedDoor ? doors : people)++;
+    }
+  }
+  EXPECT_EQ(doors, 1);
+  EXPECT_EQ(people, 1);
+  EXPECT_EQ(boxes, 3);
+  // Without hazards the home is the same as before: they draw from their own stream.
+  SceneParams plain = p;
+  plain.hazards = HazardParams{};
+  Rng c(5);
+  SceneSpec without = Generate(plain, &c);
+  EXPECT_TRUE(without.hazards.empty());
+  without.hazards = s.hazards;
+  EXPECT_EQ(SceneToJson(without), SceneToJson(s));
+}
+
+TEST(HazardsTest, NamedDoorsCloseAndUnknownNamesAreErrors) {
+  SceneParams p;
+  p.hazards.closed_door_names = {"door_1_2"};
+  Rng rng(0);
+  const SceneSpec s = Generate(p, &rng);
+  ASSERT_EQ(s.hazards.size(), 1u);
+  EXPECT_EQ(s.hazards[0].kind, Hazard::Kind::kClosedDoor);
+  EXPECT_NEAR(s.hazards[0].pose.x_m, 5.5, 1e-9);  // across the opening in the wall x = 5.5
+  EXPECT_NEAR(std::abs(s.hazards[0].pose.yaw_rad), M_PI / 2, 1e-9);
+  p.hazards.closed_door_names = {"front_door"};
+  Rng again(0);
+  try {
+    Generate(p, &again);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no door 'front_door'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("door_1_2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,135 @@
+// The executive's navigation in closed loop on a kinematic base and a synthetic base laser
+// (no simulator): replanning around a closed door the prior map shows open, and giving up
+// with a recorded reason when no route is left.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "planning/agent.h"
+#include "planning/test/test_map.h"
+
+namespace seekbench::planning {
+namespace {
+
+class FixedTable : public Privileged {
+ public:
+  explicit FixedTable(int table) : table_(table) {}
+  std::optional<int> TargetTable(const std::string&) const override { return table_; }
+
+ private:
+  int table_;
+};
+
+// The two rooms of TwoRoomMap with two 1 m doors in the shared wall, at (5, 1) and (5, 3).
+PriorMap TwoDoorMap() {
+  PriorMap m = testing::TwoRoomMap();
+  m.walls.resize(4);  // the outer walls; then the shared one with two openings
+  for (const auto& [y0, y1] : {std::pair{0.0, 0.5}, {1.5, 2.5}, {3.5, 4.0}}) {
+    m.walls.push_back({Eigen::Vector2d(5, y0), Eigen::Vector2d(5, y1), 0.1});
+  }
+  m.doors = {{"south", 0, 1, Eigen::Vector2d(5, 1), 1.0},
+             {"north", 0, 1, Eigen::Vector2d(5, 3), 1.0}};
+  return m;
+}
+
+struct Outcome {
+  std::vector<AgentEvent> events;
+  Pose2 pose;
+  bool arrived_at_b{false};
+  bool ended{false};  // the query ended (gave up) before arriving anywhere it could inspect
+};
+
+// Drives the agent from `start` until it arrives at a table (then inspection would need a
+// camera), the query ends, or `max_s` of simulated time pass. `closed` are segments the
+// laser sees that the prior map does not show.
+Outcome Drive(const PriorMap& map, const std::vector<Segment2>& closed, const Pose2& start,
+              int target, double max_s = 120.0) {
+  perception::ObjectModelDb db;
+  db.models.push_back(perception::FitModel("mug", {{{0.08, 0.08, 0.1}, {0.9f, 0.9f, 0.9f}}}));
+  FixedTable oracle(target);
+  AgentParams params;
+  params.localize = false;  // odometry is perfect here
+  const robots::ShellyParams robot;
+  Agent agent(map, robot, db, MakeSearchPolicy("ground_truth", &oracle), params, Rng(3));
+  std::vector<Segment2> segments = LaserMapSegments(map);
+  segments.insert(segments.end(), closed.begin(), closed.end());
+  const Eigen::Isometry3d X_BL = robots::BaseLaserInBase(robot);
+  agent.StartQuery("mug", 0.0);
+  Outcome run;
+  run.pose = start;
+  const double dt = 0.05;
+  for (double t = 0; t < max_s; t += dt) {
+    Observation obs;
+    obs.stamp_s = t;
+    obs.odometry = run.pose;
+    if (std::fmod(t + 1e-9, 0.2) < dt) {
+      const Eigen::Isometry3d X_WL = run.pose.ToIsometry() * X_BL;
+      const Pose2 laser{X_WL.translation().x(), X_WL.translation().y(), run.pose.yaw_rad};
+      obs.base_scan = testing::CastScan(segments, laser, 1080, 1.5 * M_PI, 30.0);
+      obs.base_scan.stamp_s = t;
+    }
+    const Command cmd = agent.Step(obs);
+    const double c = std::cos(run.pose.yaw_rad), s = std::sin(run.pose.yaw_rad);
+    run.pose.x_m += dt * (c * cmd.vx_mps - s * cmd.vy_mps);
+    run.pose.y_m += dt * (s * cmd.vx_mps + c * cmd.vy_mps);
+    run.pose.yaw_rad = WrapAngle(run.pose.yaw_rad + dt * cmd.wz_radps);
+    if (agent.state() != QueryState::kSearching) {
+      run.ended = true;
+      break;
+    }
+    const auto& e = agent.events();
+    if (!e.empty() && e.back().type == "arrived") {
+      run.arrived_at_b = e.back().table == 1;
+      break;
+    }
+  }
+  run.events = agent.events();
+  return run;
+}
+
+int Count(const Outcome& r, const std::string& type, const std::string& detail = "") {
+  int n = 0;
+  for (const auto& e : r.events) {
+    n += e.type == type && (detail.empty() || e.detail.find(detail) != std::string::npos);
+  }
+  return n;
+}
+
+Segment2 Across(double x, double y, double w) { return {{x, y - 0.5 * w}, {x, y + 0.5 * w}}; }
+
+TEST(NavigationTest, OpenDoorsNeedNoReplanning) {
+  const Outcome r = Drive(TwoDoorMap(), {}, Pose2{0.6, 1.0, 0.0}, 1);
+  EXPECT_TRUE(r.arrived_at_b);
+  EXPECT_EQ(Count(r, "replan"), 0);
+  EXPECT_EQ(Count(r, "door_blocked"), 0);
+}
+
+TEST(NavigationTest, AClosedDoorIsSeenAndTheOtherRouteTaken) {
+  // The shortest route to B is the south door; it is closed, which the robot sees only when
+  // it comes within the laser's marking range (4 m).
+  const Outcome r = Drive(TwoDoorMap(), {Across(5.0, 1.0, 1.0)}, Pose2{0.6, 1.0, 0.0}, 1);
+  EXPECT_TRUE(r.arrived_at_b) << "ended at " << r.pose.x_m << ", " << r.pose.y_m;
+  EXPECT_GE(Count(r, "replan"), 1);
+  EXPECT_EQ(Count(r, "door_blocked", "south"), 1);
+  EXPECT_EQ(Count(r, "door_blocked", "north"), 0);
+}
+
+TEST(NavigationTest, WithBothDoorsClosedTheTableIsGivenUpWithAReason) {
+  const Outcome r =
+      Drive(TwoDoorMap(), {Across(5.0, 1.0, 1.0), Across(5.0, 3.0, 1.0)}, Pose2{0.6, 1.0, 0.0}, 1);
+  EXPECT_FALSE(r.arrived_at_b);
+  ASSERT_GE(Count(r, "unreachable"), 1);
+  EXPECT_EQ(Count(r, "door_blocked"), 2);
+  // Once B is out of reach the oracle's fallback is A, in the robot's room.
+  bool unreachable_b = false;
+  for (const auto& e : r.events)
+    unreachable_b = unreachable_b || (e.type == "unreachable" && e.table == 1);
+  EXPECT_TRUE(unreachable_b);
+  EXPECT_EQ(r.events.back().type, "arrived");
+  EXPECT_EQ(r.events.back().table, 0);
+}
+
+}  // namespace
+}  // namespace seekbench::planning
