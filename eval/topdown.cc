@@ -57,7 +57,7 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
                cv::LINE_AA);
   }
   for (const auto& h : s.hazards) {
-    const cv::Scalar red(200, 60, 50);
+    const cv::Scalar red(50, 60, 200);  // this image is BGR
     if (h.kind == scenes::Hazard::Kind::kPerson) {
       cv::circle(img, px(h.pose.position()), static_cast<int>(0.5 * h.length_m * ppm), red,
                  cv::FILLED, cv::LINE_AA);

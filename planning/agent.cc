@@ -59,7 +59,7 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
           const Eigen::Vector2d p = t.pose.position() +
                                     n * (half + p_.approach_distance_m + extra) +
                                     tangent * (offset * side_half);
-          if (!grid_.Free(grid_.ToCell(p))) continue;
+          if (!grid_.Comfortable(grid_.ToCell(p)) || !SeesTable(p, t)) continue;
           const Eigen::Vector2d to_centre = t.pose.position() - p;
           return Pose2{p.x(), p.y(), std::atan2(to_centre.y(), to_centre.x())};
         }
@@ -99,6 +99,23 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb
           PathLength(ApproachPose(i).position(), ApproachPose(j).position());
     }
   }
+}
+
+bool Agent::SeesTable(const Eigen::Vector2d& p, const MapTable& t) const {
+  // Nothing of the map (a wall, furniture) between p and the table's edge.
+  const Eigen::Vector2d to = t.pose.position() - p;
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const double step = 0.5 * grid_.resolution();
+  for (double d = 0; d < to.norm(); d += step) {
+    const Eigen::Vector2d q = p + to.normalized() * d;
+    const Eigen::Vector2d r = q - t.pose.position();
+    if (std::abs(c * r.x() + s * r.y()) <= 0.5 * t.length_m &&
+        std::abs(-s * r.x() + c * r.y()) <= 0.5 * t.width_m) {
+      return true;
+    }
+    if (grid_.Occupied(grid_.ToCell(q))) return false;
+  }
+  return true;
 }
 
 bool Agent::DriveToView(const Pose2& pose, double t, const std::string& why) {
@@ -261,13 +278,18 @@ Command Agent::Step(const Observation& obs) {
       [[fallthrough]];
     }
     case Phase::kNavigate: {
-      // Cautious where the laser sees something close to the footprint.
+      // Cautious where the laser sees something close to the footprint ahead (in the half
+      // plane the base last moved toward).
       bool near = false;
+      const double speed = last_v_B_.norm();
       for (const auto& q : scan_B_) {
-        near = near || q.norm() - robot_.base_radius_m < p_.cautious_distance_m;
+        const double d = q.norm();
+        near = near || (d - robot_.base_radius_m < p_.cautious_distance_m &&
+                        (speed < 0.05 || q.dot(last_v_B_) > 0.0));
       }
       follower_.SetCautious(near);
       Command cmd = Guard(follower_.Update(pose, dt));
+      last_v_B_ = Eigen::Vector2d(cmd.vx_mps, cmd.vy_mps);
       cmd.head_pan_rad = head_pan_;
       cmd.head_tilt_rad = head_tilt_;
       cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());

@@ -119,6 +119,8 @@ class Agent {
   /// A non-empty `replan_reason` logs a replan instead of a choice.
   bool DriveToView(const Pose2& pose, double t, const std::string& replan_reason = "");
   void Perceive(const Observation& obs);
+  /// True if no wall or furniture of the map stands between p and table t.
+  bool SeesTable(const Eigen::Vector2d& p, const MapTable& t) const;
   Command Hold() const;
   void UpdateRobotNode(const Pose2& pose, double t);
   /// Runs the task planner until its first action moves the robot (true) or the query ends.
@@ -167,6 +169,7 @@ class Agent {
   Eigen::Vector2d progress_anchor_{0, 0};
   double progress_anchor_s_{0};
   Eigen::Vector2d backoff_dir_B_{0, 0};
+  Eigen::Vector2d last_v_B_{0, 0};        // the base velocity last commanded while navigating
   std::vector<std::string> unreachable_;  // tables given up as unreachable this query
   std::vector<Segment2> laser_segments_;
   Eigen::Isometry3d X_BL_;

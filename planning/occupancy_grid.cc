@@ -86,6 +86,7 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
     tight_[i] = clearance_[i] < soft;
   }
   evidence_.assign(n, 0);
+  hit_stamp_.assign(n, 0);
   seen_hard_.assign(n, 0);
   seen_soft_.assign(n, 0);
   const int rs = static_cast<int>(std::ceil(soft / p_.resolution_m));
@@ -126,6 +127,17 @@ bool OccupancyGrid::IntegrateScan(const Eigen::Vector2d& sensor_W,
     const bool is = evidence_[i] >= kObstacleEvidence;
     if (was != is) Stamp(i, is ? 1 : -1);
   };
+  // Cells hit in this scan are not cleared by it: a beam grazing a wall-like obstacle crosses
+  // cells that other beams of the same scan hit.
+  ++scan_stamp_;
+  std::vector<int> hits;
+  for (std::size_t k = 0; k < ends_W.size(); ++k) {
+    if (!hit[k] || (ends_W[k] - sensor_W).norm() > p_.laser_mark_range_m) continue;
+    const Eigen::Vector2i c = ToCell(ends_W[k]);
+    if (!InBounds(c) || clearance_[Index(c)] < p_.map_tolerance_m) continue;
+    hit_stamp_[Index(c)] = scan_stamp_;
+    hits.push_back(Index(c));
+  }
   const double step = 0.5 * p_.resolution_m;
   for (std::size_t k = 0; k < ends_W.size(); ++k) {
     const Eigen::Vector2d d = ends_W[k] - sensor_W;
@@ -139,14 +151,11 @@ bool OccupancyGrid::IntegrateScan(const Eigen::Vector2d& sensor_W,
       const Eigen::Vector2i c = ToCell(sensor_W + s * u);
       if (!InBounds(c)) break;
       const int i = Index(c);
-      if (i != last && evidence_[i] > 0) add(i, -1);
+      if (i != last && evidence_[i] > 0 && hit_stamp_[i] != scan_stamp_) add(i, -1);
       last = i;
     }
-    if (!hit[k] || range > p_.laser_mark_range_m) continue;
-    const Eigen::Vector2i c = ToCell(ends_W[k]);
-    if (!InBounds(c) || clearance_[Index(c)] < p_.map_tolerance_m) continue;
-    add(Index(c), 2);
   }
+  for (int i : hits) add(i, 2);
   return changed_;
 }
 

@@ -76,6 +76,8 @@ class OccupancyGrid {
   std::vector<std::uint8_t> occupied_, blocked_, tight_;
   std::vector<float> clearance_;
   std::vector<std::int8_t> evidence_;
+  std::vector<std::uint32_t> hit_stamp_;  // the scan that last hit a cell
+  std::uint32_t scan_stamp_{0};
   std::vector<std::uint16_t> seen_hard_, seen_soft_;  // how many seen obstacles inflate a cell
   std::vector<Eigen::Vector2i> hard_disk_, soft_disk_;
   int num_seen_{0};
