@@ -334,15 +334,7 @@ Command Agent::Step(const Observation& obs) {
     }
     case Phase::kRecover: {
       if (t - phase_start_s_ >= p_.backoff_s) {
-        const double budget = nav_budget_s_, started = phase_start_s_;
-        const int recoveries = recoveries_, replans = replans_;
-        if (!DriveToView(pose, t, "after backing off")) {
-          Drop(current_);
-          phase_ = Phase::kChoose;
-          return Hold();
-        }
-        recoveries_ = recoveries, replans_ = replans;
-        nav_budget_s_ = budget - (t - started);
+        Replan(pose, t, "after backing off");
         return Hold();
       }
       Command cmd = Hold();
@@ -485,17 +477,21 @@ void Agent::SeeObstacles(const Observation& obs, const Pose2& pose) {
     phase_ = Phase::kChoose;
     return;
   }
-  const double budget = nav_budget_s_, started = phase_start_s_;
-  const int recoveries = recoveries_, replans = replans_;
   follower_.Stop();
-  if (!DriveToView(pose, obs.stamp_s, detail.str())) {
+  Replan(pose, obs.stamp_s, detail.str());
+}
+
+bool Agent::Replan(const Pose2& pose, double t, const std::string& why) {
+  const double remaining = std::max(0.0, nav_budget_s_ - (t - phase_start_s_));
+  const int recoveries = recoveries_, replans = replans_;
+  if (!DriveToView(pose, t, why)) {
     Drop(current_);
     phase_ = Phase::kChoose;
-    return;
+    return false;
   }
   recoveries_ = recoveries, replans_ = replans;
-  // The new path gets its own drive time, on top of what was spent.
-  nav_budget_s_ += budget - (obs.stamp_s - started);
+  nav_budget_s_ += remaining;  // the new path's drive time, and what was left of the old
+  return true;
 }
 
 std::optional<Eigen::Vector2d> Agent::PathBlockedAt() const {

@@ -123,6 +123,9 @@ class Agent {
   bool SeesTable(const Eigen::Vector2d& p, const MapTable& t) const;
   Command Hold() const;
   void UpdateRobotNode(const Pose2& pose, double t);
+  /// Plans again to the current view, keeping this view's replan and recovery counts and the
+  /// drive time left; drops the table (false) if no path is left.
+  bool Replan(const Pose2& pose, double t, const std::string& why);
   /// Runs the task planner until its first action moves the robot (true) or the query ends.
   bool Decide(const Pose2& pose, double t);
   /// Drops table `table` from this query's candidates (unreachable, or inspected).
