@@ -25,7 +25,10 @@ find_package(SQLite3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-find_package(OpenCVParts REQUIRED)  # core, imgproc, imgcodecs, videoio
+find_package(OpenCVParts REQUIRED)  # core, imgproc, imgcodecs, videoio, ml, objdetect
+# Only the PCL modules perception/ uses (no io or visualization: those pull VTK and Qt).
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus segmentation
+             search kdtree features surface)
 find_package(OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 

@@ -73,10 +73,20 @@ struct LaserScan {
   std::vector<float> ranges_m;
 };
 
-/// A 3D point cloud with optional per-point colour.
+/// A 3D point cloud with optional per-point colour and source pixel.
 struct PointCloud {
   std::vector<Eigen::Vector3f> points;
   std::vector<Eigen::Matrix<std::uint8_t, 3, 1>> colors;  // empty or one per point
+  /// Empty, or per point the pixel it came from (v * width + u) in the image of `width`.
+  std::vector<std::int32_t> pixels;
+  int width{0};
+};
+
+/// A pixel rectangle [u0, u1) x [v0, v1).
+struct PixelRect {
+  int u0{0}, v0{0}, u1{0}, v1{0};
+  bool empty() const { return u1 <= u0 || v1 <= v0; }
+  int area() const { return empty() ? 0 : (u1 - u0) * (v1 - v0); }
 };
 
 /// One scan line of the tilting laser: the scan, the tilt angle and the sensor pose in the

@@ -1,5 +1,5 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            episode.cc judge.cc train_objects.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc)
+            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
@@ -7,22 +7,23 @@ target_link_libraries(seekbench_eval
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_scene.cc verb_catalog.cc)
-target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim CLI11::CLI11 mujoco::mujoco
+               verb_bench_scenes.cc verb_scene.cc verb_catalog.cc verb_perception.cc)
+target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
 gtest_discover_tests(eval_test)
 
-# Object models for the tests, trained once (a ctest fixture) at a small size.
-set(SEEKBENCH_TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_object_models.yaml)
-add_test(NAME train_test_object_models
-         COMMAND seekbench train objects --instances 1 --views 2 --width 320 --height 240
+# A recognizer for the tests, trained once (a ctest fixture) at a small size.
+set(SEEKBENCH_TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_recognizer.yml.gz)
+add_test(NAME train_test_recognizer
+         COMMAND seekbench train recognizer --instances 2 --views 3 --width 320 --height 240
                  --out ${SEEKBENCH_TEST_MODELS})
-set_tests_properties(train_test_object_models PROPERTIES FIXTURES_SETUP object_models)
+set_tests_properties(train_test_recognizer PROPERTIES FIXTURES_SETUP object_models)
 
 add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
+               test/perception_cli_test.cc
                test/stability_test.cc
                test/boundary_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval GTest::gtest_main)

@@ -37,13 +37,13 @@ void HashPose(std::uint64_t* h, const Pose2& p) {
   *h = Fnv1a64(q, sizeof(q), *h);
 }
 
+}  // namespace
+
 sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
   sim::DepthNoiseParams n;
   n.enabled = c.depth_noise == "kinect";
   return n;
 }
-
-}  // namespace
 
 scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed) {
   Rng scene_rng = Rng(static_cast<std::uint64_t>(seed)).Child("scene");
@@ -133,7 +133,7 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
 }
 
 EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
-                        const std::string& policy, const perception::ObjectModelDb& models,
+                        const std::string& policy, const perception::Recognizer& models,
                         const EpisodeHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeTrace trace;
@@ -141,9 +141,10 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   trace.spec = EpisodeScene(scenario, seed);
   const scenes::SceneSpec& spec = trace.spec;
   for (const auto& o : spec.objects) {
-    if (!models.Find(o.category)) {
-      throw std::invalid_argument("the object models have no label '" + o.category +
-                                  "'; retrain them with `seekbench train objects`");
+    const auto& labels = models.labels();
+    if (std::find(labels.begin(), labels.end(), o.category) == labels.end()) {
+      throw std::invalid_argument("the recognizer has no label '" + o.category +
+                                  "'; retrain it with `seekbench train recognizer`");
     }
   }
 

@@ -9,11 +9,15 @@
 
 #include "core/mjcf_model.h"
 #include "core/types.h"
-#include "perception/object_models.h"
+#include "perception/recognizer.h"
 #include "planning/agent.h"
 #include "planning/world_model.h"
 #include "scenarios/scenario.h"
 #include "scenes/scene_spec.h"
+
+namespace seekbench::sim {
+struct DepthNoiseParams;
+}
 
 namespace seekbench::sim {
 class World;
@@ -88,6 +92,9 @@ std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double
 
 /// The scene and the robot as MJCF, sized for the scenario's camera and timestep; objects rest
 /// kinematically with sim.max_simulated_objects carriers unless sim.sleep_radius_m is 0.
+/// The head camera's depth noise for a scenario's camera settings.
+sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& camera);
+
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
 
 /// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
@@ -100,7 +107,7 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
 /// Runs the episode in this process. Failures inside it (divergence) are recorded in the
 /// trace; misuse (unknown policy, models missing a label) throws.
 EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
-                        const std::string& policy, const perception::ObjectModelDb& models,
+                        const std::string& policy, const perception::Recognizer& models,
                         const EpisodeHooks& hooks = {});
 
 }  // namespace seekbench::eval

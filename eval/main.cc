@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--policies", run.policies,
                       "Comma-separated policies: random,tsp,ground_truth");
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>)");
-  run_cmd->add_option("--models", run.models, "Object models from `seekbench train objects`")
+  run_cmd
+      ->add_option("--models", run.models,
+                   "Recognizer from `seekbench train recognizer` (folder or file)")
       ->capture_default_str();
   run_cmd->add_option("--workers", run.workers, "Episodes run in parallel, one process each")
       ->capture_default_str()
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   render_cmd->add_option("--policy", render.policy, "Policy the robot runs in the video")
       ->capture_default_str();
-  render_cmd->add_option("--models", render.models, "Object models (for --video)")
+  render_cmd->add_option("--models", render.models, "Recognizer (for --video)")
       ->capture_default_str();
   render_cmd->add_option("--width", render.width, "Image width")
       ->capture_default_str()
@@ -80,24 +82,61 @@ int main(int argc, char** argv) {
       app.add_subcommand("train", "Build the robot's recognition data offline from rendered views");
   train_cmd->require_subcommand(1);
   TrainArgs train;
-  auto* train_objects = train_cmd->add_subcommand(
-      "objects",
-      "Object models (size and colour per label) measured by the agent's own segmentation on "
-      "seeded renders of every catalog category");
-  train_objects->add_option("--out", train.out, "Output YAML")->capture_default_str();
-  train_objects->add_option("--instances", train.instances, "Instances per category")
+  auto* train_recognizer = train_cmd->add_subcommand(
+      "recognizer",
+      "The recognizer (VFH database + appearance forest) from the agent's own attention and "
+      "segmentation on seeded renders of every catalog category; skipped when the file was "
+      "trained with the same parameters and code");
+  train_recognizer->add_option("--out", train.out, "Output folder (or .yml.gz file)")
+      ->capture_default_str();
+  train_recognizer->add_option("--instances", train.instances, "Instances per category")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  train_objects->add_option("--views", train.views, "Views per instance")
+  train_recognizer->add_option("--views", train.views, "Views per instance")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  train_objects->add_option("--seed", train.seed, "Training seed")->capture_default_str();
-  train_objects->add_option("--width", train.width, "Camera width")->capture_default_str();
-  train_objects->add_option("--height", train.height, "Camera height")->capture_default_str();
-  train_objects->add_option("--backend", train.backend, "osmesa or egl")
+  train_recognizer->add_option("--seed", train.seed, "Training seed")->capture_default_str();
+  train_recognizer->add_option("--width", train.width, "Camera width")
+      ->capture_default_str()
+      ->check(CLI::Range(64, 4096));
+  train_recognizer->add_option("--height", train.height, "Camera height")
+      ->capture_default_str()
+      ->check(CLI::Range(48, 4096));
+  train_recognizer->add_option("--backend", train.backend, "osmesa or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}))
       ->capture_default_str();
-  train_objects->add_flag("--json", train.json, "Print what was written as JSON");
+  train_recognizer->add_option("--categories", train.categories,
+                               "Comma-separated catalog categories (default: all)");
+  train_recognizer->add_flag("--force", train.force, "Train even if the file is up to date");
+  train_recognizer->add_flag("--json", train.json, "Print what was written as JSON");
+
+  auto* eval_cmd = app.add_subcommand("eval", "Measure parts of the stack against ground truth");
+  eval_cmd->require_subcommand(1);
+  PerceptionArgs perc;
+  auto* eval_perception = eval_cmd->add_subcommand(
+      "perception",
+      "Table detection, tabletop segmentation, recognition (top-1/top-3 on instances new to the "
+      "recognizer, confusion matrix) and position error on rendered views around every table");
+  eval_perception->add_option("scenario", perc.scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  eval_perception->add_option("overrides", perc.overrides, "Scenario overrides key=value");
+  eval_perception->add_option("--seeds", perc.seeds, "Seed range, e.g. 0..4")
+      ->capture_default_str();
+  eval_perception->add_option("--views", perc.views, "Views per table")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  eval_perception->add_option("--near", perc.near_m, "Targets hold for views this close (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  eval_perception->add_option("--models", perc.models, "Recognizer (folder or file)")
+      ->capture_default_str();
+  eval_perception->add_option("--out", perc.out,
+                              "Folder for confusion.png (default out/perception_<scenario>)");
+  eval_perception->add_flag("--no-attention", perc.no_attention,
+                            "Segment the whole frame instead of the attended table region");
+  eval_perception->add_flag("--json", perc.json, "Print the figures as one JSON object");
+  eval_perception->add_option("--json-out", perc.json_out, "Also write the JSON to this file");
 
   auto* bench_cmd =
       app.add_subcommand("bench", "Benchmarks: the harness against bare baselines, side by side");
@@ -111,7 +150,7 @@ int main(int argc, char** argv) {
       "mjr_render+mjr_readPixels loop, and a full episode's real-time factor");
   bench_sim->add_option("--scenario", bench.scenario, "Scenario whose scene is measured")
       ->capture_default_str();
-  bench_sim->add_option("--models", bench.models, "Object models (for the episode)")
+  bench_sim->add_option("--models", bench.models, "Recognizer (for the episode)")
       ->capture_default_str();
   bench_sim->add_option("--seed", bench.seed, "Scene seed")->capture_default_str();
   bench_sim->add_option("--steps", bench.steps, "Physics steps per measurement")
@@ -121,6 +160,29 @@ int main(int argc, char** argv) {
   bench_sim->add_flag("--no-episode", no_episode, "Skip the full-episode measurement");
   bench_sim->add_flag("--json", bench.json, "Print the figures as one JSON object on stdout");
   bench_sim->add_option("--json-out", bench.json_out, "Also write the JSON figures to this file");
+
+  PerceptionArgs bench_perc;
+  bench_perc.seeds = "0";
+  bench_perc.views = 3;
+  auto* bench_perception = bench_cmd->add_subcommand(
+      "perception",
+      "The plain PCL tutorial chain on the full frame vs the pipeline with cognitive attention, "
+      "on the same rendered frames: ms per frame, ratio, segmentation recall");
+  bench_perception->add_option("--scenario", bench_perc.scenario, "Scenario YAML file")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  bench_perception->add_option("--seeds", bench_perc.seeds, "Seed range")->capture_default_str();
+  bench_perception->add_option("--views", bench_perc.views, "Views per table")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  bench_perception->add_option("--near", bench_perc.near_m, "Views at most this far (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench_perception->add_option("--models", bench_perc.models, "Recognizer (folder or file)")
+      ->capture_default_str();
+  bench_perception->add_flag("--json", bench_perc.json, "Print the figures as one JSON object");
+  bench_perception->add_option("--json-out", bench_perc.json_out,
+                               "Also write the JSON to this file");
 
   auto* bench_scenes =
       bench_cmd->add_subcommand("scenes",
@@ -192,8 +254,10 @@ int main(int argc, char** argv) {
   try {
     if (run_cmd->parsed()) return RunVerb(run);
     if (render_cmd->parsed()) return RenderVerb(render);
-    if (train_objects->parsed()) return TrainObjectsVerb(train);
+    if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
+    if (eval_perception->parsed()) return EvalPerceptionVerb(perc);
+    if (bench_perception->parsed()) return BenchPerceptionVerb(bench_perc);
     if (preview->parsed()) return ScenePreviewVerb(scene);
     if (stats->parsed()) return SceneStatsVerb(scene);
     if (catalog_list->parsed()) return CatalogListVerb(catalog);

@@ -20,6 +20,7 @@
 #include "eval/result_store.h"
 #include "eval/row_io.h"
 #include "eval/topdown.h"
+#include "eval/train_recognizer.h"
 #include "eval/world_picture.h"
 
 #ifndef SEEKBENCH_GIT_VERSION
@@ -60,7 +61,7 @@ std::string FormatDuration(double s) {
 
 // The child: run, score, draw, hand the rows over in a file; never returns.
 [[noreturn]] void RunChild(const scenarios::Scenario& scenario, const Job& job,
-                           const perception::ObjectModelDb& models, const SuiteOptions& opt,
+                           const perception::Recognizer& models, const SuiteOptions& opt,
                            const std::string& out_dir, const std::string& result_path) {
   int code = 0;
   std::string text;
@@ -156,14 +157,7 @@ std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job
 
 SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& options) {
   // Everything that can fail on bad input is checked before the output folder is touched.
-  const perception::ObjectModelDb models = [&] {
-    if (!fs::exists(options.models_path)) {
-      throw std::runtime_error("no object models at " + options.models_path +
-                               "; make them with `seekbench train objects --out " +
-                               options.models_path + "`");
-    }
-    return perception::ObjectModelDb::LoadYaml(options.models_path);
-  }();
+  const perception::Recognizer models = LoadRecognizer(options.models_path);
   SuiteOutcome outcome;
   outcome.out_dir = options.out_dir.empty() ? "out/" + scenario.name : options.out_dir;
   const std::string out_dir = outcome.out_dir;

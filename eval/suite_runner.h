@@ -14,7 +14,7 @@ namespace seekbench::eval {
 
 struct SuiteOptions {
   std::string out_dir;      // default: out/<scenario name>
-  std::string models_path;  // object models (seekbench train objects)
+  std::string models_path;  // the recognizer (seekbench train recognizer): folder or file
   int workers{1};
   double episode_wall_timeout_s{1800.0};
   bool pictures{true};  // a top-down trajectory picture per episode

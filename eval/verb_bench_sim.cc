@@ -20,6 +20,7 @@
 
 #include "eval/episode.h"
 #include "eval/load.h"
+#include "eval/train_recognizer.h"
 #include "eval/verbs.h"
 #include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
@@ -180,11 +181,7 @@ int BenchSimVerb(const BenchSimArgs& a) {
   std::optional<double> episode_rt, episode_wall, episode_sim;
   EpisodeTimings split;
   if (a.episode) {
-    if (!std::filesystem::exists(a.models)) {
-      throw std::runtime_error("bench sim: no object models at " + a.models +
-                               " (seekbench train objects), or --no-episode");
-    }
-    const auto models = perception::ObjectModelDb::LoadYaml(a.models);
+    const auto models = LoadRecognizer(a.models);  // or --no-episode
     const auto t0 = Clock::now();
     const EpisodeTrace trace = RunEpisode(scenario, a.seed, "tsp", models);
     episode_wall = Seconds(t0);

@@ -5,8 +5,8 @@
 
 #include "eval/episode.h"
 #include "eval/load.h"
+#include "eval/train_recognizer.h"
 #include "eval/verbs.h"
-#include "perception/object_models.h"
 #include "robots/shelly.h"
 #include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
@@ -59,11 +59,7 @@ int RenderVerb(const RenderArgs& a) {
               << a.height << ", " << sim::GlBackendName(backend) << ")\n";
   }
   if (!a.video.empty()) {
-    if (!std::filesystem::exists(a.models)) {
-      throw std::runtime_error("no object models at " + a.models +
-                               "; make them with `seekbench train objects`");
-    }
-    const auto models = perception::ObjectModelDb::LoadYaml(a.models);
+    const auto models = LoadRecognizer(a.models);
     scenario.sim.render_backend = sim::GlBackendName(backend);
     std::unique_ptr<sim::Renderer> renderer;
     const std::string tmp = a.video + ".tmp.mp4";

@@ -10,7 +10,7 @@ namespace seekbench::eval {
 struct RunArgs {
   std::string scenario;
   std::vector<std::string> overrides;
-  std::string seeds, policies, out_dir, models{"models/object_models.yaml"};
+  std::string seeds, policies, out_dir, models{"models/"};
   int workers{1};
   bool json{false};
   bool no_pictures{false};
@@ -22,7 +22,7 @@ struct RenderArgs {
   std::vector<std::string> overrides;
   long long seed{0};
   std::string camera{"overview"};
-  std::string out, video, policy{"tsp"}, models{"models/object_models.yaml"};
+  std::string out, video, policy{"tsp"}, models{"models/"};
   double seconds{10.0};
   double fps{10.0};
   int width{640}, height{480};
@@ -31,18 +31,37 @@ struct RenderArgs {
 int RenderVerb(const RenderArgs& a);
 
 struct TrainArgs {
-  std::string out{"models/object_models.yaml"};
-  int instances{5}, views{3};
+  std::string out{"models/"};
+  int instances{10}, views{5};
+  std::string categories;
+  bool force{false};
   unsigned long long seed{12345};
   int width{640}, height{480};
   std::string backend{"osmesa"};
   bool json{false};
 };
-int TrainObjectsVerb(const TrainArgs& a);
+int TrainRecognizerVerb(const TrainArgs& a);
+
+struct PerceptionArgs {
+  std::string scenario{"scenarios/thesis/ch8_apartment.yaml"};
+  std::vector<std::string> overrides;
+  std::string seeds{"0..2"};
+  int views{4};  // per table
+  double near_m{1.5};
+  std::string models{"models/"};
+  std::string out;
+  bool no_attention{false};
+  bool json{false};
+  std::string json_out;
+};
+/// `eval perception`: the pipeline against ground truth (perception_eval.h).
+int EvalPerceptionVerb(const PerceptionArgs& a);
+/// `bench perception`: the plain PCL chain vs the pipeline on the same rendered frames.
+int BenchPerceptionVerb(const PerceptionArgs& a);
 
 struct BenchSimArgs {
   std::string scenario{"scenarios/thesis/ch9_policies.yaml"};
-  std::string models{"models/object_models.yaml"};
+  std::string models{"models/"};
   long long seed{0};
   int steps{20000};
   int frames{60};

@@ -2,72 +2,296 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <flann/flann.hpp>
+#include <map>
+#include <numeric>
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
 #include <stdexcept>
 
 namespace seekbench::perception {
 
-Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
-                      const RecognizerParams& params) {
-  if (db.models.empty()) throw std::invalid_argument("Recognize: empty object model database");
-  std::vector<std::pair<std::string, double>> scores;  // (label, log-likelihood)
-  std::vector<double> worst_sigma;                     // per model, the largest |r|
-  for (const auto& m : db.models) {
-    double ll = 0, worst = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double mu = m.mean.extent_m[i];
-      const double sigma = std::max(
-          {m.stddev.extent_m[i], params.min_extent_sigma_m, params.relative_extent_sigma * mu});
-      const double r = (measured.extent_m[i] - mu) / sigma;
-      worst = std::max(worst, std::abs(r));
-      ll += -0.5 * r * r - std::log(sigma);
-    }
-    if (m.samples.empty()) {
-      for (int i = 0; i < 3; ++i) {
-        const double sigma = std::max<double>(m.stddev.rgb[i], params.min_rgb_sigma);
-        const double r = (measured.rgb[i] - m.mean.rgb[i]) / sigma;
-        worst = std::max(worst, std::abs(r));
-        ll += params.color_weight * (-0.5 * r * r - std::log(sigma));
-      }
-    } else {
-      // Colour against the nearest training sample (kinds come in several colours), with a
-      // fixed bandwidth.
-      double best = -1e300, best_worst = 0;
-      const double sigma = params.sample_rgb_sigma;
-      for (const auto& s : m.samples) {
-        double c = 0, w = 0;
-        for (int i = 0; i < 3; ++i) {
-          const double r = (measured.rgb[i] - s.rgb[i]) / sigma;
-          c += -0.5 * r * r - std::log(sigma);
-          w = std::max(w, std::abs(r));
-        }
-        if (c > best) {
-          best = c;
-          best_worst = w;
-        }
-      }
-      worst = std::max(worst, best_worst);
-      ll += params.color_weight * best;
-    }
-    scores.emplace_back(m.label, ll);
-    worst_sigma.push_back(worst);
+void RecognizerParams::Validate() const {
+  auto fail = [](const std::string& w) { throw std::invalid_argument("recognizer: " + w); };
+  if (neighbours < 1) fail("neighbours must be >= 1");
+  if (!(geometry_temperature > 0)) fail("geometry_temperature must be > 0");
+  if (!(geometry_weight >= 0 && appearance_weight >= 0 && geometry_weight + appearance_weight > 0))
+    fail("geometry_weight and appearance_weight must be >= 0, not both 0");
+  if (top_k < 1) fail("top_k must be >= 1");
+  if (!(max_geometry_distance > 0)) fail("max_geometry_distance must be > 0");
+}
+
+struct Recognizer::Impl {
+  std::vector<std::string> labels;  // sorted
+  FeatureParams features;
+  std::string provenance;
+  cv::Mat vfh;         // views x kVfhBins, CV_32F
+  cv::Mat log_extent;  // views x 3, CV_32F
+  std::vector<int> view_label;
+  double vfh_scale{1}, extent_scale{1};  // median nearest-other-view distances
+  cv::Ptr<cv::ml::RTrees> forest;
+  cv::Mat descriptor;  // views x (kVfhBins + 3): the scaled VFH and weighted log extents
+  std::unique_ptr<flann::Index<flann::L2<float>>> index;
+
+  std::vector<float> Descriptor(const float* h, const float* e) const {
+    std::vector<float> d(kVfhBins + 3);
+    for (int i = 0; i < kVfhBins; ++i) d[i] = static_cast<float>(h[i] / vfh_scale);
+    for (int i = 0; i < 3; ++i)
+      d[kVfhBins + i] = static_cast<float>(features.extent_weight * e[i] / extent_scale);
+    return d;
   }
-  const auto best_it =
-      std::max_element(scores.begin(), scores.end(),
-                       [](const auto& a, const auto& b) { return a.second < b.second; });
-  const bool unknown = worst_sigma[best_it - scores.begin()] > params.max_feature_sigma;
-  std::stable_sort(scores.begin(), scores.end(),
-                   [](const auto& a, const auto& b) { return a.second > b.second; });
-  const double best = scores.front().second;
-  double z = 0;
-  for (const auto& s : scores) z += std::exp(s.second - best);
+
+  void BuildIndex() {
+    descriptor = cv::Mat(vfh.rows, kVfhBins + 3, CV_32F);
+    for (int r = 0; r < vfh.rows; ++r) {
+      const auto d = Descriptor(vfh.ptr<float>(r), log_extent.ptr<float>(r));
+      std::copy(d.begin(), d.end(), descriptor.ptr<float>(r));
+    }
+    flann::Matrix<float> data(reinterpret_cast<float*>(descriptor.data), descriptor.rows,
+                              descriptor.cols);
+    index =
+        std::make_unique<flann::Index<flann::L2<float>>>(data, flann::KDTreeSingleIndexParams(16));
+    index->buildIndex();
+  }
+};
+
+namespace {
+
+Eigen::Vector3f LogExtent(const Eigen::Vector3d& e) {
+  return e.cwiseMax(0.005).array().log().cast<float>();
+}
+
+// Median over views of the distance to the nearest other view of the same label.
+double MedianSameLabelDistance(const cv::Mat& rows, const std::vector<int>& label) {
+  std::vector<double> d;
+  for (int i = 0; i < rows.rows; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < rows.rows; ++j) {
+      if (i == j || label[i] != label[j]) continue;
+      best = std::min(best, cv::norm(rows.row(i), rows.row(j), cv::NORM_L2));
+    }
+    if (std::isfinite(best)) d.push_back(best);
+  }
+  if (d.empty()) return 1.0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return std::max(1e-6, d[d.size() / 2]);
+}
+
+}  // namespace
+
+Recognizer::Recognizer() = default;
+Recognizer::~Recognizer() = default;
+Recognizer::Recognizer(const Recognizer&) = default;
+Recognizer& Recognizer::operator=(const Recognizer&) = default;
+
+bool Recognizer::empty() const { return !impl_; }
+const std::vector<std::string>& Recognizer::labels() const {
+  static const std::vector<std::string> kNone;
+  return impl_ ? impl_->labels : kNone;
+}
+const std::string& Recognizer::provenance() const {
+  static const std::string kNone;
+  return impl_ ? impl_->provenance : kNone;
+}
+const FeatureParams& Recognizer::feature_params() const {
+  static const FeatureParams kDefault;
+  return impl_ ? impl_->features : kDefault;
+}
+int Recognizer::views() const { return impl_ ? impl_->vfh.rows : 0; }
+
+Recognizer Recognizer::Train(const std::vector<LabelledView>& views, const FeatureParams& fp,
+                             const RandomForestParams& rf, std::string provenance) {
+  const int app_len = AppearanceLength(fp);
+  auto impl = std::make_shared<Impl>();
+  impl->features = fp;
+  impl->provenance = std::move(provenance);
+  std::vector<const LabelledView*> usable;
+  for (const auto& v : views) {
+    if (static_cast<int>(v.features.vfh.size()) == kVfhBins &&
+        static_cast<int>(v.features.appearance.size()) == app_len)
+      usable.push_back(&v);
+  }
+  if (usable.empty()) throw std::invalid_argument("Recognizer::Train: no usable view");
+  for (const auto* v : usable) impl->labels.push_back(v->label);
+  std::sort(impl->labels.begin(), impl->labels.end());
+  impl->labels.erase(std::unique(impl->labels.begin(), impl->labels.end()), impl->labels.end());
+  const int n = static_cast<int>(usable.size());
+  impl->vfh = cv::Mat(n, kVfhBins, CV_32F);
+  impl->log_extent = cv::Mat(n, 3, CV_32F);
+  cv::Mat app(n, app_len, CV_32F), responses(n, 1, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    const auto& f = usable[i]->features;
+    const int l = static_cast<int>(
+        std::lower_bound(impl->labels.begin(), impl->labels.end(), usable[i]->label) -
+        impl->labels.begin());
+    impl->view_label.push_back(l);
+    responses.at<int>(i) = l;
+    std::copy(f.vfh.begin(), f.vfh.end(), impl->vfh.ptr<float>(i));
+    const Eigen::Vector3f le = LogExtent(f.extent_m);
+    std::copy(le.data(), le.data() + 3, impl->log_extent.ptr<float>(i));
+    std::copy(f.appearance.begin(), f.appearance.end(), app.ptr<float>(i));
+  }
+  impl->vfh_scale = MedianSameLabelDistance(impl->vfh, impl->view_label);
+  impl->extent_scale = MedianSameLabelDistance(impl->log_extent, impl->view_label);
+  impl->BuildIndex();
+  cv::setRNGSeed(static_cast<int>(rf.seed & 0x7fffffff));
+  impl->forest = cv::ml::RTrees::create();
+  impl->forest->setMaxDepth(rf.max_depth);
+  impl->forest->setMinSampleCount(2);
+  impl->forest->setCalculateVarImportance(false);
+  impl->forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, rf.trees, 0));
+  impl->forest->train(cv::ml::TrainData::create(app, cv::ml::ROW_SAMPLE, responses));
+  Recognizer r;
+  r.impl_ = std::move(impl);
+  return r;
+}
+
+void Recognizer::Save(const std::string& path) const {
+  if (!impl_) throw std::logic_error("Recognizer::Save: untrained");
+  namespace fs = std::filesystem;
+  const fs::path out(path);
+  // The temporary keeps the extension, which selects the format (and .gz compression).
+  const fs::path tmp = out.parent_path() / (".tmp." + out.filename().string());
+  {
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw std::runtime_error("cannot write " + tmp.string());
+    fs << "provenance" << impl_->provenance;
+    fs << "labels" << impl_->labels;
+    fs << "normal_radius_m" << impl_->features.normal_radius_m;
+    fs << "voxel_m" << impl_->features.voxel_m;
+    fs << "crop_px" << impl_->features.crop_px;
+    fs << "extent_weight" << impl_->features.extent_weight;
+    fs << "vfh" << impl_->vfh;
+    fs << "log_extent" << impl_->log_extent;
+    fs << "view_label" << impl_->view_label;
+    fs << "vfh_scale" << impl_->vfh_scale;
+    fs << "extent_scale" << impl_->extent_scale;
+    fs << "forest"
+       << "{";
+    impl_->forest->write(fs);
+    fs << "}";
+  }
+  std::error_code ec;
+  fs::rename(tmp, out, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+}
+
+Recognizer Recognizer::Load(const std::string& path) {
+  if (!std::filesystem::exists(path)) {
+    throw std::runtime_error("no recognizer at " + path +
+                             ": train one with `seekbench train recognizer --out " + path + "`");
+  }
+  auto impl = std::make_shared<Impl>();
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw std::runtime_error("cannot open");
+    fs["provenance"] >> impl->provenance;
+    fs["labels"] >> impl->labels;
+    fs["normal_radius_m"] >> impl->features.normal_radius_m;
+    fs["voxel_m"] >> impl->features.voxel_m;
+    fs["crop_px"] >> impl->features.crop_px;
+    if (!fs["extent_weight"].empty()) fs["extent_weight"] >> impl->features.extent_weight;
+    fs["vfh"] >> impl->vfh;
+    fs["log_extent"] >> impl->log_extent;
+    fs["view_label"] >> impl->view_label;
+    fs["vfh_scale"] >> impl->vfh_scale;
+    fs["extent_scale"] >> impl->extent_scale;
+    impl->forest = cv::ml::RTrees::create();
+    impl->forest->read(fs["forest"]);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": malformed recognizer file (" + e.what() + ")");
+  }
+  if (impl->labels.empty() || impl->vfh.cols != kVfhBins || impl->vfh.type() != CV_32F ||
+      impl->log_extent.rows != impl->vfh.rows ||
+      static_cast<int>(impl->view_label.size()) != impl->vfh.rows || !impl->forest->isTrained()) {
+    throw std::runtime_error(path +
+                             ": malformed recognizer file (keys provenance, labels, vfh, "
+                             "log_extent, view_label, forest expected)");
+  }
+  impl->BuildIndex();
+  Recognizer r;
+  r.impl_ = std::move(impl);
+  return r;
+}
+
+Recognition Recognizer::Recognize(const ObjectFeatures& f, const RecognizerParams& p) const {
+  if (!impl_) throw std::logic_error("Recognizer::Recognize: untrained");
+  p.Validate();
+  const Impl& m = *impl_;
+  const int L = static_cast<int>(m.labels.size());
+  std::vector<double> log_p(L, 0.0);
   Recognition r;
-  r.label = unknown ? kUnknownLabel : scores.front().first;
-  r.log_likelihood = best;
-  r.confidence = unknown ? 0.0 : 1.0 / z;
-  const int k = std::min<int>(params.top_k, static_cast<int>(scores.size()));
-  for (int i = 0; i < k; ++i) {
-    r.top_k.emplace_back(scores[i].first, std::exp(scores[i].second - best) / z);
+  const bool geometry = static_cast<int>(f.vfh.size()) == kVfhBins && p.geometry_weight > 0;
+  const bool appearance = static_cast<int>(f.appearance.size()) == AppearanceLength(m.features) &&
+                          p.appearance_weight > 0;
+  if (!geometry && !appearance) {
+    r.label = kUnknownLabel;
+    return r;
   }
+  if (geometry) {
+    const int k = std::min(p.neighbours, m.vfh.rows);
+    const Eigen::Vector3f le = LogExtent(f.extent_m);
+    std::vector<float> query = m.Descriptor(f.vfh.data(), le.data());
+    flann::Matrix<float> q(query.data(), 1, kVfhBins + 3);
+    std::vector<int> idx(k);
+    std::vector<float> dist(k);
+    flann::Matrix<int> qi(idx.data(), 1, k);
+    flann::Matrix<float> qd(dist.data(), 1, k);
+    m.index->knnSearch(q, qi, qd, k, flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+    std::vector<double> best(L, std::numeric_limits<double>::infinity());
+    for (int j = 0; j < k; ++j) {
+      const int v = idx[j];
+      if (v < 0) continue;
+      best[m.view_label[v]] = std::min<double>(best[m.view_label[v]], std::sqrt(dist[j]));
+    }
+    const double dmin = *std::min_element(best.begin(), best.end());
+    if (dmin > p.max_geometry_distance) {
+      r.label = kUnknownLabel;
+      return r;
+    }
+    // Labels without a neighbour count as one temperature beyond the worst neighbour.
+    double dmax = dmin;
+    for (double d : best)
+      if (std::isfinite(d)) dmax = std::max(dmax, d);
+    int gbest = 0;
+    for (int l = 0; l < L; ++l) {
+      const double d = std::isfinite(best[l]) ? best[l] : dmax + p.geometry_temperature;
+      log_p[l] += p.geometry_weight * (-(d - dmin) / p.geometry_temperature);
+      if (best[l] < best[gbest]) gbest = l;
+    }
+    r.geometry_label = m.labels[gbest];
+  }
+  if (appearance) {
+    cv::Mat sample(1, static_cast<int>(f.appearance.size()), CV_32F,
+                   const_cast<float*>(f.appearance.data()));
+    cv::Mat votes;
+    m.forest->getVotes(sample, votes, 0);
+    // Row 0 holds the class ids, row 1 the votes.
+    std::vector<double> count(L, 0.0);
+    double total = 0;
+    for (int c = 0; c < votes.cols; ++c) {
+      const int l = votes.at<int>(0, c);
+      if (l >= 0 && l < L) count[l] = votes.at<int>(1, c), total += count[l];
+    }
+    int abest = 0;
+    for (int l = 0; l < L; ++l) {
+      log_p[l] += p.appearance_weight * std::log((count[l] + 0.5) / (total + 0.5 * L));
+      if (count[l] > count[abest]) abest = l;
+    }
+    r.appearance_label = m.labels[abest];
+  }
+  const double top = *std::max_element(log_p.begin(), log_p.end());
+  std::vector<double> post(L);
+  double z = 0;
+  for (int l = 0; l < L; ++l) z += post[l] = std::exp(log_p[l] - top);
+  std::vector<int> order(L);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return post[a] > post[b]; });
+  for (int i = 0; i < std::min(p.top_k, L); ++i)
+    r.top_k.emplace_back(m.labels[order[i]], post[order[i]] / z);
+  r.label = r.top_k.front().first;
+  r.confidence = r.top_k.front().second;
   return r;
 }
 

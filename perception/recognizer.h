@@ -1,42 +1,87 @@
 #pragma once
-/// Recognition by simple features (size and colour) against the robot's object models: each
-/// label scores by a Gaussian likelihood of the measured size under its model and of the
-/// measured colour around the nearest of its training samples.
+/// Recognition of segmented object candidates, trained offline on rendered views of every
+/// catalog object (`seekbench train recognizer`) and loaded here as plain data (DESIGN.md,
+/// agent boundary). Two cues, combined:
+/// - geometry: the VFH of the view with its metric extents, matched with a FLANN kd-tree
+///   against the views of the database (thesis ch. 8 sec. V-B);
+/// - appearance: a random forest (OpenCV ml::RTrees) over the crop's colour histogram and HOG.
+/// Per label, log P = w_g log P_geometry + w_a log P_appearance, normalized; the top-k labels
+/// are kept, since semantically close confusions (mug for cup) matter later.
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "perception/object_models.h"
-#include "perception/tabletop.h"
+#include "perception/object_features.h"
 
 namespace seekbench::perception {
 
-struct RecognizerParams {
-  double min_extent_sigma_m{0.012};  // floor on the model spread (noise, partial views)
-  double relative_extent_sigma{0.08};
-  double min_rgb_sigma{0.05};
-  double sample_rgb_sigma{0.06};  // colour bandwidth around each training sample
-  double color_weight{1.0};
-  int top_k{3};
-  /// A candidate further than this many model sigmas from its best model in any feature is
-  /// "unknown" (segmentation fragments, objects the robot has no model for).
-  double max_feature_sigma{5.0};
-};
-
 inline constexpr const char* kUnknownLabel = "unknown";
+
+struct RecognizerParams {
+  int neighbours{50};                // kd-tree neighbours of the geometric descriptor
+  double geometry_temperature{1.0};  // in units of the descriptor's same-label spread
+  double geometry_weight{1.0};
+  double appearance_weight{1.0};
+  int top_k{3};
+  /// A candidate whose scaled geometric distance to every view exceeds this is unknown
+  /// (segmentation fragments, objects the database lacks).
+  double max_geometry_distance{8.0};
+
+  /// @throws std::invalid_argument naming the first invalid field.
+  void Validate() const;
+};
 
 struct Recognition {
   std::string label;     // best label, or kUnknownLabel
-  double confidence{0};  // posterior of the best label among the models, in [0, 1]
-  double log_likelihood{0};
+  double confidence{0};  // combined posterior of the best label, in [0, 1]
   std::vector<std::pair<std::string, double>> top_k;  // (label, posterior), best first
+  std::string geometry_label, appearance_label;       // each cue's own best (diagnostics)
 };
 
-/// @throws std::invalid_argument if the database is empty.
-Recognition Recognize(const ObjectFeatures& measured, const ObjectModelDb& db,
-                      const RecognizerParams& params);
+/// One training view: its label and features.
+struct LabelledView {
+  std::string label;
+  ObjectFeatures features;
+};
 
-inline ObjectFeatures FeaturesOf(const ObjectCandidate& c) { return {c.extent_m, c.mean_rgb}; }
+struct RandomForestParams {
+  int trees{100};
+  int max_depth{20};
+  std::uint64_t seed{1};
+};
+
+class Recognizer {
+ public:
+  Recognizer();
+  ~Recognizer();
+  Recognizer(const Recognizer&);
+  Recognizer& operator=(const Recognizer&);
+
+  /// Builds the VFH database and trains the appearance forest. Views without a VFH or an
+  /// appearance vector are skipped. @throws std::invalid_argument if none is usable.
+  static Recognizer Train(const std::vector<LabelledView>& views, const FeatureParams& features,
+                          const RandomForestParams& forest, std::string provenance);
+  /// @throws std::runtime_error naming the file on a missing or malformed file.
+  static Recognizer Load(const std::string& path);
+  /// Writes atomically (temporary file, then rename; `.gz` compresses).
+  /// @throws std::runtime_error.
+  void Save(const std::string& path) const;
+
+  /// @throws std::logic_error on an untrained recognizer.
+  Recognition Recognize(const ObjectFeatures& f, const RecognizerParams& params) const;
+
+  bool empty() const;
+  const std::vector<std::string>& labels() const;
+  const std::string& provenance() const;
+  const FeatureParams& feature_params() const;
+  int views() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
 
 }  // namespace seekbench::perception

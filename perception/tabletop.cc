@@ -1,12 +1,43 @@
 #include "perception/tabletop.h"
 
+#include <pcl/console/print.h>
+#include <pcl/filters/project_inliers.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/extract_polygonal_prism_data.h>
+#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/surface/convex_hull.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "perception/internal/pcl_cloud.h"
 
 namespace seekbench::perception {
+
+void TabletopParams::Validate() const {
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("tabletop segmentation: " + what);
+  };
+  if (!(plane_search_m > 0)) fail("plane_search_m must be > 0");
+  if (!(plane_inlier_m > 0 && plane_inlier_m < plane_search_m))
+    fail("plane_inlier_m must be in (0, plane_search_m)");
+  if (!(max_tilt_deg > 0 && max_tilt_deg < 45)) fail("max_tilt_deg must be in (0, 45)");
+  if (ransac_iterations < 1) fail("ransac_iterations must be >= 1");
+  if (min_plane_points < 3) fail("min_plane_points must be >= 3");
+  if (!(above_plane_m >= 0 && max_object_height_m > above_plane_m))
+    fail("above_plane_m must be >= 0 and below max_object_height_m");
+  if (!(cluster_tolerance_m > 0)) fail("cluster_tolerance_m must be > 0");
+  if (min_cluster_points < 1) fail("min_cluster_points must be >= 1");
+  if (!(max_object_extent_m > 0)) fail("max_object_extent_m must be > 0");
+}
+
 namespace {
+
+using Xyz = pcl::PointCloud<pcl::PointXYZ>;
 
 // Point in the table frame (u along the length, v across).
 Eigen::Vector2d ToTable(const TableRegion& t, const Eigen::Vector3f& p) {
@@ -20,157 +51,162 @@ bool InFootprint(const TableRegion& t, const Eigen::Vector2d& uv, double margin)
          std::abs(uv.y()) <= 0.5 * t.width_m + margin;
 }
 
-// Height of the horizontal plane with the most points within +-inlier of it: a 1D consensus
-// over candidate heights at 2 mm spacing (the plane is known to be horizontal).
-std::pair<double, int> FitHorizontalPlane(const std::vector<double>& z, double lo, double hi,
-                                          double inlier) {
-  const double step = 0.002;
-  const int bins = static_cast<int>(std::ceil((hi - lo) / step)) + 1;
-  std::vector<int> hist(bins, 0);
-  for (double v : z) {
-    const int b = static_cast<int>((v - lo) / step);
-    if (b >= 0 && b < bins) ++hist[b];
-  }
-  const int half = std::max(1, static_cast<int>(inlier / step));
-  int best = -1, best_count = 0, window = 0;
-  for (int b = 0; b < bins; ++b) {
-    window += hist[b];
-    if (b - 2 * half - 1 >= 0) window -= hist[b - 2 * half - 1];
-    // The plane is the topmost dense slab: ties go to the higher one.
-    if (window >= best_count) {
-      best_count = window;
-      best = b - half;
+void Describe(const PointCloud& cloud, double h, const TabletopParams& params, std::vector<int> idx,
+              ObjectCandidate* o) {
+  std::sort(idx.begin(), idx.end());
+  const bool color = cloud.colors.size() == cloud.points.size();
+  const bool pixels = cloud.pixels.size() == cloud.points.size() && cloud.width > 0;
+  o->num_points = static_cast<int>(idx.size());
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero(), rgb = Eigen::Vector3d::Zero();
+  double zmax = h;
+  int u0 = std::numeric_limits<int>::max(), v0 = u0, u1 = -1, v1 = -1;
+  for (int i : idx) {
+    mean += cloud.points[i].cast<double>();
+    zmax = std::max(zmax, static_cast<double>(cloud.points[i].z()));
+    if (color) rgb += cloud.colors[i].cast<double>() / 255.0;
+    if (pixels) {
+      const int px = cloud.pixels[i], u = px % cloud.width, v = px / cloud.width;
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+      o->pixels.push_back(px);
     }
   }
-  if (best < 0) return {0.0, 0};
-  // Refine: mean of the inliers.
-  const double h0 = lo + (best + 0.5) * step;
-  double sum = 0;
-  int n = 0;
-  for (double v : z) {
-    if (std::abs(v - h0) <= inlier) sum += v, ++n;
+  mean /= idx.size();
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (int i : idx) {
+    const Eigen::Vector2d d = cloud.points[i].head<2>().cast<double>() - mean.head<2>();
+    cov += d * d.transpose();
   }
-  return {n ? sum / n : h0, n};
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const Eigen::Vector2d major = eig.eigenvectors().col(1), minor = eig.eigenvectors().col(0);
+  double a0 = 1e9, a1 = -1e9, b0 = 1e9, b1 = -1e9;
+  for (int i : idx) {
+    const Eigen::Vector2d d = cloud.points[i].head<2>().cast<double>() - mean.head<2>();
+    a0 = std::min(a0, d.dot(major)), a1 = std::max(a1, d.dot(major));
+    b0 = std::min(b0, d.dot(minor)), b1 = std::max(b1, d.dot(minor));
+  }
+  o->extent_m = Eigen::Vector3d(a1 - a0, b1 - b0, zmax - h);
+  o->yaw_rad = std::atan2(major.y(), major.x());
+  const Eigen::Vector2d centre = mean.head<2>() + major * 0.5 * (a0 + a1) + minor * 0.5 * (b0 + b1);
+  o->centroid_W = Eigen::Vector3d(centre.x(), centre.y(), h + 0.5 * (zmax - h));
+  o->mean_rgb = (rgb / idx.size()).cast<float>();
+  if (pixels) o->image_roi = {u0, v0, u1 + 1, v1 + 1};
+  o->merged = o->extent_m.x() > params.max_object_extent_m;
+  o->point_indices = std::move(idx);
 }
-
-struct VoxelKey {
-  int x, y, z;
-  bool operator==(const VoxelKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct VoxelHash {
-  std::size_t operator()(const VoxelKey& k) const {
-    return (static_cast<std::size_t>(k.x) * 73856093u) ^
-           (static_cast<std::size_t>(k.y) * 19349663u) ^
-           (static_cast<std::size_t>(k.z) * 83492791u);
-  }
-};
 
 }  // namespace
 
 TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& table,
                                const TabletopParams& params) {
+  params.Validate();
+  internal::QuietPcl();
   TabletopResult result;
-  // 1. The plane: points over the (shrunk) footprint near the prior height.
-  std::vector<double> z;
-  for (const auto& p : cloud_W.points) {
-    if (std::abs(p.z() - table.height_m) > params.plane_search_m) continue;
-    if (!InFootprint(table, ToTable(table, p), -0.03)) continue;
-    z.push_back(p.z());
-  }
-  const auto [h, inliers] =
-      FitHorizontalPlane(z, table.height_m - params.plane_search_m,
-                         table.height_m + params.plane_search_m, params.plane_inlier_m);
-  result.plane_inliers = inliers;
-  if (inliers < params.min_plane_points) return result;
-  result.plane_found = true;
-  result.plane_height_m = h;
-
-  // 2. The prism above the footprint, voxelized for clustering.
-  std::vector<int> above;
+  // 1. The plane: RANSAC over points above the prior footprint near the prior height.
+  std::vector<int> band;
   for (int i = 0; i < static_cast<int>(cloud_W.points.size()); ++i) {
     const auto& p = cloud_W.points[i];
+    if (!p.allFinite() || std::abs(p.z() - table.height_m) > params.plane_search_m) continue;
+    if (!InFootprint(table, ToTable(table, p), params.footprint_margin_m)) continue;
+    band.push_back(i);
+  }
+  if (static_cast<int>(band.size()) < params.min_plane_points) return result;
+  const Xyz::Ptr band_cloud = internal::ToPclXyz(cloud_W, band);
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setAxis(Eigen::Vector3f::UnitZ());
+  seg.setEpsAngle(params.max_tilt_deg * M_PI / 180.0);
+  seg.setDistanceThreshold(params.plane_inlier_m);
+  seg.setMaxIterations(params.ransac_iterations);
+  seg.setInputCloud(band_cloud);
+  auto inliers = std::make_shared<pcl::PointIndices>();
+  auto coeff = std::make_shared<pcl::ModelCoefficients>();
+  seg.segment(*inliers, *coeff);
+  result.plane_inliers = static_cast<int>(inliers->indices.size());
+  if (result.plane_inliers < params.min_plane_points || coeff->values.size() != 4) return result;
+  if (coeff->values[2] < 0) {
+    for (float& v : coeff->values) v = -v;
+  }
+  // 2. Inliers inside the prior footprint (a wall at the table's edge crosses the plane's slab;
+  // its strip must not widen the hull) projected onto the plane; their convex hull.
+  {
+    std::vector<int> kept;
+    for (int i : inliers->indices)
+      if (InFootprint(table, ToTable(table, cloud_W.points[band[i]]), 0.0)) kept.push_back(i);
+    if (static_cast<int>(kept.size()) < params.min_plane_points) return result;
+    inliers->indices = std::move(kept);
+  }
+  auto projected = std::make_shared<Xyz>();
+  pcl::ProjectInliers<pcl::PointXYZ> proj;
+  proj.setModelType(pcl::SACMODEL_PLANE);
+  proj.setInputCloud(band_cloud);
+  proj.setIndices(inliers);
+  proj.setModelCoefficients(coeff);
+  proj.filter(*projected);
+  auto hull = std::make_shared<Xyz>();
+  pcl::ConvexHull<pcl::PointXYZ> chull;
+  chull.setDimension(2);
+  chull.setInputCloud(projected);
+  chull.reconstruct(*hull);
+  if (hull->size() < 3) return result;
+  double h = 0;
+  for (const auto& q : *projected) h += q.z;
+  h /= projected->size();
+  result.plane_found = true;
+  result.plane_height_m = h;
+  for (const auto& q : *hull) result.hull_W.emplace_back(q.x, q.y);
+
+  // 3. The prism above the hull (inside the prior footprint).
+  std::vector<int> candidates;
+  for (int i = 0; i < static_cast<int>(cloud_W.points.size()); ++i) {
+    const auto& p = cloud_W.points[i];
+    if (!p.allFinite()) continue;
     const double dz = p.z() - h;
     if (dz < params.above_plane_m || dz > params.max_object_height_m) continue;
     if (!InFootprint(table, ToTable(table, p), params.footprint_margin_m)) continue;
-    above.push_back(i);
+    candidates.push_back(i);
   }
-  const double leaf = params.cluster_voxel_m;
-  std::unordered_map<VoxelKey, std::vector<int>, VoxelHash> voxels;
-  for (int i : above) {
-    const auto& p = cloud_W.points[i];
-    voxels[{static_cast<int>(std::floor(p.x() / leaf)), static_cast<int>(std::floor(p.y() / leaf)),
-            static_cast<int>(std::floor(p.z() / leaf))}]
-        .push_back(i);
+  if (candidates.empty()) return result;
+  const Xyz::Ptr candidate_cloud = internal::ToPclXyz(cloud_W, candidates);
+  pcl::ExtractPolygonalPrismData<pcl::PointXYZ> prism;
+  prism.setInputCloud(candidate_cloud);
+  prism.setInputPlanarHull(hull);
+  prism.setHeightLimits(params.above_plane_m, params.max_object_height_m);
+  prism.setViewPoint(static_cast<float>(table.center_W.x()), static_cast<float>(table.center_W.y()),
+                     static_cast<float>(h + 10.0));
+  pcl::PointIndices in_prism;
+  prism.segment(in_prism);
+  if (in_prism.indices.empty()) return result;
+
+  // 4. Euclidean clustering of the prism's points.
+  auto objects = std::make_shared<Xyz>();
+  pcl::copyPointCloud(*candidate_cloud, in_prism, *objects);
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(objects);
+  std::vector<pcl::PointIndices> clusters;
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(params.cluster_tolerance_m);
+  ec.setMinClusterSize(params.min_cluster_points);
+  ec.setMaxClusterSize(std::numeric_limits<int>::max());
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(objects);
+  ec.extract(clusters);
+
+  // 5. Each cluster, in the input cloud's indices, described; ordered by the first index.
+  std::vector<std::vector<int>> members;
+  for (const auto& c : clusters) {
+    std::vector<int> idx;
+    idx.reserve(c.indices.size());
+    for (int j : c.indices) idx.push_back(candidates[in_prism.indices[j]]);
+    members.push_back(std::move(idx));
   }
-  // 3. Connected components over the 26-neighbourhood (Euclidean clustering at one voxel).
-  std::unordered_map<VoxelKey, int, VoxelHash> label;
-  std::vector<std::vector<int>> clusters;
-  // Deterministic order: sort voxel keys.
-  std::vector<VoxelKey> keys;
-  keys.reserve(voxels.size());
-  for (const auto& kv : voxels) keys.push_back(kv.first);
-  std::sort(keys.begin(), keys.end(), [](const VoxelKey& a, const VoxelKey& b) {
-    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-  });
-  for (const VoxelKey& seed : keys) {
-    if (label.count(seed)) continue;
-    const int id = static_cast<int>(clusters.size());
-    clusters.emplace_back();
-    std::vector<VoxelKey> stack{seed};
-    label[seed] = id;
-    while (!stack.empty()) {
-      const VoxelKey k = stack.back();
-      stack.pop_back();
-      const auto& pts = voxels[k];
-      clusters[id].insert(clusters[id].end(), pts.begin(), pts.end());
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            const VoxelKey n{k.x + dx, k.y + dy, k.z + dz};
-            if (voxels.count(n) && !label.count(n)) {
-              label[n] = id;
-              stack.push_back(n);
-            }
-          }
-    }
-  }
-  // 4. Describe each cluster.
-  const bool color = cloud_W.colors.size() == cloud_W.points.size();
-  for (auto& idx : clusters) {
-    if (static_cast<int>(idx.size()) < params.min_cluster_points) continue;
-    std::sort(idx.begin(), idx.end());
+  for (auto& idx : members) std::sort(idx.begin(), idx.end());
+  std::sort(members.begin(), members.end());
+  for (auto& idx : members) {
     ObjectCandidate o;
-    o.num_points = static_cast<int>(idx.size());
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
-    double zmax = h;
-    for (int i : idx) {
-      mean += cloud_W.points[i].cast<double>();
-      zmax = std::max(zmax, static_cast<double>(cloud_W.points[i].z()));
-      if (color) rgb += cloud_W.colors[i].cast<double>() / 255.0;
-    }
-    mean /= idx.size();
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (int i : idx) {
-      const Eigen::Vector2d d = cloud_W.points[i].head<2>().cast<double>() - mean.head<2>();
-      cov += d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-    const Eigen::Vector2d major = eig.eigenvectors().col(1), minor = eig.eigenvectors().col(0);
-    double a0 = 1e9, a1 = -1e9, b0 = 1e9, b1 = -1e9;
-    for (int i : idx) {
-      const Eigen::Vector2d d = cloud_W.points[i].head<2>().cast<double>() - mean.head<2>();
-      a0 = std::min(a0, d.dot(major)), a1 = std::max(a1, d.dot(major));
-      b0 = std::min(b0, d.dot(minor)), b1 = std::max(b1, d.dot(minor));
-    }
-    o.extent_m = Eigen::Vector3d(a1 - a0, b1 - b0, zmax - h);
+    Describe(cloud_W, h, params, std::move(idx), &o);
     if (o.extent_m.y() < params.min_cluster_thickness_m) continue;
-    o.yaw_rad = std::atan2(major.y(), major.x());
-    const Eigen::Vector2d centre =
-        mean.head<2>() + major * 0.5 * (a0 + a1) + minor * 0.5 * (b0 + b1);
-    o.centroid_W = Eigen::Vector3d(centre.x(), centre.y(), h + 0.5 * (zmax - h));
-    o.mean_rgb = (rgb / idx.size()).cast<float>();
-    o.point_indices = std::move(idx);
     result.objects.push_back(std::move(o));
   }
   return result;

@@ -1,7 +1,8 @@
 #pragma once
-/// Tabletop segmentation (thesis ch. 4 sec. 3.2, "cognitive subtraction"): find the table's
-/// plane near its prior height, keep what stands on it inside its footprint, and split that
-/// into clusters, one per object candidate.
+/// Tabletop segmentation (thesis ch. 4 sec. 3.2 "cognitive subtraction", ch. 8 sec. V-B): find
+/// the table's plane by RANSAC near its prior height, project the inliers onto it, take their
+/// convex hull, keep the points in a prism above it, and split those by Euclidean clustering,
+/// one cluster per object candidate, each back-projected to an image region.
 
 #include <Eigen/Core>
 #include <vector>
@@ -21,14 +22,22 @@ struct TableRegion {
 
 struct TabletopParams {
   double plane_search_m{0.12};   // search the plane within prior height +- this
-  double plane_inlier_m{0.012};  // half thickness of the plane slab
-  double min_plane_points{200};
+  double plane_inlier_m{0.012};  // half thickness of the plane slab (RANSAC threshold)
+  double max_tilt_deg{5.0};      // of the plane normal from vertical
+  int ransac_iterations{100};
+  int min_plane_points{150};
   double above_plane_m{0.008};  // object points start this far above the plane
   double max_object_height_m{0.45};
-  double footprint_margin_m{0.06};  // grow the footprint (pose error, overhangs)
-  double cluster_voxel_m{0.01};     // Euclidean clustering tolerance
+  double footprint_margin_m{0.06};   // grow the prior footprint (pose error, overhangs)
+  double cluster_tolerance_m{0.01};  // Euclidean clustering
   int min_cluster_points{40};
   double min_cluster_thickness_m{0.004};  // thinner clusters are grazing-angle fragments
+  /// A cluster whose footprint's major extent exceeds this is flagged as merged (objects
+  /// touching each other).
+  double max_object_extent_m{0.5};
+
+  /// @throws std::invalid_argument naming the first invalid field.
+  void Validate() const;
 };
 
 /// One segmented object candidate.
@@ -40,16 +49,22 @@ struct ObjectCandidate {
   Eigen::Vector3f mean_rgb{0, 0, 0};  // in [0, 1]
   int num_points{0};
   std::vector<int> point_indices;  // into the input cloud
+  /// The cluster's image region (when the cloud records pixels) and its pixels.
+  PixelRect image_roi;
+  std::vector<std::int32_t> pixels;
+  bool merged{false};  // larger than one object: several touching ones, probably
 };
 
 struct TabletopResult {
   bool plane_found{false};
   double plane_height_m{0};
   int plane_inliers{0};
+  std::vector<Eigen::Vector2d> hull_W;  // convex hull of the projected plane inliers
   std::vector<ObjectCandidate> objects;
 };
 
-/// @param cloud_W points in the world frame (with colours if available).
+/// @param cloud_W points in the world frame (with colours and pixels if available). Empty or
+/// all-invalid clouds give no plane and no objects.
 TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& table,
                                const TabletopParams& params);
 

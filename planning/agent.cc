@@ -10,11 +10,11 @@
 
 namespace seekbench::planning {
 
-Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb models,
+Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer recognizer,
              std::unique_ptr<SearchPolicy> policy, AgentParams params, Rng rng)
     : map_(std::move(map)),
       robot_(robot),
-      models_(std::move(models)),
+      recognizer_(std::move(recognizer)),
       policy_(std::move(policy)),
       p_(params),
       rng_(rng),
@@ -239,7 +239,8 @@ void Agent::StartQuery(const std::string& query, double stamp_s) {
   for (int i = 0; i < static_cast<int>(map_.tables.size()); ++i) unvisited_.push_back(i);
   current_ = -1;
   follower_.Stop();
-  if (!models_.Find(query)) {
+  const auto& labels = recognizer_.labels();
+  if (std::find(labels.begin(), labels.end(), query) == labels.end()) {
     Log(stamp_s, "query", -1, query + " (not a label the robot knows)");
   } else {
     Log(stamp_s, "query", -1, query);
@@ -551,38 +552,55 @@ void Agent::Perceive(const Observation& obs) {
   const double t = obs.stamp_s;
   const MapTable& table = map_.tables[current_];
   const Eigen::Isometry3d X_WC = estimate_.ToIsometry() * obs.rgbd->X_BC;
-  const PointCloud cloud = perception::DepthToCloud(*obs.rgbd, X_WC, p_.cloud_stride);
   perception::TableRegion region;
   region.center_W = table.pose.position();
   region.yaw_rad = table.pose.yaw_rad;
   region.length_m = table.length_m;
   region.width_m = table.width_m;
   region.height_m = table.height_m;
-  const perception::TabletopResult seg = perception::SegmentTabletop(cloud, region, p_.tabletop);
+  const perception::Inspection seen =
+      perception::InspectTable(*obs.rgbd, X_WC, region, recognizer_, p_.inspect);
+  const perception::TabletopResult& seg = seen.segmentation;
   std::ostringstream labels;
   labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
-  std::optional<std::pair<double, Eigen::Vector3d>> hit;
+  // The query is found where it is the best label with min_confidence. Where it is only
+  // likely (best label with less, or among the top-k with min_likely_confidence), the robot
+  // looks again from the table's other side; from the last view it accepts a best label.
+  std::optional<std::pair<double, Eigen::Vector3d>> hit, likely;
   bool unrecognized = false;
-  for (const auto& o : seg.objects) {
-    const auto r = perception::Recognize(perception::FeaturesOf(o), models_, p_.recognizer);
-    labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
-    unrecognized = unrecognized || r.label == perception::kUnknownLabel;
-    if (r.label != perception::kUnknownLabel && r.confidence >= p_.min_confidence) {
+  for (std::size_t i = 0; i < seg.objects.size(); ++i) {
+    const auto& o = seg.objects[i];
+    const perception::Recognition& r = seen.recognitions[i];
+    labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%"
+           << (o.merged ? ", merged" : "") << ")";
+    unrecognized = unrecognized || o.merged || r.label == perception::kUnknownLabel;
+    if (r.label != perception::kUnknownLabel && r.confidence >= p_.min_likely_confidence) {
       world_.Observe(r.label, o.centroid_W, r.confidence, table_nodes_[current_], t);
     }
     if (r.label == query_ && r.confidence >= p_.min_confidence &&
         (!hit || r.confidence > hit->first)) {
       hit = std::make_pair(r.confidence, o.centroid_W);
     }
+    for (std::size_t k = 0; k < r.top_k.size(); ++k) {
+      const auto& [label, posterior] = r.top_k[k];
+      if (label != query_ || posterior < p_.min_likely_confidence) continue;
+      // A best label counts at the last view; a runner-up only earns another look.
+      const double score = k == 0 ? posterior : -posterior;
+      if (!likely || score > likely->first) likely = std::make_pair(score, o.centroid_W);
+    }
   }
   Log(t, "inspected", current_, labels.str());
+  const bool another_view = p_.second_view && view_ + 1 < views_[current_].size();
+  if (!hit && likely && !another_view && likely->first > 0) hit = likely;
   if (hit) {
     state_ = QueryState::kFound;
     Log(t, "found", current_, query_, hit->second);
     return;
   }
-  if (p_.second_view && unrecognized && view_ + 1 < views_[current_].size()) {
+  if (another_view && (unrecognized || likely)) {
     ++view_;
+    Log(t, "verify", current_,
+        likely ? query_ + " is likely here: looking again" : "an object was not recognized");
     if (DriveToView(estimate_, t)) return;
   }
   Log(t, "miss", current_);

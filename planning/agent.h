@@ -5,7 +5,8 @@
 /// model. It then drives to the table's approach pose on an occupancy grid of the prior map
 /// that the base laser keeps up to date (replanning when what it sees blocks the path, backing
 /// off when stuck, marking doors it finds closed), aims the head, takes one RGB-D frame,
-/// segments the tabletop and recognizes what stands on it, and either reports the object or
+/// crops it to the table (cognitive attention), segments the tabletop and recognizes what
+/// stands on it, and either reports the object or
 /// plans again. It sees only Observations (DESIGN.md, agent boundary).
 
 #include <memory>
@@ -15,9 +16,8 @@
 
 #include "core/rng.h"
 #include "core/types.h"
-#include "perception/object_models.h"
+#include "perception/inspect.h"
 #include "perception/recognizer.h"
-#include "perception/tabletop.h"
 #include "planning/occupancy_grid.h"
 #include "planning/path_follower.h"
 #include "planning/path_planner.h"
@@ -33,13 +33,15 @@ struct AgentParams {
   FollowerParams follower;
   GridParams grid;
   PathPlanParams plan;
-  perception::TabletopParams tabletop;
-  perception::RecognizerParams recognizer;
+  /// Attention, tabletop segmentation and recognition of one view (cloud stride included).
+  perception::InspectParams inspect;
   double approach_distance_m{0.75};  // table edge to the robot's centre
   double head_settle_s{0.4};
   double head_tolerance_rad{0.02};
   double min_confidence{0.5};
-  int cloud_stride{2};
+  /// A label with at least this posterior is written into the world model, and the query
+  /// with it makes the robot look again (or, from the last view, accept a best label).
+  double min_likely_confidence{0.1};
   double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
   /// When a view of a table shows something the robot cannot recognize (a partly occluded or
   /// cut-off object), look again from the table's other free side before moving on.
@@ -73,8 +75,8 @@ struct AgentParams {
 struct AgentEvent {
   double stamp_s{0};
   /// query, plan, ask_oracle, choose, replan, recovery, door_blocked, door_open, arrived,
-  /// inspected, second_view, found, miss, unreachable, gave_up. "arrived" is logged once per
-  /// table visit; the visit ends with "found" or "miss".
+  /// inspected, verify, second_view, found, miss, unreachable, gave_up. "arrived" is logged once
+  /// per table visit; the visit ends with "found" or "miss".
   std::string type;
   int table{-1};
   std::string detail;
@@ -85,7 +87,7 @@ enum class QueryState { kIdle, kSearching, kFound, kNotFound };
 
 class Agent {
  public:
-  Agent(PriorMap map, robots::ShellyParams robot, perception::ObjectModelDb models,
+  Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer recognizer,
         std::unique_ptr<SearchPolicy> policy, AgentParams params, Rng rng);
 
   /// The robot was placed and its odometry restarted at its true pose (the experimenter told
@@ -142,7 +144,7 @@ class Agent {
 
   PriorMap map_;
   robots::ShellyParams robot_;
-  perception::ObjectModelDb models_;
+  perception::Recognizer recognizer_;
   std::unique_ptr<SearchPolicy> policy_;
   AgentParams p_;
   Rng rng_;

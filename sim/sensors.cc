@@ -46,6 +46,15 @@ RgbdFrame HeadCamera::Capture(const World& world, Rng* noise_rng) {
   return f;
 }
 
+std::vector<std::int32_t> HeadCamera::CaptureGeomIds(const World& world) {
+  RenderRequest what;
+  what.rgb = false;
+  what.depth = false;
+  what.segmentation = true;
+  renderer_.Render(world.data(), camera_id_, what, &scratch_);
+  return scratch_.segmentation;
+}
+
 LaserScan CastScan(const World& world, const Eigen::Isometry3d& X_WL, const LaserParams& p,
                    double stamp_s, Rng* rng) {
   LaserScan scan;

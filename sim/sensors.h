@@ -34,6 +34,9 @@ class HeadCamera {
              int height, DepthNoiseParams noise);
   /// One frame at the current state; X_BC comes from the encoder-reported head joints.
   RgbdFrame Capture(const World& world, Rng* noise_rng);
+  /// The model geom id seen at each pixel (-1: none) at the current state, aligned with
+  /// Capture's images: ground truth for the judge and perception evaluation only.
+  std::vector<std::int32_t> CaptureGeomIds(const World& world);
   Renderer& renderer() { return renderer_; }
 
  private:

@@ -9,32 +9,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "eval/test/test_paths.h"
+#include "eval/test/cli_run.h"
 
 namespace seekbench::eval {
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result RunCli(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  // Per-test names: ctest runs the tests of this file in parallel processes.
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = dir + "/cli_" + test + ".stdout", err = dir + "/cli_" + test + ".stderr";
-  const std::string cmd = std::string(testing::kSeekbench) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream is(p);
-    std::stringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+using Result = testing::CliResult;
+using testing::RunCli;
+using testing::Slurp;
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
@@ -43,8 +26,9 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 TEST(CliTest, HelpExplainsEveryVerb) {
-  for (const char* verb : {"", "run", "render", "train objects", "bench sim", "bench scenes",
-                           "scene preview", "scene stats", "catalog list", "catalog render"}) {
+  for (const char* verb :
+       {"", "run", "render", "train recognizer", "bench sim", "bench scenes", "scene preview",
+        "scene stats", "catalog list", "catalog render", "eval perception", "bench perception"}) {
     const Result r = RunCli(std::string(verb) + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
@@ -89,9 +73,9 @@ TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
   EXPECT_EQ(bad_policy.code, 2);
   EXPECT_NE(bad_policy.err.find("nope"), std::string::npos);
   const Result no_models = RunCli("run " + Write("cli_ok3.yaml", "name: x\n") +
-                                  " --models /no/models.yaml --out " + out);
+                                  " --models /no/recognizer.yml.gz --out " + out);
   EXPECT_EQ(no_models.code, 1);
-  EXPECT_NE(no_models.err.find("seekbench train objects"), std::string::npos);
+  EXPECT_NE(no_models.err.find("seekbench train recognizer"), std::string::npos);
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -157,12 +141,7 @@ TEST(CliTest, RenderVideoOfAnEpisode) {
 namespace seekbench::eval {
 namespace {
 
-std::string Slurp(const std::string& p) {
-  std::ifstream is(p);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
+using testing::Slurp;
 
 TEST(CliSceneTest, PreviewIsDeterministicAndComplete) {
   const std::string scenario =

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace seekbench::perception {
 namespace {
 
@@ -37,6 +39,19 @@ TEST(CloudTest, StrideAndTransform) {
   EXPECT_EQ(c.points.size(), 12u);
   for (const auto& p : c.points) EXPECT_FLOAT_EQ(p.z(), 6.0f);
   EXPECT_THROW(DepthToCloud(f, X, 0), std::invalid_argument);
+}
+
+TEST(CloudTest, RegionOfInterestPixelsAndInvalidDepth) {
+  RgbdFrame f = FlatFrame(1.5f);
+  f.depth.depth_m[2 * 8 + 3] = std::numeric_limits<float>::quiet_NaN();
+  const PointCloud c = DepthToCloud(f, Eigen::Isometry3d::Identity(), 1, PixelRect{2, 1, 5, 4});
+  ASSERT_EQ(c.points.size(), 8u);  // 3 x 3 less the NaN
+  ASSERT_EQ(c.pixels.size(), 8u);
+  EXPECT_EQ(c.width, 8);
+  EXPECT_EQ(c.pixels.front(), 1 * 8 + 2);
+  for (const auto& p : c.points) EXPECT_TRUE(p.allFinite());
+  RgbdFrame nan = FlatFrame(std::numeric_limits<float>::quiet_NaN());
+  EXPECT_TRUE(DepthToCloud(nan, Eigen::Isometry3d::Identity()).points.empty());
 }
 
 }  // namespace

@@ -60,5 +60,34 @@ TEST(TabletopTest, NoPlaneWhenTheTableIsNotInView) {
   EXPECT_TRUE(r.objects.empty());
 }
 
+TEST(TabletopTest, TouchingObjectsAreOneClusterFlaggedMerged) {
+  Rng rng(5);
+  PointCloud c;
+  for (double x = 1.4; x <= 2.6; x += 0.005)
+    for (double y = 0.7; y <= 1.3; y += 0.005) c.points.emplace_back(x, y, 0.75);
+  // A row of three 0.2 m boxes side by side: 0.6 m of touching objects.
+  for (double x = 1.6; x <= 2.2; x += 0.004)
+    for (double y = 0.9; y <= 1.1; y += 0.004) c.points.emplace_back(x, y, 0.85);
+  TableRegion t;
+  t.center_W = Eigen::Vector2d(2.0, 1.0);
+  const TabletopResult r = SegmentTabletop(c, t, TabletopParams{});
+  ASSERT_TRUE(r.plane_found);
+  ASSERT_EQ(r.objects.size(), 1u);
+  EXPECT_TRUE(r.objects[0].merged);
+}
+
+TEST(TabletopTest, DegenerateInputIsDefined) {
+  TableRegion t;
+  EXPECT_FALSE(SegmentTabletop(PointCloud{}, t, TabletopParams{}).plane_found);
+  // A table seen edge-on: a thin line of points at the top's height.
+  PointCloud edge;
+  for (double y = -0.3; y <= 0.3; y += 0.002) edge.points.emplace_back(0.6, y, 0.75);
+  const TabletopResult r = SegmentTabletop(edge, t, TabletopParams{});
+  EXPECT_TRUE(r.objects.empty());
+  TabletopParams bad;
+  bad.plane_inlier_m = 0.5;
+  EXPECT_THROW(SegmentTabletop(edge, t, bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace seekbench::perception

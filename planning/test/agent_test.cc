@@ -10,8 +10,7 @@ namespace seekbench::planning {
 namespace {
 
 Agent MakeAgent() {
-  perception::ObjectModelDb db;
-  db.models.push_back(perception::FitModel("mug", {{{0.08, 0.08, 0.1}, {0.9f, 0.9f, 0.9f}}}));
+  const perception::Recognizer db = testing::MugRecognizer();
   return Agent(testing::TwoRoomMap(), robots::ShellyParams{}, db, MakeSearchPolicy("tsp", nullptr),
                AgentParams{}, Rng(0));
 }

@@ -46,8 +46,7 @@ struct Outcome {
 // laser sees that the prior map does not show.
 Outcome Drive(const PriorMap& map, const std::vector<Segment2>& closed, const Pose2& start,
               int target, double max_s = 120.0) {
-  perception::ObjectModelDb db;
-  db.models.push_back(perception::FitModel("mug", {{{0.08, 0.08, 0.1}, {0.9f, 0.9f, 0.9f}}}));
+  const perception::Recognizer db = testing::MugRecognizer();
   FixedTable oracle(target);
   AgentParams params;
   params.localize = false;  // odometry is perfect here

@@ -6,10 +6,28 @@
 #include <vector>
 
 #include "core/types.h"
+#include "perception/recognizer.h"
 #include "planning/prior_map.h"
 #include "planning/scan_matcher.h"
 
 namespace seekbench::planning::testing {
+
+/// A recognizer that knows "mug" and "book" from synthetic features (the executive tests
+/// never capture frames; they need the labels).
+inline perception::Recognizer MugRecognizer() {
+  std::vector<perception::LabelledView> views;
+  const int app = perception::AppearanceLength(perception::FeatureParams{});
+  for (int l = 0; l < 2; ++l) {
+    for (int i = 0; i < 3; ++i) {
+      perception::ObjectFeatures f;
+      f.vfh.assign(perception::kVfhBins, 0.001f * (i + 1) + 0.01f * l);
+      f.extent_m = Eigen::Vector3d(0.08 + 0.1 * l + 0.002 * i, 0.08, 0.1);
+      f.appearance.assign(app, 0.1f * l + 0.01f * i);
+      views.push_back({l == 0 ? "mug" : "book", f});
+    }
+  }
+  return perception::Recognizer::Train(views, {}, {5, 4, 1}, "planning tests");
+}
 
 inline PriorMap TwoRoomMap() {
   PriorMap m;

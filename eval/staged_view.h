@@ -1,0 +1,22 @@
+#pragma once
+/// Staging a view offline (training, perception evaluation): the robot put at a pose with its
+/// head aimed at a point, as the agent would have driven and looked.
+
+#include <string>
+
+#include "perception/tabletop.h"
+#include "robots/shelly.h"
+#include "scenes/scene_spec.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+
+/// The table as the prior map gives it to perception.
+perception::TableRegion RegionOf(const scenes::Table& t);
+
+/// Places the base at `pose`, aims the head at `target_W` with the arm folded, lets the head
+/// settle, and holds the pose exactly. @throws std::runtime_error naming `what` on divergence.
+void PlaceAndAim(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,
+                 const Eigen::Vector3d& target_W, const std::string& what);
+
+}  // namespace seekbench::eval

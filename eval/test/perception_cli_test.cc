@@ -1,0 +1,76 @@
+// `seekbench train recognizer`, `eval perception` and `bench perception` as a user runs them.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "eval/test/cli_run.h"
+
+namespace seekbench::eval {
+namespace {
+namespace fs = std::filesystem;
+
+using Result = testing::CliResult;
+using testing::RunCli;
+using testing::Slurp;
+
+TEST(PerceptionCliTest, TrainingIsReproducibleAndCached) {
+  const std::string dir = ::testing::TempDir() + "/pcli_train";
+  fs::remove_all(dir);
+  const std::string common = "train recognizer --instances 1 --views 2 --width 320 --height 240 ";
+  const std::string args = common + "--categories mug,book ";
+  const Result a = RunCli(args + "--out " + dir + "/a/");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_NE(a.out.find("2 labels"), std::string::npos) << a.out;
+  const Result b = RunCli(args + "--out " + dir + "/b.yml.gz");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(Slurp(dir + "/a/recognizer.yml.gz"), Slurp(dir + "/b.yml.gz"));
+  // The same parameters again: up to date, nothing trained.
+  const Result c = RunCli(args + "--out " + dir + "/a/ --json");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("\"cached\": true"), std::string::npos) << c.out;
+  const Result bad = RunCli(common + "--categories nosuch --out " + dir + "/x/");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("nosuch"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/x/recognizer.yml.gz"));
+}
+
+TEST(PerceptionCliTest, EvalPerceptionReportsEveryFigure) {
+  const std::string out = ::testing::TempDir() + "/pcli_eval";
+  fs::remove_all(out);
+  const std::string scenario = ::testing::TempDir() + "/pcli_small.yaml";
+  std::ofstream(scenario) << "name: pcli\nrobot: {camera: {width: 320, height: 240}}\n";
+  const Result r = RunCli("eval perception " + scenario + " --seeds 0 --views 1 --models " +
+                          testing::kModels + " --out " + out + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key : {"\"table_recall\"", "\"segmentation_recall\"", "\"mean_iou\"", "\"top1\"",
+                          "\"top3\"", "\"position_error_median_m\"", "\"near\"", "\"all\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  EXPECT_TRUE(fs::exists(out + "/confusion.png"));
+  // Views were scored: at least one table in view and detected.
+  EXPECT_EQ(r.out.find("\"tables_in_view\": 0"), std::string::npos) << r.out;
+  const Result bad = RunCli("eval perception " + scenario + " --seeds 0..x --models " +
+                            testing::kModels + " --out " + out);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--seeds"), std::string::npos) << bad.err;
+}
+
+TEST(PerceptionCliTest, BenchPerceptionPrintsBothChains) {
+  const std::string scenario = ::testing::TempDir() + "/pcli_bench.yaml";
+  std::ofstream(scenario) << "name: pcli_bench\nrobot: {camera: {width: 320, height: 240}}\n";
+  const Result r = RunCli("bench perception --scenario " + scenario + " --views 1 --models " +
+                          testing::kModels + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key : {"\"plain_pcl_ms_mean\"", "\"pipeline_ms_mean\"", "\"speedup\"",
+                          "\"plain_pcl_recall\"", "\"pipeline_recall\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace seekbench::eval

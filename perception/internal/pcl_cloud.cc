@@ -1,0 +1,44 @@
+#include "perception/internal/pcl_cloud.h"
+
+#include <pcl/console/print.h>
+
+namespace seekbench::perception::internal {
+
+void QuietPcl() {
+  static const bool once = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)once;
+}
+
+pcl::PointCloud<pcl::PointXYZRGB>::Ptr ToPcl(const PointCloud& cloud) {
+  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+  const bool color = cloud.colors.size() == cloud.points.size();
+  out->resize(cloud.points.size());
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    auto& q = (*out)[i];
+    q.x = cloud.points[i].x();
+    q.y = cloud.points[i].y();
+    q.z = cloud.points[i].z();
+    if (color) {
+      q.r = cloud.colors[i][0];
+      q.g = cloud.colors[i][1];
+      q.b = cloud.colors[i][2];
+    }
+  }
+  return out;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToPclXyz(const PointCloud& cloud,
+                                             const std::vector<int>& indices) {
+  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  out->resize(indices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    const auto& p = cloud.points[indices[i]];
+    (*out)[i] = pcl::PointXYZ(p.x(), p.y(), p.z());
+  }
+  return out;
+}
+
+}  // namespace seekbench::perception::internal

@@ -1,0 +1,23 @@
+#pragma once
+/// PCL conversions for perception/'s own .cc files only (keeps PCL out of public headers).
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <vector>
+
+#include "core/types.h"
+
+namespace seekbench::perception::internal {
+
+/// Silences PCL's console (RANSAC finding no model is an expected outcome here, reported
+/// through results, not stderr). Idempotent.
+void QuietPcl();
+
+/// Points (and colours when present) as a PCL cloud, in the same order.
+pcl::PointCloud<pcl::PointXYZRGB>::Ptr ToPcl(const PointCloud& cloud);
+/// The subset `indices` of `cloud` as a PCL cloud of positions.
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToPclXyz(const PointCloud& cloud,
+                                             const std::vector<int>& indices);
+
+}  // namespace seekbench::perception::internal
