@@ -39,6 +39,19 @@ void HashPose(std::uint64_t* h, const Pose2& p) {
 
 }  // namespace
 
+perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& c) {
+  perception::InspectParams p;
+  p.use_attention = c.attention;
+  p.cloud_stride = c.cloud_stride;
+  p.tabletop.plane_inlier_m = c.plane_inlier_m;
+  p.tabletop.cluster_tolerance_m = c.cluster_tolerance_m;
+  p.tabletop.min_cluster_points = c.min_cluster_points;
+  p.recognizer.geometry_weight = c.geometry_weight;
+  p.recognizer.appearance_weight = c.appearance_weight;
+  p.recognizer.top_k = c.top_k;
+  return p;
+}
+
 sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
   sim::DepthNoiseParams n;
   n.enabled = c.depth_noise == "kinect";
@@ -166,6 +179,9 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.follower.max_yaw_rate_radps = robot.max_yaw_rate_radps;
   agent_params.follower.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2;
   agent_params.remember_sightings = scenario.queries.remember_sightings;
+  agent_params.inspect = InspectParamsFor(scenario.perception);
+  agent_params.min_confidence = scenario.perception.min_confidence;
+  agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
   planning::Agent agent(PriorMapFromScene(spec), robot, models, std::move(search), agent_params,
                         root.Child("policy"));
   for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {

@@ -9,6 +9,7 @@
 
 #include "core/mjcf_model.h"
 #include "core/types.h"
+#include "perception/inspect.h"
 #include "perception/recognizer.h"
 #include "planning/agent.h"
 #include "planning/world_model.h"
@@ -92,6 +93,9 @@ std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double
 
 /// The scene and the robot as MJCF, sized for the scenario's camera and timestep; objects rest
 /// kinematically with sim.max_simulated_objects carriers unless sim.sleep_radius_m is 0.
+/// The agent's perception parameters from a scenario's `perception` section.
+perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& perception);
+
 /// The head camera's depth noise for a scenario's camera settings.
 sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& camera);
 

@@ -60,11 +60,18 @@ perception::Recognizer TrainRecognizer(
       const scenes::SceneSpec spec = scenes::SingleObjectScene(*model, 0.1, 0.05, &rng);
       const scenes::Table& t = spec.tables[0];
       const scenes::ObjectInstance& obj = spec.objects[0];
+      // Lighting varies per instance; every third instance at 640x480 or more is seen at half
+      // resolution (the crop's HOG then sees fewer pixels, as from farther away).
       scenes::MjcfOptions opt;
-      opt.offscreen_width = params.camera_width;
-      opt.offscreen_height = params.camera_height;
+      opt.light_scale = rng.Uniform(0.6, 1.3);
+      opt.light_dir = Eigen::Vector3d(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), -1.0);
+      const bool half = inst % 3 == 2 && params.camera_width >= 640;
+      const int width = half ? params.camera_width / 2 : params.camera_width;
+      const int height = half ? params.camera_height / 2 : params.camera_height;
+      opt.offscreen_width = width;
+      opt.offscreen_height = height;
       sim::World world(scenes::ToMjcf(spec, robot, opt), robot);
-      sim::HeadCamera camera(world, robot, backend, params.camera_width, params.camera_height, {});
+      sim::HeadCamera camera(world, robot, backend, width, height, {});
       const perception::TableRegion region = RegionOf(t);
       // Views until views_per_instance of them segment the object, at most three times as many.
       int segmented = 0;

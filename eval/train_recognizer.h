@@ -1,7 +1,8 @@
 #pragma once
 /// `seekbench train recognizer`: the robot's recognizer, learned offline from rendered views.
-/// Each catalog category is instanced (seeded sizes, colours, textures), put on a table, and
-/// viewed by the robot's head camera from seeded poses 0.6-2.0 m away on any side; each view
+/// Each catalog category is instanced (seeded sizes, colours, textures, lighting; every third
+/// instance at half resolution), put on a table, and viewed by the robot's head camera from
+/// seeded poses 0.6-2.0 m away on any side; each view
 /// goes through the agent's own attention and tabletop segmentation, and the cluster of the
 /// object gives one database view (VFH, extents, appearance). Everything follows from the
 /// seed: the same parameters give the same file.

@@ -12,6 +12,7 @@
 #include <opencv2/core/utility.hpp>
 #include <sstream>
 
+#include "eval/episode.h"
 #include "eval/load.h"
 #include "eval/perception_eval.h"
 #include "eval/train_recognizer.h"
@@ -80,7 +81,8 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   PerceptionEvalParams p;
   p.views_per_table = a.views;
   p.near_distance_m = a.near_m;
-  p.inspect.use_attention = !a.no_attention;
+  p.inspect = InspectParamsFor(scenario.perception);
+  if (a.no_attention) p.inspect.use_attention = false;
   const std::vector<long long> seeds = SeedList(a.seeds);
   const auto views = RenderPerceptionViews(scenario, seeds, p, Progress("rendering views"));
   const PerceptionEvaluation e = EvaluatePerception(views, recognizer, p);
@@ -91,7 +93,7 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   std::ostringstream json;
   json << "{\"scenario\": \"" << scenario.name << "\", \"seeds\": \"" << a.seeds
        << "\", \"near_m\": " << a.near_m
-       << ", \"attention\": " << (a.no_attention ? "false" : "true")
+       << ", \"attention\": " << (p.inspect.use_attention ? "true" : "false")
        << ", \"near\": " << FiguresJson(e.near) << ", \"all\": " << FiguresJson(e.all)
        << ", \"confusion_png\": \"" << confusion << "\"}";
   if (!a.json_out.empty()) std::ofstream(a.json_out) << json.str() << "\n";
@@ -137,6 +139,7 @@ int BenchPerceptionVerb(const PerceptionArgs& a) {
   const perception::Recognizer recognizer = LoadRecognizer(a.models);
   PerceptionEvalParams p;
   p.views_per_table = a.views;
+  p.inspect = InspectParamsFor(scenario.perception);
   p.max_distance_m = a.near_m;  // the speed target is for views the robot inspects from
   const auto views =
       RenderPerceptionViews(scenario, SeedList(a.seeds), p, Progress("rendering views"));

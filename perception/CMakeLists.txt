@@ -9,6 +9,7 @@ target_link_libraries(seekbench_perception PUBLIC seekbench::core seekbench::rob
           opencv::objdetect)
 
 add_executable(perception_test test/cloud_test.cc test/tabletop_test.cc test/recognizer_test.cc
-               test/laser_cloud_test.cc test/table_detection_test.cc test/attention_test.cc)
+               test/laser_cloud_test.cc test/table_detection_test.cc test/attention_test.cc
+               test/inspect_test.cc)
 target_link_libraries(perception_test PRIVATE seekbench::perception GTest::gtest_main)
 gtest_discover_tests(perception_test)

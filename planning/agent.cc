@@ -424,6 +424,7 @@ bool Agent::Decide(const Pose2& pose, double t) {
     }
     current_ = table;
     view_ = 0;
+    visit_likely_.reset();
     if (DriveToView(pose, t)) return true;
     world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
     Drop(table);
@@ -590,8 +591,9 @@ void Agent::Perceive(const Observation& obs) {
     }
   }
   Log(t, "inspected", current_, labels.str());
+  if (likely && (!visit_likely_ || likely->first > visit_likely_->first)) visit_likely_ = likely;
   const bool another_view = p_.second_view && view_ + 1 < views_[current_].size();
-  if (!hit && likely && !another_view && likely->first > 0) hit = likely;
+  if (!hit && !another_view && visit_likely_ && visit_likely_->first > 0) hit = visit_likely_;
   if (hit) {
     state_ = QueryState::kFound;
     Log(t, "found", current_, query_, hit->second);

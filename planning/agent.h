@@ -159,6 +159,9 @@ class Agent {
   std::vector<int> unvisited_;
   int current_{-1};
   std::size_t view_{0};  // index into views_[current_]
+  /// The best "likely" sighting of the query during this visit (all views): a score (> 0 for
+  /// a best label) and its position; accepted at the last view if no view confirmed it.
+  std::optional<std::pair<double, Eigen::Vector3d>> visit_likely_;
   double phase_start_s_{0};
   double nav_budget_s_{0};
   double last_stamp_s_{0};

@@ -121,6 +121,23 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     q.Get("remember_sightings", &s.queries.remember_sightings);
     q.CheckNoUnknownKeys();
   }
+  {
+    YamlMap pc = top.Child("perception");
+    PerceptionConfig& c = s.perception;
+    pc.Get("attention", &c.attention);
+    pc.GetInRange("cloud_stride", &c.cloud_stride, 1, 8);
+    pc.GetInRange("plane_inlier_m", &c.plane_inlier_m, 0.001, 0.05);
+    pc.GetInRange("cluster_tolerance_m", &c.cluster_tolerance_m, 0.002, 0.1);
+    pc.GetInRange("min_cluster_points", &c.min_cluster_points, 1, 100000);
+    pc.GetInRange("geometry_weight", &c.geometry_weight, 0.0, 10.0);
+    pc.GetInRange("appearance_weight", &c.appearance_weight, 0.0, 10.0);
+    if (c.geometry_weight + c.appearance_weight <= 0)
+      pc.Fail("appearance_weight", "a value > 0 when geometry_weight is 0");
+    pc.GetInRange("top_k", &c.top_k, 1, 20);
+    pc.GetInRange("min_confidence", &c.min_confidence, 0.0, 1.0);
+    pc.GetInRange("min_likely_confidence", &c.min_likely_confidence, 0.0, 1.0);
+    pc.CheckNoUnknownKeys();
+  }
   if (top.Has("policies")) {
     const YAML::Node list = top.raw("policies");
     s.policies.clear();
@@ -201,6 +218,16 @@ std::string ResolvedYaml(const Scenario& s) {
     << s.queries.distinct_containers << YAML::Key << "timeout_s" << YAML::Value
     << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::Key
     << "remember_sightings" << YAML::Value << s.queries.remember_sightings << YAML::EndMap;
+  const PerceptionConfig& pc = s.perception;
+  e << YAML::Key << "perception" << YAML::Value << YAML::BeginMap << YAML::Key << "attention"
+    << YAML::Value << pc.attention << YAML::Key << "cloud_stride" << YAML::Value << pc.cloud_stride
+    << YAML::Key << "plane_inlier_m" << YAML::Value << pc.plane_inlier_m << YAML::Key
+    << "cluster_tolerance_m" << YAML::Value << pc.cluster_tolerance_m << YAML::Key
+    << "min_cluster_points" << YAML::Value << pc.min_cluster_points << YAML::Key
+    << "geometry_weight" << YAML::Value << pc.geometry_weight << YAML::Key << "appearance_weight"
+    << YAML::Value << pc.appearance_weight << YAML::Key << "top_k" << YAML::Value << pc.top_k
+    << YAML::Key << "min_confidence" << YAML::Value << pc.min_confidence << YAML::Key
+    << "min_likely_confidence" << YAML::Value << pc.min_likely_confidence << YAML::EndMap;
   e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
   e << YAML::Key << "seeds" << YAML::Value
     << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));

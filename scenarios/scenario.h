@@ -50,6 +50,20 @@ struct QueriesConfig {
   bool remember_sightings{false};
 };
 
+/// The agent's perception (perception/inspect.h and the executive's acceptance thresholds).
+struct PerceptionConfig {
+  bool attention{true};  // crop each view to the attended table (cognitive attention)
+  int cloud_stride{2};
+  double plane_inlier_m{0.012};
+  double cluster_tolerance_m{0.01};
+  int min_cluster_points{40};
+  double geometry_weight{1.0};
+  double appearance_weight{1.0};
+  int top_k{3};
+  double min_confidence{0.5};
+  double min_likely_confidence{0.1};
+};
+
 struct SimConfig {
   double timestep_s{0.002};
   double control_period_s{0.05};
@@ -70,6 +84,7 @@ struct Scenario {
   RobotConfig robot;
   std::string prior_map{"rooms_and_tables"};
   QueriesConfig queries;
+  PerceptionConfig perception;
   std::vector<std::string> policies{"random", "tsp", "ground_truth"};
   SeedRange seeds;
   SimConfig sim;

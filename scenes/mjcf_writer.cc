@@ -204,12 +204,15 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
      << std::max(opt.offscreen_height, 64) << "\"/>\n"
      << "  <map znear=\"" << kZnear_m / kModelExtent_m << "\" zfar=\"" << kZfar_m / kModelExtent_m
      << "\"/>\n  <quality shadowsize=\"" << (opt.shadows ? 2048 : 0) << "\"/>\n"
-     << "  <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.4 0.4 0.4\" specular=\"0 0 0\"/>\n"
+     << "  <headlight ambient=\"" << Vec(Eigen::Vector3d::Constant(0.35 * opt.light_scale))
+     << "\" diffuse=\"" << Vec(Eigen::Vector3d::Constant(0.4 * opt.light_scale))
+     << "\" specular=\"0 0 0\"/>\n"
      << "</visual>\n"
      << "<worldbody>\n";
   const Rect& f = spec.footprint;
   os << "  <light name=\"ceiling\" directional=\"true\" pos=\"" << f.center().x() << " "
-     << f.center().y() << " 3\" dir=\"0.2 0.3 -1\" diffuse=\"0.5 0.5 0.5\" castshadow=\""
+     << f.center().y() << " 3\" dir=\"" << Vec(opt.light_dir) << "\" diffuse=\""
+     << Vec(Eigen::Vector3d::Constant(0.5 * opt.light_scale)) << "\" castshadow=\""
      << (opt.shadows ? "true" : "false") << "\"/>\n";
   os << "  <geom name=\"floor\" type=\"plane\" pos=\"" << f.center().x() << " " << f.center().y()
      << " 0\" size=\"" << 0.5 * f.width() + 1 << " " << 0.5 * f.depth() + 1

@@ -1,6 +1,7 @@
 #pragma once
 /// Writes a SceneSpec and the robot as one MJCF document.
 
+#include <Eigen/Core>
 #include <string>
 
 #include "core/mjcf_model.h"
@@ -14,6 +15,10 @@ struct MjcfOptions {
   int offscreen_width{640};  // the largest image any camera will render
   int offscreen_height{480};
   bool shadows{false};
+  /// Lighting: the headlight and the ceiling light scaled by light_scale, the ceiling light
+  /// shining along light_dir (training renders vary both).
+  double light_scale{1.0};
+  Eigen::Vector3d light_dir{0.2, 0.3, -1.0};
   /// -1: every object is a free body, simulated all the time. K >= 0: objects are kinematic
   /// (mocap) bodies that rest without costing physics, and K free "carrier" bodies take over
   /// the dynamics of the objects the robot comes near (sim::World swaps them in and out).

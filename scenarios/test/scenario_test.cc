@@ -73,6 +73,25 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
             std::string::npos);
 }
 
+TEST(ScenarioTest, PerceptionKeysAreStrict) {
+  const Scenario s = LoadScenario(
+      Write("perc.yaml", "name: x\nperception: {attention: false, cloud_stride: 1, top_k: 5}\n"),
+      {}, Known());
+  EXPECT_FALSE(s.perception.attention);
+  EXPECT_EQ(s.perception.cloud_stride, 1);
+  EXPECT_EQ(s.perception.top_k, 5);
+  EXPECT_NE(ErrorOf(Write("perc_unknown.yaml", "name: x\nperception:\n  atention: false\n"))
+                .find("perc_unknown.yaml:3: key 'perception.atention': unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Write("perc_range.yaml", "name: x\nperception: {min_confidence: 1.5}\n"))
+                .find("key 'perception.min_confidence': expected a value in [0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Write("perc_zero.yaml",
+                          "name: x\nperception: {geometry_weight: 0, appearance_weight: 0}\n"))
+                .find("key 'perception.appearance_weight'"),
+            std::string::npos);
+}
+
 TEST(ScenarioTest, ResolvedYamlLoadsBackToTheSameScenario) {
   const std::string p =
       Write("procedural.yaml",
