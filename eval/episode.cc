@@ -182,6 +182,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.inspect = InspectParamsFor(scenario.perception);
   agent_params.min_confidence = scenario.perception.min_confidence;
   agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
+  agent_params.glimpses = scenario.perception.glimpses;
   planning::Agent agent(PriorMapFromScene(spec), robot, models, std::move(search), agent_params,
                         root.Child("policy"));
   for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {

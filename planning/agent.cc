@@ -27,6 +27,7 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
       follower_(params.follower),
       world_(WorldModel::FromPriorMap(map_, Pose2{})) {
   for (const auto& t : map_.tables) table_nodes_.push_back(*world_.Find("table_" + t.name));
+  last_glimpse_s_.assign(map_.tables.size(), -std::numeric_limits<double>::infinity());
   robot_node_ = *world_.Find("robot");
   laser_segments_ = LaserMapSegments(map_);
   X_BL_ = robots::BaseLaserInBase(robot_);
@@ -238,6 +239,7 @@ void Agent::StartQuery(const std::string& query, double stamp_s) {
   unvisited_.clear();
   for (int i = 0; i < static_cast<int>(map_.tables.size()); ++i) unvisited_.push_back(i);
   current_ = -1;
+  glimpse_pending_ = false;
   follower_.Stop();
   const auto& labels = recognizer_.labels();
   if (std::find(labels.begin(), labels.end(), query) == labels.end()) {
@@ -289,12 +291,21 @@ Command Agent::Step(const Observation& obs) {
                         (speed < 0.05 || q.dot(last_v_B_) > 0.0));
       }
       follower_.SetCautious(near);
+      if (p_.glimpses && obs.rgbd && glimpse_pending_) {
+        glimpse_pending_ = false;
+        if (Glimpse(obs, pose, t)) return Hold();  // diverted
+      }
       Command cmd = Guard(follower_.Update(pose, dt));
       last_v_B_ = Eigen::Vector2d(cmd.vx_mps, cmd.vy_mps);
       cmd.head_pan_rad = head_pan_;
       cmd.head_tilt_rad = head_tilt_;
       cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
+      if (p_.glimpses && !glimpse_pending_ && !GlimpseTables(obs, pose, t).empty()) {
+        cmd.request_rgbd = true;
+        glimpse_pending_ = true;
+      }
       if (follower_.arrived()) {
+        glimpse_pending_ = false;
         if (view_ == 0) Log(t, "arrived", current_);
         phase_ = Phase::kAim;
         phase_start_s_ = t;
@@ -549,18 +560,78 @@ Command Agent::Guard(Command cmd) const {
   return cmd;
 }
 
+perception::TableRegion Agent::RegionOf(int table) const {
+  const MapTable& m = map_.tables[table];
+  perception::TableRegion r;
+  r.center_W = m.pose.position();
+  r.yaw_rad = m.pose.yaw_rad;
+  r.length_m = m.length_m;
+  r.width_m = m.width_m;
+  r.height_m = m.height_m;
+  return r;
+}
+
+std::vector<int> Agent::GlimpseTables(const Observation& obs, const Pose2& pose, double t) const {
+  std::vector<int> out;
+  if (!intrinsics_) return out;  // no frame seen yet: the camera's resolution is unknown
+  const Eigen::Isometry3d X_WC =
+      pose.ToIsometry() *
+      robots::HeadCameraInBase(robot_, obs.joints.head_pan_rad, obs.joints.head_tilt_rad);
+  for (int k : unvisited_) {
+    if (k == current_ || t - last_glimpse_s_[k] < p_.glimpse_period_s) continue;
+    if (perception::AttendTable(RegionOf(k), *intrinsics_, X_WC, p_.inspect.attention).in_view)
+      out.push_back(k);
+  }
+  return out;
+}
+
+bool Agent::Glimpse(const Observation& obs, const Pose2& pose, double t) {
+  intrinsics_ = obs.rgbd->intrinsics;
+  const Eigen::Isometry3d X_WC = pose.ToIsometry() * obs.rgbd->X_BC;
+  std::optional<std::pair<double, int>> seen;  // (confidence, table) of the query
+  for (int k : unvisited_) {
+    if (k == current_ || t - last_glimpse_s_[k] < p_.glimpse_period_s) continue;
+    const perception::TableRegion region = RegionOf(k);
+    if (!perception::AttendTable(region, *intrinsics_, X_WC, p_.inspect.attention).in_view)
+      continue;
+    last_glimpse_s_[k] = t;
+    const perception::Inspection v =
+        perception::InspectTable(*obs.rgbd, X_WC, region, recognizer_, p_.inspect);
+    std::ostringstream labels;
+    labels << v.segmentation.objects.size() << " objects:";
+    for (std::size_t i = 0; i < v.recognitions.size(); ++i) {
+      const perception::Recognition& r = v.recognitions[i];
+      labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
+      if (r.label == query_ && r.confidence >= p_.min_confidence &&
+          (!seen || r.confidence > seen->first))
+        seen = std::make_pair(r.confidence, k);
+    }
+    Log(t, "glimpse", k, labels.str());
+  }
+  if (!seen) return false;
+  // Divert: the table where the query was seen becomes the one to inspect next.
+  Log(t, "divert", seen->second,
+      "saw " + query_ + " (" + std::to_string(std::lround(100 * seen->first)) +
+          "%) while driving to table " + map_.tables[current_].name);
+  follower_.Stop();
+  world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
+  world_.SetEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[seen->second], seen->first, t);
+  current_ = seen->second;
+  view_ = 0;
+  visit_likely_.reset();
+  if (!DriveToView(pose, t)) {
+    Drop(current_);
+    phase_ = Phase::kChoose;
+  }
+  return true;
+}
+
 void Agent::Perceive(const Observation& obs) {
+  intrinsics_ = obs.rgbd->intrinsics;
   const double t = obs.stamp_s;
-  const MapTable& table = map_.tables[current_];
   const Eigen::Isometry3d X_WC = estimate_.ToIsometry() * obs.rgbd->X_BC;
-  perception::TableRegion region;
-  region.center_W = table.pose.position();
-  region.yaw_rad = table.pose.yaw_rad;
-  region.length_m = table.length_m;
-  region.width_m = table.width_m;
-  region.height_m = table.height_m;
   const perception::Inspection seen =
-      perception::InspectTable(*obs.rgbd, X_WC, region, recognizer_, p_.inspect);
+      perception::InspectTable(*obs.rgbd, X_WC, RegionOf(current_), recognizer_, p_.inspect);
   const perception::TabletopResult& seg = seen.segmentation;
   std::ostringstream labels;
   labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
@@ -607,6 +678,10 @@ void Agent::Perceive(const Observation& obs) {
   }
   Log(t, "miss", current_);
   world_.mutable_node(table_nodes_[current_]).searched = true;
+  // Sightings of the query here were not good enough to accept: the planner must not come back.
+  for (NodeId o : world_.Nodes(NodeKind::kObject)) {
+    if (world_.node(o).label == query_) world_.RemoveEdge(EdgeKind::kOn, o, table_nodes_[current_]);
+  }
   world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
   Drop(current_);
   phase_ = Phase::kChoose;

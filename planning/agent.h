@@ -66,6 +66,11 @@ struct AgentParams {
   double backoff_s{1.5};
   int max_recoveries{2};
   int max_replans{12};  // per view, then the view is unreachable
+  /// While driving, look at the tables the head camera sees (cognitive attention: 80% of the
+  /// contour, 2 m), at most once per glimpse_period_s each; where the query is recognized on a
+  /// table not yet searched, divert to it.
+  bool glimpses{true};
+  double glimpse_period_s{1.0};
   /// Keep what was recognized on tables from one query to the next (the world model's memory);
   /// off, every query starts from the prior map alone, as the thesis' tests did (ch. 9).
   bool remember_sightings{false};
@@ -75,8 +80,8 @@ struct AgentParams {
 struct AgentEvent {
   double stamp_s{0};
   /// query, plan, ask_oracle, choose, replan, recovery, door_blocked, door_open, arrived,
-  /// inspected, verify, second_view, found, miss, unreachable, gave_up. "arrived" is logged once
-  /// per table visit; the visit ends with "found" or "miss".
+  /// inspected, verify, second_view, glimpse, divert, found, miss, unreachable, gave_up. "arrived"
+  /// is logged once per table visit; the visit ends with "found" or "miss".
   std::string type;
   int table{-1};
   std::string detail;
@@ -121,6 +126,12 @@ class Agent {
   /// A non-empty `replan_reason` logs a replan instead of a choice.
   bool DriveToView(const Pose2& pose, double t, const std::string& replan_reason = "");
   void Perceive(const Observation& obs);
+  perception::TableRegion RegionOf(int table) const;
+  /// Unsearched tables other than the current one that the head camera sees now and were not
+  /// glimpsed within glimpse_period_s.
+  std::vector<int> GlimpseTables(const Observation& obs, const Pose2& pose, double t) const;
+  /// Inspects the glimpsed tables in obs' frame; true if it diverted to one showing the query.
+  bool Glimpse(const Observation& obs, const Pose2& pose, double t);
   /// True if no wall or furniture of the map stands between p and table t.
   bool SeesTable(const Eigen::Vector2d& p, const MapTable& t) const;
   Command Hold() const;
@@ -162,6 +173,9 @@ class Agent {
   /// The best "likely" sighting of the query during this visit (all views): a score (> 0 for
   /// a best label) and its position; accepted at the last view if no view confirmed it.
   std::optional<std::pair<double, Eigen::Vector3d>> visit_likely_;
+  std::optional<CameraIntrinsics> intrinsics_;  // from the first frame
+  std::vector<double> last_glimpse_s_;          // per table
+  bool glimpse_pending_{false};
   double phase_start_s_{0};
   double nav_budget_s_{0};
   double last_stamp_s_{0};

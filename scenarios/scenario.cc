@@ -136,6 +136,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     pc.GetInRange("top_k", &c.top_k, 1, 20);
     pc.GetInRange("min_confidence", &c.min_confidence, 0.0, 1.0);
     pc.GetInRange("min_likely_confidence", &c.min_likely_confidence, 0.0, 1.0);
+    pc.Get("glimpses", &c.glimpses);
     pc.CheckNoUnknownKeys();
   }
   if (top.Has("policies")) {
@@ -227,7 +228,8 @@ std::string ResolvedYaml(const Scenario& s) {
     << "geometry_weight" << YAML::Value << pc.geometry_weight << YAML::Key << "appearance_weight"
     << YAML::Value << pc.appearance_weight << YAML::Key << "top_k" << YAML::Value << pc.top_k
     << YAML::Key << "min_confidence" << YAML::Value << pc.min_confidence << YAML::Key
-    << "min_likely_confidence" << YAML::Value << pc.min_likely_confidence << YAML::EndMap;
+    << "min_likely_confidence" << YAML::Value << pc.min_likely_confidence << YAML::Key << "glimpses"
+    << YAML::Value << pc.glimpses << YAML::EndMap;
   e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
   e << YAML::Key << "seeds" << YAML::Value
     << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));

@@ -62,6 +62,7 @@ struct PerceptionConfig {
   int top_k{3};
   double min_confidence{0.5};
   double min_likely_confidence{0.1};
+  bool glimpses{true};  // look at tables seen while driving; divert to one showing the query
 };
 
 struct SimConfig {

@@ -21,6 +21,31 @@ scenarios::Scenario Small() {
   return LoadScenarioFile(path, {});
 }
 
+TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
+  // Seed 4 (random): driving to table D the robot passes table B with the tablet it was asked
+  // for (as the tests' recognizer sees it; the episode is deterministic).
+  const auto models = perception::Recognizer::Load(testing::kModels);
+  const EpisodeTrace t = RunEpisode(Small(), 4, "random", models);
+  int divert_table = -1;
+  bool found_there = false;
+  for (const auto& e : t.events) {
+    if (e.type == "divert" && divert_table < 0) divert_table = e.table;
+    if (divert_table >= 0 && e.type == "found") {
+      found_there = e.table == divert_table;
+      break;
+    }
+  }
+  ASSERT_GE(divert_table, 0) << "no divert";
+  EXPECT_TRUE(found_there);
+  // Without glimpses the robot drives on.
+  scenarios::Scenario off = Small();
+  off.perception.glimpses = false;
+  for (const auto& e : RunEpisode(off, 4, "random", models).events) {
+    EXPECT_NE(e.type, "glimpse");
+    EXPECT_NE(e.type, "divert");
+  }
+}
+
 TEST(EpisodeTest, SameSeedSameRowsAndTrajectory) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   const scenarios::Scenario s = Small();
