@@ -326,8 +326,14 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       HashPose(&hash, truth);
       if (hooks.on_tick) hooks.on_tick(world, world.time_s());
       trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
-      const bool touches = world.RobotContacts() > 0;
-      if (touches && !touching) ++q.collisions;
+      const std::vector<std::string> contacts = world.RobotContactNames();
+      const bool touches = !contacts.empty();
+      if (touches && !touching) {
+        ++q.collisions;
+        std::string what;
+        for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
+        q.collision_log.emplace_back(world.time_s(), what);
+      }
       touching = touches;
       obs = observe(cmd.request_rgbd, &lines);
     }

@@ -46,6 +46,8 @@ struct QueryRecord {
   double start_s{0}, end_s{0};
   Pose2 start_pose;   // true base pose when the query was asked
   int collisions{0};  // contacts begun between the robot and anything but the floor
+  /// Each collision's sim time and what the robot touched (for the timeline).
+  std::vector<std::pair<double, std::string>> collision_log;
   std::size_t first_event{0}, end_event{0};    // agent events [first, end) of this query
   std::string outcome;                         // found | not_found | timeout | sim_diverged
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -85,8 +86,19 @@ std::string FormatDuration(double s) {
         tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object
            << " on table " << trace.spec.tables[q.target_table].name << ") -> " << q.outcome
            << "\n";
+        std::size_t next_collision = 0;
+        auto collisions_until = [&](double stamp) {
+          for (; next_collision < q.collision_log.size() &&
+                 q.collision_log[next_collision].first <= stamp;
+               ++next_collision) {
+            char buf[64];
+            std::snprintf(buf, sizeof(buf), "  %8.2f s  ", q.collision_log[next_collision].first);
+            tl << buf << "collision (judge): " << q.collision_log[next_collision].second << "\n";
+          }
+        };
         for (std::size_t e = q.first_event; e < q.end_event; ++e) {
           const auto& ev = trace.events[e];
+          collisions_until(ev.stamp_s);
           char buf[192];
           std::snprintf(buf, sizeof(buf), "  %8.2f s  ", ev.stamp_s);
           tl << buf << ev.type;
@@ -114,6 +126,7 @@ std::string FormatDuration(double s) {
           }
           tl << "\n";
         }
+        collisions_until(std::numeric_limits<double>::infinity());
       }
     }
     if (opt.pictures) {

@@ -233,6 +233,24 @@ StepStatus World::Settle(double seconds) {
   return Step(static_cast<int>(std::lround(seconds / m_->opt.timestep)));
 }
 
+std::vector<std::string> World::RobotContactNames() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const bool r1 = m_->body_rootid[m_->geom_bodyid[c.geom1]] == robot_body_;
+    const bool r2 = m_->body_rootid[m_->geom_bodyid[c.geom2]] == robot_body_;
+    if (r1 == r2) continue;
+    const int other = r1 ? c.geom2 : c.geom1;
+    if (other == floor_geom_) continue;
+    const char* g = mj_id2name(m_, mjOBJ_GEOM, other);
+    const char* b = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[other]);
+    names.push_back(g ? g : b ? b : "geom " + std::to_string(other));
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
 int World::RobotContacts() const {
   int n = 0;
   for (int i = 0; i < d_->ncon; ++i) {

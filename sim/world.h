@@ -75,6 +75,9 @@ class World {
   /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   /// Contacts between the robot and anything but the floor (walls, furniture, objects, hazards).
   int RobotContacts() const;
+  /// What the robot touches now (as RobotContacts counts): the other geom's name, or its
+  /// body's, or "geom <id>"; sorted, without repeats.
+  std::vector<std::string> RobotContactNames() const;
   int sleeping() const;
   int carried() const;
   int uncarried() const;

@@ -39,6 +39,21 @@ TEST(WorldTest, BaseFollowsTwistInBaseFrame) {
   EXPECT_NEAR(p.y_m, 3.0 + 0.3, 0.03);
 }
 
+TEST(WorldTest, RobotContactsNameWhatTheRobotTouches) {
+  testing::SceneFixture f;
+  EXPECT_TRUE(f.world->RobotContactNames().empty());  // at the start, only the floor
+  // The base 0.2 m from the middle of wall 0 (its radius is 0.28 m): it touches the wall.
+  const scenes::Wall& w = f.spec.walls[0];
+  const Eigen::Vector2d mid = 0.5 * (w.a + w.b), along = (w.b - w.a).normalized();
+  const Eigen::Vector2d p = mid + 0.2 * Eigen::Vector2d(-along.y(), along.x());
+  f.world->SetBasePose(Pose2{p.x(), p.y(), 0.0});
+  ASSERT_EQ(f.world->Step(2), StepStatus::kOk);
+  const auto names = f.world->RobotContactNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "wall_0"), names.end())
+      << (names.empty() ? "none" : names.front());
+  EXPECT_EQ(f.world->RobotContacts() > 0, !names.empty());
+}
+
 TEST(WorldTest, DivergenceIsReportedNotReset) {
   testing::SceneFixture f;
   f.world->data()->qvel[0] = std::nan("");
