@@ -5,13 +5,7 @@
 namespace seekbench::eval {
 
 perception::TableRegion RegionOf(const scenes::Table& t) {
-  perception::TableRegion r;
-  r.center_W = t.pose.position();
-  r.yaw_rad = t.pose.yaw_rad;
-  r.length_m = t.length_m;
-  r.width_m = t.width_m;
-  r.height_m = t.height_m;
-  return r;
+  return perception::TableRegion::Of(t.pose, t.length_m, t.width_m, t.height_m);
 }
 
 void PlaceAndAim(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,

@@ -57,13 +57,7 @@ std::vector<float> Vfh(const PointCloud& cloud, const std::vector<int>& idx,
   pcl::PointCloud<pcl::VFHSignature308> out;
   vfh.compute(out);
   if (out.size() != 1) return {};
-  std::vector<float> h(out[0].histogram, out[0].histogram + kVfhBins);
-  // Unit L1 mass per histogram, so views with many and few points compare.
-  double sum = 0;
-  for (float v : h) sum += v;
-  if (sum > 0)
-    for (float& v : h) v = static_cast<float>(v / sum);
-  return h;
+  return internal::UnitVfh(out[0]);
 }
 
 std::vector<float> Appearance(const RgbImage& rgb, const ObjectCandidate& c,

@@ -132,11 +132,7 @@ PlainChainResult RunPlainPclChain(const PointCloud& cloud_W, const Eigen::Vector
     vfh.compute(sig);
     if (sig.size() == 1) {
       ObjectFeatures f;
-      f.vfh.assign(sig[0].histogram, sig[0].histogram + kVfhBins);
-      double sum = 0;
-      for (float v : f.vfh) sum += v;
-      if (sum > 0)
-        for (float& v : f.vfh) v = static_cast<float>(v / sum);
+      f.vfh = internal::UnitVfh(sig[0]);
       f.extent_m = hi - lo;
       r.label = recognizer.Recognize(f, geometry_only).label;
     }

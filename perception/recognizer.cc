@@ -31,7 +31,8 @@ struct Recognizer::Impl {
   std::vector<int> view_label;
   double vfh_scale{1}, extent_scale{1};  // median nearest-other-view distances
   cv::Ptr<cv::ml::RTrees> forest;
-  cv::Mat descriptor;  // views x (kVfhBins + 3): the scaled VFH and weighted log extents
+  cv::Mat descriptor;        // views x (kVfhBins + 3): the scaled VFH and weighted log extents
+  int appearance_length{0};  // AppearanceLength(features), fixed once the features are
   std::unique_ptr<flann::Index<flann::L2<float>>> index;
 
   std::vector<float> Descriptor(const float* h, const float* e) const {
@@ -43,6 +44,7 @@ struct Recognizer::Impl {
   }
 
   void BuildIndex() {
+    appearance_length = AppearanceLength(features);
     descriptor = cv::Mat(vfh.rows, kVfhBins + 3, CV_32F);
     for (int r = 0; r < vfh.rows; ++r) {
       const auto d = Descriptor(vfh.ptr<float>(r), log_extent.ptr<float>(r));
@@ -223,8 +225,8 @@ Recognition Recognizer::Recognize(const ObjectFeatures& f, const RecognizerParam
   std::vector<double> log_p(L, 0.0);
   Recognition r;
   const bool geometry = static_cast<int>(f.vfh.size()) == kVfhBins && p.geometry_weight > 0;
-  const bool appearance = static_cast<int>(f.appearance.size()) == AppearanceLength(m.features) &&
-                          p.appearance_weight > 0;
+  const bool appearance =
+      static_cast<int>(f.appearance.size()) == m.appearance_length && p.appearance_weight > 0;
   if (!geometry && !appearance) {
     r.label = kUnknownLabel;
     return r;

@@ -18,6 +18,11 @@ struct TableRegion {
   double length_m{1.2};
   double width_m{0.6};
   double height_m{0.75};  // prior height of the top surface
+
+  /// From a map's table: the top's centre and heading, its extents and height.
+  static TableRegion Of(const Pose2& pose, double length_m, double width_m, double height_m) {
+    return {pose.position(), pose.yaw_rad, length_m, width_m, height_m};
+  }
 };
 
 struct TabletopParams {

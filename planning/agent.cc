@@ -562,13 +562,7 @@ Command Agent::Guard(Command cmd) const {
 
 perception::TableRegion Agent::RegionOf(int table) const {
   const MapTable& m = map_.tables[table];
-  perception::TableRegion r;
-  r.center_W = m.pose.position();
-  r.yaw_rad = m.pose.yaw_rad;
-  r.length_m = m.length_m;
-  r.width_m = m.width_m;
-  r.height_m = m.height_m;
-  return r;
+  return perception::TableRegion::Of(m.pose, m.length_m, m.width_m, m.height_m);
 }
 
 std::vector<int> Agent::GlimpseTables(const Observation& obs, const Pose2& pose, double t) const {

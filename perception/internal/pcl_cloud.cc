@@ -12,6 +12,15 @@ void QuietPcl() {
   (void)once;
 }
 
+std::vector<float> UnitVfh(const pcl::VFHSignature308& signature) {
+  std::vector<float> h(signature.histogram, signature.histogram + 308);
+  double sum = 0;
+  for (float v : h) sum += v;
+  if (sum > 0)
+    for (float& v : h) v = static_cast<float>(v / sum);
+  return h;
+}
+
 pcl::PointCloud<pcl::PointXYZRGB>::Ptr ToPcl(const PointCloud& cloud) {
   auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
   const bool color = cloud.colors.size() == cloud.points.size();

@@ -14,6 +14,9 @@ namespace seekbench::perception::internal {
 /// through results, not stderr). Idempotent.
 void QuietPcl();
 
+/// The VFH's 308 bins scaled to unit L1 mass, so views with many and few points compare.
+std::vector<float> UnitVfh(const pcl::VFHSignature308& signature);
+
 /// Points (and colours when present) as a PCL cloud, in the same order.
 pcl::PointCloud<pcl::PointXYZRGB>::Ptr ToPcl(const PointCloud& cloud);
 /// The subset `indices` of `cloud` as a PCL cloud of positions.
