@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 
 namespace seekbench::robots {
@@ -59,6 +60,11 @@ struct ShellyParams {
   /// The pose the arm holds while driving (folded against the torso, inside the footprint).
   std::array<double, 4> arm_fold_rad{{0.0, 1.7, -3.0, 2.6}};
   double gripper_max_m{0.05};
+  /// Joint limits, in the order above (the MJCF's ranges).
+  std::array<double, 4> arm_min_rad{{-1.6, -1.9, -3.1, -2.8}};
+  std::array<double, 4> arm_max_rad{{1.6, 1.9, 3.1, 2.8}};
+  /// The fingers span the last finger_length_m of the hand, ending at the gripper frame.
+  double finger_length_m{0.06};
 };
 
 /// The robot as an MJCF <body> (with joints, camera and laser sites), placed at the origin;
@@ -89,6 +95,13 @@ Eigen::Isometry3d TiltLaserInBase(const ShellyParams& p, double tilt_rad);
 Eigen::Isometry3d ArmForwardKinematics(const ShellyParams& p, const std::array<double, 4>& q);
 /// Geometric Jacobian (rows: linear x,y,z then angular x,y,z, in B) of the gripper frame.
 Eigen::Matrix<double, 6, 4> ArmJacobian(const ShellyParams& p, const std::array<double, 4>& q);
+/// The joint angles that put the gripper frame's origin (the finger tips) at `target_B` with
+/// the hand pitched `pitch_rad` below the horizontal (pi/2 points it straight down), elbow up;
+/// none if out of reach or beyond a joint limit. The arm has no wrist roll: the fingers close
+/// along the horizontal perpendicular to the shoulder's yaw direction.
+std::optional<std::array<double, 4>> ArmInverseKinematics(const ShellyParams& p,
+                                                          const Eigen::Vector3d& target_B,
+                                                          double pitch_rad);
 /// Yoshikawa manipulability sqrt(det(J_v J_v^T)) of the positional Jacobian.
 double ArmManipulability(const ShellyParams& p, const std::array<double, 4>& q);
 

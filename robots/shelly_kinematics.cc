@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/types.h"
 #include "robots/shelly.h"
 
 namespace seekbench::robots {
@@ -98,6 +99,27 @@ Eigen::Matrix<double, 6, 4> ArmJacobian(const ShellyParams& p, const std::array<
     J.block<3, 1>(3, i) = axis[i];
   }
   return J;
+}
+
+std::optional<std::array<double, 4>> ArmInverseKinematics(const ShellyParams& p,
+                                                          const Eigen::Vector3d& target_B,
+                                                          double pitch_rad) {
+  // In the arm's vertical plane: a along the shoulder's yaw direction, b downward, so each
+  // link at cumulative pitch phi points along (cos phi, sin phi).
+  const Eigen::Vector3d d = target_B - p.arm_mount_B;
+  const double yaw = std::atan2(d.y(), d.x());
+  const double a = std::hypot(d.x(), d.y()) - p.hand_m * std::cos(pitch_rad);
+  const double b = -d.z() - p.hand_m * std::sin(pitch_rad);
+  const double l1 = p.upper_arm_m, l2 = p.forearm_m;
+  const double c2 = (a * a + b * b - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  if (c2 < -1.0 || c2 > 1.0) return std::nullopt;
+  const double q2 = std::acos(c2);  // >= 0: the elbow bends down, so it stays up
+  const double q1 = std::atan2(b, a) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+  const std::array<double, 4> q{{yaw, q1, q2, WrapAngle(pitch_rad - q1 - q2)}};
+  for (int i = 0; i < 4; ++i) {
+    if (q[i] < p.arm_min_rad[i] || q[i] > p.arm_max_rad[i]) return std::nullopt;
+  }
+  return q;
 }
 
 double ArmManipulability(const ShellyParams& p, const std::array<double, 4>& q) {

@@ -196,7 +196,9 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
   }
   os << "<mujoco model=\"" << spec.name << "\">\n"
      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" autolimits=\"true\"/>\n"
-     << "<option timestep=\"" << opt.timestep_s << "\" integrator=\"Euler\" solver=\"CG\"/>\n"
+     << "<option timestep=\"" << opt.timestep_s
+     << "\" integrator=\"Euler\" solver=\"CG\" "
+        "cone=\"elliptic\" impratio=\"10\"/>\n"
      << "<size nconmax=\"" << ncon << "\" njmax=\"" << 4 * ncon + 64 << "\"/>\n"
      << "<statistic extent=\"" << kModelExtent_m << "\" center=\"" << spec.footprint.center().x()
      << " " << spec.footprint.center().y() << " 1\"/>\n"

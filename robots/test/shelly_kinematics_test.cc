@@ -48,5 +48,31 @@ TEST(ShellyKinematicsTest, FoldedArmStaysInsideFootprint) {
   EXPECT_GT(ArmManipulability(p, {0.0, 0.3, -0.6, 0.3}), 0.0);
 }
 
+TEST(ShellyKinematicsTest, InverseKinematicsReachesTargetsPointingDown) {
+  const ShellyParams p;
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(0.5, 0.0, 0.85), Eigen::Vector3d(0.4, -0.25, 0.8),
+        Eigen::Vector3d(0.3, 0.3, 1.1), Eigen::Vector3d(0.6, 0.1, 0.75)}) {
+    const auto q = ArmInverseKinematics(p, target, M_PI / 2);
+    ASSERT_TRUE(q) << target.transpose();
+    const Eigen::Isometry3d X_BG = ArmForwardKinematics(p, *q);
+    EXPECT_LT((X_BG.translation() - target).norm(), 1e-9) << target.transpose();
+    // The hand points down; the fingers close across the shoulder's yaw direction.
+    EXPECT_TRUE(
+        (X_BG.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));
+    const Eigen::Vector3d closing = X_BG.linear() * Eigen::Vector3d::UnitY();
+    const Eigen::Vector2d reach = (target - p.arm_mount_B).head<2>().normalized();
+    EXPECT_NEAR(closing.head<2>().dot(reach), 0.0, 1e-9);
+    EXPECT_NEAR(closing.z(), 0.0, 1e-9);
+  }
+}
+
+TEST(ShellyKinematicsTest, InverseKinematicsRefusesWhatIsOutOfReachOrBeyondALimit) {
+  const ShellyParams p;
+  EXPECT_FALSE(ArmInverseKinematics(p, Eigen::Vector3d(1.2, 0.0, 0.8), M_PI / 2));
+  EXPECT_FALSE(ArmInverseKinematics(p, Eigen::Vector3d(-0.4, 0.0, 0.9), M_PI / 2));  // yaw limit
+  EXPECT_TRUE(ArmInverseKinematics(p, Eigen::Vector3d(0.6, 0.0, 0.95), 0.0));
+}
+
 }  // namespace
 }  // namespace seekbench::robots
