@@ -1,0 +1,78 @@
+#pragma once
+/// Grasp planning for the 4-DOF arm (thesis ch. 7: grasping what the robot recognized): top
+/// grasps only, since without a wrist roll the fingers close across the shoulder's yaw
+/// direction and the base's heading chooses that direction. For a segmented object (its
+/// footprint box, height and top) the planner ranks base poses around it: free on the
+/// occupancy grid, in the arm's reach for pre-grasp, grasp and lift, with the object's
+/// width across the fingers inside the gripper's opening; narrowest and nearest first. It
+/// also gives the arm's joint waypoints for a chosen pose.
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "planning/occupancy_grid.h"
+#include "robots/shelly.h"
+
+namespace seekbench::planning {
+
+/// What perception measured of the object to grasp, in W.
+struct GraspTarget {
+  Eigen::Vector3d centroid_W{0, 0, 0};
+  Eigen::Vector2d footprint_m{0.05, 0.05};  // major >= minor
+  double yaw_rad{0};                        // of the major axis
+  double top_z_m{0.8};
+  double height_m{0.1};                     // above the supporting plane
+};
+
+struct GraspParams {
+  double standoff_min_m{0.36};  // base centre to the object's centre
+  double standoff_max_m{0.66};
+  double standoff_step_m{0.05};
+  int directions{24};
+  double base_clearance_m{0.02};  // between the base and the map's furniture, at least
+  double finger_clearance_m{0.008};  // each side, between an open finger and the object
+  double pregrasp_above_m{0.10};     // finger tips above the object's top before descending
+  double lift_above_m{0.15};         // after closing, above where the top was
+  double depth_fraction{0.6};        // of the height, at most max_depth_m, below the top
+  double max_depth_m{0.05};
+  double table_clearance_m{0.007};   // finger tips above the supporting plane
+  double width_weight_per_m{20.0};   // cost: m of travel one m of width is worth
+};
+
+struct GraspCandidate {
+  Pose2 base;          // where the base stands, facing the object
+  double width_m{0};   // the object across the fingers
+  double travel_m{0};  // straight-line distance from the robot
+  double cost{0};
+};
+
+struct GraspPlan {
+  std::vector<GraspCandidate> candidates;  // best first
+  std::string reason;                      // why there are none
+};
+
+GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
+                     const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
+                     const GraspParams& params);
+
+/// The object's width across fingers that close along the horizontal direction `closing`.
+double WidthAcross(const GraspTarget& target, const Eigen::Vector2d& closing);
+
+/// Joint waypoints of a grasp from base pose `base`: pre-grasp above the object, the grasp,
+/// and the lift. Empty if one is out of reach.
+struct GraspWaypoints {
+  std::array<double, 4> pregrasp{}, grasp{}, lift{};
+  bool ok{false};
+};
+GraspWaypoints GraspArmWaypoints(const GraspTarget& target, const Pose2& base,
+                                 const robots::ShellyParams& robot, const GraspParams& params);
+
+/// The arm high in front of the torso, pointing down: between the folded pose and a grasp,
+/// and, holding an object, while driving (`forward_m` from the base centre, at `height_m`).
+std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double forward_m = 0.26,
+                                   double height_m = 1.22);
+
+}  // namespace seekbench::planning

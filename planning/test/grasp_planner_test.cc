@@ -1,0 +1,97 @@
+#include "planning/grasp_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planning/test/test_map.h"
+
+namespace seekbench::planning {
+namespace {
+
+struct GraspPlannerTest : ::testing::Test {
+  PriorMap map = testing::TwoRoomMap();  // table A: centre (2, 3.2), 1.2 x 0.6, 0.75 high
+  OccupancyGrid grid{map, GridParams{}};
+  robots::ShellyParams robot;
+  GraspParams params;
+
+  static GraspTarget Object(double x, double y, double length, double width, double height,
+                            double yaw = 0.0) {
+    GraspTarget t;
+    t.centroid_W = Eigen::Vector3d(x, y, 0.75 + 0.5 * height);
+    t.footprint_m = Eigen::Vector2d(length, width);
+    t.yaw_rad = yaw;
+    t.top_z_m = 0.75 + height;
+    t.height_m = height;
+    return t;
+  }
+};
+
+TEST_F(GraspPlannerTest, ACupNearTheEdgeIsGraspedFromTheFreeSideWithinReach) {
+  const GraspTarget cup = Object(2.0, 3.05, 0.07, 0.07, 0.1);
+  const GraspPlan plan = PlanGrasps(cup, grid, robot, Eigen::Vector2d(2.0, 1.0), params);
+  ASSERT_FALSE(plan.candidates.empty()) << plan.reason;
+  for (const GraspCandidate& c : plan.candidates) {
+    EXPECT_TRUE(grid.Free(grid.ToCell(c.base.position())));
+    // The base faces the object.
+    const Eigen::Vector2d to = cup.centroid_W.head<2>() - c.base.position();
+    EXPECT_NEAR(WrapAngle(std::atan2(to.y(), to.x()) - c.base.yaw_rad), 0.0, 1e-9);
+  }
+  const GraspCandidate& best = plan.candidates.front();
+  EXPECT_LE(best.base.y_m, 2.9 - robot.base_radius_m - params.base_clearance_m);  // not the wall side
+  // The grasp waypoint puts the finger tips below the cup's top, above the table.
+  const GraspWaypoints w = GraspArmWaypoints(cup, best.base, robot, params);
+  ASSERT_TRUE(w.ok);
+  const Eigen::Vector3d tip = best.base.ToIsometry() *
+                              robots::ArmForwardKinematics(robot, w.grasp).translation();
+  EXPECT_NEAR(tip.head<2>().x(), 2.0, 1e-6);
+  EXPECT_NEAR(tip.y(), 3.05, 1e-6);
+  EXPECT_NEAR(tip.z(), cup.top_z_m - 0.05, 1e-6);
+  const Eigen::Vector3d above = best.base.ToIsometry() *
+                                robots::ArmForwardKinematics(robot, w.pregrasp).translation();
+  EXPECT_NEAR(above.z(), cup.top_z_m + params.pregrasp_above_m, 1e-6);
+}
+
+TEST_F(GraspPlannerTest, ALongObjectIsApproachedAlongItsLengthSoTheFingersCloseAcrossIt) {
+  // 20 x 4 cm along x near table A's +x end: only from that end is it narrow enough.
+  const GraspTarget pen = Object(2.45, 3.05, 0.20, 0.04, 0.03);
+  const GraspPlan plan = PlanGrasps(pen, grid, robot, Eigen::Vector2d(2.0, 1.0), params);
+  ASSERT_FALSE(plan.candidates.empty()) << plan.reason;
+  const GraspCandidate& best = plan.candidates.front();
+  EXPECT_LT(best.width_m, 0.06);
+  EXPECT_GE(best.base.x_m, 2.6 + robot.base_radius_m + params.base_clearance_m);
+  EXPECT_LT(std::abs(std::cos(best.base.yaw_rad) + 1.0), 0.1);  // facing -x
+  // Thin: the finger tips stay above the table.
+  const GraspWaypoints w = GraspArmWaypoints(pen, best.base, robot, params);
+  ASSERT_TRUE(w.ok);
+  const double tip_z =
+      (best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.grasp).translation()).z();
+  EXPECT_GE(tip_z, 0.75 + params.table_clearance_m - 1e-9);
+}
+
+TEST_F(GraspPlannerTest, TooWideOrOutOfReachGivesNoCandidateAndSaysWhy) {
+  const GraspPlan wide =
+      PlanGrasps(Object(2.0, 3.05, 0.14, 0.12, 0.1), grid, robot, Eigen::Vector2d(2, 1), params);
+  EXPECT_TRUE(wide.candidates.empty());
+  EXPECT_NE(wide.reason.find("24 of 24 directions too wide"), std::string::npos) << wide.reason;
+  // The middle of a table whose far side is against a wall: beyond the arm's reach.
+  map.tables[0].width_m = 1.4;
+  map.tables[0].pose.y_m = 3.0;
+  const OccupancyGrid deep(map, GridParams{});
+  const GraspPlan far =
+      PlanGrasps(Object(2.0, 3.0, 0.06, 0.06, 0.1), deep, robot, Eigen::Vector2d(2, 1), params);
+  EXPECT_TRUE(far.candidates.empty());
+  EXPECT_NE(far.reason.find("out of the arm's reach"), std::string::npos) << far.reason;
+}
+
+TEST_F(GraspPlannerTest, ReadyPoseIsHighInFrontOfTheTorsoPointingDown) {
+  const auto q = ArmReadyPose(robot);
+  const Eigen::Isometry3d X = robots::ArmForwardKinematics(robot, q);
+  EXPECT_NEAR(X.translation().x(), 0.26, 1e-9);
+  EXPECT_NEAR(X.translation().z(), 1.22, 1e-9);
+  EXPECT_LT(X.translation().head<2>().norm(), robot.base_radius_m);
+  EXPECT_TRUE((X.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));
+}
+
+}  // namespace
+}  // namespace seekbench::planning
