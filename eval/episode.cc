@@ -37,6 +37,31 @@ void HashPose(std::uint64_t* h, const Pose2& p) {
   *h = Fnv1a64(q, sizeof(q), *h);
 }
 
+// The hand-over: the object nearest the gripper, if one is between the fingers, goes to the
+// person (out of the home). "delivered" if it was the target.
+std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, QueryRecord* q) {
+  const Eigen::Vector3d g = world->GripperPositionW();
+  int held = -1;
+  double best = 0.12;  // m from the finger tips to the object's centre
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const double d = (world->Body(world->BodyId("obj_" + std::to_string(i))).position_W - g).norm();
+    if (d < best) best = d, held = static_cast<int>(i);
+  }
+  if (held < 0) {
+    const Eigen::Vector3d t =
+        world->Body(world->BodyId("obj_" + std::to_string(q->target_index))).position_W;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  "nothing between the fingers at (%.2f, %.2f, %.2f); the target at (%.2f, %.2f, "
+                  "%.2f)",
+                  g.x(), g.y(), g.z(), t.x(), t.y(), t.z());
+    q->failure_detail = buf;
+    return "nothing_delivered";
+  }
+  world->RemoveObject(held);
+  return held == q->target_index ? "delivered" : "wrong_object_delivered";
+}
+
 }  // namespace
 
 perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& c) {
@@ -183,6 +208,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.min_confidence = scenario.perception.min_confidence;
   agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
   agent_params.glimpses = scenario.perception.glimpses;
+  agent_params.deliver = scenario.queries.task == "deliver";
   planning::Agent agent(PriorMapFromScene(spec), robot, models, std::move(search), agent_params,
                         root.Child("policy"));
   for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
@@ -326,7 +352,8 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       HashPose(&hash, truth);
       if (hooks.on_tick) hooks.on_tick(world, world.time_s());
       trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
-      const std::vector<std::string> contacts = world.RobotContactNames();
+      const std::vector<std::string> contacts =
+          world.RobotContactNames(world.BodyId("obj_" + std::to_string(q.target_index)));
       const bool touches = !contacts.empty();
       if (touches && !touching) {
         ++q.collisions;
@@ -346,9 +373,21 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       mark_rest(qi + 1, "stopped");
       break;
     }
-    q.outcome = timed_out                                       ? "timeout"
-                : agent.state() == planning::QueryState::kFound ? "found"
-                                                                : "not_found";
+    switch (agent.state()) {
+      case planning::QueryState::kFound:
+        q.outcome = "found";
+        break;
+      case planning::QueryState::kDelivered:
+        q.outcome = DeliveredOutcome(&world, spec, &q);
+        break;
+      case planning::QueryState::kFailed:
+        q.outcome = agent.failure_reason().substr(0, agent.failure_reason().find(':'));
+        q.failure_detail = agent.failure_reason();
+        break;
+      default:
+        q.outcome = "not_found";
+    }
+    if (timed_out) q.outcome = "timeout";
   }
   return finish("");
 }

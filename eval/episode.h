@@ -48,8 +48,11 @@ struct QueryRecord {
   int collisions{0};  // contacts begun between the robot and anything but the floor
   /// Each collision's sim time and what the robot touched (for the timeline).
   std::vector<std::pair<double, std::string>> collision_log;
-  std::size_t first_event{0}, end_event{0};    // agent events [first, end) of this query
-  std::string outcome;                         // found | not_found | timeout | sim_diverged
+  std::size_t first_event{0}, end_event{0};  // agent events [first, end) of this query
+  /// found | delivered | not_found | timeout | sim_diverged | no_grasp | grasp_failed |
+  /// person_unreachable | nothing_delivered | wrong_object_delivered
+  std::string outcome;
+  std::string failure_detail;                  // the agent's reason, for outcomes it failed
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered
 };
 

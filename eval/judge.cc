@@ -114,7 +114,9 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       if (ev.type == "replan" || ev.type == "recovery") ++r.replans;
       if (ev.type == "unreachable" && ev.table == q.target_table) target_unreachable = true;
     }
-    if (q.outcome == "found" && reported) {
+    if (q.outcome == "delivered") {
+      r.status = "success";  // the harness saw the target between the fingers at the hand-over
+    } else if (q.outcome == "found" && reported) {
       const double err = (*reported - q.target_position_W).head<2>().norm();
       if (err <= params.found_tolerance_m) {
         r.status = "success";

@@ -85,7 +85,7 @@ std::string FormatDuration(double s) {
       for (const auto& q : trace.queries) {
         tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object
            << " on table " << trace.spec.tables[q.target_table].name << ") -> " << q.outcome
-           << "\n";
+           << (q.failure_detail.empty() ? "" : " (" + q.failure_detail + ")") << "\n";
         std::size_t next_collision = 0;
         auto collisions_until = [&](double stamp) {
           for (; next_collision < q.collision_log.size() &&

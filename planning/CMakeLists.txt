@@ -1,7 +1,7 @@
 # The agent's planning: maps, policies, navigation, the executive. Links no simulator.
 add_library(seekbench_planning occupancy_grid.cc path_planner.cc path_follower.cc
             search_policy.cc agent.cc world_model.cc task_planner.cc scan_matcher.cc
-            grasp_planner.cc)
+            grasp_planner.cc agent_delivery.cc)
 add_library(seekbench::planning ALIAS seekbench_planning)
 target_link_libraries(seekbench_planning PUBLIC seekbench::core seekbench::robots seekbench::perception)
 

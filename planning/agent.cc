@@ -120,8 +120,12 @@ bool Agent::SeesTable(const Eigen::Vector2d& p, const MapTable& t) const {
 }
 
 bool Agent::DriveToView(const Pose2& pose, double t, const std::string& why) {
+  return DriveTo(views_[current_][view_], Goal::kView, pose, t, why);
+}
+
+bool Agent::DriveTo(const Pose2& goal, Goal purpose, const Pose2& pose, double t,
+                    const std::string& why) {
   const bool replan = !why.empty();
-  const Pose2& goal = views_[current_][view_];
   const PlanResult plan = PlanPath(grid_, pose.position(), goal.position(), p_.plan);
   if (plan.status != PlanStatus::kOk) {
     Log(t, "unreachable", current_,
@@ -135,6 +139,8 @@ bool Agent::DriveToView(const Pose2& pose, double t, const std::string& why) {
     Log(t, "replan", current_, detail.str());
   }
   replans_ = recoveries_ = 0;
+  goal_ = purpose;
+  drive_goal_ = goal;
   follower_.SetPath(plan.waypoints, goal.yaw_rad);
   nav_budget_s_ = p_.nav_timeout_factor * (plan.length_m / p_.follower.max_speed_mps + 5.0);
   phase_start_s_ = t;
@@ -145,7 +151,14 @@ bool Agent::DriveToView(const Pose2& pose, double t, const std::string& why) {
   head_tilt_ = 0.35;
   std::ostringstream detail;
   detail << "path " << plan.length_m << " m";
-  if (!replan) Log(t, view_ == 0 ? "choose" : "second_view", current_, detail.str());
+  if (!replan) {
+    Log(t,
+        purpose == Goal::kGrasp || purpose == Goal::kGraspFinal ? "grasp_approach"
+        : purpose == Goal::kPerson                              ? "go_to_person"
+        : view_ == 0                                            ? "choose"
+                                                                : "second_view",
+        purpose == Goal::kPerson ? -1 : current_, detail.str());
+  }
   return true;
 }
 
@@ -234,6 +247,12 @@ void Agent::StartQuery(const std::string& query, double stamp_s) {
   // Whoever asked stands by the robot; it is placed on the query's first tick.
   place_person_ = true;
   unreachable_.clear();
+  found_target_.reset();
+  found_node_ = NodeId{};
+  holding_ = handing_over_ = false;
+  world_.RemoveEdgesFrom(EdgeKind::kHolds, robot_node_);
+  failure_.clear();
+  goal_ = Goal::kView;
   state_ = QueryState::kSearching;
   phase_ = Phase::kChoose;
   unvisited_.clear();
@@ -254,7 +273,7 @@ Command Agent::Hold() const {
   Command cmd;
   cmd.head_pan_rad = head_pan_;
   cmd.head_tilt_rad = head_tilt_;
-  cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
+  SetArm(&cmd);
   return cmd;
 }
 
@@ -291,7 +310,7 @@ Command Agent::Step(const Observation& obs) {
                         (speed < 0.05 || q.dot(last_v_B_) > 0.0));
       }
       follower_.SetCautious(near);
-      if (p_.glimpses && obs.rgbd && glimpse_pending_) {
+      if (goal_ == Goal::kView && p_.glimpses && obs.rgbd && glimpse_pending_) {
         glimpse_pending_ = false;
         if (Glimpse(obs, pose, t)) return Hold();  // diverted
       }
@@ -299,21 +318,29 @@ Command Agent::Step(const Observation& obs) {
       last_v_B_ = Eigen::Vector2d(cmd.vx_mps, cmd.vy_mps);
       cmd.head_pan_rad = head_pan_;
       cmd.head_tilt_rad = head_tilt_;
-      cmd.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
-      if (p_.glimpses && !glimpse_pending_ && !GlimpseTables(obs, pose, t).empty()) {
+      SetArm(&cmd);
+      if (goal_ == Goal::kView && p_.glimpses && !glimpse_pending_ &&
+          !GlimpseTables(obs, pose, t).empty()) {
         cmd.request_rgbd = true;
         glimpse_pending_ = true;
       }
       if (follower_.arrived()) {
         glimpse_pending_ = false;
-        if (view_ == 0) Log(t, "arrived", current_);
-        phase_ = Phase::kAim;
         phase_start_s_ = t;
+        if (goal_ == Goal::kGrasp) {
+          phase_ = Phase::kGraspLook;
+        } else if (goal_ == Goal::kGraspFinal) {
+          StartArmGrasp(obs, pose, t);
+          return Hold();
+        } else if (goal_ == Goal::kPerson) {
+          GoToPerson(pose, t);  // there: hands the object over
+        } else {
+          if (view_ == 0) Log(t, "arrived", current_);
+          phase_ = Phase::kAim;
+        }
       } else if (t - phase_start_s_ > nav_budget_s_) {
-        Log(t, "unreachable", current_, "navigation timed out");
         follower_.Stop();
-        Drop(current_);
-        phase_ = Phase::kChoose;
+        DriveFailed(t, "navigation timed out");
         return Hold();
       } else if (t - progress_anchor_s_ >= p_.stuck_window_s) {
         const bool stuck =
@@ -324,9 +351,7 @@ Command Agent::Step(const Observation& obs) {
         if (stuck) {
           follower_.Stop();
           if (++recoveries_ > p_.max_recoveries) {
-            Log(t, "unreachable", current_, "stuck");
-            Drop(current_);
-            phase_ = Phase::kChoose;
+            DriveFailed(t, "stuck");
             return Hold();
           }
           // Back away from the nearest thing the laser sees.
@@ -370,6 +395,10 @@ Command Agent::Step(const Observation& obs) {
       }
       return cmd;
     }
+    case Phase::kGraspLook:
+      return GraspLook(obs, pose, t);
+    case Phase::kArm:
+      return RunArm(obs, pose, t);
     case Phase::kCapture: {
       Command cmd = Hold();
       if (!obs.rgbd) {
@@ -429,10 +458,8 @@ bool Agent::Decide(const Pose2& pose, double t) {
     std::string text;
     for (const auto& a : plan.actions) text += (text.empty() ? "" : " ") + ToString(a, world_);
     Log(t, "plan", table, text);
-    if (table < 0) {  // the object is held: nothing in this executive hands it over yet
-      state_ = QueryState::kFound;
-      return false;
-    }
+    if (holding_) return GoToPerson(pose, t);
+    if (p_.deliver && found_target_) return StartGrasp(pose, t);
     current_ = table;
     view_ = 0;
     visit_likely_.reset();
@@ -484,10 +511,8 @@ void Agent::SeeObstacles(const Observation& obs, const Pose2& pose) {
   detail.precision(3);
   detail << "path blocked at (" << blocked->x() << ", " << blocked->y() << ")";
   if (++replans_ > p_.max_replans) {
-    Log(obs.stamp_s, "unreachable", current_, detail.str() + "; too many replans");
     follower_.Stop();
-    Drop(current_);
-    phase_ = Phase::kChoose;
+    DriveFailed(obs.stamp_s, detail.str() + "; too many replans");
     return;
   }
   follower_.Stop();
@@ -497,9 +522,8 @@ void Agent::SeeObstacles(const Observation& obs, const Pose2& pose) {
 bool Agent::Replan(const Pose2& pose, double t, const std::string& why) {
   const double remaining = std::max(0.0, nav_budget_s_ - (t - phase_start_s_));
   const int recoveries = recoveries_, replans = replans_;
-  if (!DriveToView(pose, t, why)) {
-    Drop(current_);
-    phase_ = Phase::kChoose;
+  if (!DriveTo(drive_goal_, goal_, pose, t, why)) {
+    DriveFailed(t, "");
     return false;
   }
   recoveries_ = recoveries, replans_ = replans;
@@ -632,7 +656,7 @@ void Agent::Perceive(const Observation& obs) {
   // The query is found where it is the best label with min_confidence. Where it is only
   // likely (best label with less, or among the top-k with min_likely_confidence), the robot
   // looks again from the table's other side; from the last view it accepts a best label.
-  std::optional<std::pair<double, Eigen::Vector3d>> hit, likely;
+  std::optional<std::pair<double, GraspTarget>> hit, likely;
   bool unrecognized = false;
   for (std::size_t i = 0; i < seg.objects.size(); ++i) {
     const auto& o = seg.objects[i];
@@ -643,16 +667,22 @@ void Agent::Perceive(const Observation& obs) {
     if (r.label != perception::kUnknownLabel && r.confidence >= p_.min_likely_confidence) {
       world_.Observe(r.label, o.centroid_W, r.confidence, table_nodes_[current_], t);
     }
+    GraspTarget target;
+    target.centroid_W = o.centroid_W;
+    target.footprint_m = o.extent_m.head<2>();
+    target.yaw_rad = o.yaw_rad;
+    target.height_m = o.extent_m.z();
+    target.top_z_m = seg.plane_height_m + o.extent_m.z();
     if (r.label == query_ && r.confidence >= p_.min_confidence &&
         (!hit || r.confidence > hit->first)) {
-      hit = std::make_pair(r.confidence, o.centroid_W);
+      hit = std::make_pair(r.confidence, target);
     }
     for (std::size_t k = 0; k < r.top_k.size(); ++k) {
       const auto& [label, posterior] = r.top_k[k];
       if (label != query_ || posterior < p_.min_likely_confidence) continue;
       // A best label counts at the last view; a runner-up only earns another look.
       const double score = k == 0 ? posterior : -posterior;
-      if (!likely || score > likely->first) likely = std::make_pair(score, o.centroid_W);
+      if (!likely || score > likely->first) likely = std::make_pair(score, target);
     }
   }
   Log(t, "inspected", current_, labels.str());
@@ -660,8 +690,15 @@ void Agent::Perceive(const Observation& obs) {
   const bool another_view = p_.second_view && view_ + 1 < views_[current_].size();
   if (!hit && !another_view && visit_likely_ && visit_likely_->first > 0) hit = visit_likely_;
   if (hit) {
-    state_ = QueryState::kFound;
-    Log(t, "found", current_, query_, hit->second);
+    Log(t, "found", current_, query_, hit->second.centroid_W);
+    if (!p_.deliver) {
+      state_ = QueryState::kFound;
+      return;
+    }
+    found_target_ = hit->second;
+    found_node_ = world_.Observe(query_, hit->second.centroid_W, std::abs(hit->first),
+                                 table_nodes_[current_], t);
+    phase_ = Phase::kChoose;
     return;
   }
   if (another_view && (unrecognized || likely)) {

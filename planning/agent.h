@@ -18,6 +18,7 @@
 #include "core/types.h"
 #include "perception/inspect.h"
 #include "perception/recognizer.h"
+#include "planning/grasp_planner.h"
 #include "planning/occupancy_grid.h"
 #include "planning/path_follower.h"
 #include "planning/path_planner.h"
@@ -74,21 +75,39 @@ struct AgentParams {
   /// Keep what was recognized on tables from one query to the next (the world model's memory);
   /// off, every query starts from the prior map alone, as the thesis' tests did (ch. 9).
   bool remember_sightings{false};
+  /// Deliver what was found: grasp it, carry it to whoever asked (where the query began) and
+  /// hand it over. Off, a query ends when the object is found (the thesis' search tests).
+  bool deliver{false};
+  GraspParams grasp;
+  int max_grasp_attempts{3};  // grasps tried (each from the next base pose) before giving up
+  double arm_move_s{1.5};     // per arm waypoint
+  double gripper_close_s{1.0};
+  double arm_settle_s{0.3};  // after each arm move
+  /// After lifting, fingers closer than this (each, m) hold nothing.
+  double min_grip_opening_m{0.004};
+  double grasp_look_match_m{0.12};  // the re-segmented object within this of the sighting
+  /// The look before a grasp is taken this far behind the grasp pose: from closer, the
+  /// tilting laser's housing hides the tabletop below the head.
+  double grasp_look_back_m{0.35};
 };
 
 /// One decision or outcome, for the judge, the report and the timeline.
 struct AgentEvent {
   double stamp_s{0};
   /// query, plan, ask_oracle, choose, replan, recovery, door_blocked, door_open, arrived,
-  /// inspected, verify, second_view, glimpse, divert, found, miss, unreachable, gave_up. "arrived"
-  /// is logged once per table visit; the visit ends with "found" or "miss".
+  /// inspected, verify, second_view, glimpse, divert, found, miss, unreachable, gave_up;
+  /// delivering: grasp_plan, grasp_approach, grasp_look, grasped, grasp_failed, go_to_person,
+  /// hand_over, failed. "arrived" is logged once per table visit; the visit ends with "found"
+  /// or "miss".
   std::string type;
   int table{-1};
   std::string detail;
   Eigen::Vector3d position_W{0, 0, 0};  // found: the object's estimated position
 };
 
-enum class QueryState { kIdle, kSearching, kFound, kNotFound };
+/// kSearching lasts until the query ends: found (find task), delivered (deliver task), not
+/// found, or failed (a delivery that could not be completed: failure_reason() says why).
+enum class QueryState { kIdle, kSearching, kFound, kDelivered, kNotFound, kFailed };
 
 class Agent {
  public:
@@ -104,6 +123,10 @@ class Agent {
   Command Step(const Observation& obs);
 
   QueryState state() const { return state_; }
+  /// kFailed: a short code (no_grasp, grasp_failed, person_unreachable) and a colon and detail.
+  const std::string& failure_reason() const { return failure_; }
+  /// True while the gripper holds what the robot grasped (it believes).
+  bool holding() const { return holding_; }
   const std::vector<AgentEvent>& events() const { return events_; }
   const SearchPolicy& policy() const { return *policy_; }
   /// The approach pose of table i (facing its centre), fixed for the episode.
@@ -118,13 +141,39 @@ class Agent {
   const Pose2& pose_estimate() const { return estimate_; }
 
  private:
-  enum class Phase { kChoose, kNavigate, kRecover, kAim, kCapture };
+  enum class Phase { kChoose, kNavigate, kRecover, kAim, kCapture, kGraspLook, kArm };
+  /// What the current drive is for: a view of a table, a base pose to grasp from, or the
+  /// person to hand the object to.
+  enum class Goal { kView, kGrasp, kGraspFinal, kPerson };
+  /// One arm move: joint and gripper targets reached by linear interpolation.
+  struct ArmMove {
+    std::array<double, 4> q;
+    double gripper_m;
+    double duration_s;
+  };
   void Log(double t, const std::string& type, int table, const std::string& detail = "",
            const Eigen::Vector3d& p = Eigen::Vector3d::Zero());
   double PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// Plans to views_[current_][view_] and starts driving; false (logged) if unreachable.
   /// A non-empty `replan_reason` logs a replan instead of a choice.
   bool DriveToView(const Pose2& pose, double t, const std::string& replan_reason = "");
+  /// Plans to `goal` and starts driving there for `purpose`; false (logged) if unreachable.
+  bool DriveTo(const Pose2& goal, Goal purpose, const Pose2& pose, double t,
+               const std::string& replan_reason);
+  /// The current drive failed (unreachable, stuck, timed out): drop the table, try the next
+  /// grasp pose, or fail the delivery, by what the drive was for.
+  void DriveFailed(double t, const std::string& why);
+  /// Delivery (agent_delivery.cc): grasp what was found, carry it, hand it over.
+  bool StartGrasp(const Pose2& pose, double t);
+  bool NextGraspPose(const Pose2& pose, double t);
+  Command GraspLook(const Observation& obs, const Pose2& pose, double t);
+  Command RunArm(const Observation& obs, const Pose2& pose, double t);
+  /// At the grasp pose: the arm's moves for the grasp, or the next pose if out of reach.
+  void StartArmGrasp(const Observation& obs, const Pose2& pose, double t);
+  bool GoToPerson(const Pose2& pose, double t);
+  void Fail(double t, const std::string& code, const std::string& detail);
+  /// The arm and gripper while driving or waiting: folded and open, or holding the object.
+  void SetArm(Command* cmd) const;
   void Perceive(const Observation& obs);
   perception::TableRegion RegionOf(int table) const;
   /// Unsearched tables other than the current one that the head camera sees now and were not
@@ -153,6 +202,22 @@ class Agent {
   /// Odometry corrected by the latest accepted scan match.
   Pose2 Localize(const Observation& obs);
 
+  // Delivery.
+  Goal goal_{Goal::kView};
+  Pose2 drive_goal_;
+  std::optional<GraspTarget> found_target_;  // what was found, as perceived
+  NodeId found_node_;                        // its world-model node
+  GraspPlan grasps_;
+  std::size_t grasp_index_{0};
+  int grasp_attempts_{0};
+  std::vector<ArmMove> arm_moves_;
+  std::size_t arm_move_{0};
+  std::array<double, 4> arm_from_{};
+  double gripper_from_{0.04};
+  bool holding_{false};
+  bool handing_over_{false};
+  std::string failure_;
+
   PriorMap map_;
   robots::ShellyParams robot_;
   perception::Recognizer recognizer_;
@@ -172,7 +237,7 @@ class Agent {
   std::size_t view_{0};  // index into views_[current_]
   /// The best "likely" sighting of the query during this visit (all views): a score (> 0 for
   /// a best label) and its position; accepted at the last view if no view confirmed it.
-  std::optional<std::pair<double, Eigen::Vector3d>> visit_likely_;
+  std::optional<std::pair<double, GraspTarget>> visit_likely_;
   std::optional<CameraIntrinsics> intrinsics_;  // from the first frame
   std::vector<double> last_glimpse_s_;          // per table
   bool glimpse_pending_{false};

@@ -25,8 +25,7 @@ GraspWaypoints GraspArmWaypoints(const GraspTarget& target, const Pose2& base,
     return robots::ArmInverseKinematics(robot, X_BW * (top_W + Eigen::Vector3d(0, 0, above)),
                                         M_PI / 2);
   };
-  const auto pre = ik(params.pregrasp_above_m), grasp = ik(-depth),
-             lift = ik(params.lift_above_m);
+  const auto pre = ik(params.pregrasp_above_m), grasp = ik(-depth), lift = ik(params.lift_above_m);
   if (!pre || !grasp || !lift) return w;
   w.pregrasp = *pre;
   w.grasp = *grasp;
@@ -81,8 +80,9 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
       break;  // the nearest free standoff in this direction
     }
   }
-  std::stable_sort(plan.candidates.begin(), plan.candidates.end(),
-                   [](const GraspCandidate& x, const GraspCandidate& y) { return x.cost < y.cost; });
+  std::stable_sort(
+      plan.candidates.begin(), plan.candidates.end(),
+      [](const GraspCandidate& x, const GraspCandidate& y) { return x.cost < y.cost; });
   if (plan.candidates.empty()) {
     std::ostringstream why;
     why << "no grasp: " << too_wide << " of " << params.directions

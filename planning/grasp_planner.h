@@ -24,7 +24,7 @@ struct GraspTarget {
   Eigen::Vector2d footprint_m{0.05, 0.05};  // major >= minor
   double yaw_rad{0};                        // of the major axis
   double top_z_m{0.8};
-  double height_m{0.1};                     // above the supporting plane
+  double height_m{0.1};  // above the supporting plane
 };
 
 struct GraspParams {
@@ -32,14 +32,14 @@ struct GraspParams {
   double standoff_max_m{0.66};
   double standoff_step_m{0.05};
   int directions{24};
-  double base_clearance_m{0.02};  // between the base and the map's furniture, at least
+  double base_clearance_m{0.02};     // between the base and the map's furniture, at least
   double finger_clearance_m{0.008};  // each side, between an open finger and the object
   double pregrasp_above_m{0.10};     // finger tips above the object's top before descending
   double lift_above_m{0.15};         // after closing, above where the top was
   double depth_fraction{0.6};        // of the height, at most max_depth_m, below the top
   double max_depth_m{0.05};
-  double table_clearance_m{0.007};   // finger tips above the supporting plane
-  double width_weight_per_m{20.0};   // cost: m of travel one m of width is worth
+  double table_clearance_m{0.007};  // finger tips above the supporting plane
+  double width_weight_per_m{20.0};  // cost: m of travel one m of width is worth
 };
 
 struct GraspCandidate {

@@ -83,7 +83,7 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << "        <body name=\"hand\" pos=\"" << p.forearm_m << " 0 0\">\n"
      << "          <joint name=\"wrist\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.arm_min_rad[3]
      << " " << p.arm_max_rad[3] << "\" damping=\"0.5\"/>\n"
-     << "          <geom name=\"robot_hand\" type=\"box\" size=\"0.03 0.05 0.02\" pos=\"0.03 0 0\" "
+     << "          <geom name=\"robot_hand\" type=\"box\" size=\"0.03 0.075 0.02\" pos=\"0.03 0 0\" "
         "density=\"300\" "
         "rgba=\"0.3 0.3 0.3 1\" "
      << g << "/>\n"

@@ -119,6 +119,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     q.GetInRange("timeout_s", &s.queries.timeout_s, 1.0, 36000.0);
     q.GetOneOf("start", &s.queries.start, {"random", "home", "continue"});
     q.Get("remember_sightings", &s.queries.remember_sightings);
+    q.GetOneOf("task", &s.queries.task, {"find", "deliver"});
     q.CheckNoUnknownKeys();
   }
   {
@@ -218,7 +219,8 @@ std::string ResolvedYaml(const Scenario& s) {
     << YAML::Value << s.queries.count << YAML::Key << "distinct_containers" << YAML::Value
     << s.queries.distinct_containers << YAML::Key << "timeout_s" << YAML::Value
     << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::Key
-    << "remember_sightings" << YAML::Value << s.queries.remember_sightings << YAML::EndMap;
+    << "remember_sightings" << YAML::Value << s.queries.remember_sightings << YAML::Key << "task"
+    << YAML::Value << s.queries.task << YAML::EndMap;
   const PerceptionConfig& pc = s.perception;
   e << YAML::Key << "perception" << YAML::Value << YAML::BeginMap << YAML::Key << "attention"
     << YAML::Value << pc.attention << YAML::Key << "cloud_stride" << YAML::Value << pc.cloud_stride

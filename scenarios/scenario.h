@@ -48,6 +48,9 @@ struct QueriesConfig {
   /// Keep what the robot recognized on tables from one query to the next (its world model's
   /// memory); off, each query starts from the prior map alone, as the thesis tested.
   bool remember_sightings{false};
+  /// "find": a query ends when the robot reports the object (the thesis' search tests);
+  /// "deliver": it grasps it, carries it back to where the query was asked and hands it over.
+  std::string task{"find"};
 };
 
 /// The agent's perception (perception/inspect.h and the executive's acceptance thresholds).

@@ -215,6 +215,25 @@ void RestingObjects::Sync() {
   }
 }
 
+int RestingObjects::CarriedObjectBody(int body) const {
+  for (const auto& c : carriers_) {
+    if (c.body == body) return c.object >= 0 ? objects_[c.object].body : -1;
+  }
+  return -1;
+}
+
+void RestingObjects::Remove(int object_body, const Eigen::Vector3d& position_W) {
+  for (auto& o : objects_) {
+    if (o.body != object_body) continue;
+    if (o.carrier >= 0) {
+      Park(&carriers_[o.carrier]);
+      o.carrier = -1;
+    }
+    for (int k = 0; k < 3; ++k) d_->mocap_pos[3 * o.mocap + k] = position_W[k];
+    return;
+  }
+}
+
 int RestingObjects::resting() const {
   int n = 0;
   for (const auto& o : objects_) n += o.carrier < 0;

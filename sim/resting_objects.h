@@ -36,6 +36,12 @@ class RestingObjects {
   /// carriers; parked carriers hover.
   void Sync();
 
+  /// The body of the object carrier body `body` carries now, or -1 (not a busy carrier).
+  int CarriedObjectBody(int body) const;
+  /// Takes object body `object_body` out of the scene: its carrier (if any) is parked and the
+  /// object rests at `position_W` (far outside the home: a person took it).
+  void Remove(int object_body, const Eigen::Vector3d& position_W);
+
   int resting() const;
   int carried() const;
   /// Near objects without a carrier now (more near objects than carriers).

@@ -84,6 +84,9 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
     if (arm_bodies_[k] < 0)
       throw std::runtime_error(std::string("model has no body '") + links[k] + "'");
   }
+  hand_body_ = arm_bodies_[2];
+  finger_bodies_[0] = mj_name2id(m_, mjOBJ_BODY, "finger_left");
+  finger_bodies_[1] = mj_name2id(m_, mjOBJ_BODY, "finger_right");
   resting_ = std::make_unique<RestingObjects>(m_, d_);
   mj_forward(m_, d_);
 }
@@ -233,22 +236,50 @@ StepStatus World::Settle(double seconds) {
   return Step(static_cast<int>(std::lround(seconds / m_->opt.timestep)));
 }
 
-std::vector<std::string> World::RobotContactNames() const {
+std::vector<std::string> World::RobotContactNames(int grasped_body) const {
   std::vector<std::string> names;
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];
     const bool r1 = m_->body_rootid[m_->geom_bodyid[c.geom1]] == robot_body_;
     const bool r2 = m_->body_rootid[m_->geom_bodyid[c.geom2]] == robot_body_;
     if (r1 == r2) continue;
-    const int other = r1 ? c.geom2 : c.geom1;
+    const int other = r1 ? c.geom2 : c.geom1, mine = r1 ? c.geom1 : c.geom2;
     if (other == floor_geom_) continue;
-    const char* g = mj_id2name(m_, mjOBJ_GEOM, other);
-    const char* b = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[other]);
+    int body = m_->geom_bodyid[other];
+    const int carried = resting_->CarriedObjectBody(body);
+    if (carried >= 0) body = carried;
+    const int hand = m_->geom_bodyid[mine];
+    if (body == grasped_body &&
+        (hand == hand_body_ || hand == finger_bodies_[0] || hand == finger_bodies_[1])) {
+      continue;
+    }
+    const char* g = carried >= 0 ? nullptr : mj_id2name(m_, mjOBJ_GEOM, other);
+    const char* b = mj_id2name(m_, mjOBJ_BODY, body);
     names.push_back(g ? g : b ? b : "geom " + std::to_string(other));
   }
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   return names;
+}
+
+Eigen::Vector3d World::GripperPositionW() const {
+  const mjtNum* x = d_->site_xpos + 3 * gripper_site_;
+  return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+void World::RemoveObject(int index) {
+  const int body = BodyId("obj_" + std::to_string(index));
+  if (body < 0) throw std::invalid_argument("RemoveObject: no object obj_" + std::to_string(index));
+  const Eigen::Vector3d far(-50.0 - 0.5 * index, -50.0, 0.3);
+  if (m_->body_mocapid[body] >= 0) {
+    resting_->Remove(body, far);
+  } else {
+    const int j = m_->body_jntadr[body];
+    const int q = m_->jnt_qposadr[j], v = m_->jnt_dofadr[j];
+    for (int k = 0; k < 3; ++k) d_->qpos[q + k] = far[k];
+    for (int k = 0; k < 6; ++k) d_->qvel[v + k] = 0.0;
+  }
+  mj_forward(m_, d_);
 }
 
 int World::RobotContacts() const {

@@ -76,8 +76,14 @@ class World {
   /// Contacts between the robot and anything but the floor (walls, furniture, objects, hazards).
   int RobotContacts() const;
   /// What the robot touches now (as RobotContacts counts): the other geom's name, or its
-  /// body's, or "geom <id>"; sorted, without repeats.
-  std::vector<std::string> RobotContactNames() const;
+  /// body's (a carrier is named by the object it carries), or "geom <id>"; sorted, without
+  /// repeats. Contacts of the hand and fingers with body `grasped_body` are left out.
+  std::vector<std::string> RobotContactNames(int grasped_body = -1) const;
+  /// The gripper frame's origin (between the finger tips) in W.
+  Eigen::Vector3d GripperPositionW() const;
+  /// Takes object "obj_<index>" out of the home (a person took it from the robot): it rests
+  /// on the floor far outside, where no sensor sees it.
+  void RemoveObject(int index);
   int sleeping() const;
   int carried() const;
   int uncarried() const;
@@ -96,6 +102,7 @@ class World {
   double sleep_radius_m_{0.35};
   int floor_geom_{-1};
   int gripper_site_{-1}, robot_body_{-1}, arm_bodies_[3]{-1, -1, -1};
+  int hand_body_{-1}, finger_bodies_[2]{-1, -1};
   long long steps_{0};
   // Cached indices.
   int qx_{-1}, qy_{-1}, qyaw_{-1}, vx_{-1}, vy_{-1}, vyaw_{-1};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "eval/judge.h"
 #include "eval/load.h"
@@ -44,6 +45,47 @@ TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
     EXPECT_NE(e.type, "glimpse");
     EXPECT_NE(e.type, "divert");
   }
+}
+
+TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
+  const auto models = perception::Recognizer::Load(testing::kModels);
+  scenarios::Scenario s = Small();
+  s.queries.task = "deliver";
+  const std::set<std::string> outcomes = {"delivered",         "no_grasp",
+                                          "grasp_failed",      "person_unreachable",
+                                          "nothing_delivered", "wrong_object_delivered",
+                                          "not_found",         "timeout"};
+  int found = 0, looked = 0;
+  for (long long seed : {0, 1}) {
+    const EpisodeTrace t = RunEpisode(s, seed, "ground_truth", models);
+    for (const auto& q : t.queries) {
+      EXPECT_TRUE(outcomes.count(q.outcome)) << q.outcome;
+      bool was_found = false, grasped = false, went = false;
+      for (std::size_t e = q.first_event; e < q.end_event; ++e) {
+        const auto& ev = t.events[e];
+        was_found = was_found || ev.type == "found";
+        looked += ev.type == "grasp_look";
+        grasped = grasped || ev.type == "grasped";
+        went = went || (grasped && ev.type == "go_to_person");
+        // Nothing is grasped before it was found.
+        if (ev.type == "grasp_plan") {
+          EXPECT_TRUE(was_found);
+        }
+      }
+      found += was_found;
+      if (grasped) {
+        EXPECT_TRUE(went);
+      }
+      if (q.outcome == "delivered") {
+        EXPECT_TRUE(grasped);
+      }
+      if (was_found) {
+        EXPECT_NE(q.outcome, "not_found");
+      }
+    }
+  }
+  EXPECT_GT(found, 0);
+  EXPECT_GT(looked, 0);
 }
 
 TEST(EpisodeTest, SameSeedSameRowsAndTrajectory) {

@@ -38,17 +38,18 @@ TEST_F(GraspPlannerTest, ACupNearTheEdgeIsGraspedFromTheFreeSideWithinReach) {
     EXPECT_NEAR(WrapAngle(std::atan2(to.y(), to.x()) - c.base.yaw_rad), 0.0, 1e-9);
   }
   const GraspCandidate& best = plan.candidates.front();
-  EXPECT_LE(best.base.y_m, 2.9 - robot.base_radius_m - params.base_clearance_m);  // not the wall side
+  EXPECT_LE(best.base.y_m,
+            2.9 - robot.base_radius_m - params.base_clearance_m);  // not the wall side
   // The grasp waypoint puts the finger tips below the cup's top, above the table.
   const GraspWaypoints w = GraspArmWaypoints(cup, best.base, robot, params);
   ASSERT_TRUE(w.ok);
-  const Eigen::Vector3d tip = best.base.ToIsometry() *
-                              robots::ArmForwardKinematics(robot, w.grasp).translation();
+  const Eigen::Vector3d tip =
+      best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.grasp).translation();
   EXPECT_NEAR(tip.head<2>().x(), 2.0, 1e-6);
   EXPECT_NEAR(tip.y(), 3.05, 1e-6);
   EXPECT_NEAR(tip.z(), cup.top_z_m - 0.05, 1e-6);
-  const Eigen::Vector3d above = best.base.ToIsometry() *
-                                robots::ArmForwardKinematics(robot, w.pregrasp).translation();
+  const Eigen::Vector3d above =
+      best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.pregrasp).translation();
   EXPECT_NEAR(above.z(), cup.top_z_m + params.pregrasp_above_m, 1e-6);
 }
 
