@@ -76,7 +76,7 @@ bool Agent::NextGraspPose(const Pose2& pose, double t) {
     if (DriveTo(free ? look : base, Goal::kGrasp, pose, t, "")) return true;
   }
   Fail(t, "grasp_failed",
-       std::to_string(grasp_attempts_) + " grasps failed, " +
+       std::to_string(grasp_attempts_) + " grasps tried, " +
            std::to_string(grasps_.candidates.size() -
                           std::min(grasp_index_, grasps_.candidates.size())) +
            " base poses left");

@@ -67,7 +67,9 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
         continue;
       }
       const Pose2 base{p.x(), p.y(), a};
-      if (!GraspArmWaypoints(target, base, robot, params).ok) {
+      const Eigen::Vector2d back = p - params.reach_margin_m * toward;
+      if (!GraspArmWaypoints(target, base, robot, params).ok ||
+          !GraspArmWaypoints(target, Pose2{back.x(), back.y(), a}, robot, params).ok) {
         ++unreachable;
         continue;
       }

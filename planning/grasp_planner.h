@@ -33,6 +33,9 @@ struct GraspParams {
   double standoff_step_m{0.05};
   int directions{24};
   double base_clearance_m{0.02};     // between the base and the map's furniture, at least
+  /// The grasp must stay in reach with the base this much farther back (arrival tolerance
+  /// and the object's fresh position from the look before the grasp).
+  double reach_margin_m{0.03};
   double finger_clearance_m{0.008};  // each side, between an open finger and the object
   double pregrasp_above_m{0.10};     // finger tips above the object's top before descending
   double lift_above_m{0.15};         // after closing, above where the top was

@@ -198,7 +198,7 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" autolimits=\"true\"/>\n"
      << "<option timestep=\"" << opt.timestep_s
      << "\" integrator=\"Euler\" solver=\"CG\" "
-        "cone=\"elliptic\" impratio=\"10\"/>\n"
+        "cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"4\"/>\n"
      << "<size nconmax=\"" << ncon << "\" njmax=\"" << 4 * ncon + 64 << "\"/>\n"
      << "<statistic extent=\"" << kModelExtent_m << "\" center=\"" << spec.footprint.center().x()
      << " " << spec.footprint.center().y() << " 1\"/>\n"
