@@ -30,6 +30,14 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
   last_glimpse_s_.assign(map_.tables.size(), -std::numeric_limits<double>::infinity());
   robot_node_ = *world_.Find("robot");
   laser_segments_ = LaserMapSegments(map_);
+  guard_segments_ = laser_segments_;
+  for (const auto& t : map_.tables) {
+    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+    const Eigen::Vector2d u = 0.5 * t.length_m * Eigen::Vector2d(c, s),
+                          v = 0.5 * t.width_m * Eigen::Vector2d(-s, c), o = t.pose.position();
+    const Eigen::Vector2d k[4] = {o + u + v, o - u + v, o - u - v, o + u - v};
+    for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(k[i], k[(i + 1) % 4]);
+  }
   X_BL_ = robots::BaseLaserInBase(robot_);
   sought_node_ = world_.AddNode(NodeKind::kObject, "sought");
   person_node_ = world_.AddNode(NodeKind::kPerson, "person");
@@ -572,12 +580,32 @@ void Agent::UpdateDoors(double t) {
 
 Command Agent::Guard(Command cmd) const {
   Eigen::Vector2d v(cmd.vx_mps, cmd.vy_mps);
-  for (const auto& q : scan_B_) {
-    const double d = q.norm();
-    if (d - robot_.base_radius_m > p_.safety_distance_m || d < 1e-6) continue;
-    const Eigen::Vector2d u = q / d;
+  const auto stop_toward = [&](const Eigen::Vector2d& q_B, double distance) {
+    const double d = q_B.norm();
+    if (d - robot_.base_radius_m > distance || d < 1e-6) return;
+    const Eigen::Vector2d u = q_B / d;
     const double toward = v.dot(u);
     if (toward > 0) v -= toward * u;
+  };
+  for (const auto& q : scan_B_) stop_toward(q, p_.safety_distance_m);
+  const Eigen::Isometry2d X_BW = Eigen::Isometry2d(Eigen::Translation2d(estimate_.position()) *
+                                                   Eigen::Rotation2Dd(estimate_.yaw_rad))
+                                     .inverse();
+  for (const auto& [a, b] : guard_segments_) {
+    const Eigen::Vector2d ab = b - a, p = estimate_.position();
+    const double s = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+    stop_toward(X_BW * (a + s * ab), p_.map_guard_distance_m);
+  }
+  const double reach = robot_.base_radius_m + p_.seen_guard_distance_m + grid_.resolution();
+  const Eigen::Vector2i lo = grid_.ToCell(estimate_.position() - Eigen::Vector2d(reach, reach));
+  const Eigen::Vector2i hi = grid_.ToCell(estimate_.position() + Eigen::Vector2d(reach, reach));
+  for (int y = lo.y(); y <= hi.y(); ++y) {
+    for (int x = lo.x(); x <= hi.x(); ++x) {
+      if (grid_.SeenObstacle({x, y})) {
+        stop_toward(X_BW * grid_.ToWorld({x, y}),
+                    p_.seen_guard_distance_m + 0.5 * grid_.resolution());
+      }
+    }
   }
   cmd.vx_mps = v.x();
   cmd.vy_mps = v.y();

@@ -58,6 +58,11 @@ struct AgentParams {
   bool laser_obstacles{true};
   /// Laser points closer than this to the footprint stop motion toward them.
   double safety_distance_m{0.06};
+  /// The map's walls, furniture and tables, and the cells where the laser saw an obstacle
+  /// (kept after it has left the laser's view: the laser sees nothing behind the base), stop
+  /// motion toward them closer than these to the footprint.
+  double map_guard_distance_m{0.015};
+  double seen_guard_distance_m{0.08};
   /// Laser points closer than this to the footprint slow the robot (FollowerParams' cautious).
   double cautious_distance_m{0.2};
   /// Stuck: moved less than stuck_distance_m in stuck_window_s while driving. The robot backs
@@ -197,7 +202,8 @@ class Agent {
   void UpdateDoors(double t);
   /// The first point of the current path from the carrot's segment on that is not free.
   std::optional<Eigen::Vector2d> PathBlockedAt() const;
-  /// `cmd` without motion toward laser points within safety_distance_m of the footprint.
+  /// `cmd` without motion toward laser points within safety_distance_m of the footprint, the
+  /// map within map_guard_distance_m and seen obstacles within seen_guard_distance_m.
   Command Guard(Command cmd) const;
   /// Odometry corrected by the latest accepted scan match.
   Pose2 Localize(const Observation& obs);
@@ -259,6 +265,7 @@ class Agent {
   Eigen::Vector2d last_v_B_{0, 0};        // the base velocity last commanded while navigating
   std::vector<std::string> unreachable_;  // tables given up as unreachable this query
   std::vector<Segment2> laser_segments_;
+  std::vector<Segment2> guard_segments_;  // walls, furniture and table outlines
   Eigen::Isometry3d X_BL_;
   Pose2 correction_;  // map <- odometry: estimate = correction o odometry
   Pose2 estimate_;

@@ -255,7 +255,12 @@ std::vector<std::string> World::RobotContactNames(int grasped_body) const {
     }
     const char* g = carried >= 0 ? nullptr : mj_id2name(m_, mjOBJ_GEOM, other);
     const char* b = mj_id2name(m_, mjOBJ_BODY, body);
-    names.push_back(g ? g : b ? b : "geom " + std::to_string(other));
+    const char* part = mj_id2name(m_, mjOBJ_GEOM, mine);
+    if (!part) part = mj_id2name(m_, mjOBJ_BODY, hand);
+    names.push_back(std::string(g   ? g
+                                : b ? b
+                                    : "geom " + std::to_string(other)) +
+                    " (" + (part ? part : "robot") + ")");
   }
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());

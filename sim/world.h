@@ -75,9 +75,10 @@ class World {
   /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   /// Contacts between the robot and anything but the floor (walls, furniture, objects, hazards).
   int RobotContacts() const;
-  /// What the robot touches now (as RobotContacts counts): the other geom's name, or its
-  /// body's (a carrier is named by the object it carries), or "geom <id>"; sorted, without
-  /// repeats. Contacts of the hand and fingers with body `grasped_body` are left out.
+  /// What the robot touches now (as RobotContacts counts), as "<other> (<robot part>)": the
+  /// other geom's name, or its body's (a carrier is named by the object it carries), or
+  /// "geom <id>"; the robot's geom or body; sorted, without repeats. Contacts of the hand and
+  /// fingers with body `grasped_body` are left out.
   std::vector<std::string> RobotContactNames(int grasped_body = -1) const;
   /// The gripper frame's origin (between the finger tips) in W.
   Eigen::Vector3d GripperPositionW() const;

@@ -224,3 +224,26 @@ TEST(EpisodeTest, AClosedDoorWithNoOtherRouteEndsTheQueryWithAReason) {
 
 }  // namespace
 }  // namespace seekbench::eval
+namespace seekbench::eval {
+namespace {
+
+TEST(EpisodeTest, BoxesOnTheFloorAndAPersonInADoorwayAreDrivenAroundWithoutTouchingThem) {
+  // Procedural home seed 2 with three boxes and a person in a doorway: without the guard on
+  // the map and on what the laser saw (kept after it has passed it: the laser sees nothing
+  // behind the base) the robot touched walls and a box 5 times in this episode.
+  const auto models = perception::Recognizer::Load(testing::kModels);
+  const EpisodeTrace t = RunEpisode(
+      LoadScenarioFile(std::string(testing::kSourceDir) + "/scenarios/procedural/homes.yaml",
+                       {"scene.hazards.floor_boxes=3", "scene.hazards.people_in_doorways=1"}),
+      2, "tsp", models);
+  int collisions = 0;
+  std::string what;
+  for (const auto& q : t.queries) {
+    collisions += q.collisions;
+    for (const auto& [s, c] : q.collision_log) what += " " + c;
+  }
+  EXPECT_EQ(collisions, 0) << what;
+}
+
+}  // namespace
+}  // namespace seekbench::eval

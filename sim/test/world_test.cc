@@ -49,7 +49,7 @@ TEST(WorldTest, RobotContactsNameWhatTheRobotTouches) {
   f.world->SetBasePose(Pose2{p.x(), p.y(), 0.0});
   ASSERT_EQ(f.world->Step(2), StepStatus::kOk);
   const auto names = f.world->RobotContactNames();
-  EXPECT_NE(std::find(names.begin(), names.end(), "wall_0"), names.end())
+  EXPECT_NE(std::find(names.begin(), names.end(), "wall_0 (robot_base)"), names.end())
       << (names.empty() ? "none" : names.front());
   EXPECT_EQ(f.world->RobotContacts() > 0, !names.empty());
 }
