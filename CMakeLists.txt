@@ -31,6 +31,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus segmen
              search kdtree features surface)
 find_package(OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(ompl 1.5 REQUIRED)  # the SE(2) planner `bench planner` measures A* against
 
 # Version stamped into every result row.
 execute_process(COMMAND git describe --always --dirty --abbrev=12

@@ -206,6 +206,25 @@ int main(int argc, char** argv) {
   bench_scenes->add_option("--json-out", bench_sc.json_out,
                            "Also write the JSON figures to this file");
 
+  auto* bench_planner = bench_cmd->add_subcommand(
+      "planner",
+      "Grid A* (the agent's) vs OMPL RRT-Connect in SE(2) on the same occupancy grids and "
+      "seeded pairs of free poses: success, median ms per plan, path length");
+  BenchPlannerArgs bench_pl;
+  bench_planner->add_option("--scenario", bench_pl.scenario, "Scenario whose homes are used")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  bench_planner->add_option("--seeds", bench_pl.seeds, "Home seeds, e.g. 0..2")
+      ->capture_default_str();
+  bench_planner->add_option("--pairs", bench_pl.pairs, "Start/goal pairs per home")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  bench_planner->add_option("--ompl-time", bench_pl.ompl_time_s, "OMPL's planning time limit (s)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench_planner->add_flag("--json", bench_pl.json, "Print the figures as one JSON object");
+  bench_planner->add_option("--json-out", bench_pl.json_out, "Also write the JSON to this file");
+
   auto* scene_cmd = app.add_subcommand("scene", "Look at the homes a scenario generates");
   scene_cmd->require_subcommand(1);
   SceneArgs scene;
@@ -256,6 +275,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return RenderVerb(render);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
+    if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);
     if (eval_perception->parsed()) return EvalPerceptionVerb(perc);
     if (bench_perception->parsed()) return BenchPerceptionVerb(bench_perc);
     if (preview->parsed()) return ScenePreviewVerb(scene);

@@ -106,4 +106,16 @@ struct BenchScenesArgs {
 /// `bench scenes`: generation and compile time of a home, and physics with vs without objects.
 int BenchScenesVerb(const BenchScenesArgs& a);
 
+struct BenchPlannerArgs {
+  std::string scenario{"scenarios/thesis/ch8_apartment.yaml"};
+  std::string seeds{"0..2"};
+  int pairs{30};
+  double min_distance_m{3.0};
+  double ompl_time_s{1.0};
+  bool json{false};
+  std::string json_out;
+};
+/// `bench planner`: the grid A* against OMPL on the same grids and pairs.
+int BenchPlannerVerb(const BenchPlannerArgs& a);
+
 }  // namespace seekbench::eval

@@ -10,7 +10,7 @@ packages=(
   libmujoco-dev libmujoco-samples libqhull-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-  libopencv-ml-dev libopencv-objdetect-dev libpcl-dev
+  libopencv-ml-dev libopencv-objdetect-dev libpcl-dev libompl-dev
 )
 missing=()
 for p in "${packages[@]}"; do
