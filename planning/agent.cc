@@ -100,6 +100,10 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
     }
     if (second) views_.back().push_back(*second);
   }
+  UpdateTableDistances();
+}
+
+void Agent::UpdateTableDistances() {
   const int n = static_cast<int>(views_.size());
   table_distance_.assign(n, std::vector<double>(n, 0.0));
   for (int i = 0; i < n; ++i) {
@@ -108,6 +112,7 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
           PathLength(ApproachPose(i).position(), ApproachPose(j).position());
     }
   }
+  distances_stale_ = false;
 }
 
 bool Agent::SeesTable(const Eigen::Vector2d& p, const MapTable& t) const {
@@ -456,6 +461,7 @@ bool Agent::Decide(const Pose2& pose, double t) {
       ctx.path_from_robot = [&](int i) {
         return PathLength(pose.position(), ApproachPose(i).position());
       };
+      if (distances_stale_) UpdateTableDistances();  // a door closed or opened since
       ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
       const int next = policy_->Next(ctx, &rng_);
       world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
@@ -574,6 +580,7 @@ void Agent::UpdateDoors(double t) {
     if (n.blocked == !passable) continue;
     n.blocked = !passable;
     n.stamp_s = t;
+    distances_stale_ = true;
     Log(t, passable ? "door_open" : "door_blocked", -1, d.name);
   }
 }

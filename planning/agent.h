@@ -234,6 +234,9 @@ class Agent {
   PathFollower follower_;
   std::vector<std::vector<Pose2>> views_;
   std::vector<std::vector<double>> table_distance_;  // between approach poses
+  bool distances_stale_{false};  // a door's state changed: table_distance_ is replanned
+  /// Path lengths between the tables' approach poses on the grid as it is now.
+  void UpdateTableDistances();
 
   QueryState state_{QueryState::kIdle};
   Phase phase_{Phase::kChoose};
