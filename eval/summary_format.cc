@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -202,6 +204,17 @@ std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {
     out += MarkdownRow(cells);
   }
   return out;
+}
+
+void PrintFigures(const std::string& text, const std::string& json, bool as_json,
+                  const std::string& json_out) {
+  if (!json_out.empty()) std::ofstream(json_out) << json << "\n";
+  if (as_json) {
+    std::cout << json << std::endl;
+    std::cerr << text;
+  } else {
+    std::cout << text;
+  }
 }
 
 }  // namespace seekbench::eval

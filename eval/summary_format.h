@@ -29,4 +29,9 @@ std::string SummaryJson(const std::string& suite, const std::vector<PolicySummar
 /// A GitHub Markdown table, each line ending in '\n'; `|` in policy names is escaped.
 std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries);
 
+/// A bench verb's output: `json` to `json_out` when named; on stdout `json` (with `text` on
+/// stderr) when `as_json`, else `text`.
+void PrintFigures(const std::string& text, const std::string& json, bool as_json,
+                  const std::string& json_out);
+
 }  // namespace seekbench::eval

@@ -16,6 +16,7 @@
 #include "eval/episode.h"
 #include "eval/load.h"
 #include "eval/scene_to_map.h"
+#include "eval/summary_format.h"
 #include "eval/verbs.h"
 #include "planning/ompl_planner.h"
 #include "planning/path_planner.h"
@@ -135,13 +136,7 @@ int BenchPlannerVerb(const BenchPlannerArgs& a) {
        << ", \"speed_ratio\": " << (ma > 0 ? mo / ma : 0.0)
        << ", \"length_ratio\": " << (astar.length_m > 0 ? ompl.length_m / astar.length_m : 0.0)
        << "}";
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json.str() << "\n";
-  if (a.json) {
-    std::cout << json.str() << std::endl;
-    std::cerr << buf;
-  } else {
-    std::cout << buf;
-  }
+  PrintFigures(buf, json.str(), a.json, a.json_out);
   return 0;
 }
 

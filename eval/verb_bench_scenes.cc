@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "eval/summary_format.h"
 #include "eval/verbs.h"
 #include "robots/shelly.h"
 #include "scenarios/scenario.h"
@@ -106,13 +107,7 @@ int BenchScenesVerb(const BenchScenesArgs& a) {
        << ", \"steps_per_s_resting_objects\": " << sleeping
        << ", \"ratio_free\": " << with / without << ", \"ratio\": " << sleeping / without
        << ", \"resting\": " << asleep << "}";
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json.str() << "\n";
-  if (a.json) {
-    std::cout << json.str() << std::endl;
-    std::cerr << buf;
-  } else {
-    std::cout << buf;
-  }
+  PrintFigures(buf, json.str(), a.json, a.json_out);
   return 0;
 }
 

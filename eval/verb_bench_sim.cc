@@ -20,6 +20,7 @@
 
 #include "eval/episode.h"
 #include "eval/load.h"
+#include "eval/summary_format.h"
 #include "eval/train_recognizer.h"
 #include "eval/verbs.h"
 #include "scenes/generate.h"
@@ -248,13 +249,7 @@ int BenchSimVerb(const BenchSimArgs& a) {
     json << "null";
   }
   json << "}";
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json.str() << "\n";
-  if (a.json) {
-    std::cout << json.str() << std::endl;
-    std::cerr << text.str();
-  } else {
-    std::cout << text.str();
-  }
+  PrintFigures(text.str(), json.str(), a.json, a.json_out);
   return 0;
 }
 

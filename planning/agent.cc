@@ -702,12 +702,7 @@ void Agent::Perceive(const Observation& obs) {
     if (r.label != perception::kUnknownLabel && r.confidence >= p_.min_likely_confidence) {
       world_.Observe(r.label, o.centroid_W, r.confidence, table_nodes_[current_], t);
     }
-    GraspTarget target;
-    target.centroid_W = o.centroid_W;
-    target.footprint_m = o.extent_m.head<2>();
-    target.yaw_rad = o.yaw_rad;
-    target.height_m = o.extent_m.z();
-    target.top_z_m = seg.plane_height_m + o.extent_m.z();
+    const GraspTarget target = GraspTarget::Of(o, seg.plane_height_m);
     if (r.label == query_ && r.confidence >= p_.min_confidence &&
         (!hit || r.confidence > hit->first)) {
       hit = std::make_pair(r.confidence, target);

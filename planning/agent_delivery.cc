@@ -125,11 +125,7 @@ Command Agent::GraspLook(const Observation& obs, const Pose2& pose, double t) {
     NextGraspPose(pose, t);
     return Hold();
   }
-  found_target_->centroid_W = best->centroid_W;
-  found_target_->footprint_m = best->extent_m.head<2>();
-  found_target_->yaw_rad = best->yaw_rad;
-  found_target_->height_m = best->extent_m.z();
-  found_target_->top_z_m = view.segmentation.plane_height_m + best->extent_m.z();
+  found_target_ = GraspTarget::Of(*best, view.segmentation.plane_height_m);
   std::ostringstream detail;
   detail.precision(3);
   detail << "object " << best_d << " m from the sighting";
@@ -146,7 +142,7 @@ void Agent::StartArmGrasp(const Observation& obs, const Pose2& pose, double t) {
   const Eigen::Vector2d to = found_target_->centroid_W.head<2>() - pose.position();
   const GraspWaypoints w = GraspArmWaypoints(*found_target_, pose, robot_, p_.grasp);
   const double width = WidthAcross(*found_target_, Eigen::Vector2d(-to.y(), to.x()));
-  const double opening = 2 * robot_.gripper_max_m - 0.01 - 2 * p_.grasp.finger_clearance_m;
+  const double opening = GripperOpening(robot_, p_.grasp);
   if (!w.ok || width > opening) {
     Log(t, "grasp_failed", current_,
         !w.ok ? "out of the arm's reach from here" : "too wide from this side");

@@ -14,6 +14,11 @@ double WidthAcross(const GraspTarget& target, const Eigen::Vector2d& closing) {
   return target.footprint_m.x() * along + target.footprint_m.y() * across;
 }
 
+double GripperOpening(const robots::ShellyParams& robot, const GraspParams& params) {
+  constexpr double kFingerThickness = 0.01;  // robots/shelly_mjcf.cc: 2 x 5 mm boxes
+  return 2 * robot.gripper_max_m - kFingerThickness - 2 * params.finger_clearance_m;
+}
+
 GraspWaypoints GraspArmWaypoints(const GraspTarget& target, const Pose2& base,
                                  const robots::ShellyParams& robot, const GraspParams& params) {
   GraspWaypoints w;
@@ -45,7 +50,7 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
                      const GraspParams& params) {
   GraspPlan plan;
-  const double opening = 2 * robot.gripper_max_m - 0.01 - 2 * params.finger_clearance_m;
+  const double opening = GripperOpening(robot, params);
   int blocked = 0, unreachable = 0, too_wide = 0;
   const Eigen::Vector2d c = target.centroid_W.head<2>();
   for (int k = 0; k < params.directions; ++k) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "perception/tabletop.h"
 #include "planning/occupancy_grid.h"
 #include "robots/shelly.h"
 
@@ -25,6 +26,12 @@ struct GraspTarget {
   double yaw_rad{0};                        // of the major axis
   double top_z_m{0.8};
   double height_m{0.1};  // above the supporting plane
+
+  /// A segmented object standing on a plane at `plane_height_m`.
+  static GraspTarget Of(const perception::ObjectCandidate& o, double plane_height_m) {
+    return {o.centroid_W, o.extent_m.head<2>(), o.yaw_rad, plane_height_m + o.extent_m.z(),
+            o.extent_m.z()};
+  }
 };
 
 struct GraspParams {
@@ -32,7 +39,7 @@ struct GraspParams {
   double standoff_max_m{0.66};
   double standoff_step_m{0.05};
   int directions{24};
-  double base_clearance_m{0.02};     // between the base and the map's furniture, at least
+  double base_clearance_m{0.02};  // between the base and the map's furniture, at least
   /// The grasp must stay in reach with the base this much farther back (arrival tolerance
   /// and the object's fresh position from the look before the grasp).
   double reach_margin_m{0.03};
@@ -60,6 +67,9 @@ struct GraspPlan {
 GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
                      const GraspParams& params);
+
+/// The widest object the open fingers take, with finger_clearance_m each side.
+double GripperOpening(const robots::ShellyParams& robot, const GraspParams& params);
 
 /// The object's width across fingers that close along the horizontal direction `closing`.
 double WidthAcross(const GraspTarget& target, const Eigen::Vector2d& closing);
