@@ -4,12 +4,10 @@
 #include <pcl/features/normal_3d.h>
 #include <pcl/features/vfh.h>
 #include <pcl/filters/extract_indices.h>
-#include <pcl/filters/project_inliers.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/extract_polygonal_prism_data.h>
 #include <pcl/segmentation/sac_segmentation.h>
-#include <pcl/surface/convex_hull.h>
 
 #include <cmath>
 #include <limits>
@@ -68,17 +66,7 @@ PlainChainResult RunPlainPclChain(const PointCloud& cloud_W, const Eigen::Vector
     cloud = rest;
   }
   if (!table_inliers) return out;
-  auto projected = std::make_shared<Xyz>();
-  pcl::ProjectInliers<pcl::PointXYZ> proj;
-  proj.setModelType(pcl::SACMODEL_PLANE);
-  proj.setInputCloud(table_inliers);
-  proj.setModelCoefficients(table_coeff);
-  proj.filter(*projected);
-  auto hull = std::make_shared<Xyz>();
-  pcl::ConvexHull<pcl::PointXYZ> chull;
-  chull.setDimension(2);
-  chull.setInputCloud(projected);
-  chull.reconstruct(*hull);
+  const Xyz::Ptr hull = internal::ProjectAndHull(table_inliers, nullptr, table_coeff).hull;
   if (hull->size() < 3) return out;
   pcl::ExtractPolygonalPrismData<pcl::PointXYZ> prism;
   prism.setInputCloud(cloud);

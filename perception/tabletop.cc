@@ -1,11 +1,10 @@
 #include "perception/tabletop.h"
 
+#include <pcl/common/io.h>
 #include <pcl/console/print.h>
-#include <pcl/filters/project_inliers.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/extract_polygonal_prism_data.h>
 #include <pcl/segmentation/sac_segmentation.h>
-#include <pcl/surface/convex_hull.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -137,18 +136,7 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
     if (static_cast<int>(kept.size()) < params.min_plane_points) return result;
     inliers->indices = std::move(kept);
   }
-  auto projected = std::make_shared<Xyz>();
-  pcl::ProjectInliers<pcl::PointXYZ> proj;
-  proj.setModelType(pcl::SACMODEL_PLANE);
-  proj.setInputCloud(band_cloud);
-  proj.setIndices(inliers);
-  proj.setModelCoefficients(coeff);
-  proj.filter(*projected);
-  auto hull = std::make_shared<Xyz>();
-  pcl::ConvexHull<pcl::PointXYZ> chull;
-  chull.setDimension(2);
-  chull.setInputCloud(projected);
-  chull.reconstruct(*hull);
+  const auto [projected, hull] = internal::ProjectAndHull(band_cloud, inliers, coeff);
   if (hull->size() < 3) return result;
   double h = 0;
   for (const auto& q : *projected) h += q.z;

@@ -1,6 +1,8 @@
 #include "perception/internal/pcl_cloud.h"
 
 #include <pcl/console/print.h>
+#include <pcl/filters/project_inliers.h>
+#include <pcl/surface/convex_hull.h>
 
 namespace seekbench::perception::internal {
 
@@ -47,6 +49,24 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr ToPclXyz(const PointCloud& cloud,
     const auto& p = cloud.points[indices[i]];
     (*out)[i] = pcl::PointXYZ(p.x(), p.y(), p.z());
   }
+  return out;
+}
+
+PlaneHull ProjectAndHull(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                         const pcl::PointIndices::Ptr& indices,
+                         const pcl::ModelCoefficients::Ptr& plane) {
+  PlaneHull out{std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(),
+                std::make_shared<pcl::PointCloud<pcl::PointXYZ>>()};
+  pcl::ProjectInliers<pcl::PointXYZ> proj;
+  proj.setModelType(pcl::SACMODEL_PLANE);
+  proj.setInputCloud(cloud);
+  if (indices) proj.setIndices(indices);
+  proj.setModelCoefficients(plane);
+  proj.filter(*out.projected);
+  pcl::ConvexHull<pcl::PointXYZ> chull;
+  chull.setDimension(2);
+  chull.setInputCloud(out.projected);
+  chull.reconstruct(*out.hull);
   return out;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 /// PCL conversions for perception/'s own .cc files only (keeps PCL out of public headers).
 
+#include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -22,5 +24,14 @@ pcl::PointCloud<pcl::PointXYZRGB>::Ptr ToPcl(const PointCloud& cloud);
 /// The subset `indices` of `cloud` as a PCL cloud of positions.
 pcl::PointCloud<pcl::PointXYZ>::Ptr ToPclXyz(const PointCloud& cloud,
                                              const std::vector<int>& indices);
+
+/// Points of `cloud` (only `indices` when given) projected onto `plane`, and their 2D convex
+/// hull (fewer than 3 points when degenerate).
+struct PlaneHull {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr projected, hull;
+};
+PlaneHull ProjectAndHull(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                         const pcl::PointIndices::Ptr& indices,
+                         const pcl::ModelCoefficients::Ptr& plane);
 
 }  // namespace seekbench::perception::internal
