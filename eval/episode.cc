@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "eval/scene_to_map.h"
+#include "planning/table_views.h"
 #include "robots/shelly.h"
 #include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
@@ -15,6 +16,22 @@
 
 namespace seekbench::eval {
 namespace {
+
+// The scene table whose top contains `p` (grown by 0.3 m; the nearest of several), or -1.
+int SceneTableAt(const scenes::SceneSpec& spec, const Pose2& p) {
+  int best = -1;
+  double best_d = 1e18;
+  for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
+    const auto& t = spec.tables[i];
+    const Eigen::Vector2d d = p.position() - t.pose.position();
+    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+    if (std::abs(c * d.x() + s * d.y()) > 0.5 * t.length_m + 0.3 ||
+        std::abs(-s * d.x() + c * d.y()) > 0.5 * t.width_m + 0.3)
+      continue;
+    if (d.norm() < best_d) best_d = d.norm(), best = i;
+  }
+  return best;
+}
 
 // Adds the wall time of its scope to *sum.
 class ScopeTimer {
@@ -209,16 +226,34 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
   agent_params.glimpses = scenario.perception.glimpses;
   agent_params.deliver = scenario.queries.task == "deliver";
-  planning::Agent agent(PriorMapFromScene(spec), robot, models, std::move(search), agent_params,
-                        root.Child("policy"));
-  for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
-    trace.approach_poses.push_back(agent.ApproachPose(i));
+  planning::Agent agent(PriorMapFromScene(spec, scenario.prior_map), robot, models,
+                        std::move(search), agent_params, root.Child("policy"));
+  if (scenario.prior_map == "rooms_and_tables") {
+    for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
+      trace.approach_poses.push_back(agent.ApproachPose(i));
+    }
+  } else {
+    // The agent finds the tables itself: the judge's approach poses come from the full map.
+    const planning::PriorMap full = PriorMapFromScene(spec);
+    planning::GridParams gp = agent_params.grid;
+    gp.robot_radius_m = robot.base_radius_m;
+    const planning::OccupancyGrid grid(full, gp);
+    for (const auto& t : full.tables) {
+      const auto views = planning::TableViews(full, grid, t, agent_params.approach_distance_m);
+      trace.approach_poses.push_back(views.empty() ? t.pose : views.front());
+    }
   }
 
   std::uint64_t hash = Fnv1a64("seekbench-trajectory", 20);
   auto finish = [&](const std::string& reason) {
     trace.failure_reason = reason;
     trace.events = agent.events();
+    // Event tables are the agent's; a table it found itself is the scene's table it lies on.
+    if (!agent.map().complete) {
+      for (auto& ev : trace.events) {
+        if (ev.table >= 0) ev.table = SceneTableAt(spec, agent.map().tables[ev.table].pose);
+      }
+    }
     trace.world_model = agent.world();
     trace.trajectory_hash = hash;
     trace.wall_time_s =

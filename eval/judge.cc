@@ -91,7 +91,7 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     std::optional<Eigen::Vector3d> reported;
     for (std::size_t e = q.first_event; e < q.end_event; ++e) {
       const auto& ev = trace.events[e];
-      if (ev.type == "arrived") {
+      if (ev.type == "arrived" && ev.table >= 0) {  // -1: a plane the agent took for a table
         const TrajectorySample* s = At(trace, ev.stamp_s);
         const bool really_there =
             s && DistanceToTable(trace.spec.tables[ev.table], s->truth.position()) <=

@@ -1,17 +1,29 @@
 #include "eval/scene_to_map.h"
 
+#include <stdexcept>
+
 namespace seekbench::eval {
 
-planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec) {
+planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec, const std::string& mode) {
+  if (mode != "rooms_and_tables" && mode != "rooms" && mode != "none") {
+    throw std::invalid_argument("prior map: expected rooms_and_tables, rooms or none, got '" +
+                                mode + "'");
+  }
   planning::PriorMap m;
+  m.complete = mode == "rooms_and_tables";
   m.footprint = {spec.footprint.x0_m, spec.footprint.y0_m, spec.footprint.x1_m,
                  spec.footprint.y1_m};
+  if (mode == "none") {
+    m.rooms.push_back({"home", "unknown", m.footprint});
+    return m;
+  }
   for (const auto& r : spec.rooms) {
     m.rooms.push_back({r.name, r.type, {r.rect.x0_m, r.rect.y0_m, r.rect.x1_m, r.rect.y1_m}});
   }
   for (const auto& w : spec.walls) m.walls.push_back({w.a, w.b, w.thickness_m});
   for (const auto& d : spec.doors)
     m.doors.push_back({d.name, d.room_a, d.room_b, d.center, d.width_m, scenes::DoorAxis(spec, d)});
+  if (mode == "rooms") return m;
   for (const auto& t : spec.tables) {
     m.tables.push_back({t.name, t.room, t.pose, t.length_m, t.width_m, t.height_m});
   }

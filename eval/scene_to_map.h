@@ -9,8 +9,11 @@
 
 namespace seekbench::eval {
 
-/// `prior_map: rooms_and_tables`.
-planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec);
+/// The prior map of `mode` (the scenario's `prior_map`): rooms_and_tables (walls, doors, rooms,
+/// furniture, tables), rooms (walls, doors, rooms) or none (the home's bounding rectangle as
+/// one room). @throws std::invalid_argument for another mode.
+planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec,
+                                     const std::string& mode = "rooms_and_tables");
 
 /// Ground truth behind the Privileged interface (recorded as "ground_truth_container").
 class GroundTruthOracle final : public planning::Privileged {

@@ -1,7 +1,8 @@
 # The agent's planning: maps, policies, navigation, the executive. Links no simulator.
 add_library(seekbench_planning occupancy_grid.cc path_planner.cc path_follower.cc
             search_policy.cc agent.cc world_model.cc task_planner.cc scan_matcher.cc
-            grasp_planner.cc agent_delivery.cc ompl_planner.cc)
+            grasp_planner.cc agent_delivery.cc ompl_planner.cc frontier.cc
+            table_views.cc agent_explore.cc)
 add_library(seekbench::planning ALIAS seekbench_planning)
 target_link_libraries(seekbench_planning PUBLIC seekbench::core seekbench::robots seekbench::perception)
 # OMPL stays out of planning's headers (ompl_planner.h has none of it).
@@ -11,6 +12,6 @@ target_link_libraries(seekbench_planning PRIVATE ${OMPL_LIBRARIES})
 add_executable(planning_test test/path_planner_test.cc test/search_policy_test.cc
                test/path_follower_test.cc test/agent_test.cc test/task_planner_test.cc
                test/scan_matcher_test.cc test/navigation_test.cc test/grasp_planner_test.cc
-               test/ompl_planner_test.cc)
+               test/ompl_planner_test.cc test/frontier_test.cc)
 target_link_libraries(planning_test PRIVATE seekbench::planning GTest::gtest_main)
 gtest_discover_tests(planning_test)

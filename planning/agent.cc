@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "perception/cloud.h"
+#include "planning/table_views.h"
 #include "planning/task_planner.h"
 
 namespace seekbench::planning {
@@ -42,63 +43,11 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
   sought_node_ = world_.AddNode(NodeKind::kObject, "sought");
   person_node_ = world_.AddNode(NodeKind::kPerson, "person");
   for (const auto& d : map_.doors) door_nodes_.push_back(*world_.Find(d.name));
-  // Views of each table, facing its centre: the approach pose on a free side (long sides
-  // first, and among free candidates the one nearest the room's centre, the most open space),
-  // then a second one from another free side.
   for (const auto& t : map_.tables) {
-    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-    const Eigen::Vector2d along(c, s), across(-s, c);
-    const std::pair<Eigen::Vector2d, double> sides[4] = {{across, 0.5 * t.width_m},
-                                                         {-across, 0.5 * t.width_m},
-                                                         {along, 0.5 * t.length_m},
-                                                         {-along, 0.5 * t.length_m}};
-    Eigen::Vector2d room_centre = t.pose.position();
-    if (t.room >= 0 && t.room < static_cast<int>(map_.rooms.size())) {
-      const MapRect& r = map_.rooms[t.room].rect;
-      room_centre = Eigen::Vector2d(0.5 * (r.x0_m + r.x1_m), 0.5 * (r.y0_m + r.y1_m));
-    }
-    // A side's view: the first free spot of a few distances from the edge and offsets along
-    // it, facing the table's centre.
-    auto view = [&](int k) -> std::optional<Pose2> {
-      const auto& [n, half] = sides[k];
-      const Eigen::Vector2d tangent(-n.y(), n.x());
-      const double side_half = k < 2 ? 0.5 * t.length_m : 0.5 * t.width_m;
-      for (double extra : {0.0, -0.1, 0.1, 0.2}) {
-        for (double offset : {0.0, 0.5, -0.5}) {
-          const Eigen::Vector2d p = t.pose.position() +
-                                    n * (half + p_.approach_distance_m + extra) +
-                                    tangent * (offset * side_half);
-          if (!grid_.Comfortable(grid_.ToCell(p)) || !SeesTable(p, t)) continue;
-          const Eigen::Vector2d to_centre = t.pose.position() - p;
-          return Pose2{p.x(), p.y(), std::atan2(to_centre.y(), to_centre.x())};
-        }
-      }
-      return std::nullopt;
-    };
-    int best = -1;
-    double best_score = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 4; ++k) {
-      const auto v = view(k);
-      if (!v) continue;
-      const double score = (k < 2 ? 0.0 : 100.0) + (v->position() - room_centre).norm();
-      if (score < best_score) best_score = score, best = k;
-    }
-    if (best < 0) {
+    views_.push_back(TableViews(map_, grid_, t, p_.approach_distance_m));
+    if (views_.back().empty()) {
       throw std::runtime_error("table " + t.name + " has no free approach pose on the prior map");
     }
-    views_.push_back({*view(best)});
-    // The second view: the opposite side, else the free end nearer the room's centre.
-    std::optional<Pose2> second = view(best ^ 1);
-    if (!second && best < 2) {
-      const auto a = view(2), b = view(3);
-      if (a && b) {
-        second =
-            (a->position() - room_centre).norm() <= (b->position() - room_centre).norm() ? a : b;
-      } else {
-        second = a ? a : b;
-      }
-    }
-    if (second) views_.back().push_back(*second);
   }
   UpdateTableDistances();
 }
@@ -113,23 +62,6 @@ void Agent::UpdateTableDistances() {
     }
   }
   distances_stale_ = false;
-}
-
-bool Agent::SeesTable(const Eigen::Vector2d& p, const MapTable& t) const {
-  // Nothing of the map (a wall, furniture) between p and the table's edge.
-  const Eigen::Vector2d to = t.pose.position() - p;
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-  const double step = 0.5 * grid_.resolution();
-  for (double d = 0; d < to.norm(); d += step) {
-    const Eigen::Vector2d q = p + to.normalized() * d;
-    const Eigen::Vector2d r = q - t.pose.position();
-    if (std::abs(c * r.x() + s * r.y()) <= 0.5 * t.length_m &&
-        std::abs(-s * r.x() + c * r.y()) <= 0.5 * t.width_m) {
-      return true;
-    }
-    if (grid_.Occupied(grid_.ToCell(q))) return false;
-  }
-  return true;
 }
 
 bool Agent::DriveToView(const Pose2& pose, double t, const std::string& why) {
@@ -164,7 +96,7 @@ bool Agent::DriveTo(const Pose2& goal, Goal purpose, const Pose2& pose, double t
   head_tilt_ = 0.35;
   std::ostringstream detail;
   detail << "path " << plan.length_m << " m";
-  if (!replan) {
+  if (!replan && purpose != Goal::kExplore) {  // Explore logs its own
     Log(t,
         purpose == Goal::kGrasp || purpose == Goal::kGraspFinal ? "grasp_approach"
         : purpose == Goal::kPerson                              ? "go_to_person"
@@ -305,8 +237,14 @@ Command Agent::Step(const Observation& obs) {
     world_.RemoveEdgesFrom(EdgeKind::kIn, person_node_);
     world_.SetEdge(EdgeKind::kIn, person_node_, *world_.RoomOf(robot_node_), 1.0, t);
   }
+  if (!map_.complete) grid_.MarkKnown(pose.position(), robot_.base_radius_m);
   SeeObstacles(obs, pose);
   if (state_ != QueryState::kSearching) return Hold();
+  bool new_table = false;
+  if (detect_pending_) {
+    detect_pending_ = false;  // the frame asked for comes with this tick, or never
+    if (obs.rgbd) new_table = DetectNewTables(obs, pose, t);
+  }
   switch (phase_) {
     case Phase::kChoose: {
       if (!Decide(pose, t)) return Hold();
@@ -323,7 +261,20 @@ Command Agent::Step(const Observation& obs) {
                         (speed < 0.05 || q.dot(last_v_B_) > 0.0));
       }
       follower_.SetCautious(near);
-      if (goal_ == Goal::kView && p_.glimpses && obs.rgbd && glimpse_pending_) {
+      const bool searching = goal_ == Goal::kView || goal_ == Goal::kExplore;
+      if (new_table && goal_ == Goal::kExplore) {
+        follower_.Stop();  // a table to inspect: choose again
+        phase_ = Phase::kChoose;
+        return Hold();
+      }
+      if (phase_ != Phase::kNavigate) return Hold();  // the frame blocked the path
+      if (goal_ == Goal::kExplore &&
+          !NearFrontier(grid_, drive_goal_.position(), p_.frontier.reach_m + 0.05)) {
+        follower_.Stop();  // explored before the robot got there
+        phase_ = Phase::kChoose;
+        return Hold();
+      }
+      if (searching && p_.glimpses && obs.rgbd && glimpse_pending_) {
         glimpse_pending_ = false;
         if (Glimpse(obs, pose, t)) return Hold();  // diverted
       }
@@ -332,15 +283,27 @@ Command Agent::Step(const Observation& obs) {
       cmd.head_pan_rad = head_pan_;
       cmd.head_tilt_rad = head_tilt_;
       SetArm(&cmd);
-      if (goal_ == Goal::kView && p_.glimpses && !glimpse_pending_ &&
-          !GlimpseTables(obs, pose, t).empty()) {
+      if (searching && p_.glimpses && !glimpse_pending_ && !GlimpseTables(obs, pose, t).empty()) {
         cmd.request_rgbd = true;
         glimpse_pending_ = true;
       }
+      if (searching && !map_.complete && !detect_pending_ &&
+          t - last_detect_s_ >= p_.detect_period_s) {
+        cmd.request_rgbd = true;
+        detect_pending_ = true;
+      }
       if (follower_.arrived()) {
-        glimpse_pending_ = false;
+        glimpse_pending_ = detect_pending_ = false;
         phase_start_s_ = t;
-        if (goal_ == Goal::kGrasp) {
+        if (goal_ == Goal::kExplore) {
+          // Look from here before choosing again; the frame comes with the next tick.
+          frontier_blacklist_.push_back(drive_goal_.position());
+          phase_ = Phase::kChoose;
+          detect_pending_ = true;
+          Command look = Hold();
+          look.request_rgbd = true;
+          return look;
+        } else if (goal_ == Goal::kGrasp) {
           phase_ = Phase::kGraspLook;
         } else if (goal_ == Goal::kGraspFinal) {
           StartArmGrasp(obs, pose, t);
@@ -443,9 +406,14 @@ bool Agent::Decide(const Pose2& pose, double t) {
     }
     const TaskAction& first = plan.actions.front();
     if (first.kind == ActionKind::kAskOracle) {
+      if (unvisited_.empty() && !map_.complete) {
+        if (!scanned_) return false;  // nothing to explore from before the first scan
+        if (Explore(pose, t)) return true;
+      }
       if (unvisited_.empty()) {
         state_ = QueryState::kNotFound;
-        std::string detail = "all reachable tables inspected";
+        std::string detail = map_.complete ? "all reachable tables inspected"
+                                           : "all reachable tables inspected; no frontier left";
         if (!unreachable_.empty()) {
           detail += "; unreachable:";
           for (const auto& n : unreachable_) detail += " " + n;
@@ -516,21 +484,29 @@ void Agent::SeeObstacles(const Observation& obs, const Pose2& pose) {
     hit.push_back(is_hit);
   }
   if (!p_.laser_obstacles) return;
+  scanned_ = true;
   if (!grid_.IntegrateScan(X_WL.translation().head<2>(), ends_W, hit)) return;
   UpdateDoors(obs.stamp_s);
+  CheckPath(pose, obs.stamp_s);
+}
+
+void Agent::CheckPath(const Pose2& pose, double t) {
   if (phase_ != Phase::kNavigate || !follower_.active()) return;
   const auto blocked = PathBlockedAt();
   if (!blocked) return;
+  follower_.Stop();
+  if (goal_ == Goal::kExplore) {
+    phase_ = Phase::kChoose;  // the nearest frontier may be another one now
+    return;
+  }
   std::ostringstream detail;
   detail.precision(3);
   detail << "path blocked at (" << blocked->x() << ", " << blocked->y() << ")";
   if (++replans_ > p_.max_replans) {
-    follower_.Stop();
-    DriveFailed(obs.stamp_s, detail.str() + "; too many replans");
+    DriveFailed(t, detail.str() + "; too many replans");
     return;
   }
-  follower_.Stop();
-  Replan(pose, obs.stamp_s, detail.str());
+  Replan(pose, t, detail.str());
 }
 
 bool Agent::Replan(const Pose2& pose, double t, const std::string& why) {
@@ -574,7 +550,8 @@ void Agent::UpdateDoors(double t) {
     bool passable = false;
     for (double u = -0.5 * d.width_m; u <= 0.5 * d.width_m && !passable;
          u += 0.5 * grid_.resolution()) {
-      passable = grid_.Free(grid_.ToCell(d.center + u * d.axis));
+      const Eigen::Vector2i c = grid_.ToCell(d.center + u * d.axis);
+      passable = grid_.Free(c) || !grid_.Known(c);  // not seen yet: believed open
     }
     Node& n = world_.mutable_node(door_nodes_[i]);
     if (n.blocked == !passable) continue;
@@ -664,8 +641,9 @@ bool Agent::Glimpse(const Observation& obs, const Pose2& pose, double t) {
   if (!seen) return false;
   // Divert: the table where the query was seen becomes the one to inspect next.
   Log(t, "divert", seen->second,
-      "saw " + query_ + " (" + std::to_string(std::lround(100 * seen->first)) +
-          "%) while driving to table " + map_.tables[current_].name);
+      "saw " + query_ + " (" + std::to_string(std::lround(100 * seen->first)) + "%) while " +
+          (goal_ == Goal::kExplore ? "exploring"
+                                   : "driving to table " + map_.tables[current_].name));
   follower_.Stop();
   world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
   world_.SetEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[seen->second], seen->first, t);
@@ -683,6 +661,8 @@ void Agent::Perceive(const Observation& obs) {
   intrinsics_ = obs.rgbd->intrinsics;
   const double t = obs.stamp_s;
   const Eigen::Isometry3d X_WC = estimate_.ToIsometry() * obs.rgbd->X_BC;
+  // A table found while exploring may have been seen in part: this close view shows it whole.
+  if (!map_.complete) DetectNewTables(obs, estimate_, t);
   const perception::Inspection seen =
       perception::InspectTable(*obs.rgbd, X_WC, RegionOf(current_), recognizer_, p_.inspect);
   const perception::TabletopResult& seg = seen.segmentation;

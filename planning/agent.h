@@ -7,7 +7,9 @@
 /// off when stuck, marking doors it finds closed), aims the head, takes one RGB-D frame,
 /// crops it to the table (cognitive attention), segments the tabletop and recognizes what
 /// stands on it, and either reports the object or
-/// plans again. It sees only Observations (DESIGN.md, agent boundary).
+/// plans again. Where the prior map lacks the tables, it explores the nearest frontier whenever
+/// no found table is left, and adds the tables its camera finds (agent_explore.cc). It sees
+/// only Observations (DESIGN.md, agent boundary).
 
 #include <memory>
 #include <optional>
@@ -18,6 +20,8 @@
 #include "core/types.h"
 #include "perception/inspect.h"
 #include "perception/recognizer.h"
+#include "perception/table_detection.h"
+#include "planning/frontier.h"
 #include "planning/grasp_planner.h"
 #include "planning/occupancy_grid.h"
 #include "planning/path_follower.h"
@@ -94,6 +98,30 @@ struct AgentParams {
   /// The look before a grasp is taken this far behind the grasp pose: from closer, the
   /// tilting laser's housing hides the tabletop below the head.
   double grasp_look_back_m{0.35};
+  /// Exploring (a prior map without its containers): while driving, one RGB-D frame every
+  /// detect_period_s is searched for tables (perception/table_detection.h); a plane is a new
+  /// table if it is large enough and stands on legs.
+  FrontierParams frontier;
+  perception::TableDetectionParams table_detection;
+  double detect_period_s{1.0};
+  int detect_cloud_stride{2};
+  double min_table_side_m{0.3};
+  double min_table_area_m2{0.12};
+  /// A top is a table's if base-laser beams crossed at least this fraction of it (a solid
+  /// block's top they never cross). A plane within merge_height_m of a found table's height
+  /// and merge_gap_m of its top is a part of that table, unless their union would be more
+  /// than max_merge_growth x their areas together (two tables side by side).
+  double min_crossed_fraction{0.6};
+  double merge_height_m{0.04};
+  double merge_gap_m{0.15};
+  double max_merge_growth{1.3};     // the merged top's area at most this x both parts' areas
+  double merge_max_skew_rad{0.17};  // parts' headings (mod 90 deg) within this unite
+  /// Camera points this far above the base laser's plane, up to camera_obstacle_max_z_m, and
+  /// outside the footprint grown by camera_self_margin_m (the robot's own parts), mark the grid.
+  double camera_obstacle_above_laser_m{0.05};
+  double camera_obstacle_max_z_m{1.6};
+  double camera_self_margin_m{0.06};
+  double camera_obstacle_range_m{3.5};
 };
 
 /// One decision or outcome, for the judge, the report and the timeline.
@@ -101,6 +129,7 @@ struct AgentEvent {
   double stamp_s{0};
   /// query, plan, ask_oracle, choose, replan, recovery, door_blocked, door_open, arrived,
   /// inspected, verify, second_view, glimpse, divert, found, miss, unreachable, gave_up;
+  /// exploring: explore (drive to a frontier), table_found, frontier_done;
   /// delivering: grasp_plan, grasp_approach, grasp_look, grasped, grasp_failed, go_to_person,
   /// hand_over, failed. "arrived" is logged once per table visit; the visit ends with "found"
   /// or "miss".
@@ -142,6 +171,9 @@ class Agent {
   /// is, what it has recognized on which table, which tables it searched for the current
   /// query and where its policy believes the sought object is.
   const WorldModel& world() const { return world_; }
+  /// The agent's map: the prior map and, where it explores, the tables it found (in the
+  /// order found; event table indices refer to these).
+  const PriorMap& map() const { return map_; }
   /// Where the agent believes its base is: odometry corrected by scan matching.
   const Pose2& pose_estimate() const { return estimate_; }
 
@@ -149,7 +181,7 @@ class Agent {
   enum class Phase { kChoose, kNavigate, kRecover, kAim, kCapture, kGraspLook, kArm };
   /// What the current drive is for: a view of a table, a base pose to grasp from, or the
   /// person to hand the object to.
-  enum class Goal { kView, kGrasp, kGraspFinal, kPerson };
+  enum class Goal { kView, kGrasp, kGraspFinal, kPerson, kExplore };
   /// One arm move: joint and gripper targets reached by linear interpolation.
   struct ArmMove {
     std::array<double, 4> q;
@@ -186,8 +218,16 @@ class Agent {
   std::vector<int> GlimpseTables(const Observation& obs, const Pose2& pose, double t) const;
   /// Inspects the glimpsed tables in obs' frame; true if it diverted to one showing the query.
   bool Glimpse(const Observation& obs, const Pose2& pose, double t);
-  /// True if no wall or furniture of the map stands between p and table t.
-  bool SeesTable(const Eigen::Vector2d& p, const MapTable& t) const;
+  /// Exploration (agent_explore.cc): drive to the nearest frontier (false if none is left).
+  bool Explore(const Pose2& pose, double t);
+  /// Marks what an RGB-D frame shows above the base laser's plane as obstacles, and searches it
+  /// for tables not in the map, adding (or, seen better, growing) them; true if any was added.
+  bool DetectNewTables(const Observation& obs, const Pose2& pose, double t);
+  /// Table `k`, found while exploring, was seen larger: its extents grow to `grown`.
+  void GrowTable(int k, const MapTable& grown, double t);
+  /// Adds a found table to the map, the grid, the world model and this query's candidates;
+  /// false (nothing added) if it has no view the camera has seen free.
+  bool AddTable(const MapTable& table, double t);
   Command Hold() const;
   void UpdateRobotNode(const Pose2& pose, double t);
   /// Plans again to the current view, keeping this view's replan and recovery counts and the
@@ -197,6 +237,8 @@ class Agent {
   bool Decide(const Pose2& pose, double t);
   /// Drops table `table` from this query's candidates (unreachable, or inspected).
   void Drop(int table);
+  /// Replans (or, exploring, chooses again) if what was seen blocks the current path.
+  void CheckPath(const Pose2& pose, double t);
   /// Marks the base scan in the grid; replans if the path is blocked now.
   void SeeObstacles(const Observation& obs, const Pose2& pose);
   void UpdateDoors(double t);
@@ -223,6 +265,13 @@ class Agent {
   bool holding_{false};
   bool handing_over_{false};
   std::string failure_;
+
+  // Exploration.
+  std::vector<Eigen::Vector2d> frontier_blacklist_;
+  std::vector<perception::TableRegion> not_tables_;  // planes rejected (solid, too small)
+  double last_detect_s_{-1e18};
+  bool detect_pending_{false};
+  bool scanned_{false};  // a base scan was integrated into the grid
 
   PriorMap map_;
   robots::ShellyParams robot_;

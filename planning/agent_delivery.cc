@@ -44,6 +44,11 @@ void Agent::DriveFailed(double t, const std::string& why) {
     case Goal::kPerson:
       Fail(t, "person_unreachable", why.empty() ? "no path" : why);
       return;
+    case Goal::kExplore:
+      if (!why.empty()) Log(t, "unreachable", -1, "frontier: " + why);
+      frontier_blacklist_.push_back(drive_goal_.position());
+      phase_ = Phase::kChoose;
+      return;
   }
 }
 

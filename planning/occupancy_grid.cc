@@ -50,18 +50,46 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
   }
   // Brushfire distance transform (8-connected, exact enough at 5 cm for costs and inflation).
   clearance_.assign(n, 1e9f);
-  std::priority_queue<std::pair<float, int>, std::vector<std::pair<float, int>>, std::greater<>> q;
+  blocked_.assign(n, 0);
+  tight_.assign(n, 0);
+  std::vector<int> seeds;
   for (int i = 0; i < n; ++i) {
-    if (occupied_[i]) {
-      clearance_[i] = 0.0f;
-      q.push({0.0f, i});
+    if (occupied_[i]) clearance_[i] = 0.0f, seeds.push_back(i);
+  }
+  Propagate(std::move(seeds));
+  // A complete map tells every cell; otherwise only its obstacles are known.
+  known_.assign(n, map.complete ? 1 : 0);
+  for (int i = 0; i < n; ++i) known_[i] = known_[i] || occupied_[i];
+  evidence_.assign(n, 0);
+  pinned_.assign(n, 0);
+  crossed_.assign(n, 0);
+  hit_stamp_.assign(n, 0);
+  seen_hard_.assign(n, 0);
+  seen_soft_.assign(n, 0);
+  const float hard = static_cast<float>(p_.robot_radius_m + p_.hard_margin_m);
+  const float soft = static_cast<float>(p_.robot_radius_m + p_.inflation_margin_m);
+  const int rs = static_cast<int>(std::ceil(soft / p_.resolution_m));
+  for (int dy = -rs; dy <= rs; ++dy) {
+    for (int dx = -rs; dx <= rs; ++dx) {
+      const double d = p_.resolution_m * std::hypot(dx, dy);
+      if (d < hard) hard_disk_.push_back({dx, dy});
+      if (d < soft) soft_disk_.push_back({dx, dy});
     }
   }
+}
+
+void OccupancyGrid::Propagate(std::vector<int> seeds) {
+  std::priority_queue<std::pair<float, int>, std::vector<std::pair<float, int>>, std::greater<>> q;
+  for (int i : seeds) q.push({clearance_[i], i});
   const float r = static_cast<float>(p_.resolution_m);
+  const float hard = static_cast<float>(p_.robot_radius_m + p_.hard_margin_m);
+  const float soft = static_cast<float>(p_.robot_radius_m + p_.inflation_margin_m);
   while (!q.empty()) {
     const auto [d, i] = q.top();
     q.pop();
     if (d > clearance_[i]) continue;
+    blocked_[i] = d < hard;
+    tight_[i] = d < soft;
     const int x = i % width_, y = i / width_;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
@@ -77,26 +105,68 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
       }
     }
   }
-  blocked_.assign(n, 0);
-  tight_.assign(n, 0);
-  const float hard = static_cast<float>(p_.robot_radius_m + p_.hard_margin_m);
-  const float soft = static_cast<float>(p_.robot_radius_m + p_.inflation_margin_m);
-  for (int i = 0; i < n; ++i) {
-    blocked_[i] = clearance_[i] < hard;
-    tight_[i] = clearance_[i] < soft;
+}
+
+bool OccupancyGrid::AddCameraObstacles(const std::vector<Eigen::Vector2d>& points_W) {
+  changed_ = false;
+  for (const auto& p : points_W) {
+    const Eigen::Vector2i c = ToCell(p);
+    if (!InBounds(c)) continue;
+    const int i = Index(c);
+    if (pinned_[i] || clearance_[i] < p_.map_tolerance_m) continue;
+    pinned_[i] = known_[i] = 1;
+    const bool was = evidence_[i] >= kObstacleEvidence;
+    evidence_[i] = kMaxEvidence;
+    if (!was) Stamp(i, 1);
   }
-  evidence_.assign(n, 0);
-  hit_stamp_.assign(n, 0);
-  seen_hard_.assign(n, 0);
-  seen_soft_.assign(n, 0);
-  const int rs = static_cast<int>(std::ceil(soft / p_.resolution_m));
-  for (int dy = -rs; dy <= rs; ++dy) {
-    for (int dx = -rs; dx <= rs; ++dx) {
-      const double d = p_.resolution_m * std::hypot(dx, dy);
-      if (d < hard) hard_disk_.push_back({dx, dy});
-      if (d < soft) soft_disk_.push_back({dx, dy});
+  return changed_;
+}
+
+void OccupancyGrid::MarkSeen(const Eigen::Vector2d& from_W,
+                             const std::vector<Eigen::Vector2d>& to_W) {
+  const double step = 0.5 * p_.resolution_m;
+  for (const auto& q : to_W) {
+    const Eigen::Vector2d d = q - from_W;
+    const double range = d.norm();
+    if (range < 1e-6) continue;
+    const Eigen::Vector2d u = d / range;
+    for (double s = 0; s <= range; s += step) {
+      const Eigen::Vector2i c = ToCell(from_W + s * u);
+      if (!InBounds(c)) break;
+      known_[Index(c)] = 1;
+    }
+    if (InBounds(ToCell(q))) known_[Index(ToCell(q))] = 1;  // the steps may stop short of it
+  }
+}
+
+void OccupancyGrid::MarkKnown(const Eigen::Vector2d& center_W, double radius_m) {
+  const Eigen::Vector2i c = ToCell(center_W);
+  const int r = static_cast<int>(std::ceil(radius_m / p_.resolution_m));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const Eigen::Vector2i n = c + Eigen::Vector2i(dx, dy);
+      if (InBounds(n) && p_.resolution_m * std::hypot(dx, dy) <= radius_m) known_[Index(n)] = 1;
     }
   }
+}
+
+void OccupancyGrid::AddObstacle(const Pose2& pose, double length_m, double width_m) {
+  const double reach = 0.5 * std::hypot(length_m, width_m) + p_.resolution_m;
+  const Eigen::Vector2i lo = ToCell(pose.position() - Eigen::Vector2d(reach, reach));
+  const Eigen::Vector2i hi = ToCell(pose.position() + Eigen::Vector2d(reach, reach));
+  std::vector<int> seeds;
+  for (int y = std::max(0, lo.y()); y <= std::min(height_ - 1, hi.y()); ++y) {
+    for (int x = std::max(0, lo.x()); x <= std::min(width_ - 1, hi.x()); ++x) {
+      const int i = y * width_ + x;
+      if (occupied_[i] ||
+          !InRect(ToWorld({x, y}), pose.position(), pose.yaw_rad, 0.5 * length_m, 0.5 * width_m))
+        continue;
+      occupied_[i] = known_[i] = 1;
+      clearance_[i] = 0.0f;
+      seeds.push_back(i);
+    }
+  }
+  Propagate(std::move(seeds));
 }
 
 void OccupancyGrid::Stamp(int i, int sign) {
@@ -151,7 +221,8 @@ bool OccupancyGrid::IntegrateScan(const Eigen::Vector2d& sensor_W,
       const Eigen::Vector2i c = ToCell(sensor_W + s * u);
       if (!InBounds(c)) break;
       const int i = Index(c);
-      if (i != last && evidence_[i] > 0 && hit_stamp_[i] != scan_stamp_) add(i, -1);
+      crossed_[i] = 1;
+      if (i != last && evidence_[i] > 0 && hit_stamp_[i] != scan_stamp_ && !pinned_[i]) add(i, -1);
       last = i;
     }
   }

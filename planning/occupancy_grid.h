@@ -3,6 +3,10 @@
 /// holonomic, round base plans as a point; with a clearance field for path costs, and a layer
 /// of obstacles the base laser saw that the prior map does not show (a closed door, a person
 /// in a doorway, a box on the floor), marked where beams end and cleared where beams pass.
+/// Where the prior map does not show every container (`PriorMap::complete` false), a cell is
+/// unknown until the head camera has seen it (containers are found in its frames, so what the
+/// laser alone saw is not explored): known free cells next to unknown ones are the frontiers
+/// the robot explores (frontier.h). Containers found on the way are added to the map.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -38,13 +42,15 @@ class OccupancyGrid {
   bool InBounds(const Eigen::Vector2i& c) const {
     return c.x() >= 0 && c.y() >= 0 && c.x() < width_ && c.y() < height_;
   }
-  /// True where the robot's centre may be.
+  /// True where the robot's centre may be: no obstacle within its radius (+ hard_margin_m),
+  /// and, on a map without its containers, seen by the camera (a table top the laser passes
+  /// under may stand in what it has not seen).
   bool Free(const Eigen::Vector2i& c) const {
-    return InBounds(c) && !blocked_[Index(c)] && !seen_hard_[Index(c)];
+    return InBounds(c) && !blocked_[Index(c)] && !seen_hard_[Index(c)] && known_[Index(c)];
   }
   /// True where the robot's centre keeps its full margin (radius + inflation_margin_m).
   bool Comfortable(const Eigen::Vector2i& c) const {
-    return InBounds(c) && !tight_[Index(c)] && !seen_soft_[Index(c)];
+    return InBounds(c) && !tight_[Index(c)] && !seen_soft_[Index(c)] && known_[Index(c)];
   }
   /// Raw obstacle of the prior map (before inflation).
   bool Occupied(const Eigen::Vector2i& c) const { return InBounds(c) && occupied_[Index(c)]; }
@@ -52,7 +58,27 @@ class OccupancyGrid {
   bool SeenObstacle(const Eigen::Vector2i& c) const {
     return InBounds(c) && evidence_[Index(c)] >= kObstacleEvidence;
   }
+  /// True where a base-laser beam passed through the cell (under a table's top, between its
+  /// legs; never inside a solid block).
+  bool LaserCrossed(const Eigen::Vector2i& c) const { return InBounds(c) && crossed_[Index(c)]; }
+  /// A seen obstacle that the base laser, not the camera, saw.
+  bool LaserObstacle(const Eigen::Vector2i& c) const {
+    return SeenObstacle(c) && !pinned_[Index(c)];
+  }
   int num_seen_obstacles() const { return num_seen_; }
+  /// True where the prior map, the camera or an added obstacle told what the cell holds.
+  bool Known(const Eigen::Vector2i& c) const { return InBounds(c) && known_[Index(c)]; }
+  /// Marks obstacles the head camera saw above the base laser's plane (table tops, overhangs:
+  /// the laser passes under them) at these points, for good: the laser never clears them.
+  /// Points the prior map explains are skipped. True if any cell stopped being free.
+  bool AddCameraObstacles(const std::vector<Eigen::Vector2d>& points_W);
+  /// Marks known the cells on the top-down rays from the camera to what it saw.
+  void MarkSeen(const Eigen::Vector2d& from_W, const std::vector<Eigen::Vector2d>& to_W);
+  /// Marks the disk known: the robot stands there, so it is free of obstacles.
+  void MarkKnown(const Eigen::Vector2d& center_W, double radius_m);
+  /// Adds a rectangular obstacle (a container found while exploring) to the raw map and its
+  /// inflation: centre, heading of the long side and full extents.
+  void AddObstacle(const Pose2& pose, double length_m, double width_m);
   /// Distance (m) from the cell to the nearest raw obstacle of the prior map.
   double Clearance(const Eigen::Vector2i& c) const { return clearance_[Index(c)]; }
   /// True if the straight segment a-b stays in free (or, with `comfortable`, comfortable) cells.
@@ -70,12 +96,16 @@ class OccupancyGrid {
   int Index(const Eigen::Vector2i& c) const { return c.y() * width_ + c.x(); }
   // Adds (+1) or removes (-1) a seen obstacle's inflation around cell i.
   void Stamp(int i, int sign);
+  // Brushfire from the cells queued with their clearance; updates blocked_ and tight_.
+  void Propagate(std::vector<int> seeds);
   GridParams p_;
   Eigen::Vector2d origin_;
   int width_{0}, height_{0};
-  std::vector<std::uint8_t> occupied_, blocked_, tight_;
+  std::vector<std::uint8_t> occupied_, blocked_, tight_, known_;
   std::vector<float> clearance_;
   std::vector<std::int8_t> evidence_;
+  std::vector<std::uint8_t> pinned_;      // seen by the camera: never cleared
+  std::vector<std::uint8_t> crossed_;     // a laser beam passed
   std::vector<std::uint32_t> hit_stamp_;  // the scan that last hit a cell
   std::uint32_t scan_stamp_{0};
   std::vector<std::uint16_t> seen_hard_, seen_soft_;  // how many seen obstacles inflate a cell

@@ -1,6 +1,8 @@
 #pragma once
-/// The map the scenario grants the agent a priori (`prior_map: rooms_and_tables`): the
-/// building plan (walls, doors, rooms) and the containers, never the objects.
+/// The map the scenario grants the agent a priori, never the objects: with `prior_map:
+/// rooms_and_tables` the building plan (walls, doors, rooms, furniture) and the containers; with
+/// `rooms` the walls, doors and rooms only; with `none` only the home's bounding rectangle as
+/// one room.
 
 #include <Eigen/Core>
 #include <string>
@@ -47,6 +49,9 @@ struct MapObstacle {
 };
 
 struct PriorMap {
+  /// False where the scenario withholds the containers (`prior_map: rooms` or `none`): the
+  /// agent explores for them.
+  bool complete{true};
   MapRect footprint;
   std::vector<MapRoom> rooms;
   std::vector<MapWall> walls;

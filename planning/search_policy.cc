@@ -21,6 +21,23 @@ class TspPolicy final : public SearchPolicy {
   int Next(const SearchContext& ctx, Rng*) override { return ShortestTour(ctx).front(); }
 };
 
+// Yamauchi's greedy rule: the nearest. Where the map lacks its containers the executive
+// explores the nearest frontier whenever no found table is left to inspect (agent_explore.cc),
+// so this is frontier-based exploration that inspects any table as soon as it is found.
+class FrontierPolicy final : public SearchPolicy {
+ public:
+  std::string name() const override { return "frontier"; }
+  int Next(const SearchContext& ctx, Rng*) override {
+    int best = ctx.unvisited.front();
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int k : ctx.unvisited) {
+      const double d = ctx.path_from_robot(k);
+      if (d < best_d) best_d = d, best = k;
+    }
+    return best;
+  }
+};
+
 class GroundTruthPolicy final : public SearchPolicy {
  public:
   explicit GroundTruthPolicy(const Privileged* p) : privileged_(p) {}
@@ -42,7 +59,7 @@ class GroundTruthPolicy final : public SearchPolicy {
 }  // namespace
 
 const std::vector<std::string>& SearchPolicyNames() {
-  static const std::vector<std::string> kNames = {"random", "tsp", "ground_truth"};
+  static const std::vector<std::string> kNames = {"random", "tsp", "frontier", "ground_truth"};
   return kNames;
 }
 
@@ -50,6 +67,7 @@ std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name,
                                                const Privileged* privileged) {
   if (name == "random") return std::make_unique<RandomPolicy>();
   if (name == "tsp") return std::make_unique<TspPolicy>();
+  if (name == "frontier") return std::make_unique<FrontierPolicy>();
   if (name == "ground_truth") {
     if (!privileged)
       throw std::invalid_argument("policy 'ground_truth' needs the privileged interface");

@@ -1,6 +1,8 @@
 #pragma once
 /// Search policies: which container to inspect next. The executive re-asks after every miss,
-/// so a policy can use what it just learned. Built by one explicit factory from a name.
+/// so a policy can use what it just learned. Built by one explicit factory from a name:
+/// random; tsp (the shortest tour over what is left); frontier (the nearest: with a map that
+/// lacks its containers, Yamauchi's frontier exploration); ground_truth (privileged).
 
 #include <functional>
 #include <memory>

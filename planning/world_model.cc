@@ -224,6 +224,20 @@ std::string WorldModel::ToText() const {
   return os.str();
 }
 
+NodeId WorldModel::AddTable(const MapTable& t, double stamp_s) {
+  const NodeId id = AddNode(NodeKind::kContainer, "table_" + t.name);
+  Node& n = mutable_node(id);
+  n.label = "table";
+  n.position_W = Eigen::Vector3d(t.pose.x_m, t.pose.y_m, t.height_m);
+  n.yaw_rad = t.pose.yaw_rad;
+  n.extent_m = Eigen::Vector3d(t.length_m, t.width_m, t.height_m);
+  n.stamp_s = stamp_s;
+  const std::vector<NodeId> rooms = Nodes(NodeKind::kRoom);
+  if (t.room >= 0 && t.room < static_cast<int>(rooms.size()))
+    SetEdge(EdgeKind::kIn, id, rooms[t.room], 1.0, stamp_s);
+  return id;
+}
+
 WorldModel WorldModel::FromPriorMap(const PriorMap& map, const Pose2& robot_pose) {
   WorldModel wm;
   std::vector<NodeId> rooms;
@@ -249,15 +263,7 @@ WorldModel WorldModel::FromPriorMap(const PriorMap& map, const Pose2& robot_pose
       }
     }
   }
-  for (const auto& t : map.tables) {
-    const NodeId id = wm.AddNode(NodeKind::kContainer, "table_" + t.name);
-    Node& n = wm.mutable_node(id);
-    n.label = "table";
-    n.position_W = Eigen::Vector3d(t.pose.x_m, t.pose.y_m, t.height_m);
-    n.yaw_rad = t.pose.yaw_rad;
-    n.extent_m = Eigen::Vector3d(t.length_m, t.width_m, t.height_m);
-    if (room(t.room)) wm.SetEdge(EdgeKind::kIn, id, rooms[t.room]);
-  }
+  for (const auto& t : map.tables) wm.AddTable(t);
   const NodeId robot = wm.AddNode(NodeKind::kRobot, "robot");
   wm.mutable_node(robot).position_W = Eigen::Vector3d(robot_pose.x_m, robot_pose.y_m, 0);
   wm.mutable_node(robot).yaw_rad = robot_pose.yaw_rad;

@@ -92,6 +92,9 @@ class WorldModel {
   /// Rooms, doors (`connects` to both rooms) and containers (`in` their room) of the prior
   /// map, and the robot (`in` the room holding `robot_pose`, if any).
   static WorldModel FromPriorMap(const PriorMap& map, const Pose2& robot_pose);
+  /// Adds table `t` as a container node "table_<name>", `in` the map's room t.room (rooms are
+  /// nodes in the map's order) if any.
+  NodeId AddTable(const MapTable& t, double stamp_s = 0);
 
  private:
   std::vector<Node> nodes_;

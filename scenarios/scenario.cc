@@ -111,7 +111,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     robot.GetInRange("base_laser_hz", &s.robot.base_laser_hz, 0.0, 50.0);
     robot.CheckNoUnknownKeys();
   }
-  top.GetOneOf("prior_map", &s.prior_map, {"rooms_and_tables"});
+  top.GetOneOf("prior_map", &s.prior_map, {"rooms_and_tables", "rooms", "none"});
   {
     YamlMap q = top.Child("queries");
     q.GetInRange("count", &s.queries.count, 1, 20);
@@ -157,6 +157,12 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     }
     if (s.policies.empty()) top.Fail("policies", "a non-empty list of policy names");
     for (const auto& p : s.policies) CheckName(&top, "policies", p, options.known_policies);
+  }
+  if (s.prior_map != "rooms_and_tables" &&
+      std::find(s.policies.begin(), s.policies.end(), "ground_truth") != s.policies.end()) {
+    top.Fail(top.Has("policies") ? "policies" : "prior_map",
+             "no ground_truth policy with prior_map: " + s.prior_map +
+                 " (it names a table of the prior map, which has none); list the policies");
   }
   if (top.Has("seeds")) {
     std::string text;

@@ -88,6 +88,36 @@ TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
   EXPECT_GT(looked, 0);
 }
 
+TEST(EpisodeTest, WithoutTablesOnTheMapTheRobotExploresFindsThemAndSearchesThem) {
+  // prior_map: rooms: walls, doors and rooms only. The frontier policy explores the nearest
+  // frontier, adds the tables its camera finds, inspects them; the same seed does the same.
+  const auto models = perception::Recognizer::Load(testing::kModels);
+  scenarios::Scenario s = Small();
+  s.prior_map = "rooms";
+  s.queries.count = 1;
+  const EpisodeTrace t = RunEpisode(s, 0, "frontier", models);
+  int explores = 0, found_tables = 0, arrivals = 0;
+  for (const auto& e : t.events) {
+    explores += e.type == "explore";
+    if (e.type == "table_found" && e.table >= 0) ++found_tables;  // a scene table
+    if (e.type == "arrived") {
+      ++arrivals;
+      EXPECT_GE(e.table, 0) << e.detail;  // only tables are inspected, mapped to the scene's
+    }
+  }
+  EXPECT_GE(explores, 2);
+  EXPECT_GE(found_tables, 1);
+  EXPECT_GE(arrivals, 1);
+  ASSERT_EQ(t.queries.size(), 1u);
+  const std::string& outcome = t.queries[0].outcome;
+  EXPECT_TRUE(outcome == "found" || outcome == "not_found") << outcome;
+  if (outcome == "not_found") {
+    EXPECT_NE(t.events.back().detail.find("no frontier left"), std::string::npos);
+  }
+  for (const auto& r : Score(t, {})) EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(RunEpisode(s, 0, "frontier", models).trajectory_hash, t.trajectory_hash);
+}
+
 TEST(EpisodeTest, SameSeedSameRowsAndTrajectory) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   const scenarios::Scenario s = Small();

@@ -10,7 +10,9 @@
 namespace seekbench::scenarios {
 namespace {
 
-LoadOptions Known() { return {{"random", "tsp", "ground_truth"}, {"thesis_two_rooms"}}; }
+LoadOptions Known() {
+  return {{"random", "tsp", "frontier", "ground_truth"}, {"thesis_two_rooms"}};
+}
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
@@ -90,6 +92,22 @@ TEST(ScenarioTest, PerceptionKeysAreStrict) {
                           "name: x\nperception: {geometry_weight: 0, appearance_weight: 0}\n"))
                 .find("key 'perception.appearance_weight'"),
             std::string::npos);
+}
+
+TEST(ScenarioTest, PriorMapWithoutTablesTakesNoGroundTruth) {
+  const std::string p = Write("prior.yaml", "name: x\npolicies: [frontier, tsp]\n");
+  EXPECT_EQ(LoadScenario(p, {"prior_map=rooms"}, Known()).prior_map, "rooms");
+  EXPECT_EQ(LoadScenario(p, {"prior_map=none"}, Known()).prior_map, "none");
+  EXPECT_NE(ErrorOf(p, {"prior_map=floorplan"}).find("key 'prior_map'"), std::string::npos);
+  // ground_truth names a table of the prior map: with none on it, the loader says so.
+  const std::string gt =
+      Write("prior_gt.yaml", "name: x\nprior_map: rooms\npolicies: [frontier, ground_truth]\n");
+  EXPECT_NE(ErrorOf(gt).find("prior_gt.yaml:3: key 'policies'"), std::string::npos) << ErrorOf(gt);
+  EXPECT_NE(ErrorOf(gt).find("no ground_truth policy with prior_map: rooms"), std::string::npos);
+  // The default policies include ground_truth: the error names the prior_map key.
+  const std::string dflt = Write("prior_default.yaml", "name: x\nprior_map: none\n");
+  EXPECT_NE(ErrorOf(dflt).find("prior_default.yaml:2: key 'prior_map'"), std::string::npos)
+      << ErrorOf(dflt);
 }
 
 TEST(ScenarioTest, ResolvedYamlLoadsBackToTheSameScenario) {

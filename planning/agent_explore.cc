@@ -1,0 +1,219 @@
+// The agent's exploration for maps without their containers (`prior_map: rooms` or `none`):
+// frontiers to drive to, and the tables found in RGB-D frames on the way.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "perception/cloud.h"
+#include "planning/agent.h"
+#include "planning/table_views.h"
+
+namespace seekbench::planning {
+
+bool Agent::Explore(const Pose2& pose, double t) {
+  for (;;) {
+    const std::vector<Frontier> frontiers =
+        FindFrontiers(grid_, pose.position(), frontier_blacklist_, p_.frontier);
+    if (frontiers.empty()) {
+      Log(t, "frontier_done", -1, "no reachable frontier left");
+      return false;
+    }
+    const Frontier& f = frontiers.front();
+    current_ = -1;
+    // Face the unknown: the base turns toward it on the way, and the head camera with it.
+    const Pose2 goal{f.goal_W.x(), f.goal_W.y(), std::atan2(f.unknown_dir.y(), f.unknown_dir.x())};
+    if (DriveTo(goal, Goal::kExplore, pose, t, "")) {
+      std::ostringstream detail;
+      detail.precision(3);
+      detail << "frontier at (" << f.goal_W.x() << ", " << f.goal_W.y() << "), " << f.cells
+             << " cells, path " << f.distance_m << " m; " << frontiers.size() << " frontiers";
+      Log(t, "explore", -1, detail.str());
+      return true;
+    }
+    frontier_blacklist_.push_back(f.goal_W);
+  }
+}
+
+namespace {
+
+// The corners of a table's top, counter-clockwise.
+std::array<Eigen::Vector2d, 4> Corners(const MapTable& t) {
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const Eigen::Vector2d u = 0.5 * t.length_m * Eigen::Vector2d(c, s),
+                        v = 0.5 * t.width_m * Eigen::Vector2d(-s, c), o = t.pose.position();
+  return {o + u + v, o - u + v, o - u - v, o + u - v};
+}
+
+// Whether the tops, grown by `gap_m`, overlap (a corner or the centre of one inside the other).
+bool RectsTouch(const MapTable& a, const MapTable& b, double gap_m) {
+  const auto inside = [gap_m](const MapTable& t, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = p - t.pose.position();
+    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+    return std::abs(c * d.x() + s * d.y()) <= 0.5 * t.length_m + gap_m &&
+           std::abs(-s * d.x() + c * d.y()) <= 0.5 * t.width_m + gap_m;
+  };
+  if (inside(a, b.pose.position()) || inside(b, a.pose.position())) return true;
+  for (const auto& p : Corners(b))
+    if (inside(a, p)) return true;
+  for (const auto& p : Corners(a))
+    if (inside(b, p)) return true;
+  return false;
+}
+
+// The smallest rectangle in a's heading holding both tops (a's name, room and height).
+MapTable Union(const MapTable& a, const MapTable& b) {
+  const double c = std::cos(a.pose.yaw_rad), s = std::sin(a.pose.yaw_rad);
+  double u0 = 1e18, u1 = -1e18, v0 = 1e18, v1 = -1e18;
+  for (const MapTable* t : {&a, &b}) {
+    for (const auto& p : Corners(*t)) {
+      const Eigen::Vector2d d = p - a.pose.position();
+      const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+  }
+  MapTable out = a;
+  const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+  out.pose.x_m += c * um - s * vm;
+  out.pose.y_m += s * um + c * vm;
+  out.length_m = u1 - u0;
+  out.width_m = v1 - v0;
+  if (out.width_m > out.length_m) {
+    std::swap(out.length_m, out.width_m);
+    out.pose.yaw_rad = WrapAngle(out.pose.yaw_rad + 0.5 * M_PI);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool Agent::DetectNewTables(const Observation& obs, const Pose2& pose, double t) {
+  last_detect_s_ = t;
+  intrinsics_ = obs.rgbd->intrinsics;
+  const Eigen::Isometry3d X_WC = pose.ToIsometry() * obs.rgbd->X_BC;
+  const PointCloud cloud = perception::DepthToCloud(*obs.rgbd, X_WC, p_.detect_cloud_stride);
+  // What the laser passes under: points above its plane, off the robot itself.
+  std::vector<Eigen::Vector2d> above, seen;
+  const double z0 = X_BL_.translation().z() + p_.camera_obstacle_above_laser_m;
+  const double self = robot_.base_radius_m + p_.camera_self_margin_m;
+  const Eigen::Vector2d camera = X_WC.translation().head<2>();
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const auto& q = cloud.points[i];
+    if (!q.allFinite()) continue;
+    const Eigen::Vector2d p = q.head<2>().cast<double>();
+    const double d = (p - pose.position()).norm();
+    if (d >= p_.camera_obstacle_range_m) continue;
+    if (i % 4 == 0) seen.push_back(p);
+    if (q.z() >= z0 && q.z() <= p_.camera_obstacle_max_z_m && d > self) above.push_back(p);
+  }
+  grid_.MarkSeen(camera, seen);
+  if (grid_.AddCameraObstacles(above)) CheckPath(pose, t);
+  bool added = false;
+  for (const perception::DetectedTable& d : perception::DetectTables(cloud, p_.table_detection)) {
+    if (perception::AssociateTable(d, not_tables_) >= 0) continue;
+    MapTable table;
+    table.pose = Pose2{d.center_W.x(), d.center_W.y(), d.yaw_rad};
+    table.length_m = d.length_m;
+    table.width_m = d.width_m;
+    table.height_m = d.height_m;
+    // Part of a table already found (objects on a top split its plane; a part was out of
+    // view): that table grows to hold both.
+    bool merged = false;
+    for (int k = 0; k < static_cast<int>(map_.tables.size()) && !merged; ++k) {
+      const MapTable& m = map_.tables[k];
+      if (std::abs(m.height_m - table.height_m) > p_.merge_height_m ||
+          !RectsTouch(m, table, p_.merge_gap_m))
+        continue;
+      const double own = m.length_m * m.width_m;
+      const double skew = std::abs(std::remainder(table.pose.yaw_rad - m.pose.yaw_rad, 0.5 * M_PI));
+      if (skew > p_.merge_max_skew_rad) {
+        // Rectangles at odd angles (a part's rectangle is not the top's) do not unite: the
+        // larger view, seen whole, replaces the smaller.
+        merged = true;
+        if (d.area_m2 > 1.05 * own && RectsTouch(table, m, 0.0)) GrowTable(k, table, t);
+        continue;
+      }
+      // Parts of one top overlap or abut: their union is hardly larger than both together.
+      // Two tables side by side leave a gap the union would cover.
+      const MapTable u = Union(m, table);
+      const double area = u.length_m * u.width_m;
+      if (area > p_.max_merge_growth * (own + d.area_m2)) continue;
+      merged = true;
+      if (area > 1.05 * own) GrowTable(k, u, t);
+    }
+    if (merged) continue;
+    // Too small may be a part seen at the image's edge: a later view decides.
+    if (d.width_m < p_.min_table_side_m || d.area_m2 < p_.min_table_area_m2) continue;
+    // A table's top stands on legs: the base laser's beams pass under it. Inside a solid block
+    // (a sofa, a bed, a cabinet) they never do; a top not yet seen from below waits.
+    int inside = 0, crossed = 0;
+    const double c = std::cos(d.yaw_rad), s = std::sin(d.yaw_rad);
+    const double step = grid_.resolution();
+    for (double a = -0.5 * d.length_m + 0.1; a <= 0.5 * d.length_m - 0.1; a += step) {
+      for (double b = -0.5 * d.width_m + 0.1; b <= 0.5 * d.width_m - 0.1; b += step) {
+        const Eigen::Vector2d q =
+            d.center_W + a * Eigen::Vector2d(c, s) + b * Eigen::Vector2d(-s, c);
+        ++inside;
+        crossed += grid_.LaserCrossed(grid_.ToCell(q));
+      }
+    }
+    if (inside == 0 || crossed < p_.min_crossed_fraction * inside) continue;
+    table.name = "found_" + std::to_string(map_.tables.size());
+    for (std::size_t i = 0; i < map_.rooms.size(); ++i) {
+      const MapRect& rr = map_.rooms[i].rect;
+      if (d.center_W.x() >= rr.x0_m && d.center_W.x() <= rr.x1_m && d.center_W.y() >= rr.y0_m &&
+          d.center_W.y() <= rr.y1_m)
+        table.room = static_cast<int>(i);
+    }
+    if (table.room < 0) {
+      not_tables_.push_back({d.center_W, d.yaw_rad, d.length_m, d.width_m, d.height_m});
+      continue;
+    }
+    if (!AddTable(table, t)) continue;  // no view seen free yet: found again later
+    added = true;
+  }
+  return added;
+}
+
+void Agent::GrowTable(int k, const MapTable& grown, double t) {
+  grid_.AddObstacle(grown.pose, grown.length_m, grown.width_m);
+  std::vector<Pose2> views = TableViews(map_, grid_, grown, p_.approach_distance_m);
+  if (views.empty()) return;  // keep what the robot can reach
+  map_.tables[k] = grown;
+  views_[k] = std::move(views);
+  Node& n = world_.mutable_node(table_nodes_[k]);
+  n.position_W = Eigen::Vector3d(grown.pose.x_m, grown.pose.y_m, grown.height_m);
+  n.yaw_rad = grown.pose.yaw_rad;
+  n.extent_m = Eigen::Vector3d(grown.length_m, grown.width_m, grown.height_m);
+  n.stamp_s = t;
+  const auto c = Corners(grown);
+  for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(c[i], c[(i + 1) % 4]);
+  distances_stale_ = true;
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << grown.name << " grown to " << grown.length_m << " x " << grown.width_m << " m";
+  Log(t, "table_grown", k, detail.str());
+}
+
+bool Agent::AddTable(const MapTable& table, double t) {
+  grid_.AddObstacle(table.pose, table.length_m, table.width_m);  // a view or not, it is there
+  std::vector<Pose2> views = TableViews(map_, grid_, table, p_.approach_distance_m);
+  if (views.empty()) return false;
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << table.name << " at (" << table.pose.x_m << ", " << table.pose.y_m << "), "
+         << table.length_m << " x " << table.width_m << " m, " << table.height_m << " m high";
+  const int index = static_cast<int>(map_.tables.size());
+  map_.tables.push_back(table);
+  views_.push_back(std::move(views));
+  last_glimpse_s_.push_back(t);  // just seen
+  table_nodes_.push_back(world_.AddTable(table, t));
+  const auto k = Corners(table);
+  for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(k[i], k[(i + 1) % 4]);
+  distances_stale_ = true;
+  if (state_ == QueryState::kSearching) unvisited_.push_back(index);
+  Log(t, "table_found", index, detail.str());
+  return true;
+}
+
+}  // namespace seekbench::planning

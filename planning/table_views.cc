@@ -1,0 +1,79 @@
+#include "planning/table_views.h"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace seekbench::planning {
+
+bool SeesTable(const OccupancyGrid& grid, const Eigen::Vector2d& p, const MapTable& t) {
+  const Eigen::Vector2d to = t.pose.position() - p;
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const double step = 0.5 * grid.resolution();
+  for (double d = 0; d < to.norm(); d += step) {
+    const Eigen::Vector2d q = p + to.normalized() * d;
+    const Eigen::Vector2d r = q - t.pose.position();
+    if (std::abs(c * r.x() + s * r.y()) <= 0.5 * t.length_m &&
+        std::abs(-s * r.x() + c * r.y()) <= 0.5 * t.width_m) {
+      return true;
+    }
+    if (grid.Occupied(grid.ToCell(q))) return false;
+  }
+  return true;
+}
+
+std::vector<Pose2> TableViews(const PriorMap& map, const OccupancyGrid& grid, const MapTable& t,
+                              double approach_distance_m) {
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const Eigen::Vector2d along(c, s), across(-s, c);
+  const std::pair<Eigen::Vector2d, double> sides[4] = {{across, 0.5 * t.width_m},
+                                                       {-across, 0.5 * t.width_m},
+                                                       {along, 0.5 * t.length_m},
+                                                       {-along, 0.5 * t.length_m}};
+  Eigen::Vector2d room_centre = t.pose.position();
+  if (t.room >= 0 && t.room < static_cast<int>(map.rooms.size())) {
+    const MapRect& r = map.rooms[t.room].rect;
+    room_centre = Eigen::Vector2d(0.5 * (r.x0_m + r.x1_m), 0.5 * (r.y0_m + r.y1_m));
+  }
+  // A side's view: the first free spot of a few distances from the edge and offsets along it,
+  // facing the table's centre.
+  auto view = [&](int k) -> std::optional<Pose2> {
+    const auto& [n, half] = sides[k];
+    const Eigen::Vector2d tangent(-n.y(), n.x());
+    const double side_half = k < 2 ? 0.5 * t.length_m : 0.5 * t.width_m;
+    for (double extra : {0.0, -0.1, 0.1, 0.2}) {
+      for (double offset : {0.0, 0.5, -0.5}) {
+        const Eigen::Vector2d p = t.pose.position() + n * (half + approach_distance_m + extra) +
+                                  tangent * (offset * side_half);
+        if (!grid.Comfortable(grid.ToCell(p)) || !SeesTable(grid, p, t)) continue;
+        const Eigen::Vector2d to_centre = t.pose.position() - p;
+        return Pose2{p.x(), p.y(), std::atan2(to_centre.y(), to_centre.x())};
+      }
+    }
+    return std::nullopt;
+  };
+  int best = -1;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const auto v = view(k);
+    if (!v) continue;
+    const double score = (k < 2 ? 0.0 : 100.0) + (v->position() - room_centre).norm();
+    if (score < best_score) best_score = score, best = k;
+  }
+  if (best < 0) return {};
+  std::vector<Pose2> views{*view(best)};
+  // The second view: the opposite side, else the free end nearer the room's centre.
+  std::optional<Pose2> second = view(best ^ 1);
+  if (!second && best < 2) {
+    const auto a = view(2), b = view(3);
+    if (a && b) {
+      second = (a->position() - room_centre).norm() <= (b->position() - room_centre).norm() ? a : b;
+    } else {
+      second = a ? a : b;
+    }
+  }
+  if (second) views.push_back(*second);
+  return views;
+}
+
+}  // namespace seekbench::planning

@@ -1,0 +1,23 @@
+#pragma once
+/// Where the robot looks at a table from: poses facing its centre from a free side, from which
+/// no wall or furniture of the grid's map stands between the robot and the table.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/types.h"
+#include "planning/occupancy_grid.h"
+#include "planning/prior_map.h"
+
+namespace seekbench::planning {
+
+/// The approach pose first (a long side if one is free, among free candidates the one nearest
+/// the centre of the table's room, the most open space), then one from another free side if
+/// any. Empty if no side is free. `approach_distance_m`: table edge to the robot's centre.
+std::vector<Pose2> TableViews(const PriorMap& map, const OccupancyGrid& grid, const MapTable& t,
+                              double approach_distance_m);
+
+/// True if no raw obstacle of the grid (wall, furniture) lies between p and table t's edge.
+bool SeesTable(const OccupancyGrid& grid, const Eigen::Vector2d& p, const MapTable& t);
+
+}  // namespace seekbench::planning
