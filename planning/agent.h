@@ -268,7 +268,7 @@ class Agent {
 
   // Exploration.
   std::vector<Eigen::Vector2d> frontier_blacklist_;
-  std::vector<perception::TableRegion> not_tables_;  // planes rejected (solid, too small)
+  std::vector<perception::TableRegion> not_tables_;  // planes in no room: never tables
   double last_detect_s_{-1e18};
   bool detect_pending_{false};
   bool scanned_{false};  // a base scan was integrated into the grid
