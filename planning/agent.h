@@ -103,6 +103,7 @@ struct AgentParams {
   /// table if it is large enough and stands on legs.
   FrontierParams frontier;
   perception::TableDetectionParams table_detection;
+  double table_wall_margin_m{0.06};  // points this close to the map's walls are not searched
   double detect_period_s{1.0};
   int detect_cloud_stride{2};
   double min_table_side_m{0.3};

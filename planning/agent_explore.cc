@@ -108,8 +108,28 @@ bool Agent::DetectNewTables(const Observation& obs, const Pose2& pose, double t)
   }
   grid_.MarkSeen(camera, seen);
   if (grid_.AddCameraObstacles(above)) CheckPath(pose, t);
+  // The map's walls crowd the height band with points RANSAC fits no top to (200 iterations
+  // then miss a table standing among them): tables are searched in the rest.
+  PointCloud off_walls;
+  const double z_lo = p_.table_detection.min_height_m - 0.02,
+               z_hi = p_.table_detection.max_height_m + 0.02;
+  for (const auto& q : cloud.points) {
+    if (!q.allFinite() || q.z() < z_lo || q.z() > z_hi) continue;
+    const Eigen::Vector2d p = q.head<2>().cast<double>();
+    bool near_wall = false;
+    for (const auto& [a, b] : laser_segments_) {
+      const Eigen::Vector2d ab = b - a;
+      const double u = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+      if ((a + u * ab - p).squaredNorm() < p_.table_wall_margin_m * p_.table_wall_margin_m) {
+        near_wall = true;
+        break;
+      }
+    }
+    if (!near_wall) off_walls.points.push_back(q);
+  }
   bool added = false;
-  for (const perception::DetectedTable& d : perception::DetectTables(cloud, p_.table_detection)) {
+  for (const perception::DetectedTable& d :
+       perception::DetectTables(off_walls, p_.table_detection)) {
     if (perception::AssociateTable(d, not_tables_) >= 0) continue;
     MapTable table;
     table.pose = Pose2{d.center_W.x(), d.center_W.y(), d.yaw_rad};

@@ -66,7 +66,7 @@ std::vector<Frontier> FindFrontiers(const OccupancyGrid& g, const Eigen::Vector2
   }
   // Frontiers: 8-connected groups of frontier cells (free of obstacles, not of the robot's
   // inflation: a doorway's frontier spans the opening). Each is driven to from the reachable
-  // cell within reach_m of it nearest its centroid.
+  // cell within reach_m of it nearest its centroid, keeping the full margin if one can.
   const int reach = static_cast<int>(std::ceil(p.reach_m / g.resolution()));
   std::vector<std::uint8_t> clustered(n, 0);
   for (int i = 0; i < n; ++i) {
@@ -103,7 +103,10 @@ std::vector<Frontier> FindFrontiers(const OccupancyGrid& g, const Eigen::Vector2
         for (int dx = -reach; dx <= reach; ++dx) {
           const Eigen::Vector2i m = k + Eigen::Vector2i(dx, dy);
           if (!g.InBounds(m) || dist[index(m)] < 0 || dx * dx + dy * dy > reach * reach) continue;
-          const double off = (m.cast<double>() - centroid).squaredNorm();
+          // With the full margin where there is one: the grid's cells are coarser than the
+          // hard margin, and a goal on its edge puts the base against the wall.
+          const double off =
+              (m.cast<double>() - centroid).squaredNorm() + (g.Comfortable(m) ? 0.0 : 1e6);
           if (off < goal_off) goal_off = off, goal = index(m);
         }
       }
