@@ -32,13 +32,7 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
   robot_node_ = *world_.Find("robot");
   laser_segments_ = LaserMapSegments(map_);
   guard_segments_ = laser_segments_;
-  for (const auto& t : map_.tables) {
-    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-    const Eigen::Vector2d u = 0.5 * t.length_m * Eigen::Vector2d(c, s),
-                          v = 0.5 * t.width_m * Eigen::Vector2d(-s, c), o = t.pose.position();
-    const Eigen::Vector2d k[4] = {o + u + v, o - u + v, o - u - v, o + u - v};
-    for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(k[i], k[(i + 1) % 4]);
-  }
+  for (const auto& t : map_.tables) GuardTable(t);
   X_BL_ = robots::BaseLaserInBase(robot_);
   sought_node_ = world_.AddNode(NodeKind::kObject, "sought");
   person_node_ = world_.AddNode(NodeKind::kPerson, "person");
@@ -50,6 +44,11 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
     }
   }
   UpdateTableDistances();
+}
+
+void Agent::GuardTable(const MapTable& t) {
+  const auto k = TableCorners(t);
+  for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(k[i], k[(i + 1) % 4]);
 }
 
 void Agent::UpdateTableDistances() {

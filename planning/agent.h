@@ -285,6 +285,8 @@ class Agent {
   std::vector<std::vector<Pose2>> views_;
   std::vector<std::vector<double>> table_distance_;  // between approach poses
   bool distances_stale_{false};  // a door's state changed: table_distance_ is replanned
+  /// Adds table t's outline to the guard's segments.
+  void GuardTable(const MapTable& t);
   /// Path lengths between the tables' approach poses on the grid as it is now.
   void UpdateTableDistances();
 

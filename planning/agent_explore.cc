@@ -1,7 +1,6 @@
 // The agent's exploration for maps without their containers (`prior_map: rooms` or `none`):
 // frontiers to drive to, and the tables found in RGB-D frames on the way.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -37,14 +36,6 @@ bool Agent::Explore(const Pose2& pose, double t) {
 
 namespace {
 
-// The corners of a table's top, counter-clockwise.
-std::array<Eigen::Vector2d, 4> Corners(const MapTable& t) {
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-  const Eigen::Vector2d u = 0.5 * t.length_m * Eigen::Vector2d(c, s),
-                        v = 0.5 * t.width_m * Eigen::Vector2d(-s, c), o = t.pose.position();
-  return {o + u + v, o - u + v, o - u - v, o + u - v};
-}
-
 // Whether the tops, grown by `gap_m`, overlap (a corner or the centre of one inside the other).
 bool RectsTouch(const MapTable& a, const MapTable& b, double gap_m) {
   const auto inside = [gap_m](const MapTable& t, const Eigen::Vector2d& p) {
@@ -54,9 +45,9 @@ bool RectsTouch(const MapTable& a, const MapTable& b, double gap_m) {
            std::abs(-s * d.x() + c * d.y()) <= 0.5 * t.width_m + gap_m;
   };
   if (inside(a, b.pose.position()) || inside(b, a.pose.position())) return true;
-  for (const auto& p : Corners(b))
+  for (const auto& p : TableCorners(b))
     if (inside(a, p)) return true;
-  for (const auto& p : Corners(a))
+  for (const auto& p : TableCorners(a))
     if (inside(b, p)) return true;
   return false;
 }
@@ -66,7 +57,7 @@ MapTable Union(const MapTable& a, const MapTable& b) {
   const double c = std::cos(a.pose.yaw_rad), s = std::sin(a.pose.yaw_rad);
   double u0 = 1e18, u1 = -1e18, v0 = 1e18, v1 = -1e18;
   for (const MapTable* t : {&a, &b}) {
-    for (const auto& p : Corners(*t)) {
+    for (const auto& p : TableCorners(*t)) {
       const Eigen::Vector2d d = p - a.pose.position();
       const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();
       u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
@@ -206,8 +197,7 @@ void Agent::GrowTable(int k, const MapTable& grown, double t) {
   n.yaw_rad = grown.pose.yaw_rad;
   n.extent_m = Eigen::Vector3d(grown.length_m, grown.width_m, grown.height_m);
   n.stamp_s = t;
-  const auto c = Corners(grown);
-  for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(c[i], c[(i + 1) % 4]);
+  GuardTable(grown);
   distances_stale_ = true;
   std::ostringstream detail;
   detail.precision(3);
@@ -228,8 +218,7 @@ bool Agent::AddTable(const MapTable& table, double t) {
   views_.push_back(std::move(views));
   last_glimpse_s_.push_back(t);  // just seen
   table_nodes_.push_back(world_.AddTable(table, t));
-  const auto k = Corners(table);
-  for (int i = 0; i < 4; ++i) guard_segments_.emplace_back(k[i], k[(i + 1) % 4]);
+  GuardTable(table);
   distances_stale_ = true;
   if (state_ == QueryState::kSearching) unvisited_.push_back(index);
   Log(t, "table_found", index, detail.str());

@@ -6,6 +6,13 @@
 
 namespace seekbench::planning {
 
+std::array<Eigen::Vector2d, 4> TableCorners(const MapTable& t) {
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const Eigen::Vector2d u = 0.5 * t.length_m * Eigen::Vector2d(c, s),
+                        v = 0.5 * t.width_m * Eigen::Vector2d(-s, c), o = t.pose.position();
+  return {o + u + v, o - u + v, o - u - v, o + u - v};
+}
+
 bool SeesTable(const OccupancyGrid& grid, const Eigen::Vector2d& p, const MapTable& t) {
   const Eigen::Vector2d to = t.pose.position() - p;
   const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);

@@ -3,6 +3,7 @@
 /// no wall or furniture of the grid's map stands between the robot and the table.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "core/types.h"
@@ -16,6 +17,9 @@ namespace seekbench::planning {
 /// any. Empty if no side is free. `approach_distance_m`: table edge to the robot's centre.
 std::vector<Pose2> TableViews(const PriorMap& map, const OccupancyGrid& grid, const MapTable& t,
                               double approach_distance_m);
+
+/// The corners of table t's top, counter-clockwise.
+std::array<Eigen::Vector2d, 4> TableCorners(const MapTable& t);
 
 /// True if no raw obstacle of the grid (wall, furniture) lies between p and table t's edge.
 bool SeesTable(const OccupancyGrid& grid, const Eigen::Vector2d& p, const MapTable& t);
