@@ -7,7 +7,7 @@ target_link_libraries(seekbench_eval
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc)
+               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc)
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 
@@ -21,6 +21,12 @@ add_test(NAME train_test_recognizer
          COMMAND seekbench train recognizer --instances 2 --views 3 --width 320 --height 240
                  --out ${SEEKBENCH_TEST_MODELS})
 set_tests_properties(train_test_recognizer PROPERTIES FIXTURES_SETUP object_models)
+# Word vectors for the tests: the catalog's words and perception/test/data/vocabulary.txt.
+add_test(NAME derive_test_word_vectors
+         COMMAND seekbench semantics convert --from ${SEEKBENCH_WORD_VECTORS_JSON}
+                 --vocabulary ${PROJECT_SOURCE_DIR}/perception/test/data/vocabulary.txt
+                 --catalog-words --out ${SEEKBENCH_TEST_WORD_VECTORS})
+set_tests_properties(derive_test_word_vectors PROPERTIES FIXTURES_SETUP word_vectors)
 
 add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
                test/perception_cli_test.cc
@@ -28,7 +34,9 @@ add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/c
                test/boundary_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval GTest::gtest_main)
 target_compile_definitions(eval_scenario_test PRIVATE
-  SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
+  SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}"
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
   SEEKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(eval_scenario_test seekbench)
-gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED object_models DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
+                     DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "eval/suite_runner.h"
+#include "eval/verb_semantics.h"
 #include "eval/verbs.h"
 
 int main(int argc, char** argv) {
@@ -269,8 +270,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 10));
 
+  const SemanticsCli semantics = AddSemanticsCli(&app);
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (const int code = RunSemanticsCli(semantics); code >= 0) return code;
     if (run_cmd->parsed()) return RunVerb(run);
     if (render_cmd->parsed()) return RenderVerb(render);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);

@@ -49,46 +49,6 @@ std::array<std::string, kColumns> Cells(const PolicySummary& s) {
           s.episodes ? Fixed(s.replans_per_query, 2) : kMissing};
 }
 
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (byte < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(byte));
-          out += buffer;
-        } else {
-          out += c;  // UTF-8 passes through unchanged.
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
-
 std::string JsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
   char buffer[64];
@@ -149,6 +109,46 @@ std::string MarkdownRow(const std::array<std::string, kColumns>& cells) {
 }
 
 }  // namespace
+
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (byte < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(byte));
+          out += buffer;
+        } else {
+          out += c;  // UTF-8 passes through unchanged.
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
 
 std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries) {
   std::vector<std::array<std::string, kColumns>> lines;

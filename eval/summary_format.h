@@ -16,6 +16,9 @@ namespace seekbench::eval {
 
 /// An aligned plain-text table, one line per summary after a header and a rule, each line
 /// ending in '\n'.
+/// `text` as a JSON string literal (quotes, backslashes and control characters escaped).
+std::string JsonString(const std::string& text);
+
 std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries);
 
 /// Exactly one JSON object on one line (no trailing newline):

@@ -9,4 +9,5 @@ bash scripts/setup.sh
 bin=build/eval/seekbench
 models=models/
 "$bin" train recognizer --out "$models"  # skipped when up to date
+"$bin" semantics convert --out "$models/word_vectors.sbwv"  # skipped when up to date
 "$bin" run scenarios/thesis/ch9_policies.yaml --seeds 0..4 --workers "$(nproc)" --models "$models" "$@"
