@@ -1,5 +1,5 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc)
+            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception

@@ -7,8 +7,11 @@
 #include <memory>
 
 #include "eval/scene_to_map.h"
+#include "eval/train_recognizer.h"
+#include <filesystem>
 #include "planning/table_views.h"
 #include "robots/shelly.h"
+#include "scenes/catalog.h"
 #include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
 #include "sim/sensors.h"
@@ -141,8 +144,41 @@ MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSp
   return scenes::ToMjcf(spec, robots::ShellyParams{}, mjcf);
 }
 
+AgentModels LoadAgentModels(const std::string& folder_or_file) {
+  AgentModels m(LoadRecognizer(folder_or_file));
+  const std::string words = WordVectorsPath(folder_or_file);
+  if (std::filesystem::exists(words))
+    m.words = std::make_shared<const perception::WordVectors>(perception::WordVectors::Open(words));
+  return m;
+}
+
+std::string NeedsWordVectors(const scenarios::Scenario& scenario,
+                             const std::vector<std::string>& policies) {
+  for (const auto& p : policies) {
+    if (p == "plsa" || p == "expected_time") return "policy '" + p + "' ranks by word vectors";
+  }
+  if (scenario.queries.wording != "label")
+    return "queries.wording: " + scenario.queries.wording + " asks in words the robot must understand";
+  return "";
+}
+
+namespace {
+
+// How the query names its object (queries.wording): the label in words, or a synonym.
+std::string Wording(const std::string& category, const std::string& wording, Rng* rng) {
+  std::string label = category;
+  std::replace(label.begin(), label.end(), '_', ' ');
+  if (wording == "label") return label;
+  const auto& synonyms = scenes::FindCategory(category).synonyms;
+  if (synonyms.empty() || (wording == "mixed" && rng->Uniform(0.0, 1.0) < 0.5)) return label;
+  return synonyms[rng->UniformInt(0, static_cast<int>(synonyms.size()) - 1)];
+}
+
+}  // namespace
+
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
                                      const scenarios::QueriesConfig& q, Rng* rng) {
+  Rng wording_rng = rng->Child("wording");
   // Tables that hold at least one object, in a seeded order.
   std::vector<int> tables;
   for (int t = 0; t < static_cast<int>(spec.tables.size()); ++t) {
@@ -156,7 +192,29 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
   for (int i = static_cast<int>(tables.size()) - 1; i > 0; --i)
     std::swap(tables[i], tables[rng->UniformInt(0, i)]);
   std::vector<QueryRecord> out;
+  // distinct_objects: every object on a table, once each, in a seeded order.
+  std::vector<int> objects;
+  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+    if (spec.objects[i].table >= 0) objects.push_back(i);
+  }
+  if (q.distinct_objects) {
+    for (int i = static_cast<int>(objects.size()) - 1; i > 0; --i)
+      std::swap(objects[i], objects[rng->UniformInt(0, i)]);
+  }
   for (int k = 0; k < q.count; ++k) {
+    if (q.distinct_objects) {
+      if (k >= static_cast<int>(objects.size())) break;
+      const int obj = objects[k];
+      QueryRecord r;
+      r.index = k;
+      r.category = spec.objects[obj].category;
+      r.request = Wording(r.category, q.wording, &wording_rng);
+      r.target_object = spec.objects[obj].name;
+      r.target_index = obj;
+      r.target_table = spec.objects[obj].table;
+      out.push_back(r);
+      continue;
+    }
     int table;
     if (q.distinct_containers) {
       if (k >= static_cast<int>(tables.size())) break;
@@ -172,6 +230,7 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
     QueryRecord r;
     r.index = k;
     r.category = spec.objects[obj].category;
+    r.request = Wording(r.category, q.wording, &wording_rng);
     r.target_object = spec.objects[obj].name;
     r.target_index = obj;
     r.target_table = table;
@@ -188,8 +247,13 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
 }
 
 EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
-                        const std::string& policy, const perception::Recognizer& models,
+                        const std::string& policy, const AgentModels& agent_models,
                         const EpisodeHooks& hooks) {
+  const perception::Recognizer& models = agent_models.recognizer;
+  if (const std::string why = NeedsWordVectors(scenario, {policy});
+      !why.empty() && !agent_models.words) {
+    throw std::invalid_argument(why + ", and the models have none (`seekbench semantics convert`)");
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeTrace trace;
   const Rng root(static_cast<std::uint64_t>(seed));
@@ -213,7 +277,12 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   trace.queries = PickQueries(spec, scenario.queries, &query_rng);
 
   GroundTruthOracle oracle(spec);
-  auto search = planning::MakeSearchPolicy(policy, &oracle);
+  planning::PolicyOptions policy_options;
+  policy_options.fallback = scenario.semantics.fallback;
+  policy_options.temperature = scenario.semantics.temperature;
+  policy_options.travel_speed_mps = scenario.semantics.travel_speed_mps;
+  policy_options.inspection_s = scenario.semantics.inspection_s;
+  auto search = planning::MakeSearchPolicy(policy, &oracle, policy_options);
   trace.privileges = search->privileges();
   planning::AgentParams agent_params;
   agent_params.follower.max_speed_mps = robot.max_speed_mps;
@@ -226,8 +295,12 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
   agent_params.glimpses = scenario.perception.glimpses;
   agent_params.deliver = scenario.queries.task == "deliver";
+  agent_params.rank_only = scenario.queries.task == "rank";
+  agent_params.semantic_buffer_images = scenario.passive_learning.buffer_images;
+  agent_params.keep_learning = scenario.passive_learning.keep_learning;
   planning::Agent agent(PriorMapFromScene(spec, scenario.prior_map), robot, models,
                         std::move(search), agent_params, root.Child("policy"));
+  agent.SetWordVectors(agent_models.words);
   if (scenario.prior_map == "rooms_and_tables") {
     for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
       trace.approach_poses.push_back(agent.ApproachPose(i));
@@ -255,6 +328,11 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       }
     }
     trace.world_model = agent.world();
+    trace.learned_images = agent.learned_images();
+    if (!agent.map().complete) {
+      for (auto& [table, image] : trace.learned_images)
+        table = SceneTableAt(spec, agent.map().tables[table].pose);
+    }
     trace.trajectory_hash = hash;
     trace.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -324,10 +402,77 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   };
 
   std::vector<TiltScanLine> lines;
+  Observation obs;
+  // One control tick of the agent and the world; records the trajectory (under query `qi`,
+  // -1 while learning passively) and counts contacts begun with anything but the floor and
+  // `target_body`. False if the simulation diverged.
+  auto tick = [&](int qi, int target_body, bool* touching, int* collisions,
+                  std::vector<std::pair<double, std::string>>* collision_log) {
+    Command cmd;
+    {
+      ScopeTimer timer(&trace.timings.agent_s);
+      cmd = agent.Step(obs);
+    }
+    const double localization_error_m =
+        (agent.pose_estimate().position() - world.BasePose().position()).norm();
+    world.ApplyCommand(cmd);
+    if (cmd.tilt_sweep_min_max_speed) {
+      const auto& sw = *cmd.tilt_sweep_min_max_speed;
+      tilting.MoveToAndSweepAtSpeed(sw.x(), sw.y(), sw.z());
+    }
+    for (int k = 0; k < steps_per_tick; ++k) {
+      if (tilting.sweeping()) {
+        ScopeTimer timer(&trace.timings.laser_s);
+        tilting.Update(&world, &noise_rng, &lines);
+      }
+      sim::StepStatus status;
+      {
+        ScopeTimer timer(&trace.timings.physics_s);
+        status = world.Step(1);
+      }
+      if (status != sim::StepStatus::kOk) return false;
+    }
+    const Pose2 truth = world.BasePose();
+    odometry.Update(truth, &odo_rng);
+    trace.trajectory.push_back(
+        {world.time_s(), qi, truth, odometry.estimate(), agent.pose_estimate(), localization_error_m});
+    HashPose(&hash, truth);
+    if (hooks.on_tick) hooks.on_tick(world, world.time_s());
+    trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
+    const std::vector<std::string> contacts = world.RobotContactNames(target_body);
+    const bool touches = !contacts.empty();
+    if (touches && !*touching) {
+      ++*collisions;
+      std::string what;
+      for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
+      if (collision_log) collision_log->emplace_back(world.time_s(), what);
+    }
+    *touching = touches;
+    obs = observe(cmd.request_rgbd, &lines);
+    return true;
+  };
+
+  if (scenario.passive_learning.wander_s > 0) {
+    // The PLSA's passive phase: the robot wanders and learns what stands where.
+    trace.passive_start_s = world.time_s();
+    bool touching = world.RobotContacts() > 0;
+    agent.StartPassiveLearning(scenario.passive_learning.wander_s, world.time_s());
+    obs = observe(false, &lines);
+    while (agent.state() == planning::QueryState::kLearning &&
+           world.time_s() - episode_start < hooks.max_sim_s - 1e-9) {
+      if (!tick(-1, -1, &touching, &trace.passive_collisions, nullptr)) {
+        mark_rest(0, "sim_diverged");
+        return finish(world.diverged_reason());
+      }
+    }
+    trace.passive_end_s = world.time_s();
+  }
+
   Rng start_rng = root.Child("query_start");
+  const bool passive = scenario.passive_learning.wander_s > 0;
   for (std::size_t qi = 0; qi < trace.queries.size(); ++qi) {
     QueryRecord& q = trace.queries[qi];
-    if (qi > 0 && scenario.queries.start != "continue") {
+    if ((qi > 0 || passive) && scenario.queries.start != "continue") {
       // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
       const Pose2 start = scenario.queries.start == "home"
                               ? spec.robot_start
@@ -341,63 +486,31 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     q.start_pose = world.BasePose();
     q.first_event = agent.events().size();
     bool touching = world.RobotContacts() > 0;
-    agent.StartQuery(q.category, q.start_s);
-    Observation obs = observe(false, &lines);
+    agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s);
+    q.sought_label = agent.sought_label();
+    if (agent.map().complete) q.semantic_scores = agent.request_similarity();
+    obs = observe(false, &lines);
     bool timed_out = false;
+    const int target_body = world.BodyId("obj_" + std::to_string(q.target_index));
     while (agent.state() == planning::QueryState::kSearching) {
       if (world.time_s() - q.start_s > scenario.queries.timeout_s) {
         timed_out = true;
         break;
       }
       if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) break;
-      Command cmd;
-      {
-        ScopeTimer timer(&trace.timings.agent_s);
-        cmd = agent.Step(obs);
+      if (!tick(static_cast<int>(qi), target_body, &touching, &q.collisions, &q.collision_log)) {
+        q.end_s = world.time_s();
+        q.end_event = agent.events().size();
+        q.outcome = "sim_diverged";
+        mark_rest(qi + 1, "sim_diverged");
+        return finish(world.diverged_reason());
       }
-      const double localization_error_m =
-          (agent.pose_estimate().position() - world.BasePose().position()).norm();
-      world.ApplyCommand(cmd);
-      if (cmd.tilt_sweep_min_max_speed) {
-        const auto& s = *cmd.tilt_sweep_min_max_speed;
-        tilting.MoveToAndSweepAtSpeed(s.x(), s.y(), s.z());
+    }
+    for (std::size_t e = q.first_event; e < agent.events().size(); ++e) {
+      if (agent.events()[e].type == "fallback") {
+        q.fallback = agent.events()[e].detail;
+        break;
       }
-      for (int k = 0; k < steps_per_tick; ++k) {
-        if (tilting.sweeping()) {
-          ScopeTimer timer(&trace.timings.laser_s);
-          tilting.Update(&world, &noise_rng, &lines);
-        }
-        sim::StepStatus status;
-        {
-          ScopeTimer timer(&trace.timings.physics_s);
-          status = world.Step(1);
-        }
-        if (status != sim::StepStatus::kOk) {
-          q.end_s = world.time_s();
-          q.end_event = agent.events().size();
-          q.outcome = "sim_diverged";
-          mark_rest(qi + 1, "sim_diverged");
-          return finish(world.diverged_reason());
-        }
-      }
-      const Pose2 truth = world.BasePose();
-      odometry.Update(truth, &odo_rng);
-      trace.trajectory.push_back({world.time_s(), static_cast<int>(qi), truth, odometry.estimate(),
-                                  agent.pose_estimate(), localization_error_m});
-      HashPose(&hash, truth);
-      if (hooks.on_tick) hooks.on_tick(world, world.time_s());
-      trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
-      const std::vector<std::string> contacts =
-          world.RobotContactNames(world.BodyId("obj_" + std::to_string(q.target_index)));
-      const bool touches = !contacts.empty();
-      if (touches && !touching) {
-        ++q.collisions;
-        std::string what;
-        for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
-        q.collision_log.emplace_back(world.time_s(), what);
-      }
-      touching = touches;
-      obs = observe(cmd.request_rgbd, &lines);
     }
     q.end_s = world.time_s();
     q.end_event = agent.events().size();
@@ -411,6 +524,9 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     switch (agent.state()) {
       case planning::QueryState::kFound:
         q.outcome = "found";
+        break;
+      case planning::QueryState::kRanked:
+        q.outcome = "ranked";
         break;
       case planning::QueryState::kDelivered:
         q.outcome = DeliveredOutcome(&world, spec, &q);

@@ -4,6 +4,8 @@
 /// judge scores and the pictures draw.
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,8 @@
 #include "core/types.h"
 #include "perception/inspect.h"
 #include "perception/recognizer.h"
+#include "perception/semantic_memory.h"
+#include "perception/word_vectors.h"
 #include "planning/agent.h"
 #include "planning/world_model.h"
 #include "scenarios/scenario.h"
@@ -39,7 +43,13 @@ struct TrajectorySample {
 
 struct QueryRecord {
   int index{0};
-  std::string category;
+  std::string category;  // the target's label
+  std::string request;   // the words asked (queries.wording): "cereal box", "cornflakes"
+  std::string sought_label;  // what the robot resolved the request to
+  /// The PLSA's semantic similarity of the request to each scene table when it was asked
+  /// (nullopt: no picture of it, or no known word); empty with a map the robot explores.
+  std::vector<std::optional<double>> semantic_scores;
+  std::string fallback;  // the first policy fallback of the query and why, or ""
   std::string target_object;
   int target_index{-1};  // into SceneSpec::objects (MuJoCo body obj_<index>)
   int target_table{-1};
@@ -50,7 +60,7 @@ struct QueryRecord {
   std::vector<std::pair<double, std::string>> collision_log;
   std::size_t first_event{0}, end_event{0};  // agent events [first, end) of this query
   /// found | delivered | not_found | timeout | sim_diverged | no_grasp | grasp_failed |
-  /// person_unreachable | nothing_delivered | wrong_object_delivered
+  /// person_unreachable | nothing_delivered | wrong_object_delivered | ranked (task rank)
   std::string outcome;
   std::string failure_detail;                  // the agent's reason, for outcomes it failed
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered
@@ -75,6 +85,11 @@ struct EpisodeTrace {
   /// they did not collide. 0 in a sound run; the timeline says so otherwise.
   int max_uncarried_objects{0};
   std::vector<QueryRecord> queries;
+  /// The passive learning phase (passive_learning.wander_s > 0): its sim time, contacts, and
+  /// every picture that taught the semantic memory (scene table index, labels).
+  double passive_start_s{0}, passive_end_s{0};
+  int passive_collisions{0};
+  std::vector<std::pair<int, perception::LabelledImage>> learned_images;
   std::vector<std::string> privileges;
   std::string failure_reason;  // episode-level (sim_diverged: ...), "" if none
   double wall_time_s{0};
@@ -106,6 +121,24 @@ sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& camera);
 
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
 
+/// What the robot knows of kinds of objects: the recognizer and the word vectors.
+struct AgentModels {
+  AgentModels(perception::Recognizer r,  // NOLINT: a recognizer alone is a model set
+              std::shared_ptr<const perception::WordVectors> w = nullptr)
+      : recognizer(std::move(r)), words(std::move(w)) {}
+  perception::Recognizer recognizer;
+  std::shared_ptr<const perception::WordVectors> words;  // null: no semantic model
+};
+
+/// The recognizer of a models folder or file (RecognizerPath) and its word vectors
+/// (WordVectorsPath), when that file exists. @throws std::runtime_error.
+AgentModels LoadAgentModels(const std::string& folder_or_file);
+
+/// Whether a scenario needs word vectors (a semantic policy among `policies`, or requests
+/// worded with synonyms); the message says why, "" if not.
+std::string NeedsWordVectors(const scenarios::Scenario& scenario,
+                             const std::vector<std::string>& policies);
+
 /// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
                                      const scenarios::QueriesConfig& q, Rng* rng);
@@ -116,7 +149,7 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
 /// Runs the episode in this process. Failures inside it (divergence) are recorded in the
 /// trace; misuse (unknown policy, models missing a label) throws.
 EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
-                        const std::string& policy, const perception::Recognizer& models,
+                        const std::string& policy, const AgentModels& models,
                         const EpisodeHooks& hooks = {});
 
 }  // namespace seekbench::eval

@@ -57,6 +57,21 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     r.collisions = q.collisions;
     r.query_index = q.index;
     r.query = q.category;
+    r.request = q.request;
+    r.target_table = q.target_table;
+    r.fallback = q.fallback;
+    if (!q.semantic_scores.empty()) {
+      r.semantic_scores = "[";
+      for (std::size_t k = 0; k < q.semantic_scores.size(); ++k) {
+        char buf[32];
+        if (q.semantic_scores[k])
+          std::snprintf(buf, sizeof(buf), "%.6f", *q.semantic_scores[k]);
+        else
+          std::snprintf(buf, sizeof(buf), "null");
+        r.semantic_scores += (k ? "," : "") + std::string(buf);
+      }
+      r.semantic_scores += "]";
+    }
     r.privileges = privileges;
     r.trajectory_hash = hash;
     r.sim_time_s = q.end_s - q.start_s;
@@ -114,7 +129,18 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       if (ev.type == "replan" || ev.type == "recovery") ++r.replans;
       if (ev.type == "unreachable" && ev.table == q.target_table) target_unreachable = true;
     }
-    if (q.outcome == "delivered") {
+    if (q.outcome == "ranked") {
+      // Rank only: the first table the policy named is the one scored.
+      for (std::size_t e = q.first_event; e < q.end_event; ++e) {
+        if (trace.events[e].type != "ask_oracle") continue;
+        r.first_correct = trace.events[e].table == q.target_table;
+        break;
+      }
+    }
+    if (q.outcome == "ranked") {
+      r.status = r.first_correct ? "success" : "failure";
+      if (!r.first_correct) r.failure_reason = "wrong_first_choice";
+    } else if (q.outcome == "delivered") {
       r.status = "success";  // the harness saw the target between the fingers at the hand-over
     } else if (q.outcome == "found" && reported) {
       const double err = (*reported - q.target_position_W).head<2>().norm();
@@ -132,7 +158,7 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
                          : q.outcome == "not_found" && target_unreachable ? "target_unreachable"
                                                                           : q.outcome;
     }
-    if (shortest) {
+    if (shortest && q.outcome != "ranked") {  // a rank-only query goes nowhere
       r.spl = r.status == "success" ? *shortest / std::max(r.path_length_m, *shortest) : 0.0;
     }
     rows.push_back(r);

@@ -15,6 +15,12 @@ struct ResultRow {
   std::string policy;
   int query_index{0};
   std::string query;  // the requested category, e.g. "mug"
+  std::string request;        // the words asked, e.g. "coffee mug" (queries.wording)
+  int target_table{-1};       // the scene table that held the target
+  /// The PLSA's semantic similarity of the request to each scene table when it was asked, as
+  /// a JSON array in table order (null: no picture of the table); "" when not computed.
+  std::string semantic_scores;
+  std::string fallback;  // an informed policy's first fallback and why, "" if none
   std::string code_version;
   std::string privileges;      // comma-separated, "" when none ("ground_truth_container")
   std::string status;          // "success" | "failure"

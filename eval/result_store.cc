@@ -53,6 +53,10 @@ CREATE TABLE IF NOT EXISTS results (
   localization_error_m REAL,
   localization_error_max_m REAL,
   replans INTEGER NOT NULL DEFAULT 0,
+  request TEXT NOT NULL DEFAULT '',
+  target_table INTEGER NOT NULL DEFAULT -1,
+  semantic_scores TEXT NOT NULL DEFAULT '',
+  fallback TEXT NOT NULL DEFAULT '',
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   PRIMARY KEY (suite, scenario_hash, seed, policy, query_index, code_version)
 );
@@ -71,9 +75,10 @@ constexpr const char* kInsertRowSql =
     "INSERT OR REPLACE INTO results (suite, scenario, scenario_hash, seed, policy, query_index, "
     "query, code_version, privileges, status, failure_reason, first_correct, "
     "time_to_container_s, path_length_m, containers_visited, sim_time_s, wall_time_s, "
-    "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans) "
+    "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans, "
+    "request, target_table, semantic_scores, fallback) "
     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
-    "?19, ?20, ?21, ?22, ?23)";
+    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27)";
 
 // Columns added after the first schema, with their definitions: a store written by an older
 // seekbench gains them on open (older rows read NULL or 0).
@@ -83,6 +88,10 @@ constexpr std::pair<const char*, const char*> kAddedColumns[] = {
     {"localization_error_m", "REAL"},
     {"localization_error_max_m", "REAL"},
     {"replans", "INTEGER NOT NULL DEFAULT 0"},
+    {"request", "TEXT NOT NULL DEFAULT ''"},
+    {"target_table", "INTEGER NOT NULL DEFAULT -1"},
+    {"semantic_scores", "TEXT NOT NULL DEFAULT ''"},
+    {"fallback", "TEXT NOT NULL DEFAULT ''"},
 };
 
 constexpr const char* kHasEpisodeSql =
@@ -95,7 +104,8 @@ constexpr const char* kSelectRowsSql =
     "SELECT suite, scenario, scenario_hash, seed, policy, query_index, query, code_version, "
     "privileges, status, failure_reason, first_correct, time_to_container_s, path_length_m, "
     "containers_visited, sim_time_s, wall_time_s, trajectory_hash, spl, collisions, "
-    "localization_error_m, localization_error_max_m, replans "
+    "localization_error_m, localization_error_max_m, replans, request, target_table, "
+    "semantic_scores, fallback "
     "FROM results WHERE suite = ?1 "
     "ORDER BY policy, seed, query_index, scenario_hash, code_version";
 
@@ -362,6 +372,10 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(21, row.localization_error_m);
       insert_row.Bind(22, row.localization_error_max_m);
       insert_row.Bind(23, row.replans);
+      insert_row.Bind(24, row.request);
+      insert_row.Bind(25, row.target_table);
+      insert_row.Bind(26, row.semantic_scores);
+      insert_row.Bind(27, row.fallback);
       insert_row.Run();
     }
   }  // Statements are finalized before COMMIT.
@@ -407,6 +421,10 @@ std::vector<ResultRow> ResultStore::Rows(const std::string& suite) const {
     row.localization_error_m = query.OptionalDouble(20);
     row.localization_error_max_m = query.OptionalDouble(21);
     row.replans = query.Int(22);
+    row.request = query.Text(23);
+    row.target_table = query.Int(24);
+    row.semantic_scores = query.Text(25);
+    row.fallback = query.Text(26);
     rows.push_back(std::move(row));
   }
   return rows;

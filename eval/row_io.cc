@@ -16,6 +16,10 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
     e << YAML::BeginMap;
     e << YAML::Key << "query_index" << YAML::Value << r.query_index;
     e << YAML::Key << "query" << YAML::Value << r.query;
+    e << YAML::Key << "request" << YAML::Value << r.request;
+    e << YAML::Key << "target_table" << YAML::Value << r.target_table;
+    e << YAML::Key << "semantic_scores" << YAML::Value << r.semantic_scores;
+    e << YAML::Key << "fallback" << YAML::Value << r.fallback;
     e << YAML::Key << "privileges" << YAML::Value << r.privileges;
     e << YAML::Key << "status" << YAML::Value << r.status;
     e << YAML::Key << "failure_reason" << YAML::Value << r.failure_reason;
@@ -57,6 +61,10 @@ std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episod
       ResultRow r;
       r.query_index = n["query_index"].as<int>();
       r.query = n["query"].as<std::string>();
+      r.request = n["request"].as<std::string>("");
+      r.target_table = n["target_table"].as<int>(-1);
+      r.semantic_scores = n["semantic_scores"].as<std::string>("");
+      r.fallback = n["fallback"].as<std::string>("");
       r.privileges = n["privileges"].as<std::string>("");
       r.status = n["status"].as<std::string>();
       r.failure_reason = n["failure_reason"].as<std::string>("");

@@ -20,6 +20,7 @@
 #include "eval/judge.h"
 #include "eval/result_store.h"
 #include "eval/row_io.h"
+#include "eval/timeline.h"
 #include "eval/topdown.h"
 #include "eval/train_recognizer.h"
 #include "eval/world_picture.h"
@@ -62,7 +63,7 @@ std::string FormatDuration(double s) {
 
 // The child: run, score, draw, hand the rows over in a file; never returns.
 [[noreturn]] void RunChild(const scenarios::Scenario& scenario, const Job& job,
-                           const perception::Recognizer& models, const SuiteOptions& opt,
+                           const AgentModels& models, const SuiteOptions& opt,
                            const std::string& out_dir, const std::string& result_path) {
   int code = 0;
   std::string text;
@@ -76,58 +77,7 @@ std::string FormatDuration(double s) {
       std::ofstream(out_dir + "/episodes/" + EpisodeName(job) + ".world.json")
           << trace.world_model.ToJson() << "\n";
       // The executive's timeline, one event a line, next to the picture.
-      std::ofstream tl(out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
-      if (trace.max_uncarried_objects > 0) {
-        tl << "note: up to " << trace.max_uncarried_objects
-           << " objects near the robot had no carrier and did not collide"
-              " (raise sim.max_simulated_objects)\n";
-      }
-      for (const auto& q : trace.queries) {
-        tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object
-           << " on table " << trace.spec.tables[q.target_table].name << ") -> " << q.outcome
-           << (q.failure_detail.empty() ? "" : " (" + q.failure_detail + ")") << "\n";
-        std::size_t next_collision = 0;
-        auto collisions_until = [&](double stamp) {
-          for (; next_collision < q.collision_log.size() &&
-                 q.collision_log[next_collision].first <= stamp;
-               ++next_collision) {
-            char buf[64];
-            std::snprintf(buf, sizeof(buf), "  %8.2f s  ", q.collision_log[next_collision].first);
-            tl << buf << "collision (judge): " << q.collision_log[next_collision].second << "\n";
-          }
-        };
-        for (std::size_t e = q.first_event; e < q.end_event; ++e) {
-          const auto& ev = trace.events[e];
-          collisions_until(ev.stamp_s);
-          char buf[192];
-          std::snprintf(buf, sizeof(buf), "  %8.2f s  ", ev.stamp_s);
-          tl << buf << ev.type;
-          if (ev.table >= 0) tl << " table " << trace.spec.tables[ev.table].name;
-          if (!ev.detail.empty()) tl << ": " << ev.detail;
-          if (ev.type == "arrived") {
-            // Localization error (odometry vs truth) at this moment.
-            for (const auto& smp : trace.trajectory) {
-              if (smp.stamp_s + 1e-9 < ev.stamp_s) continue;
-              std::snprintf(
-                  buf, sizeof(buf),
-                  " (odometry error %.3f m, %.3f rad; localization error %.3f m, %.3f rad)",
-                  (smp.truth.position() - smp.odometry.position()).norm(),
-                  std::abs(WrapAngle(smp.truth.yaw_rad - smp.odometry.yaw_rad)),
-                  (smp.truth.position() - smp.estimate.position()).norm(),
-                  std::abs(WrapAngle(smp.truth.yaw_rad - smp.estimate.yaw_rad)));
-              tl << buf;
-              break;
-            }
-          }
-          if (ev.type == "found") {
-            std::snprintf(buf, sizeof(buf), " at (%.3f, %.3f, %.3f)", ev.position_W.x(),
-                          ev.position_W.y(), ev.position_W.z());
-            tl << buf;
-          }
-          tl << "\n";
-        }
-        collisions_until(std::numeric_limits<double>::infinity());
-      }
+      WriteTimeline(trace, out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
     }
     if (opt.pictures) {
       WriteWorldModelPicture(trace.world_model, trace.spec.footprint,
@@ -159,6 +109,8 @@ std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job
     ResultRow r;
     r.query_index = q.index;
     r.query = q.category;
+    r.request = q.request;
+    r.target_table = q.target_table;
     r.status = "failure";
     r.failure_reason = reason;
     rows.push_back(r);
@@ -170,7 +122,14 @@ std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job
 
 SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& options) {
   // Everything that can fail on bad input is checked before the output folder is touched.
-  const perception::Recognizer models = LoadRecognizer(options.models_path);
+  const AgentModels models = LoadAgentModels(options.models_path);
+  if (const std::string why = NeedsWordVectors(scenario, scenario.policies);
+      !why.empty() && !models.words) {
+    throw std::runtime_error(why + ", and there are no word vectors at " +
+                             WordVectorsPath(options.models_path) +
+                             " (convert them: seekbench semantics convert --out " +
+                             WordVectorsPath(options.models_path) + ")");
+  }
   SuiteOutcome outcome;
   outcome.out_dir = options.out_dir.empty() ? "out/" + scenario.name : options.out_dir;
   const std::string out_dir = outcome.out_dir;

@@ -182,7 +182,7 @@ int BenchSimVerb(const BenchSimArgs& a) {
   std::optional<double> episode_rt, episode_wall, episode_sim;
   EpisodeTimings split;
   if (a.episode) {
-    const auto models = LoadRecognizer(a.models);  // or --no-episode
+    const auto models = LoadAgentModels(a.models);  // or --no-episode
     const auto t0 = Clock::now();
     const EpisodeTrace trace = RunEpisode(scenario, a.seed, "tsp", models);
     episode_wall = Seconds(t0);

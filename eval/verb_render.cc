@@ -59,7 +59,7 @@ int RenderVerb(const RenderArgs& a) {
               << a.height << ", " << sim::GlBackendName(backend) << ")\n";
   }
   if (!a.video.empty()) {
-    const auto models = LoadRecognizer(a.models);
+    const auto models = LoadAgentModels(a.models);
     scenario.sim.render_backend = sim::GlBackendName(backend);
     std::unique_ptr<sim::Renderer> renderer;
     const std::string tmp = a.video + ".tmp.mp4";

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "eval/summary_format.h"
+#include "eval/train_recognizer.h"
 #include "perception/query.h"
 #include "perception/word_vectors.h"
 #include "scenes/catalog.h"
@@ -191,14 +192,6 @@ int Parse(const SemanticsArgs& a, const perception::WordVectors* v) {
 }
 
 }  // namespace
-
-std::string WordVectorsPath(const std::string& folder_or_file) {
-  const std::string& s = folder_or_file;
-  if (s.size() > 5 && s.compare(s.size() - 5, 5, ".sbwv") == 0) return s;
-  const bool folder = fs::is_directory(s) || (!s.empty() && s.back() == '/');
-  const fs::path dir = folder ? fs::path(s) : fs::path(s).parent_path();
-  return (dir / "word_vectors.sbwv").string();
-}
 
 SemanticsCli AddSemanticsCli(CLI::App* app) {
   SemanticsCli cli;

@@ -32,8 +32,4 @@ SemanticsCli AddSemanticsCli(CLI::App* app);
 /// Runs the parsed one; -1 if none of them was parsed.
 int RunSemanticsCli(const SemanticsCli& cli);
 
-/// The word-vector file of a models folder (folder/word_vectors.sbwv), of a recognizer file
-/// (its folder's), or the .sbwv file itself.
-std::string WordVectorsPath(const std::string& folder_or_file);
-
 }  // namespace seekbench::eval

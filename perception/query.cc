@@ -80,6 +80,15 @@ ParsedQuery ParseQuery(std::string_view request) {
       q.dropped.push_back(w);
       continue;
     }
+    // "can" is a modal ("can you bring...") or an object ("a can of soda", "soup can").
+    const bool modal_can =
+        w == "can" && (i == 0 || (i + 1 < tokens.size() &&
+                                  (tokens[i + 1] == "you" || tokens[i + 1] == "i" ||
+                                   tokens[i + 1] == "we" || tokens[i + 1] == "someone")));
+    if (w == "can" && !modal_can) {
+      (negated ? q.negative : q.positive).push_back(w);
+      continue;
+    }
     if (IsStopWord(w)) {
       q.dropped.push_back(w);
       continue;

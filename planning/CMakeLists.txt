@@ -2,7 +2,7 @@
 add_library(seekbench_planning occupancy_grid.cc path_planner.cc path_follower.cc
             search_policy.cc agent.cc world_model.cc task_planner.cc scan_matcher.cc
             grasp_planner.cc agent_delivery.cc ompl_planner.cc frontier.cc
-            table_views.cc agent_explore.cc)
+            table_views.cc agent_explore.cc agent_semantics.cc)
 add_library(seekbench::planning ALIAS seekbench_planning)
 target_link_libraries(seekbench_planning PUBLIC seekbench::core seekbench::robots seekbench::perception)
 # OMPL stays out of planning's headers (ompl_planner.h has none of it).

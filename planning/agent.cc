@@ -29,6 +29,10 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
       world_(WorldModel::FromPriorMap(map_, Pose2{})) {
   for (const auto& t : map_.tables) table_nodes_.push_back(*world_.Find("table_" + t.name));
   last_glimpse_s_.assign(map_.tables.size(), -std::numeric_limits<double>::infinity());
+  last_learn_s_ = last_glimpse_s_;
+  wander_rng_ = rng_.Child("wander");
+  memory_ = perception::SemanticMemory(nullptr, static_cast<int>(map_.tables.size()),
+                                       p_.semantic_buffer_images);
   robot_node_ = *world_.Find("robot");
   laser_segments_ = LaserMapSegments(map_);
   guard_segments_ = laser_segments_;
@@ -99,6 +103,7 @@ bool Agent::DriveTo(const Pose2& goal, Goal purpose, const Pose2& pose, double t
     Log(t,
         purpose == Goal::kGrasp || purpose == Goal::kGraspFinal ? "grasp_approach"
         : purpose == Goal::kPerson                              ? "go_to_person"
+        : state_ == QueryState::kLearning                       ? "wander"
         : view_ == 0                                            ? "choose"
                                                                 : "second_view",
         purpose == Goal::kPerson ? -1 : current_, detail.str());
@@ -179,7 +184,8 @@ void Agent::ResetLocalization() {
   last_match_s_ = -1e18;
 }
 
-void Agent::StartQuery(const std::string& query, double stamp_s) {
+void Agent::StartQuery(const std::string& request, double stamp_s) {
+  const std::string query = ResolveRequest(request, stamp_s);
   query_ = query;
   // A new query: the sought object is this label, believed nowhere yet; tables not searched.
   world_.mutable_node(sought_node_).label = query;
@@ -204,12 +210,6 @@ void Agent::StartQuery(const std::string& query, double stamp_s) {
   current_ = -1;
   glimpse_pending_ = false;
   follower_.Stop();
-  const auto& labels = recognizer_.labels();
-  if (std::find(labels.begin(), labels.end(), query) == labels.end()) {
-    Log(stamp_s, "query", -1, query + " (not a label the robot knows)");
-  } else {
-    Log(stamp_s, "query", -1, query);
-  }
   last_stamp_s_ = stamp_s;
 }
 
@@ -225,10 +225,20 @@ Command Agent::Step(const Observation& obs) {
   const double t = obs.stamp_s;
   const double dt = std::max(1e-3, t - last_stamp_s_);
   last_stamp_s_ = t;
-  if (state_ != QueryState::kSearching) return Hold();
+  if (state_ == QueryState::kLearning && t >= learn_until_s_) {
+    follower_.Stop();
+    state_ = QueryState::kIdle;
+    std::ostringstream detail;
+    detail << learned_.size() << " pictures; per table:";
+    for (int k = 0; k < memory_.containers(); ++k)
+      detail << " " << map_.tables[k].name << " " << memory_.Images(k).size();
+    Log(t, "passive_done", -1, detail.str());
+  }
+  const bool learning = state_ == QueryState::kLearning;
+  if (state_ != QueryState::kSearching && !learning) return Hold();
   const Pose2 pose = Localize(obs);
   UpdateRobotNode(pose, t);
-  if (place_person_) {
+  if (place_person_ && !learning) {
     place_person_ = false;
     Node& person = world_.mutable_node(person_node_);
     person.position_W = Eigen::Vector3d(pose.x_m, pose.y_m, 0);
@@ -238,7 +248,7 @@ Command Agent::Step(const Observation& obs) {
   }
   if (!map_.complete) grid_.MarkKnown(pose.position(), robot_.base_radius_m);
   SeeObstacles(obs, pose);
-  if (state_ != QueryState::kSearching) return Hold();
+  if (state_ != QueryState::kSearching && !learning) return Hold();
   bool new_table = false;
   if (detect_pending_) {
     detect_pending_ = false;  // the frame asked for comes with this tick, or never
@@ -261,6 +271,7 @@ Command Agent::Step(const Observation& obs) {
       }
       follower_.SetCautious(near);
       const bool searching = goal_ == Goal::kView || goal_ == Goal::kExplore;
+      const bool look = (searching && p_.glimpses) || learning;  // glimpse at tables in view
       if (new_table && goal_ == Goal::kExplore) {
         follower_.Stop();  // a table to inspect: choose again
         phase_ = Phase::kChoose;
@@ -273,7 +284,7 @@ Command Agent::Step(const Observation& obs) {
         phase_ = Phase::kChoose;
         return Hold();
       }
-      if (searching && p_.glimpses && obs.rgbd && glimpse_pending_) {
+      if (look && obs.rgbd && glimpse_pending_) {
         glimpse_pending_ = false;
         if (Glimpse(obs, pose, t)) return Hold();  // diverted
       }
@@ -282,7 +293,7 @@ Command Agent::Step(const Observation& obs) {
       cmd.head_pan_rad = head_pan_;
       cmd.head_tilt_rad = head_tilt_;
       SetArm(&cmd);
-      if (searching && p_.glimpses && !glimpse_pending_ && !GlimpseTables(obs, pose, t).empty()) {
+      if (look && !glimpse_pending_ && !GlimpseTables(obs, pose, t).empty()) {
         cmd.request_rgbd = true;
         glimpse_pending_ = true;
       }
@@ -310,7 +321,7 @@ Command Agent::Step(const Observation& obs) {
         } else if (goal_ == Goal::kPerson) {
           GoToPerson(pose, t);  // there: hands the object over
         } else {
-          if (view_ == 0) Log(t, "arrived", current_);
+          if (view_ == 0 && !learning) Log(t, "arrived", current_);
           phase_ = Phase::kAim;
         }
       } else if (t - phase_start_s_ > nav_budget_s_) {
@@ -388,6 +399,7 @@ Command Agent::Step(const Observation& obs) {
 }
 
 bool Agent::Decide(const Pose2& pose, double t) {
+  if (state_ == QueryState::kLearning) return ChooseWander(pose, t);
   // Each round either ends the query, moves the robot, or changes the world model (an
   // oracle answer, a table dropped), so the rounds are bounded by twice the tables.
   for (std::size_t round = 0; round <= 2 * map_.tables.size() + 1; ++round) {
@@ -430,10 +442,18 @@ bool Agent::Decide(const Pose2& pose, double t) {
       };
       if (distances_stale_) UpdateTableDistances();  // a door closed or opened since
       ctx.path_between = [&](int i, int j) { return table_distance_[i][j]; };
+      AddSemantics(&ctx);
+      std::string note;
+      ctx.note = &note;
       const int next = policy_->Next(ctx, &rng_);
+      if (!note.empty()) Log(t, "fallback", next, note);
       world_.RemoveEdgesFrom(EdgeKind::kBelievedAt, sought_node_);
       world_.SetEdge(EdgeKind::kBelievedAt, sought_node_, table_nodes_[next], 1.0, t);
       Log(t, "ask_oracle", next, policy_->name());
+      if (p_.rank_only) {
+        state_ = QueryState::kRanked;
+        return false;
+      }
       continue;
     }
     std::string text;
@@ -606,8 +626,9 @@ std::vector<int> Agent::GlimpseTables(const Observation& obs, const Pose2& pose,
   const Eigen::Isometry3d X_WC =
       pose.ToIsometry() *
       robots::HeadCameraInBase(robot_, obs.joints.head_pan_rad, obs.joints.head_tilt_rad);
+  const bool learning = state_ == QueryState::kLearning;
   for (int k : unvisited_) {
-    if (k == current_ || t - last_glimpse_s_[k] < p_.glimpse_period_s) continue;
+    if ((k == current_ && !learning) || t - last_glimpse_s_[k] < p_.glimpse_period_s) continue;
     if (perception::AttendTable(RegionOf(k), *intrinsics_, X_WC, p_.inspect.attention).in_view)
       out.push_back(k);
   }
@@ -618,20 +639,22 @@ bool Agent::Glimpse(const Observation& obs, const Pose2& pose, double t) {
   intrinsics_ = obs.rgbd->intrinsics;
   const Eigen::Isometry3d X_WC = pose.ToIsometry() * obs.rgbd->X_BC;
   std::optional<std::pair<double, int>> seen;  // (confidence, table) of the query
+  const bool learning = state_ == QueryState::kLearning;
   for (int k : unvisited_) {
-    if (k == current_ || t - last_glimpse_s_[k] < p_.glimpse_period_s) continue;
+    if ((k == current_ && !learning) || t - last_glimpse_s_[k] < p_.glimpse_period_s) continue;
     const perception::TableRegion region = RegionOf(k);
     if (!perception::AttendTable(region, *intrinsics_, X_WC, p_.inspect.attention).in_view)
       continue;
     last_glimpse_s_[k] = t;
     const perception::Inspection v =
         perception::InspectTable(*obs.rgbd, X_WC, region, recognizer_, p_.inspect);
+    Learn(k, v, t);
     std::ostringstream labels;
     labels << v.segmentation.objects.size() << " objects:";
     for (std::size_t i = 0; i < v.recognitions.size(); ++i) {
       const perception::Recognition& r = v.recognitions[i];
       labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
-      if (r.label == query_ && r.confidence >= p_.min_confidence &&
+      if (!learning && r.label == query_ && r.confidence >= p_.min_confidence &&
           (!seen || r.confidence > seen->first))
         seen = std::make_pair(r.confidence, k);
     }
@@ -664,6 +687,7 @@ void Agent::Perceive(const Observation& obs) {
   if (!map_.complete) DetectNewTables(obs, estimate_, t);
   const perception::Inspection seen =
       perception::InspectTable(*obs.rgbd, X_WC, RegionOf(current_), recognizer_, p_.inspect);
+  Learn(current_, seen, t);
   const perception::TabletopResult& seg = seen.segmentation;
   std::ostringstream labels;
   labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
@@ -695,6 +719,10 @@ void Agent::Perceive(const Observation& obs) {
     }
   }
   Log(t, "inspected", current_, labels.str());
+  if (state_ == QueryState::kLearning) {
+    phase_ = Phase::kChoose;  // wandering: on to the next table
+    return;
+  }
   if (likely && (!visit_likely_ || likely->first > visit_likely_->first)) visit_likely_ = likely;
   const bool another_view = p_.second_view && view_ + 1 < views_[current_].size();
   if (!hit && !another_view && visit_likely_ && visit_likely_->first > 0) hit = visit_likely_;

@@ -19,8 +19,11 @@
 #include "core/rng.h"
 #include "core/types.h"
 #include "perception/inspect.h"
+#include "perception/query.h"
 #include "perception/recognizer.h"
+#include "perception/semantic_memory.h"
 #include "perception/table_detection.h"
+#include "perception/word_vectors.h"
 #include "planning/frontier.h"
 #include "planning/grasp_planner.h"
 #include "planning/occupancy_grid.h"
@@ -87,6 +90,9 @@ struct AgentParams {
   /// Deliver what was found: grasp it, carry it to whoever asked (where the query began) and
   /// hand it over. Off, a query ends when the object is found (the thesis' search tests).
   bool deliver{false};
+  /// Rank only: a query ends with the policy's first choice (logged "ask_oracle"); the robot
+  /// does not move (the thesis' ch. 4 test of the PLSA).
+  bool rank_only{false};
   GraspParams grasp;
   int max_grasp_attempts{3};  // grasps tried (each from the next base pose) before giving up
   double arm_move_s{1.5};     // per arm waypoint
@@ -123,6 +129,17 @@ struct AgentParams {
   double camera_obstacle_max_z_m{1.6};
   double camera_self_margin_m{0.06};
   double camera_obstacle_range_m{3.5};
+  /// The PLSA (thesis ch. 4): every picture in which a table is in view by cognitive attention
+  /// (inspect.attention: 80% of its contour, closer than 2 m), at most one per table every
+  /// learn_period_s, adds the labels of what stands on it to that table's buffer of the last
+  /// semantic_buffer_images pictures. keep_learning: also during queries (else only while
+  /// learning passively).
+  int semantic_buffer_images{30};
+  double learn_period_s{1.0};
+  bool keep_learning{true};
+  /// When a request names no label the robot knows, it looks for the label most similar to
+  /// the request (word vectors), if at least this similar.
+  double min_label_similarity{0.2};
 };
 
 /// One decision or outcome, for the judge, the report and the timeline.
@@ -142,7 +159,18 @@ struct AgentEvent {
 
 /// kSearching lasts until the query ends: found (find task), delivered (deliver task), not
 /// found, or failed (a delivery that could not be completed: failure_reason() says why).
-enum class QueryState { kIdle, kSearching, kFound, kDelivered, kNotFound, kFailed };
+/// kLearning: the passive learning phase (StartPassiveLearning), then kIdle.
+/// kRanked: a rank-only query (AgentParams::rank_only) ended with its first choice.
+enum class QueryState {
+  kIdle,
+  kSearching,
+  kFound,
+  kDelivered,
+  kNotFound,
+  kFailed,
+  kLearning,
+  kRanked
+};
 
 class Agent {
  public:
@@ -152,8 +180,28 @@ class Agent {
   /// The robot was placed and its odometry restarted at its true pose (the experimenter told
   /// it where it is): forget the scan-matching correction.
   void ResetLocalization();
-  /// Begins the search for `query` (a label the robot knows). Tables are searched afresh.
-  void StartQuery(const std::string& query, double stamp_s);
+  /// The semantic model (word vectors) of the PLSA and of query understanding; without one,
+  /// requests must name a label and only direct matching ranks tables.
+  void SetWordVectors(std::shared_ptr<const perception::WordVectors> words);
+  /// The PLSA's passive learning (thesis ch. 4 sec. 4): for `seconds` the robot wanders from
+  /// table to table (a random one each time), and every picture of a table it takes teaches the
+  /// semantic memory; state() is kLearning until then.
+  void StartPassiveLearning(double seconds, double stamp_s);
+  /// Begins the search for `request`, plain English ("bring me the plush", "a toy that is not
+  /// a ball") or a label. The request is parsed (perception/query.h); the object sought is the
+  /// label it names, or else the label most similar to it. Tables are searched afresh.
+  void StartQuery(const std::string& request, double stamp_s);
+  /// The label the current request was resolved to.
+  const std::string& sought_label() const { return query_; }
+  /// The PLSA's semantic similarity of the current request to each table when it was asked
+  /// (nullopt: no picture of the table, or no known word).
+  const std::vector<std::optional<double>>& request_similarity() const { return request_ss_; }
+  const perception::SemanticMemory& semantic_memory() const { return memory_; }
+  /// Every picture that taught the semantic memory, with its table, in order (the buffer
+  /// keeps only the last ones).
+  const std::vector<std::pair<int, perception::LabelledImage>>& learned_images() const {
+    return learned_;
+  }
   /// One control tick.
   Command Step(const Observation& obs);
 
@@ -230,6 +278,15 @@ class Agent {
   /// false (nothing added) if it has no view the camera has seen free.
   bool AddTable(const MapTable& table, double t);
   Command Hold() const;
+  /// The PLSA (agent_semantics.cc): a picture of `table` teaches the semantic memory if
+  /// attention had it in view and the table's last picture is learn_period_s old.
+  void Learn(int table, const perception::Inspection& view, double t);
+  /// Passive learning: drive to a view of another table, chosen at random.
+  bool ChooseWander(const Pose2& pose, double t);
+  /// The label a parsed request names, or the most similar one; logs the resolution.
+  std::string ResolveRequest(const std::string& request, double t);
+  /// The semantic memory's view of the current request, for the policy.
+  void AddSemantics(SearchContext* ctx) const;
   void UpdateRobotNode(const Pose2& pose, double t);
   /// Plans again to the current view, keeping this view's replan and recovery counts and the
   /// drive time left; drops the table (false) if no path is left.
@@ -266,6 +323,19 @@ class Agent {
   bool holding_{false};
   bool handing_over_{false};
   std::string failure_;
+
+  // The PLSA and query understanding.
+  std::shared_ptr<const perception::WordVectors> words_;
+  perception::SemanticMemory memory_{nullptr, 0, 1};
+  std::vector<std::pair<int, perception::LabelledImage>> learned_;
+  std::vector<double> last_learn_s_;  // per table
+  std::string request_;               // as asked
+  perception::ParsedQuery parsed_;
+  perception::Embedding request_vector_;
+  std::vector<std::optional<double>> request_ss_;
+  double learn_until_s_{0};
+  int wander_table_{-1};
+  Rng wander_rng_{0};  // the passive phase's own stream: the same for every policy
 
   // Exploration.
   std::vector<Eigen::Vector2d> frontier_blacklist_;

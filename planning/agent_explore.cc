@@ -217,6 +217,8 @@ bool Agent::AddTable(const MapTable& table, double t) {
   map_.tables.push_back(table);
   views_.push_back(std::move(views));
   last_glimpse_s_.push_back(t);  // just seen
+  last_learn_s_.push_back(-std::numeric_limits<double>::infinity());
+  memory_.AddContainer();
   table_nodes_.push_back(world_.AddTable(table, t));
   GuardTable(table);
   distances_stale_ = true;

@@ -2,7 +2,11 @@
 /// Search policies: which container to inspect next. The executive re-asks after every miss,
 /// so a policy can use what it just learned. Built by one explicit factory from a name:
 /// random; tsp (the shortest tour over what is left); frontier (the nearest: with a map that
-/// lacks its containers, Yamauchi's frontier exploration); ground_truth (privileged).
+/// lacks its containers, Yamauchi's frontier exploration); the informed ones, from what the
+/// robot's PLSA learned (thesis ch. 4): plsa (tables by descending semantic similarity, the
+/// thesis' oracle), plsa_direct (the direct-match baseline of ch. 4 Table 2) and
+/// expected_time (the order minimizing the expected time to reach the object's table);
+/// ground_truth (privileged).
 
 #include <functional>
 #include <memory>
@@ -34,6 +38,26 @@ struct SearchContext {
   std::function<double(int)> path_from_robot;
   /// Path length (m) between the approach poses of tables i and j.
   std::function<double(int, int)> path_between;
+  /// The PLSA's semantic similarity of the query to table i (ch. 4 eq. 5); nullopt where the
+  /// semantic memory holds no labelled image of table i. Unset without a semantic model.
+  std::function<std::optional<double>(int)> similarity;
+  /// The direct-match score of the query against table i's labels; nullopt where never seen.
+  std::function<std::optional<int>(int)> direct_match;
+  /// Why `similarity` is undefined for every table ("no known word in the request", "empty
+  /// request", "no semantic model"), or "".
+  std::string no_similarity;
+  /// The request has no key word at all (direct matching has nothing to match either).
+  bool empty_request{false};
+  /// An informed policy that could not decide and asked its fallback writes why here.
+  std::string* note{nullptr};
+};
+
+/// What the informed policies need besides the context (scenarios' `semantics` section).
+struct PolicyOptions {
+  std::string fallback{"tsp"};  // asked when the semantic memory cannot rank
+  double temperature{0.05};     // expected_time: P(table) = softmax(SS / temperature)
+  double travel_speed_mps{0.35};
+  double inspection_s{5.0};  // per table inspected before the right one
 };
 
 class SearchPolicy {
@@ -49,10 +73,24 @@ class SearchPolicy {
 /// The names MakeSearchPolicy knows.
 const std::vector<std::string>& SearchPolicyNames();
 
+/// Whether a policy ranks by the semantic memory (it needs a semantic model and a passive
+/// learning phase or earlier queries to have anything to rank by).
+bool IsInformedPolicy(const std::string& name);
+
 /// @param privileged required by "ground_truth" (may be null for the others).
-/// @throws std::invalid_argument for an unknown name or a missing privilege.
+/// @throws std::invalid_argument for an unknown name, a missing privilege or a fallback that
+/// is itself informed.
 std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name,
-                                               const Privileged* privileged);
+                                               const Privileged* privileged,
+                                               const PolicyOptions& options = {});
+
+/// The visiting order of `ctx.unvisited` that minimizes the expected time to reach the table
+/// holding the object, sum_k P(t_k) T(t_k), with T the arrival time along the order (travel at
+/// options.travel_speed_mps plus options.inspection_s per table inspected before) and P over
+/// the unvisited tables. Exact (dynamic programming over subsets) for up to 12 tables;
+/// beyond, the greedy order by P / travel time improved by adjacent swaps.
+std::vector<int> ExpectedTimeOrder(const SearchContext& ctx, const std::vector<double>& p,
+                                   const PolicyOptions& options);
 
 /// Exact shortest open tour (Held-Karp) from the robot over `ctx.unvisited`; returns the
 /// visiting order. @throws std::invalid_argument for more than 16 tables.

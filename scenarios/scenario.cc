@@ -116,11 +116,28 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     YamlMap q = top.Child("queries");
     q.GetInRange("count", &s.queries.count, 1, 20);
     q.Get("distinct_containers", &s.queries.distinct_containers);
+    q.Get("distinct_objects", &s.queries.distinct_objects);
     q.GetInRange("timeout_s", &s.queries.timeout_s, 1.0, 36000.0);
     q.GetOneOf("start", &s.queries.start, {"random", "home", "continue"});
     q.Get("remember_sightings", &s.queries.remember_sightings);
-    q.GetOneOf("task", &s.queries.task, {"find", "deliver"});
+    q.GetOneOf("task", &s.queries.task, {"find", "deliver", "rank"});
+    q.GetOneOf("wording", &s.queries.wording, {"label", "synonym", "mixed"});
     q.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap pl = top.Child("passive_learning");
+    pl.GetInRange("wander_s", &s.passive_learning.wander_s, 0.0, 36000.0);
+    pl.GetInRange("buffer_images", &s.passive_learning.buffer_images, 1, 10000);
+    pl.Get("keep_learning", &s.passive_learning.keep_learning);
+    pl.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap sem = top.Child("semantics");
+    sem.GetOneOf("fallback", &s.semantics.fallback, {"random", "tsp", "frontier"});
+    sem.GetInRange("temperature", &s.semantics.temperature, 1e-4, 100.0);
+    sem.GetInRange("travel_speed_mps", &s.semantics.travel_speed_mps, 0.01, 5.0);
+    sem.GetInRange("inspection_s", &s.semantics.inspection_s, 0.0, 600.0);
+    sem.CheckNoUnknownKeys();
   }
   {
     YamlMap pc = top.Child("perception");
@@ -223,10 +240,21 @@ std::string ResolvedYaml(const Scenario& s) {
   e << YAML::Key << "prior_map" << YAML::Value << s.prior_map;
   e << YAML::Key << "queries" << YAML::Value << YAML::BeginMap << YAML::Key << "count"
     << YAML::Value << s.queries.count << YAML::Key << "distinct_containers" << YAML::Value
-    << s.queries.distinct_containers << YAML::Key << "timeout_s" << YAML::Value
+    << s.queries.distinct_containers << YAML::Key << "distinct_objects" << YAML::Value
+    << s.queries.distinct_objects << YAML::Key << "timeout_s" << YAML::Value
     << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::Key
     << "remember_sightings" << YAML::Value << s.queries.remember_sightings << YAML::Key << "task"
-    << YAML::Value << s.queries.task << YAML::EndMap;
+    << YAML::Value << s.queries.task << YAML::Key << "wording" << YAML::Value
+    << s.queries.wording << YAML::EndMap;
+  e << YAML::Key << "passive_learning" << YAML::Value << YAML::BeginMap << YAML::Key << "wander_s"
+    << YAML::Value << s.passive_learning.wander_s << YAML::Key << "buffer_images" << YAML::Value
+    << s.passive_learning.buffer_images << YAML::Key << "keep_learning" << YAML::Value
+    << s.passive_learning.keep_learning << YAML::EndMap;
+  e << YAML::Key << "semantics" << YAML::Value << YAML::BeginMap << YAML::Key << "fallback"
+    << YAML::Value << s.semantics.fallback << YAML::Key << "temperature" << YAML::Value
+    << s.semantics.temperature << YAML::Key << "travel_speed_mps" << YAML::Value
+    << s.semantics.travel_speed_mps << YAML::Key << "inspection_s" << YAML::Value
+    << s.semantics.inspection_s << YAML::EndMap;
   const PerceptionConfig& pc = s.perception;
   e << YAML::Key << "perception" << YAML::Value << YAML::BeginMap << YAML::Key << "attention"
     << YAML::Value << pc.attention << YAML::Key << "cloud_stride" << YAML::Value << pc.cloud_stride

@@ -40,6 +40,9 @@ struct RobotConfig {
 struct QueriesConfig {
   int count{5};
   bool distinct_containers{true};
+  /// Each query a different object (drawn from all objects on tables; overrides
+  /// distinct_containers), as the thesis' 20 queries of ch. 4.
+  bool distinct_objects{false};
   double timeout_s{300.0};  // sim time per query
   /// Where each query starts: "random" places the robot at a new random free pose (as the
   /// thesis did, ch. 9) and tells it that pose; "home" puts it back at the scene's start pose
@@ -49,8 +52,37 @@ struct QueriesConfig {
   /// memory); off, each query starts from the prior map alone, as the thesis tested.
   bool remember_sightings{false};
   /// "find": a query ends when the robot reports the object (the thesis' search tests);
-  /// "deliver": it grasps it, carries it back to where the query was asked and hands it over.
+  /// "deliver": it grasps it, carries it back to where the query was asked and hands it over;
+  /// "rank": the robot only names the table it would search first (the thesis' ch. 4 test:
+  /// success = the first-ranked table holds the object), without moving.
   std::string task{"find"};
+  /// How a query names its object: "label" (the catalog label, "cereal box"), "synonym" (one
+  /// of the catalog's other words for it, at random: "cornflakes"; words the recognizer never
+  /// outputs) or "mixed" (label or synonym, even odds). The robot reads it as plain English.
+  std::string wording{"label"};
+};
+
+/// The PLSA's passive learning (thesis ch. 4 sec. 4): before the first query the robot
+/// wanders the home for wander_s, taking pictures of the tables it sees (cognitive attention:
+/// 80% of the contour, closer than 2 m, at most one a second per table); each table keeps the
+/// labels of its last buffer_images pictures. keep_learning: pictures taken during the queries
+/// (glimpses, inspections) update the memory too, so it carries across queries.
+struct PassiveLearningConfig {
+  double wander_s{0.0};
+  int buffer_images{30};
+  bool keep_learning{true};
+};
+
+/// The informed policies (plsa, plsa_direct, expected_time): what they fall back to when the
+/// semantic memory cannot rank (a query of unknown words, an empty query, no table seen), and
+/// expected_time's model: P(table) = softmax(SS / temperature), travel at travel_speed_mps,
+/// inspection_s per table inspected. The temperature is fitted on training seeds
+/// (`seekbench fit temperature`), never on the evaluated ones.
+struct SemanticsConfig {
+  std::string fallback{"tsp"};
+  double temperature{0.05};
+  double travel_speed_mps{0.35};
+  double inspection_s{5.0};
 };
 
 /// The agent's perception (perception/inspect.h and the executive's acceptance thresholds).
@@ -88,6 +120,8 @@ struct Scenario {
   RobotConfig robot;
   std::string prior_map{"rooms_and_tables"};
   QueriesConfig queries;
+  PassiveLearningConfig passive_learning;
+  SemanticsConfig semantics;
   PerceptionConfig perception;
   std::vector<std::string> policies{"random", "tsp", "ground_truth"};
   SeedRange seeds;

@@ -15,6 +15,9 @@ TEST(QueryTest, RequestVerbsArticlesPronounsAndPrepositionsAreDropped) {
   EXPECT_EQ(ParseQuery("look for a plush").positive, Words{"plush"});
   EXPECT_EQ(ParseQuery("where is the cereal box?").positive, (Words{"cereal", "box"}));
   EXPECT_EQ(ParseQuery("cereal_box").positive, (Words{"cereal", "box"}));
+  // "can": a modal before a pronoun or first, else an object.
+  EXPECT_EQ(ParseQuery("can you bring me the soup can").positive, (Words{"soup", "can"}));
+  EXPECT_EQ(ParseQuery("a can of soda").positive, (Words{"can", "soda"}));
   EXPECT_TRUE(ParseQuery("bring me the cup").negative.empty());
   EXPECT_TRUE(ParseQuery("").empty());
   EXPECT_TRUE(ParseQuery("bring me it, please").empty());
