@@ -1,5 +1,5 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc)
+            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
@@ -11,9 +11,11 @@ add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_b
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 
-add_executable(eval_test test/result_store_test.cc test/stats_test.cc)
+add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
-gtest_discover_tests(eval_test)
+target_compile_definitions(eval_test PRIVATE
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
+gtest_discover_tests(eval_test PROPERTIES FIXTURES_REQUIRED word_vectors)
 
 # A recognizer for the tests, trained once (a ctest fixture) at a small size.
 set(SEEKBENCH_TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_recognizer.yml.gz)

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 
+#include "eval/buffer_curve.h"
 #include "eval/suite_runner.h"
 #include "eval/summary_format.h"
 
@@ -27,6 +28,83 @@ std::string Fmt(double v, const char* f = "%.2f") {
   char buf[32];
   std::snprintf(buf, sizeof(buf), f, v);
   return buf;
+}
+
+const PolicySummary* Find(const std::vector<PolicySummary>& summaries, const std::string& name) {
+  for (const auto& s : summaries) {
+    if (s.policy == name && s.episodes > 0) return &s;
+  }
+  return nullptr;
+}
+
+std::string WithInterval(const PolicySummary* s) {
+  if (!s) return "-";
+  return Fmt(s->p_first_correct) + " [" + Fmt(s->p_first_correct_ci95.lo) + ", " +
+         Fmt(s->p_first_correct_ci95.hi) + "] (n = " + std::to_string(s->episodes) + ")";
+}
+
+// Thesis ch. 4 Tables 1-2: success = the first-ranked table holds the object.
+void WriteCh4(std::ostream& os, const scenarios::Scenario& scenario,
+              const std::vector<PolicySummary>& summaries) {
+  const bool ca = scenario.perception.attention;
+  os << "## Beside the thesis (ch. 4, Tables 1 and 2)\n\n"
+     << "Success is the share of queries whose first-ranked table held the object. The thesis "
+        "queried 20 objects once on a real robot with ImageNet CNNs; we query "
+     << scenario.queries.count << " objects per seed with the project's recognizer, "
+     << (ca ? "with cognitive attention (the image cropped to the table)"
+            : "without cognitive attention (the full image)")
+     << "; requests worded `" << scenario.queries.wording << "`.\n\n"
+     << "| method | thesis | here, P(first correct) [95% CI] |\n|---|---|---|\n"
+     << "| PLSA with semantic processing (`plsa`) | " << (ca ? "0.75 (Table 2)" : "-") << " | "
+     << WithInterval(Find(summaries, "plsa")) << " |\n"
+     << "| PLSA, direct match (`plsa_direct`) | "
+     << (ca ? "0.65 (Table 2; Table 1 with CA)" : "0.40 (Table 1, full image)") << " | "
+     << WithInterval(Find(summaries, "plsa_direct")) << " |\n"
+     << "| random table (`random`) | 0.20 (1 in 5) | " << WithInterval(Find(summaries, "random"))
+     << " |\n\n";
+  if (ca) {
+    os << "The full-image ablation (Table 1): run the same file with "
+          "`perception.attention=false` into another `--out`.\n\n";
+  }
+}
+
+// Fig. 9: SS vs pictures in the buffer, for table A, averaged over the seeds.
+void WriteBufferSection(std::ostream& os, const std::string& out_dir,
+                        const scenarios::Scenario& scenario) {
+  std::vector<std::string> csvs;
+  const std::string policy = scenario.policies.front();  // the passive phase is the same for all
+  for (long long seed = scenario.seeds.first; seed <= scenario.seeds.last; ++seed) {
+    const std::string p =
+        out_dir + "/episodes/" + policy + "_seed" + std::to_string(seed) + ".buffer.csv";
+    if (std::filesystem::exists(p)) csvs.push_back(p);
+  }
+  if (csvs.empty()) return;
+  const std::string table = "A";
+  const auto curve = MeanBufferCurve(csvs, table);
+  if (curve.empty()) return;
+  os << "## The PLSA's buffer (ch. 4 Fig. 9)\n\n"
+     << "Semantic similarity between object labels and table " << table
+     << "'s semantic vector as its pictures from the passive phase are added to the buffer, "
+        "for the objects on the table and those on other tables; mean over "
+     << csvs.size() << " seeds (`episodes/*.buffer.csv`). The thesis: similarity of present "
+        "objects rises or stabilizes, of absent ones falls; little changes beyond 20 pictures "
+        "(hence its buffer of 30).\n\n";
+  std::string why;
+  if (PlotBufferCurve(curve, scenario.name + ": table " + table + ", mean over " +
+                                 std::to_string(csvs.size()) + " seeds",
+                      out_dir + "/buffer_curve.png", &why)) {
+    os << "![buffer curve](buffer_curve.png)\n\n";
+  } else {
+    os << "(no plot: " << why << ")\n\n";
+  }
+  os << "| pictures | on the table | on other tables | seeds |\n|---|---|---|---|\n";
+  for (const auto& p : curve) {
+    if (p.images == 1 || p.images % 5 == 0 || &p == &curve.back()) {
+      os << "| " << p.images << " | " << Fmt(p.present, "%.3f") << " | "
+         << Fmt(p.absent, "%.3f") << " | " << p.episodes << " |\n";
+    }
+  }
+  os << "\n";
 }
 
 }  // namespace
@@ -54,28 +132,31 @@ void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario
           "bound, "
           "not a policy a robot could run.\n\n";
   }
-  if (scenario.scene.generator == "thesis_two_rooms") {
+  if (scenario.scene.generator == "thesis_two_rooms" && scenario.queries.task == "rank") {
+    WriteCh4(os, scenario, summaries);
+  } else if (scenario.scene.generator == "thesis_two_rooms") {
     os << "## Beside the thesis (ch. 9)\n\n"
        << "The thesis ran a real robot (wall-clock seconds); we run sim time. Its informed policy "
-          "is "
-          "the PLSA oracle, which later issues add.\n\n"
-       << "| policy | P(first correct), thesis | P(first correct), here | time to container (s), "
-          "thesis | "
-          "time to container (s), here |\n|---|---|---|---|---|\n";
-    for (const auto& [name, fig] : Ch9Figures()) {
-      const PolicySummary* ours = nullptr;
-      for (const auto& s : summaries) {
-        if (s.policy == name) ours = &s;
-      }
-      os << "| " << name << " | " << Fmt(fig.p_first) << " | "
-         << (ours && ours->episodes ? Fmt(ours->p_first_correct) : "-") << " | " << Fmt(fig.time_s)
-         << " | "
+          "(the \"oracle\") is the PLSA: `plsa` here, after a passive phase of "
+       << scenario.passive_learning.wander_s
+       << " s. `expected_time` goes beyond the thesis; `ground_truth` is the privileged bound.\n\n"
+       << "| policy | P(first correct), thesis | P(first correct), here [95% CI] | time to "
+          "container (s), thesis | time to container (s), here |\n|---|---|---|---|---|\n";
+    std::vector<std::string> names = {"random", "tsp", "plsa", "expected_time", "ground_truth"};
+    for (const auto& name : names) {
+      const auto fig = Ch9Figures().find(name);
+      const PolicySummary* ours = Find(summaries, name);
+      if (fig == Ch9Figures().end() && !ours) continue;
+      const bool thesis = fig != Ch9Figures().end();
+      os << "| " << name << " | " << (thesis ? Fmt(fig->second.p_first) : "-") << " | "
+         << WithInterval(ours) << " | " << (thesis ? Fmt(fig->second.time_s) : "-") << " | "
          << (ours && ours->mean_time_to_container_s ? Fmt(*ours->mean_time_to_container_s, "%.1f")
                                                     : "-")
          << " |\n";
     }
     os << "\n";
   }
+  if (scenario.passive_learning.wander_s > 0) WriteBufferSection(os, out_dir, scenario);
   std::map<std::string, std::map<std::string, int>> reasons;
   for (const auto& r : rows) {
     if (r.status != "success") ++reasons[r.policy][r.failure_reason];

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "eval/buffer_curve.h"
 #include "eval/episode.h"
 #include "eval/judge.h"
 #include "eval/result_store.h"
@@ -78,6 +79,11 @@ std::string FormatDuration(double s) {
           << trace.world_model.ToJson() << "\n";
       // The executive's timeline, one event a line, next to the picture.
       WriteTimeline(trace, out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
+      // The PLSA's buffer curve (thesis ch. 4 Fig. 9), from what the robot learned.
+      if (models.words && !trace.learned_images.empty()) {
+        WriteBufferCsv(BufferCurve(trace, *models.words), trace.spec,
+                       out_dir + "/episodes/" + EpisodeName(job) + ".buffer.csv");
+      }
     }
     if (opt.pictures) {
       WriteWorldModelPicture(trace.world_model, trace.spec.footprint,

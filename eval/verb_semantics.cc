@@ -12,11 +12,14 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "eval/fit_temperature.h"
+#include "eval/result_store.h"
 #include "eval/summary_format.h"
 #include "eval/train_recognizer.h"
 #include "perception/query.h"
 #include "perception/word_vectors.h"
 #include "scenes/catalog.h"
+#include <yaml-cpp/yaml.h>
 
 namespace seekbench::eval {
 namespace fs = std::filesystem;
@@ -191,6 +194,34 @@ int Parse(const SemanticsArgs& a, const perception::WordVectors* v) {
   return 0;
 }
 
+// expected_time's temperature from a training run's stored semantic scores.
+int Temperature(const SemanticsArgs& a) {
+  const std::string resolved = a.results_dir + "/scenario.resolved.yaml";
+  if (!fs::exists(resolved) || !fs::exists(a.results_dir + "/results.sqlite")) {
+    throw ConfigError(a.results_dir + ": not a results folder (no scenario.resolved.yaml and "
+                      "results.sqlite; make one with seekbench run)");
+  }
+  const std::string suite = YAML::LoadFile(resolved)["name"].as<std::string>();
+  const ResultStore store = ResultStore::Open(a.results_dir + "/results.sqlite");
+  const TemperatureFit f = FitTemperature(store.Rows(suite));
+  if (a.json) {
+    std::cout << "{\"suite\": " << Quoted(suite) << ", \"temperature\": " << Fixed(f.temperature, 5)
+              << ", \"mean_log_likelihood\": " << Fixed(f.mean_log_likelihood)
+              << ", \"uniform_log_likelihood\": " << Fixed(f.uniform_log_likelihood)
+              << ", \"top1\": " << Fixed(f.top1) << ", \"queries\": " << f.queries
+              << ", \"skipped\": " << f.skipped << "}\n";
+  } else {
+    std::cout << suite << ": temperature " << Fixed(f.temperature, 5) << " from " << f.queries
+              << " queries (" << f.skipped << " without scores or with the target unseen)\n"
+              << "  mean log-likelihood " << Fixed(f.mean_log_likelihood, 3) << " vs "
+              << Fixed(f.uniform_log_likelihood, 3) << " for equally likely tables; highest SS "
+              << "on the right table in " << Fixed(100 * f.top1, 1) << "%\n"
+              << "  set it in the evaluated scenario: semantics: {temperature: "
+              << Fixed(f.temperature, 4) << "}\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 SemanticsCli AddSemanticsCli(CLI::App* app) {
@@ -232,12 +263,19 @@ SemanticsCli AddSemanticsCli(CLI::App* app) {
       ->required();
   cli.parse->add_option("-k", a.k, "Labels shown")->capture_default_str();
   vectors_option(cli.parse);
+  cli.temperature = cmd->add_subcommand(
+      "temperature",
+      "Fit expected_time's softmax temperature on a training run (seeds not evaluated)");
+  cli.temperature->add_option("dir", a.results_dir, "The training run's output folder")
+      ->required();
+  cli.temperature->add_flag("--json", a.json, "Print JSON");
   return cli;
 }
 
 int RunSemanticsCli(const SemanticsCli& cli) {
   const SemanticsArgs& a = *cli.args;
   if (cli.convert->parsed()) return Convert(a);
+  if (cli.temperature->parsed()) return Temperature(a);
   if (!cli.nearest->parsed() && !cli.similarity->parsed() && !cli.parse->parsed()) return -1;
   const std::string path = WordVectorsPath(a.vectors);
   if (cli.parse->parsed() && !fs::exists(path)) return Parse(a, nullptr);

@@ -20,14 +20,16 @@ struct SemanticsArgs {
   int k{10};
   int max_rank{50000};
   bool json{false};
+  std::string results_dir;  // temperature: a training run's output folder
 };
 
 struct SemanticsCli {
   std::shared_ptr<SemanticsArgs> args{std::make_shared<SemanticsArgs>()};
-  CLI::App *convert{nullptr}, *nearest{nullptr}, *similarity{nullptr}, *parse{nullptr};
+  CLI::App *convert{nullptr}, *nearest{nullptr}, *similarity{nullptr}, *parse{nullptr},
+      *temperature{nullptr};
 };
 
-/// Registers `semantics convert|nearest|similarity|parse` on `app`.
+/// Registers `semantics convert|nearest|similarity|parse|temperature` on `app`.
 SemanticsCli AddSemanticsCli(CLI::App* app);
 /// Runs the parsed one; -1 if none of them was parsed.
 int RunSemanticsCli(const SemanticsCli& cli);

@@ -14,4 +14,6 @@ add_executable(planning_test test/path_planner_test.cc test/search_policy_test.c
                test/scan_matcher_test.cc test/navigation_test.cc test/grasp_planner_test.cc
                test/ompl_planner_test.cc test/frontier_test.cc)
 target_link_libraries(planning_test PRIVATE seekbench::planning GTest::gtest_main)
-gtest_discover_tests(planning_test)
+target_compile_definitions(planning_test PRIVATE
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
+gtest_discover_tests(planning_test PROPERTIES FIXTURES_REQUIRED word_vectors)

@@ -277,3 +277,88 @@ TEST(EpisodeTest, BoxesOnTheFloorAndAPersonInADoorwayAreDrivenAroundWithoutTouch
 
 }  // namespace
 }  // namespace seekbench::eval
+
+namespace seekbench::eval {
+namespace {
+
+AgentModels ModelsWithWords() {
+  return AgentModels(perception::Recognizer::Load(testing::kModels),
+                     std::make_shared<const perception::WordVectors>(
+                         perception::WordVectors::Open(SEEKBENCH_TEST_WORD_VECTORS)));
+}
+
+scenarios::Scenario Plsa(const std::string& name, const std::string& extra) {
+  const std::string path = ::testing::TempDir() + "/plsa_" + name + ".yaml";
+  std::ofstream(path) << "name: " << name
+                      << "\nscene: {generator: thesis_two_rooms, objects_per_table: 2}\n"
+                         "robot: {camera: {width: 320, height: 240}}\n"
+                         "passive_learning: {wander_s: 90, buffer_images: 30}\n"
+                         "queries: {count: 10, distinct_objects: true, wording: mixed, task: "
+                         "rank, start: continue}\nsim: {settle_s: 0.5}\n"
+                      << extra;
+  return LoadScenarioFile(path, {});
+}
+
+TEST(PlsaEpisodeTest, ThePassivePhaseTeachesTheTablesAndThePlsaRanksByWhatItLearned) {
+  const AgentModels models = ModelsWithWords();
+  const scenarios::Scenario s = Plsa("rank", "");
+  const EpisodeTrace t = RunEpisode(s, 0, "plsa", models);
+  ASSERT_TRUE(t.failure_reason.empty()) << t.failure_reason;
+  EXPECT_NEAR(t.passive_end_s - t.passive_start_s, 90.0, 0.5);
+  EXPECT_EQ(t.passive_collisions, 0);
+  std::set<int> tables;
+  for (const auto& [table, image] : t.learned_images) tables.insert(table);
+  EXPECT_GE(tables.size(), 4u) << "pictures of only " << tables.size() << " tables";
+  // No "arrived" while learning: the judge scores queries only.
+  for (std::size_t e = 0; e < t.queries.front().first_event; ++e)
+    EXPECT_NE(t.events[e].type, "arrived");
+  JudgeParams jp;
+  const auto rows = Score(t, jp);
+  ASSERT_EQ(rows.size(), 10u);
+  int right = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const QueryRecord& q = t.queries[i];
+    EXPECT_FALSE(q.request.empty());
+    EXPECT_EQ(q.semantic_scores.size(), t.spec.tables.size());
+    EXPECT_EQ(rows[i].failure_reason.empty(), rows[i].status == "success");
+    EXPECT_EQ(rows[i].path_length_m, 0.0);  // rank only: the robot does not move
+    right += rows[i].first_correct;
+    // The first choice is the table with the highest similarity.
+    int best = -1;
+    for (int k = 0; k < static_cast<int>(q.semantic_scores.size()); ++k) {
+      if (q.semantic_scores[k] && (best < 0 || *q.semantic_scores[k] > *q.semantic_scores[best]))
+        best = k;
+    }
+    EXPECT_EQ(rows[i].first_correct, best == q.target_table) << q.request;
+  }
+  EXPECT_GE(right, 5) << "the PLSA should beat a random table (1 in 5) by far";
+  // Deterministic: the same episode again gives the same rows and trajectory.
+  const EpisodeTrace again = RunEpisode(s, 0, "plsa", models);
+  EXPECT_EQ(again.trajectory_hash, t.trajectory_hash);
+  EXPECT_EQ(again.learned_images.size(), t.learned_images.size());
+  const auto rows_again = Score(again, jp);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    EXPECT_EQ(rows_again[i].semantic_scores, rows[i].semantic_scores);
+  // The passive phase does not depend on the policy: direct matching learned the same.
+  const EpisodeTrace direct = RunEpisode(s, 0, "plsa_direct", models);
+  EXPECT_EQ(direct.learned_images.size(), t.learned_images.size());
+}
+
+TEST(PlsaEpisodeTest, WithoutAPassivePhaseThePlsaFallsBackAndSaysWhy) {
+  const AgentModels models = ModelsWithWords();
+  const scenarios::Scenario s = Plsa("nothing_seen", "");
+  scenarios::Scenario none = s;
+  none.passive_learning.wander_s = 0;
+  none.queries.count = 2;
+  const EpisodeTrace t = RunEpisode(none, 0, "plsa", models);
+  for (const auto& q : t.queries) {
+    EXPECT_EQ(q.fallback, "tsp (no table left that the robot has pictures of)");
+    EXPECT_EQ(q.outcome, "ranked");
+  }
+  // Without word vectors the semantic policies are refused up front.
+  EXPECT_THROW(RunEpisode(s, 0, "plsa", perception::Recognizer::Load(testing::kModels)),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace seekbench::eval

@@ -54,5 +54,47 @@ TEST(AgentTest, QueryForAnUnknownLabelIsLoggedAndSearched) {
   EXPECT_GT(std::hypot(cmd.vx_mps, cmd.vy_mps), 0.0);
 }
 
+// The informed policies fall back, and say why, where the semantic memory cannot rank.
+TEST(AgentTest, RequestsThePlsaCannotRankFallBackWithTheReasonLogged) {
+  auto words = std::make_shared<const perception::WordVectors>(
+      perception::WordVectors::Open(SEEKBENCH_TEST_WORD_VECTORS));
+  const perception::Recognizer db = testing::MugRecognizer();
+  struct Case {
+    std::string request;
+    std::string reason;
+  };
+  for (const Case& c : {Case{"bring me the zxqv", "tsp (no known word in 'bring me the zxqv')"},
+                        Case{"", "tsp (empty request)"},
+                        Case{"bring me the mug",
+                             "tsp (no table left that the robot has pictures of)"}}) {
+    Agent agent(testing::TwoRoomMap(), robots::ShellyParams{}, db,
+                MakeSearchPolicy("plsa", nullptr), AgentParams{}, Rng(0));
+    agent.SetWordVectors(words);
+    agent.StartQuery(c.request, 0.0);
+    Observation obs;
+    obs.odometry = Pose2{2.5, 1.0, 0.0};
+    agent.Step(obs);
+    std::string fallback;
+    for (const auto& e : agent.events()) {
+      if (e.type == "fallback") fallback = e.detail;
+    }
+    EXPECT_EQ(fallback, c.reason) << "request '" << c.request << "'";
+    EXPECT_EQ(agent.state(), QueryState::kSearching);
+  }
+}
+
+TEST(AgentTest, ARequestInWordsIsResolvedToTheLabelItNames) {
+  const perception::Recognizer db = testing::MugRecognizer();
+  Agent agent = MakeAgent();
+  agent.StartQuery("could you bring me the mug, please", 0.0);
+  EXPECT_EQ(agent.sought_label(), "mug");
+  agent.SetWordVectors(std::make_shared<const perception::WordVectors>(
+      perception::WordVectors::Open(SEEKBENCH_TEST_WORD_VECTORS)));
+  agent.StartQuery("a coffee mug", 0.0);
+  EXPECT_EQ(agent.sought_label(), "mug");  // the label most similar to the request
+  EXPECT_NE(agent.events().back().detail.find("most similar label"), std::string::npos)
+      << agent.events().back().detail;
+}
+
 }  // namespace
 }  // namespace seekbench::planning

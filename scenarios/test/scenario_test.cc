@@ -11,7 +11,8 @@ namespace seekbench::scenarios {
 namespace {
 
 LoadOptions Known() {
-  return {{"random", "tsp", "frontier", "ground_truth"}, {"thesis_two_rooms"}};
+  return {{"random", "tsp", "frontier", "plsa", "plsa_direct", "expected_time", "ground_truth"},
+          {"thesis_two_rooms"}};
 }
 
 std::string Write(const std::string& name, const std::string& text) {
@@ -33,7 +34,8 @@ TEST(ScenarioTest, LoadsTheDefaultSuite) {
   const Scenario s =
       LoadScenario(std::string(SEEKBENCH_SCENARIOS_DIR) + "/thesis/ch9_policies.yaml", {}, Known());
   EXPECT_EQ(s.name, "thesis_ch9_policies");
-  EXPECT_EQ(s.policies.size(), 3u);
+  EXPECT_EQ(s.policies.size(), 5u);
+  EXPECT_EQ(s.passive_learning.wander_s, 240);
   EXPECT_EQ(s.seeds.count(), 10);
   EXPECT_EQ(s.queries.count, 5);
 }
@@ -108,6 +110,34 @@ TEST(ScenarioTest, PriorMapWithoutTablesTakesNoGroundTruth) {
   const std::string dflt = Write("prior_default.yaml", "name: x\nprior_map: none\n");
   EXPECT_NE(ErrorOf(dflt).find("prior_default.yaml:2: key 'prior_map'"), std::string::npos)
       << ErrorOf(dflt);
+}
+
+TEST(ScenarioTest, PassiveLearningSemanticsAndWordingKeysAreStrict) {
+  const std::string p = Write(
+      "plsa.yaml",
+      "name: x\npassive_learning: {wander_s: 120, buffer_images: 20, keep_learning: false}\n"
+      "semantics: {fallback: random, temperature: 0.03}\n"
+      "queries: {wording: synonym, task: rank, distinct_objects: true}\n");
+  const Scenario s = LoadScenario(p, {}, Known());
+  EXPECT_EQ(s.passive_learning.wander_s, 120);
+  EXPECT_EQ(s.passive_learning.buffer_images, 20);
+  EXPECT_FALSE(s.passive_learning.keep_learning);
+  EXPECT_EQ(s.semantics.fallback, "random");
+  EXPECT_DOUBLE_EQ(s.semantics.temperature, 0.03);
+  EXPECT_EQ(s.queries.wording, "synonym");
+  EXPECT_EQ(s.queries.task, "rank");
+  EXPECT_TRUE(s.queries.distinct_objects);
+  EXPECT_NE(ErrorOf(p, {"semantics.fallback=plsa"}).find("key 'semantics.fallback'"), std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"semantics.temperature=0"}).find("key 'semantics.temperature'"), std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"queries.wording=poetry"}).find("key 'queries.wording'"), std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"passive_learning.buffer_images=0"}).find("key 'passive_learning.buffer_images'"),
+            std::string::npos);
+  const std::string typo = Write("plsa_typo.yaml", "name: x\npassive_learning: {wander: 5}\n");
+  EXPECT_NE(ErrorOf(typo).find("plsa_typo.yaml:2"), std::string::npos) << ErrorOf(typo);
+  EXPECT_NE(ErrorOf(typo).find("wander"), std::string::npos) << ErrorOf(typo);
+  // The resolved file carries the new sections and loads back to the same scenario.
+  const std::string back = Write("plsa_back.yaml", ResolvedYaml(s));
+  EXPECT_EQ(ResolvedYaml(LoadScenario(back, {}, Known())), ResolvedYaml(s));
 }
 
 TEST(ScenarioTest, ResolvedYamlLoadsBackToTheSameScenario) {
