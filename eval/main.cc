@@ -28,11 +28,13 @@ int main(int argc, char** argv) {
                       "Scenario overrides key=value (e.g. queries.count=3)");
   run_cmd->add_option("--seeds", run.seeds, "Seed range, e.g. 0..9 (overrides the file's seeds)");
   run_cmd->add_option("--policies", run.policies,
-                      "Comma-separated policies: random,tsp,ground_truth");
+                      "Comma-separated policies: random, tsp, frontier, plsa, plsa_direct, "
+                      "expected_time, ground_truth");
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>)");
   run_cmd
       ->add_option("--models", run.models,
-                   "Recognizer from `seekbench train recognizer` (folder or file)")
+                   "Models folder (or recognizer file): recognizer.yml.gz from `seekbench train "
+                   "recognizer`, word_vectors.sbwv from `seekbench semantics convert`")
       ->capture_default_str();
   run_cmd->add_option("--workers", run.workers, "Episodes run in parallel, one process each")
       ->capture_default_str()

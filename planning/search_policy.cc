@@ -84,7 +84,7 @@ class InformedPolicy : public SearchPolicy {
     for (int k : ctx.unvisited) {
       if (const auto s = ctx.similarity(k)) out.emplace_back(*s, k);
     }
-    if (out.empty()) *why_not = "no table left that the robot has pictures of";
+    if (out.empty()) *why_not = "no table left with labels in the semantic memory";
     return out;
   }
   PolicyOptions options_;

@@ -28,7 +28,9 @@ std::string Write(const std::string& name, const std::string& text) {
 TEST(CliTest, HelpExplainsEveryVerb) {
   for (const char* verb :
        {"", "run", "render", "train recognizer", "bench sim", "bench scenes", "scene preview",
-        "scene stats", "catalog list", "catalog render", "eval perception", "bench perception"}) {
+        "scene stats", "catalog list", "catalog render", "eval perception", "bench perception",
+        "semantics convert", "semantics nearest", "semantics similarity", "semantics parse",
+        "semantics temperature"}) {
     const Result r = RunCli(std::string(verb) + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
@@ -76,6 +78,32 @@ TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
                                   " --models /no/recognizer.yml.gz --out " + out);
   EXPECT_EQ(no_models.code, 1);
   EXPECT_NE(no_models.err.find("seekbench train recognizer"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliSemanticsTest, ParseNearestSimilarityAndMissingVectors) {
+  const std::string vectors = std::string(" --vectors ") + SEEKBENCH_TEST_WORD_VECTORS;
+  const Result parse = RunCli("semantics parse \"get me a toy that is not a ball\" --json" + vectors);
+  EXPECT_EQ(parse.code, 0) << parse.err;
+  EXPECT_NE(parse.out.find("\"positive\": [\"toy\"]"), std::string::npos) << parse.out;
+  EXPECT_NE(parse.out.find("\"negative\": [\"ball\"]"), std::string::npos) << parse.out;
+  EXPECT_NE(parse.out.find("\"label\": \"toy_"), std::string::npos) << parse.out;
+  const Result near = RunCli("semantics nearest hammer zxqv -k 3 --json" + vectors);
+  EXPECT_EQ(near.code, 0) << near.err;
+  EXPECT_NE(near.out.find("\"unknown\": [\"zxqv\"]"), std::string::npos) << near.out;
+  const Result sim = RunCli("semantics similarity mug zxqv" + vectors);
+  EXPECT_EQ(sim.code, 1);  // undefined, said so
+  EXPECT_NE(sim.out.find("undefined"), std::string::npos) << sim.out;
+  // A semantic policy without word vectors next to the recognizer: a clear error, no output.
+  const std::string dir = ::testing::TempDir() + "/cli_models_without_words/";
+  fs::create_directories(dir);
+  fs::copy_file(testing::kModels, dir + "recognizer.yml.gz", fs::copy_options::overwrite_existing);
+  const std::string out = ::testing::TempDir() + "/cli_plsa_out";
+  fs::remove_all(out);
+  const Result no_words = RunCli("run " + Write("cli_plsa.yaml", "name: x\n") +
+                                 " --policies plsa --models " + dir + " --out " + out);
+  EXPECT_EQ(no_words.code, 1);
+  EXPECT_NE(no_words.err.find("semantics convert"), std::string::npos) << no_words.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

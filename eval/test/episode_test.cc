@@ -352,7 +352,7 @@ TEST(PlsaEpisodeTest, WithoutAPassivePhaseThePlsaFallsBackAndSaysWhy) {
   none.queries.count = 2;
   const EpisodeTrace t = RunEpisode(none, 0, "plsa", models);
   for (const auto& q : t.queries) {
-    EXPECT_EQ(q.fallback, "tsp (no table left that the robot has pictures of)");
+    EXPECT_EQ(q.fallback, "tsp (no table left with labels in the semantic memory)");
     EXPECT_EQ(q.outcome, "ranked");
   }
   // Without word vectors the semantic policies are refused up front.

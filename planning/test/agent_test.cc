@@ -66,7 +66,7 @@ TEST(AgentTest, RequestsThePlsaCannotRankFallBackWithTheReasonLogged) {
   for (const Case& c : {Case{"bring me the zxqv", "tsp (no known word in 'bring me the zxqv')"},
                         Case{"", "tsp (empty request)"},
                         Case{"bring me the mug",
-                             "tsp (no table left that the robot has pictures of)"}}) {
+                             "tsp (no table left with labels in the semantic memory)"}}) {
     Agent agent(testing::TwoRoomMap(), robots::ShellyParams{}, db,
                 MakeSearchPolicy("plsa", nullptr), AgentParams{}, Rng(0));
     agent.SetWordVectors(words);

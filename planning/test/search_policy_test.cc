@@ -122,7 +122,7 @@ TEST(InformedPolicyTest, PlsaGoesByDescendingSimilarityThenFallsBackForUnseenTab
     const int next = plsa->Next(ctx, &rng);
     order.push_back(next);
     if (next == 1) {
-      EXPECT_EQ(note, "tsp (no table left that the robot has pictures of)");
+      EXPECT_EQ(note, "tsp (no table left with labels in the semantic memory)");
     } else {
       EXPECT_TRUE(note.empty()) << note;
     }

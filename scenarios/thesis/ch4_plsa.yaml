@@ -14,7 +14,7 @@ scene: {generator: thesis_two_rooms, objects_per_table: 4}
 robot:
   camera: {width: 640, height: 480, depth_noise: kinect}
 prior_map: rooms_and_tables
-passive_learning: {wander_s: 240, buffer_images: 30, keep_learning: false}
+passive_learning: {wander_s: 600, buffer_images: 30, keep_learning: false}
 queries: {count: 20, distinct_objects: true, wording: mixed, task: rank, start: continue}
 policies: [plsa, plsa_direct, random]
 seeds: 0..9
