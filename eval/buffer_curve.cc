@@ -12,8 +12,8 @@
 
 namespace seekbench::eval {
 
-std::vector<BufferPoint> BufferCurve(const EpisodeTrace& trace, const perception::WordVectors& words,
-                                     int max_images) {
+std::vector<BufferPoint> BufferCurve(const EpisodeTrace& trace,
+                                     const perception::WordVectors& words, int max_images) {
   const auto& spec = trace.spec;
   std::vector<BufferPoint> out;
   for (int t = 0; t < static_cast<int>(spec.tables.size()); ++t) {

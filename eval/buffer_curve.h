@@ -20,8 +20,8 @@ struct BufferPoint {
 };
 
 /// Points for n = 1 .. min(pictures of the table, max_images), per scene table with pictures.
-std::vector<BufferPoint> BufferCurve(const EpisodeTrace& trace, const perception::WordVectors& words,
-                                     int max_images = 43);
+std::vector<BufferPoint> BufferCurve(const EpisodeTrace& trace,
+                                     const perception::WordVectors& words, int max_images = 43);
 
 /// CSV: table,images,present,absent (table by name).
 void WriteBufferCsv(const std::vector<BufferPoint>& points, const scenes::SceneSpec& spec,

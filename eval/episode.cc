@@ -4,11 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "eval/scene_to_map.h"
 #include "eval/train_recognizer.h"
-#include <filesystem>
 #include "planning/table_views.h"
 #include "robots/shelly.h"
 #include "scenes/catalog.h"
@@ -158,7 +158,8 @@ std::string NeedsWordVectors(const scenarios::Scenario& scenario,
     if (p == "plsa" || p == "expected_time") return "policy '" + p + "' ranks by word vectors";
   }
   if (scenario.queries.wording != "label")
-    return "queries.wording: " + scenario.queries.wording + " asks in words the robot must understand";
+    return "queries.wording: " + scenario.queries.wording +
+           " asks in words the robot must understand";
   return "";
 }
 
@@ -434,8 +435,8 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     }
     const Pose2 truth = world.BasePose();
     odometry.Update(truth, &odo_rng);
-    trace.trajectory.push_back(
-        {world.time_s(), qi, truth, odometry.estimate(), agent.pose_estimate(), localization_error_m});
+    trace.trajectory.push_back({world.time_s(), qi, truth, odometry.estimate(),
+                                agent.pose_estimate(), localization_error_m});
     HashPose(&hash, truth);
     if (hooks.on_tick) hooks.on_tick(world, world.time_s());
     trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());

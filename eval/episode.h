@@ -43,8 +43,8 @@ struct TrajectorySample {
 
 struct QueryRecord {
   int index{0};
-  std::string category;  // the target's label
-  std::string request;   // the words asked (queries.wording): "cereal box", "cornflakes"
+  std::string category;      // the target's label
+  std::string request;       // the words asked (queries.wording): "cereal box", "cornflakes"
   std::string sought_label;  // what the robot resolved the request to
   /// The PLSA's semantic similarity of the request to each scene table when it was asked
   /// (nullopt: no picture of it, or no known word); empty with a map the robot explores.

@@ -12,11 +12,11 @@ namespace seekbench::eval {
 
 struct TemperatureFit {
   double temperature{0};
-  double mean_log_likelihood{0};      // per query, at the fitted T
-  double uniform_log_likelihood{0};   // the same queries with every table equally likely
-  int queries{0};                     // rows used: scores known, target among the scored
-  int skipped{0};                     // rows without scores or with the target unseen
-  double top1{0};                     // fraction whose highest SS was the target's table
+  double mean_log_likelihood{0};     // per query, at the fitted T
+  double uniform_log_likelihood{0};  // the same queries with every table equally likely
+  int queries{0};                    // rows used: scores known, target among the scored
+  int skipped{0};                    // rows without scores or with the target unseen
+  double top1{0};                    // fraction whose highest SS was the target's table
 };
 
 /// Parses a row's semantic_scores ("[0.41,null,0.2]"). @throws std::invalid_argument.

@@ -86,12 +86,14 @@ void WriteBufferSection(std::ostream& os, const std::string& out_dir,
      << "Semantic similarity between object labels and table " << table
      << "'s semantic vector as its pictures from the passive phase are added to the buffer, "
         "for the objects on the table and those on other tables; mean over "
-     << csvs.size() << " seeds (`episodes/*.buffer.csv`). The thesis: similarity of present "
+     << csvs.size()
+     << " seeds (`episodes/*.buffer.csv`). The thesis: similarity of present "
         "objects rises or stabilizes, of absent ones falls; little changes beyond 20 pictures "
         "(hence its buffer of 30).\n\n";
   std::string why;
-  if (PlotBufferCurve(curve, scenario.name + ": table " + table + ", mean over " +
-                                 std::to_string(csvs.size()) + " seeds",
+  if (PlotBufferCurve(curve,
+                      scenario.name + ": table " + table + ", mean over " +
+                          std::to_string(csvs.size()) + " seeds",
                       out_dir + "/buffer_curve.png", &why)) {
     os << "![buffer curve](buffer_curve.png)\n\n";
   } else {
@@ -100,8 +102,8 @@ void WriteBufferSection(std::ostream& os, const std::string& out_dir,
   os << "| pictures | on the table | on other tables | seeds |\n|---|---|---|---|\n";
   for (const auto& p : curve) {
     if (p.images == 1 || p.images % 5 == 0 || &p == &curve.back()) {
-      os << "| " << p.images << " | " << Fmt(p.present, "%.3f") << " | "
-         << Fmt(p.absent, "%.3f") << " | " << p.episodes << " |\n";
+      os << "| " << p.images << " | " << Fmt(p.present, "%.3f") << " | " << Fmt(p.absent, "%.3f")
+         << " | " << p.episodes << " |\n";
     }
   }
   os << "\n";

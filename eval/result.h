@@ -14,9 +14,9 @@ struct ResultRow {
   long long seed{0};
   std::string policy;
   int query_index{0};
-  std::string query;  // the requested category, e.g. "mug"
-  std::string request;        // the words asked, e.g. "coffee mug" (queries.wording)
-  int target_table{-1};       // the scene table that held the target
+  std::string query;     // the requested category, e.g. "mug"
+  std::string request;   // the words asked, e.g. "coffee mug" (queries.wording)
+  int target_table{-1};  // the scene table that held the target
   /// The PLSA's semantic similarity of the request to each scene table when it was asked, as
   /// a JSON array in table order (null: no picture of the table); "" when not computed.
   std::string semantic_scores;

@@ -40,7 +40,8 @@ std::string WordVectorsPath(const std::string& folder_or_file) {
   const std::string& s = folder_or_file;
   if (s.size() > 5 && s.compare(s.size() - 5, 5, ".sbwv") == 0) return s;
   const bool folder = std::filesystem::is_directory(s) || (!s.empty() && s.back() == '/');
-  const std::filesystem::path dir = folder ? std::filesystem::path(s) : std::filesystem::path(s).parent_path();
+  const std::filesystem::path dir =
+      folder ? std::filesystem::path(s) : std::filesystem::path(s).parent_path();
   return (dir / "word_vectors.sbwv").string();
 }
 

@@ -4,6 +4,8 @@
 
 #include "eval/verb_semantics.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,7 +21,6 @@
 #include "perception/query.h"
 #include "perception/word_vectors.h"
 #include "scenes/catalog.h"
-#include <yaml-cpp/yaml.h>
 
 namespace seekbench::eval {
 namespace fs = std::filesystem;
@@ -198,7 +199,8 @@ int Parse(const SemanticsArgs& a, const perception::WordVectors* v) {
 int Temperature(const SemanticsArgs& a) {
   const std::string resolved = a.results_dir + "/scenario.resolved.yaml";
   if (!fs::exists(resolved) || !fs::exists(a.results_dir + "/results.sqlite")) {
-    throw ConfigError(a.results_dir + ": not a results folder (no scenario.resolved.yaml and "
+    throw ConfigError(a.results_dir +
+                      ": not a results folder (no scenario.resolved.yaml and "
                       "results.sqlite; make one with seekbench run)");
   }
   const std::string suite = YAML::LoadFile(resolved)["name"].as<std::string>();
@@ -266,8 +268,7 @@ SemanticsCli AddSemanticsCli(CLI::App* app) {
   cli.temperature = cmd->add_subcommand(
       "temperature",
       "Fit expected_time's softmax temperature on a training run (seeds not evaluated)");
-  cli.temperature->add_option("dir", a.results_dir, "The training run's output folder")
-      ->required();
+  cli.temperature->add_option("dir", a.results_dir, "The training run's output folder")->required();
   cli.temperature->add_flag("--json", a.json, "Print JSON");
   return cli;
 }

@@ -82,8 +82,7 @@ void Agent::Learn(int table, const perception::Inspection& view, double t) {
 std::string Agent::ResolveRequest(const std::string& request, double t) {
   request_ = request;
   parsed_ = perception::ParseQuery(request);
-  request_vector_ =
-      words_ ? perception::QueryVector(parsed_, *words_) : perception::Embedding{};
+  request_vector_ = words_ ? perception::QueryVector(parsed_, *words_) : perception::Embedding{};
   const auto& labels = recognizer_.labels();
   auto known = [&](const std::string& l) {
     return std::find(labels.begin(), labels.end(), l) != labels.end();
@@ -122,10 +121,10 @@ std::string Agent::ResolveRequest(const std::string& request, double t) {
   if (label.empty()) {
     label = request;
     detail << " (not a label the robot knows"
-           << (parsed_.empty()               ? "; an empty request"
-               : !words_                     ? ""
-               : request_vector_.empty()     ? "; no known word"
-                                             : "; none similar enough")
+           << (parsed_.empty()           ? "; an empty request"
+               : !words_                 ? ""
+               : request_vector_.empty() ? "; no known word"
+                                         : "; none similar enough")
            << ")";
   } else if (label != request) {
     detail << " -> " << label << " (" << how << ")";
@@ -153,8 +152,8 @@ std::string Agent::ResolveRequest(const std::string& request, double t) {
 
 void Agent::AddSemantics(SearchContext* ctx) const {
   ctx->empty_request = parsed_.empty();
-  ctx->no_similarity = !words_                 ? "no semantic model"
-                       : parsed_.empty()        ? "empty request"
+  ctx->no_similarity = !words_                   ? "no semantic model"
+                       : parsed_.empty()         ? "empty request"
                        : request_vector_.empty() ? "no known word in '" + request_ + "'"
                                                  : "";
   ctx->similarity = [this](int k) { return memory_.Similarity(request_vector_, k); };

@@ -143,8 +143,8 @@ class ExpectedTimePolicy final : public InformedPolicy {
     mean /= static_cast<double>(scored.size());
     std::vector<double> logit;
     for (int k : ctx.unvisited) {
-      const auto it = std::find_if(scored.begin(), scored.end(),
-                                   [k](const auto& e) { return e.second == k; });
+      const auto it =
+          std::find_if(scored.begin(), scored.end(), [k](const auto& e) { return e.second == k; });
       logit.push_back((it == scored.end() ? mean : it->first) / options_.temperature);
     }
     const double top = *std::max_element(logit.begin(), logit.end());
@@ -258,7 +258,8 @@ std::vector<int> ExpectedTimeOrder(const SearchContext& ctx, const std::vector<d
     t0[i] = finite(ctx.path_from_robot(ctx.unvisited[i]) / v);
     for (int j = 0; j < n; ++j) {
       if (i != j)
-        t[i][j] = options.inspection_s + finite(ctx.path_between(ctx.unvisited[i], ctx.unvisited[j]) / v);
+        t[i][j] =
+            options.inspection_s + finite(ctx.path_between(ctx.unvisited[i], ctx.unvisited[j]) / v);
     }
   }
   std::vector<int> order;  // indices into ctx.unvisited

@@ -241,11 +241,10 @@ std::string ResolvedYaml(const Scenario& s) {
   e << YAML::Key << "queries" << YAML::Value << YAML::BeginMap << YAML::Key << "count"
     << YAML::Value << s.queries.count << YAML::Key << "distinct_containers" << YAML::Value
     << s.queries.distinct_containers << YAML::Key << "distinct_objects" << YAML::Value
-    << s.queries.distinct_objects << YAML::Key << "timeout_s" << YAML::Value
-    << s.queries.timeout_s << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::Key
-    << "remember_sightings" << YAML::Value << s.queries.remember_sightings << YAML::Key << "task"
-    << YAML::Value << s.queries.task << YAML::Key << "wording" << YAML::Value
-    << s.queries.wording << YAML::EndMap;
+    << s.queries.distinct_objects << YAML::Key << "timeout_s" << YAML::Value << s.queries.timeout_s
+    << YAML::Key << "start" << YAML::Value << s.queries.start << YAML::Key << "remember_sightings"
+    << YAML::Value << s.queries.remember_sightings << YAML::Key << "task" << YAML::Value
+    << s.queries.task << YAML::Key << "wording" << YAML::Value << s.queries.wording << YAML::EndMap;
   e << YAML::Key << "passive_learning" << YAML::Value << YAML::BeginMap << YAML::Key << "wander_s"
     << YAML::Value << s.passive_learning.wander_s << YAML::Key << "buffer_images" << YAML::Value
     << s.passive_learning.buffer_images << YAML::Key << "keep_learning" << YAML::Value

@@ -83,7 +83,8 @@ TEST(CliTest, BadInputFailsClearlyAndWritesNothing) {
 
 TEST(CliSemanticsTest, ParseNearestSimilarityAndMissingVectors) {
   const std::string vectors = std::string(" --vectors ") + SEEKBENCH_TEST_WORD_VECTORS;
-  const Result parse = RunCli("semantics parse \"get me a toy that is not a ball\" --json" + vectors);
+  const Result parse =
+      RunCli("semantics parse \"get me a toy that is not a ball\" --json" + vectors);
   EXPECT_EQ(parse.code, 0) << parse.err;
   EXPECT_NE(parse.out.find("\"positive\": [\"toy\"]"), std::string::npos) << parse.out;
   EXPECT_NE(parse.out.find("\"negative\": [\"ball\"]"), std::string::npos) << parse.out;

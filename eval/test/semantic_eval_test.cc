@@ -37,12 +37,14 @@ TEST(FitTemperatureTest, RecoversTheTemperatureTheTargetsWereDrawnWith) {
     const double a = rng.Uniform(0.0, 0.6), b = rng.Uniform(0.0, 0.6), c = rng.Uniform(0.0, 0.6);
     const double z = std::exp(a / t) + std::exp(b / t) + std::exp(c / t);
     const double u = rng.Uniform(0.0, 1.0);
-    const int target = u < std::exp(a / t) / z ? 0 : u < (std::exp(a / t) + std::exp(b / t)) / z ? 1 : 2;
+    const int target = u < std::exp(a / t) / z                       ? 0
+                       : u < (std::exp(a / t) + std::exp(b / t)) / z ? 1
+                                                                     : 2;
     char buf[96];
     std::snprintf(buf, sizeof(buf), "[%.6f,%.6f,null,%.6f]", a, b, c);
     rows.push_back(Row(buf, target == 2 ? 3 : target));
   }
-  rows.push_back(Row("", 0));          // no scores
+  rows.push_back(Row("", 0));            // no scores
   rows.push_back(Row("[0.1,null]", 1));  // the target unseen
   const TemperatureFit f = FitTemperature(rows);
   EXPECT_EQ(f.queries, 3000);

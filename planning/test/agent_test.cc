@@ -63,10 +63,10 @@ TEST(AgentTest, RequestsThePlsaCannotRankFallBackWithTheReasonLogged) {
     std::string request;
     std::string reason;
   };
-  for (const Case& c : {Case{"bring me the zxqv", "tsp (no known word in 'bring me the zxqv')"},
-                        Case{"", "tsp (empty request)"},
-                        Case{"bring me the mug",
-                             "tsp (no table left with labels in the semantic memory)"}}) {
+  for (const Case& c :
+       {Case{"bring me the zxqv", "tsp (no known word in 'bring me the zxqv')"},
+        Case{"", "tsp (empty request)"},
+        Case{"bring me the mug", "tsp (no table left with labels in the semantic memory)"}}) {
     Agent agent(testing::TwoRoomMap(), robots::ShellyParams{}, db,
                 MakeSearchPolicy("plsa", nullptr), AgentParams{}, Rng(0));
     agent.SetWordVectors(words);

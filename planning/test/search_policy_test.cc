@@ -190,7 +190,8 @@ TEST(ExpectedTimeOrderTest, IsOptimalByBruteForceAndGoodBeyondTwelveTables) {
   for (int trial = 0; trial < 20; ++trial) {
     const int n = 2 + trial % 6;
     std::vector<double> xs, p;
-    for (int i = 0; i < n; ++i) xs.push_back(rng.Uniform(-5.0, 5.0)), p.push_back(rng.Uniform(0.01, 1.0));
+    for (int i = 0; i < n; ++i)
+      xs.push_back(rng.Uniform(-5.0, 5.0)), p.push_back(rng.Uniform(0.01, 1.0));
     const double sum = std::accumulate(p.begin(), p.end(), 0.0);
     for (double& x : p) x /= sum;
     const SearchContext ctx = LineContext(xs, 0.0);
@@ -204,7 +205,8 @@ TEST(ExpectedTimeOrderTest, IsOptimalByBruteForceAndGoodBeyondTwelveTables) {
   }
   // 14 tables: the heuristic is a permutation and no worse than visiting by probability.
   std::vector<double> xs, p;
-  for (int i = 0; i < 14; ++i) xs.push_back(rng.Uniform(-8.0, 8.0)), p.push_back(rng.Uniform(0.01, 1.0));
+  for (int i = 0; i < 14; ++i)
+    xs.push_back(rng.Uniform(-8.0, 8.0)), p.push_back(rng.Uniform(0.01, 1.0));
   const double sum = std::accumulate(p.begin(), p.end(), 0.0);
   for (double& x : p) x /= sum;
   const SearchContext ctx = LineContext(xs, 0.0);

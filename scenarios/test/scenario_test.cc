@@ -113,11 +113,11 @@ TEST(ScenarioTest, PriorMapWithoutTablesTakesNoGroundTruth) {
 }
 
 TEST(ScenarioTest, PassiveLearningSemanticsAndWordingKeysAreStrict) {
-  const std::string p = Write(
-      "plsa.yaml",
-      "name: x\npassive_learning: {wander_s: 120, buffer_images: 20, keep_learning: false}\n"
-      "semantics: {fallback: random, temperature: 0.03}\n"
-      "queries: {wording: synonym, task: rank, distinct_objects: true}\n");
+  const std::string p =
+      Write("plsa.yaml",
+            "name: x\npassive_learning: {wander_s: 120, buffer_images: 20, keep_learning: false}\n"
+            "semantics: {fallback: random, temperature: 0.03}\n"
+            "queries: {wording: synonym, task: rank, distinct_objects: true}\n");
   const Scenario s = LoadScenario(p, {}, Known());
   EXPECT_EQ(s.passive_learning.wander_s, 120);
   EXPECT_EQ(s.passive_learning.buffer_images, 20);
@@ -127,11 +127,15 @@ TEST(ScenarioTest, PassiveLearningSemanticsAndWordingKeysAreStrict) {
   EXPECT_EQ(s.queries.wording, "synonym");
   EXPECT_EQ(s.queries.task, "rank");
   EXPECT_TRUE(s.queries.distinct_objects);
-  EXPECT_NE(ErrorOf(p, {"semantics.fallback=plsa"}).find("key 'semantics.fallback'"), std::string::npos);
-  EXPECT_NE(ErrorOf(p, {"semantics.temperature=0"}).find("key 'semantics.temperature'"), std::string::npos);
-  EXPECT_NE(ErrorOf(p, {"queries.wording=poetry"}).find("key 'queries.wording'"), std::string::npos);
-  EXPECT_NE(ErrorOf(p, {"passive_learning.buffer_images=0"}).find("key 'passive_learning.buffer_images'"),
+  EXPECT_NE(ErrorOf(p, {"semantics.fallback=plsa"}).find("key 'semantics.fallback'"),
             std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"semantics.temperature=0"}).find("key 'semantics.temperature'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"queries.wording=poetry"}).find("key 'queries.wording'"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(p, {"passive_learning.buffer_images=0"}).find("key 'passive_learning.buffer_images'"),
+      std::string::npos);
   const std::string typo = Write("plsa_typo.yaml", "name: x\npassive_learning: {wander: 5}\n");
   EXPECT_NE(ErrorOf(typo).find("plsa_typo.yaml:2"), std::string::npos) << ErrorOf(typo);
   EXPECT_NE(ErrorOf(typo).find("wander"), std::string::npos) << ErrorOf(typo);
