@@ -180,7 +180,8 @@ void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario
   }
   for (const auto& [key, counts] : episodes) {
     const std::string name = key.first + "_seed" + std::to_string(key.second);
-    os << "- " << name << ": " << counts.first << "/" << counts.second << " found — ";
+    os << "- " << name << ": " << counts.first << "/" << counts.second
+       << (scenario.queries.task == "rank" ? " ranked right — " : " found — ");
     if (std::filesystem::exists(out_dir + "/episodes/" + name + ".png")) {
       os << "![" << name << "](episodes/" << name << ".png)\n";
     } else {

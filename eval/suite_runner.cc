@@ -255,7 +255,7 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
       fs::remove(it->result_path);
       ++outcome.episodes_run;
       std::ostringstream st;
-      st << successes << "/" << rows.size() << " found";
+      st << successes << "/" << rows.size() << (scenario.queries.task == "rank" ? " ranked right" : " found");
       if (!episode_failure.empty()) st << ", " << episode_failure;
       report(it->job, st.str(), wall);
       it = running.erase(it);

@@ -34,6 +34,17 @@ TEST_F(SemanticMemoryTest, ContainersRankByTheSimilarityOfTheirLabelsToTheQuery)
   EXPECT_NEAR((m.ContainerVector(0).vector - expected).norm(), 0.0, 1e-5);
 }
 
+TEST_F(SemanticMemoryTest, PicturesWithoutLabelsGiveNoSimilarity) {
+  // A recognizer that returned nothing: the table was seen, but there is nothing to rank by.
+  SemanticMemory m(&v_, 1, 30);
+  m.Add(0, Image(0, {}));
+  m.Add(0, Image(1, {{{"unknown", 0.9}}}));
+  EXPECT_EQ(m.Images(0).size(), 2u);
+  EXPECT_TRUE(m.ContainerVector(0).empty());
+  EXPECT_FALSE(m.Similarity(v_.Phrase("mug"), 0));
+  EXPECT_EQ(m.DirectMatchScore(ParseQuery("a mug"), 0), 0);  // seen: a score, of nothing
+}
+
 TEST_F(SemanticMemoryTest, TheBufferKeepsTheLastImagesOnly) {
   SemanticMemory m(&v_, 1, 2);
   m.Add(0, Image(1, {{{"hammer", 1.0}}}));

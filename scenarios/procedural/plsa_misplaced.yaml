@@ -14,7 +14,7 @@ robot:
   camera: {width: 640, height: 480, depth_noise: kinect}
 prior_map: rooms_and_tables
 passive_learning: {wander_s: 400, buffer_images: 30, keep_learning: false}
-semantics: {fallback: tsp, temperature: 0.05, travel_speed_mps: 0.35, inspection_s: 5}
+semantics: {fallback: tsp, temperature: 0.051, travel_speed_mps: 0.35, inspection_s: 5}
 queries: {count: 5, distinct_containers: true, timeout_s: 400, start: random}
 policies: [random, tsp, plsa, expected_time, ground_truth]
 seeds: 0..9
