@@ -4,7 +4,8 @@
 # Run it at misplaced_rate 0, 0.1 and 0.3 into separate folders:
 #   for r in 0 0.1 0.3; do seekbench run scenarios/procedural/plsa_misplaced.yaml \
 #     scene.misplaced_rate=$r --seeds 0..9 --out out/plsa_misplaced_$r; done
-# expected_time's temperature was fitted at misplaced_rate 0.1 on training seeds 100..119:
+# expected_time's temperature (0.051) was fitted at misplaced_rate 0.1 on training seeds 100..119
+# (highest SS on the right table in 92% of 96 queries; mean log-likelihood -0.37 vs -1.78):
 #   seekbench run scenarios/procedural/plsa_misplaced.yaml queries.task=rank --seeds 100..119 \
 #     --policies plsa --out out/plsa_misplaced_training && \
 #   seekbench semantics temperature out/plsa_misplaced_training
