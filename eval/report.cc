@@ -152,11 +152,15 @@ void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario
       const bool thesis = fig != Ch9Figures().end();
       os << "| " << name << " | " << (thesis ? Fmt(fig->second.p_first) : "-") << " | "
          << WithInterval(ours) << " | " << (thesis ? Fmt(fig->second.time_s) : "-") << " | "
-         << (ours && ours->mean_time_to_container_s ? Fmt(*ours->mean_time_to_container_s, "%.1f")
-                                                    : "-")
+         << (ours && ours->mean_time_to_container_s
+                 ? Fmt(*ours->mean_time_to_container_s, "%.1f") + " [" +
+                       Fmt(ours->mean_time_to_container_ci95->lo, "%.1f") + ", " +
+                       Fmt(ours->mean_time_to_container_ci95->hi, "%.1f") + "]"
+                 : "-")
          << " |\n";
     }
-    os << "\n";
+    os << "Times are means over the queries that reached the right table, with 95% bootstrap "
+          "intervals.\n\n";
   }
   if (scenario.passive_learning.wander_s > 0) WriteBufferSection(os, out_dir, scenario);
   std::map<std::string, std::map<std::string, int>> reasons;

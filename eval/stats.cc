@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/rng.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -19,6 +21,7 @@ struct Tally {
   int first_correct{0};
   double time_sum_s{0.0};
   int time_samples{0};
+  std::vector<double> times;
   double path_sum_m{0.0};
   double spl_sum{0.0};
   int spl_samples{0};
@@ -49,11 +52,32 @@ PolicySummary Finish(const std::string& policy, const Tally& tally) {
   }
   if (tally.time_samples > 0) {
     summary.mean_time_to_container_s = tally.time_sum_s / tally.time_samples;
+    summary.mean_time_to_container_ci95 = BootstrapMeanInterval(tally.times);
   }
   return summary;
 }
 
 }  // namespace
+
+Interval BootstrapMeanInterval(const std::vector<double>& values, int resamples,
+                               std::uint64_t seed) {
+  if (values.empty()) throw std::invalid_argument("BootstrapMeanInterval: no values");
+  if (resamples < 1) throw std::invalid_argument("BootstrapMeanInterval: resamples < 1");
+  Rng rng(seed);
+  const int n = static_cast<int>(values.size());
+  std::vector<double> means(resamples);
+  for (int r = 0; r < resamples; ++r) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += values[rng.UniformInt(0, n - 1)];
+    means[r] = sum / n;
+  }
+  std::sort(means.begin(), means.end());
+  auto at = [&](double q) {
+    return means[std::clamp(static_cast<int>(std::floor(q * (resamples - 1) + 0.5)), 0,
+                            resamples - 1)];
+  };
+  return {at(0.025), at(0.975)};
+}
 
 Interval WilsonInterval(int successes, int n, double z) {
   if (n < 0 || successes < 0 || successes > n) {
@@ -102,6 +126,7 @@ std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
     if (row.first_correct) ++tally.first_correct;
     if (row.time_to_container_s.has_value()) {
       tally.time_sum_s += *row.time_to_container_s;
+      tally.times.push_back(*row.time_to_container_s);
       ++tally.time_samples;
     }
     tally.path_sum_m += row.path_length_m;

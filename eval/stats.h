@@ -1,6 +1,7 @@
 #pragma once
 /// Per-policy statistics over scored query rows: rates with Wilson score intervals and means.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,13 +33,20 @@ struct PolicySummary {
   /// Mean over the rows that reached the right container (those with time_to_container_s);
   /// nullopt if none did.
   std::optional<double> mean_time_to_container_s;
-  int time_samples{0};                       // rows that have time_to_container_s
-  std::optional<double> mean_path_length_m;  // over all rows; nullopt when episodes == 0
-  std::optional<double> mean_spl;            // over rows with an SPL (target reachable)
+  std::optional<Interval> mean_time_to_container_ci95;  // seeded percentile bootstrap
+  int time_samples{0};                                  // rows that have time_to_container_s
+  std::optional<double> mean_path_length_m;             // over all rows; nullopt when episodes == 0
+  std::optional<double> mean_spl;                       // over rows with an SPL (target reachable)
   double collisions_per_query{0.0};
   std::optional<double> mean_localization_error_m;
   double replans_per_query{0.0};
 };
+
+/// Percentile bootstrap interval (95%) of the mean of `values`: `resamples` resamples drawn
+/// with a fixed seed, so the same values give the same interval. {v, v} for one value.
+/// @throws std::invalid_argument for no values.
+Interval BootstrapMeanInterval(const std::vector<double>& values, int resamples = 2000,
+                               std::uint64_t seed = 20261215);
 
 /// One summary per policy in `policy_order` (in that order; a policy with no rows gets
 /// episodes == 0), then one per other policy present in `rows`, sorted by name.

@@ -41,7 +41,11 @@ std::array<std::string, kColumns> Cells(const PolicySummary& s) {
           std::to_string(s.episodes),
           RateCell(s.success_rate, s.success_rate_ci95, s.episodes),
           RateCell(s.p_first_correct, s.p_first_correct_ci95, s.episodes),
-          MeanCell(s.mean_time_to_container_s),
+          s.mean_time_to_container_s && s.mean_time_to_container_ci95
+              ? Fixed(*s.mean_time_to_container_s, 1) + " [" +
+                    Fixed(s.mean_time_to_container_ci95->lo, 1) + ", " +
+                    Fixed(s.mean_time_to_container_ci95->hi, 1) + "]"
+              : kMissing,
           MeanCell(s.mean_path_length_m),
           s.mean_spl ? Fixed(*s.mean_spl, 2) : kMissing,
           s.episodes ? Fixed(s.collisions_per_query, 2) : kMissing,
@@ -75,6 +79,9 @@ std::string JsonPolicy(const PolicySummary& s) {
   out += ", \"p_first_correct\": " + (has_rows ? JsonNumber(s.p_first_correct) : "null");
   out += ", \"p_first_correct_ci95\": " + JsonInterval(s.p_first_correct_ci95);
   out += ", \"mean_time_to_container_s\": " + JsonNumber(s.mean_time_to_container_s);
+  out += ", \"mean_time_to_container_ci95\": " + (s.mean_time_to_container_ci95
+                                                      ? JsonInterval(*s.mean_time_to_container_ci95)
+                                                      : std::string("null"));
   out += ", \"time_samples\": " + std::to_string(s.time_samples);
   out += ", \"mean_path_length_m\": " + JsonNumber(s.mean_path_length_m);
   out += ", \"mean_spl\": " + JsonNumber(s.mean_spl);

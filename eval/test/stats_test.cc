@@ -166,7 +166,8 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
                        "\"success_rate\": 0.6666666666666666, \"success_rate_ci95\": ["))
       << json;
   EXPECT_TRUE(Contains(json,
-                       "\"mean_time_to_container_s\": 15, \"time_samples\": 2, "
+                       "\"mean_time_to_container_s\": 15, \"mean_time_to_container_ci95\": [10, 20], "
+                       "\"time_samples\": 2, "
                        "\"mean_path_length_m\": 3, \"mean_spl\": 0.25, "
                        "\"collisions_per_query\": 1, \"mean_localization_error_m\": 0.02, "
                        "\"replans_per_query\": 1}"))
@@ -177,7 +178,8 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
                        "\"success_rate\": 0, \"success_rate_ci95\": [0, "))
       << json;
   EXPECT_TRUE(Contains(json,
-                       "\"mean_time_to_container_s\": null, \"time_samples\": 0, "
+                       "\"mean_time_to_container_s\": null, \"mean_time_to_container_ci95\": null, "
+                       "\"time_samples\": 0, "
                        "\"mean_path_length_m\": 4.5, \"mean_spl\": null, "
                        "\"collisions_per_query\": 0, \"mean_localization_error_m\": null, "
                        "\"replans_per_query\": 0}"))
@@ -186,7 +188,8 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
                        "{\"policy\": \"oracle\", \"episodes\": 0, \"successes\": 0, "
                        "\"success_rate\": null, \"success_rate_ci95\": [0, 1], "
                        "\"p_first_correct\": null, \"p_first_correct_ci95\": [0, 1], "
-                       "\"mean_time_to_container_s\": null, \"time_samples\": 0, "
+                       "\"mean_time_to_container_s\": null, \"mean_time_to_container_ci95\": null, "
+                       "\"time_samples\": 0, "
                        "\"mean_path_length_m\": null, \"mean_spl\": null, "
                        "\"collisions_per_query\": null, \"mean_localization_error_m\": null, "
                        "\"replans_per_query\": null}"))
@@ -256,10 +259,53 @@ TEST(SummaryMarkdownTest, IsAGithubTable) {
                        "| - | 0.00 |\n"))
       << md;
   EXPECT_TRUE(Contains(md, "| oracle | 0 | - | - | - | - | - | - | - | - |\n")) << md;
-  EXPECT_TRUE(Contains(md,
-                       "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 | 3.0 | 0.25 "
-                       "| 1.00 | 0.020 | 1.00 |"))
+  EXPECT_TRUE(Contains(
+      md,
+      "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 [10.0, 20.0] | 3.0 | 0.25 "
+      "| 1.00 | 0.020 | 1.00 |"))
       << md;
+}
+
+}  // namespace
+}  // namespace seekbench::eval
+
+namespace seekbench::eval {
+namespace {
+
+TEST(BootstrapTest, MeanIntervalIsSeededAndCoversTheMean) {
+  std::vector<double> v;
+  for (int i = 0; i < 40; ++i) v.push_back(10.0 + (i % 7) * 3.0);
+  double mean = 0;
+  for (double x : v) mean += x;
+  mean /= v.size();
+  const Interval a = BootstrapMeanInterval(v), b = BootstrapMeanInterval(v);
+  EXPECT_EQ(a.lo, b.lo);
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_LT(a.lo, mean);
+  EXPECT_GT(a.hi, mean);
+  // Four times the data: about half the width.
+  std::vector<double> more;
+  for (int k = 0; k < 4; ++k) more.insert(more.end(), v.begin(), v.end());
+  const Interval c = BootstrapMeanInterval(more);
+  EXPECT_NEAR((c.hi - c.lo) / (a.hi - a.lo), 0.5, 0.15);
+  EXPECT_EQ(BootstrapMeanInterval({5.0}).lo, 5.0);
+  EXPECT_THROW(BootstrapMeanInterval({}), std::invalid_argument);
+}
+
+TEST(BootstrapTest, SummariesCarryTheTimeInterval) {
+  std::vector<ResultRow> rows;
+  for (int i = 0; i < 10; ++i) {
+    ResultRow r;
+    r.policy = "tsp";
+    r.seed = i;
+    r.status = "success";
+    r.time_to_container_s = 10.0 + i;
+    rows.push_back(r);
+  }
+  const auto s = Summarize(rows, {"tsp"});
+  ASSERT_TRUE(s[0].mean_time_to_container_ci95);
+  EXPECT_LT(s[0].mean_time_to_container_ci95->lo, 14.5);
+  EXPECT_GT(s[0].mean_time_to_container_ci95->hi, 14.5);
 }
 
 }  // namespace
