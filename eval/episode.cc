@@ -203,38 +203,31 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
       std::swap(objects[i], objects[rng->UniformInt(0, i)]);
   }
   for (int k = 0; k < q.count; ++k) {
+    int obj;
     if (q.distinct_objects) {
       if (k >= static_cast<int>(objects.size())) break;
-      const int obj = objects[k];
-      QueryRecord r;
-      r.index = k;
-      r.category = spec.objects[obj].category;
-      r.request = Wording(r.category, q.wording, &wording_rng);
-      r.target_object = spec.objects[obj].name;
-      r.target_index = obj;
-      r.target_table = spec.objects[obj].table;
-      out.push_back(r);
-      continue;
-    }
-    int table;
-    if (q.distinct_containers) {
-      if (k >= static_cast<int>(tables.size())) break;
-      table = tables[k];
+      obj = objects[k];
     } else {
-      table = tables[rng->UniformInt(0, static_cast<int>(tables.size()) - 1)];
+      int table;
+      if (q.distinct_containers) {
+        if (k >= static_cast<int>(tables.size())) break;
+        table = tables[k];
+      } else {
+        table = tables[rng->UniformInt(0, static_cast<int>(tables.size()) - 1)];
+      }
+      std::vector<int> on;
+      for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+        if (spec.objects[i].table == table) on.push_back(i);
+      }
+      obj = on[rng->UniformInt(0, static_cast<int>(on.size()) - 1)];
     }
-    std::vector<int> on;
-    for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
-      if (spec.objects[i].table == table) on.push_back(i);
-    }
-    const int obj = on[rng->UniformInt(0, static_cast<int>(on.size()) - 1)];
     QueryRecord r;
     r.index = k;
     r.category = spec.objects[obj].category;
     r.request = Wording(r.category, q.wording, &wording_rng);
     r.target_object = spec.objects[obj].name;
     r.target_index = obj;
-    r.target_table = table;
+    r.target_table = spec.objects[obj].table;
     out.push_back(r);
   }
   return out;
