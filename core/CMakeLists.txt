@@ -1,4 +1,4 @@
-add_library(seekbench_core types.cc rng.cc yaml_util.cc)
+add_library(seekbench_core types.cc rng.cc yaml_util.cc json.cc)
 add_library(seekbench::core ALIAS seekbench_core)
 target_include_directories(seekbench_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(seekbench_core PUBLIC Eigen3::Eigen yaml-cpp)

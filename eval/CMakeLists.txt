@@ -1,5 +1,5 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc)
+            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
@@ -7,7 +7,7 @@ target_link_libraries(seekbench_eval
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc)
+               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc)
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 

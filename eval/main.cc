@@ -17,31 +17,80 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunArgs run;
-  auto* run_cmd =
-      app.add_subcommand("run",
-                         "Run a scenario's episodes (seeds x policies) headless, store the "
-                         "results and print a summary per policy");
-  run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")
+  // `run` and `suite run` take the same options.
+  const auto add_run_options = [&run](CLI::App* cmd, const char* what) {
+    cmd->add_option("scenario", run.scenario, what)->required()->check(CLI::ExistingFile);
+    cmd->add_option("overrides", run.overrides,
+                    "Scenario overrides key=value (e.g. queries.count=3), for every scenario");
+    cmd->add_option("--seeds", run.seeds, "Seed range, e.g. 0..9 (overrides the files' seeds)");
+    cmd->add_option("--policies", run.policies,
+                    "Comma-separated policies: random, tsp, frontier, plsa, plsa_direct, "
+                    "expected_time, ground_truth");
+    cmd->add_option("--out", run.out_dir, "Output folder (default out/<suite name>)");
+    cmd->add_option("--models", run.models,
+                    "Models folder (or recognizer file): recognizer.yml.gz from `seekbench train "
+                    "recognizer`, word_vectors.sbwv from `seekbench semantics convert`")
+        ->capture_default_str();
+    cmd->add_option("--workers", run.workers,
+                    "Episodes run at once, one process each (default: the number of cores)")
+        ->check(CLI::Range(1, 256));
+    cmd->add_option("--shard", run.shard,
+                    "Run only shard i of N (i/N, 0 <= i < N): every N-th episode of the suite, "
+                    "from the i-th; merge the shards' folders with `seekbench merge`");
+    cmd->add_flag("--rerun-failed", run.rerun_failed,
+                  "Run again the stored episodes that failed to run (crash, signal, timeout, "
+                  "memory limit, error); finished ones stay");
+    cmd->add_option("--store-max-pages", run.store_max_pages,
+                    "Cap the result store at this many SQLite pages (simulates a full disk)")
+        ->group("");
+    cmd->add_flag("--json", run.json,
+                  "Print the summary as one JSON object on stdout (logs go to stderr)");
+    cmd->add_flag("--no-pictures", run.no_pictures, "Skip the per-episode top-down pictures");
+  };
+  auto* run_cmd = app.add_subcommand(
+      "run",
+      "Run a scenario's (or a suite's) episodes (seeds x policies) headless, store the results, "
+      "write the report and print a summary per policy");
+  add_run_options(run_cmd, "Scenario YAML file (or a suite file)");
+  auto* suite_cmd = app.add_subcommand("suite", "Suites: scenarios x seeds x policies x sweeps");
+  suite_cmd->require_subcommand(1);
+  auto* suite_run_cmd = suite_cmd->add_subcommand(
+      "run",
+      "Run a suite's episodes, one process each, N at a time; resume what is stored; write "
+      "the report");
+  add_run_options(suite_run_cmd, "Suite YAML file (or a scenario file: a one-scenario suite)");
+
+  ResultsArgs results;
+  auto* report_cmd = app.add_subcommand(
+      "report", "Write report.md again from a results folder's store (and print the summary)");
+  report_cmd->add_option("dir", results.dir, "Results folder (run --out)")
       ->required()
-      ->check(CLI::ExistingFile);
-  run_cmd->add_option("overrides", run.overrides,
-                      "Scenario overrides key=value (e.g. queries.count=3)");
-  run_cmd->add_option("--seeds", run.seeds, "Seed range, e.g. 0..9 (overrides the file's seeds)");
-  run_cmd->add_option("--policies", run.policies,
-                      "Comma-separated policies: random, tsp, frontier, plsa, plsa_direct, "
-                      "expected_time, ground_truth");
-  run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>)");
-  run_cmd
-      ->add_option("--models", run.models,
-                   "Models folder (or recognizer file): recognizer.yml.gz from `seekbench train "
-                   "recognizer`, word_vectors.sbwv from `seekbench semantics convert`")
+      ->check(CLI::ExistingDirectory);
+  report_cmd->add_option("--code-version", results.code_version,
+                         "Report this code version's rows (default: this build's, else the "
+                         "newest stored)");
+  report_cmd->add_flag("--json", results.json, "Print the summary as one JSON object");
+  auto* export_cmd =
+      app.add_subcommand("export", "Every stored result row as CSV or JSON Lines, all columns");
+  export_cmd->add_option("dir", results.dir, "Results folder (run --out)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  export_cmd->add_option("--format", results.format, "csv or jsonl")
+      ->check(CLI::IsMember({"csv", "jsonl"}))
       ->capture_default_str();
-  run_cmd->add_option("--workers", run.workers, "Episodes run in parallel, one process each")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 256));
-  run_cmd->add_flag("--json", run.json,
-                    "Print the summary as one JSON object on stdout (logs go to stderr)");
-  run_cmd->add_flag("--no-pictures", run.no_pictures, "Skip the per-episode top-down pictures");
+  export_cmd->add_option("--out", results.out, "Write to this file (default: stdout)");
+  MergeArgs merge;
+  auto* merge_cmd = app.add_subcommand(
+      "merge",
+      "Combine the results folders of one suite's shards (run --shard i/N) into one, then "
+      "write its report; refuses rows of different code versions unless told");
+  merge_cmd->add_option("inputs", merge.inputs, "Shard results folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge_cmd->add_option("--out", merge.out, "The merged folder")->required();
+  merge_cmd->add_flag("--allow-mixed-versions", merge.allow_mixed_versions,
+                      "Merge rows of different code versions (they stay keyed apart)");
+  merge_cmd->add_flag("--json", merge.json, "Print the merged summary as one JSON object");
 
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render",
@@ -277,8 +326,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (const int code = RunSemanticsCli(semantics); code >= 0) return code;
-    if (run_cmd->parsed()) return RunVerb(run);
+    if (run_cmd->parsed() || suite_run_cmd->parsed()) return RunVerb(run);
     if (render_cmd->parsed()) return RenderVerb(render);
+    if (report_cmd->parsed()) return ReportVerb(results);
+    if (export_cmd->parsed()) return ExportVerb(results);
+    if (merge_cmd->parsed()) return MergeVerb(merge);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
     if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 #include "eval/buffer_curve.h"
+#include "eval/paired.h"
 #include "eval/suite_runner.h"
 #include "eval/summary_format.h"
 
@@ -44,10 +46,10 @@ std::string WithInterval(const PolicySummary* s) {
 }
 
 // Thesis ch. 4 Tables 1-2: success = the first-ranked table holds the object.
-void WriteCh4(std::ostream& os, const scenarios::Scenario& scenario,
+void WriteCh4(std::ostream& os, const std::string& h, const scenarios::Scenario& scenario,
               const std::vector<PolicySummary>& summaries) {
   const bool ca = scenario.perception.attention;
-  os << "## Beside the thesis (ch. 4, Tables 1 and 2)\n\n"
+  os << h << " Beside the thesis (ch. 4, Tables 1 and 2)\n\n"
      << "Success is the share of queries whose first-ranked table held the object. The thesis "
         "queried 20 objects once on a real robot with ImageNet CNNs; we query "
      << scenario.queries.count << " objects per seed with the project's recognizer, "
@@ -69,20 +71,22 @@ void WriteCh4(std::ostream& os, const scenarios::Scenario& scenario,
 }
 
 // Fig. 9: SS vs pictures in the buffer, for table A, averaged over the seeds.
-void WriteBufferSection(std::ostream& os, const std::string& out_dir,
-                        const scenarios::Scenario& scenario) {
+void WriteBufferSection(std::ostream& os, const std::string& h, const std::string& out_dir,
+                        const scenarios::SuiteVariant& variant) {
+  const scenarios::Scenario& scenario = variant.scenario;
   std::vector<std::string> csvs;
   const std::string policy = scenario.policies.front();  // the passive phase is the same for all
   for (long long seed = scenario.seeds.first; seed <= scenario.seeds.last; ++seed) {
     const std::string p =
-        out_dir + "/episodes/" + policy + "_seed" + std::to_string(seed) + ".buffer.csv";
+        out_dir + "/episodes/" + EpisodeId(variant.id, policy, seed) + ".buffer.csv";
     if (std::filesystem::exists(p)) csvs.push_back(p);
   }
   if (csvs.empty()) return;
   const std::string table = "A";
   const auto curve = MeanBufferCurve(csvs, table);
   if (curve.empty()) return;
-  os << "## The PLSA's buffer (ch. 4 Fig. 9)\n\n"
+  const std::string png = "buffer_curve_" + variant.id + ".png";
+  os << h << " The PLSA's buffer (ch. 4 Fig. 9)\n\n"
      << "Semantic similarity between object labels and table " << table
      << "'s semantic vector as its pictures from the passive phase are added to the buffer, "
         "for the objects on the table and those on other tables; mean over "
@@ -91,11 +95,11 @@ void WriteBufferSection(std::ostream& os, const std::string& out_dir,
         "objects rises or stabilizes, of absent ones falls; little changes beyond 20 pictures "
         "(hence its buffer of 30).\n\n";
   std::string why;
-  if (PlotBufferCurve(curve,
-                      scenario.name + ": table " + table + ", mean over " +
-                          std::to_string(csvs.size()) + " seeds",
-                      out_dir + "/buffer_curve.png", &why)) {
-    os << "![buffer curve](buffer_curve.png)\n\n";
+  if (PlotBufferCurve(
+          curve,
+          variant.id + ": table " + table + ", mean over " + std::to_string(csvs.size()) + " seeds",
+          out_dir + "/" + png, &why)) {
+    os << "![buffer curve](" << png << ")\n\n";
   } else {
     os << "(no plot: " << why << ")\n\n";
   }
@@ -109,60 +113,145 @@ void WriteBufferSection(std::ostream& os, const std::string& out_dir,
   os << "\n";
 }
 
-}  // namespace
+// Thesis ch. 9: P(first correct) and time to the right table.
+void WriteCh9(std::ostream& os, const std::string& h, const scenarios::Scenario& scenario,
+              const std::vector<PolicySummary>& summaries) {
+  os << h << " Beside the thesis (ch. 9)\n\n"
+     << "The thesis ran a real robot (wall-clock seconds); we run sim time. Its informed policy "
+        "(the \"oracle\") is the PLSA: `plsa` here, after a passive phase of "
+     << scenario.passive_learning.wander_s
+     << " s. `expected_time` goes beyond the thesis; `ground_truth` is the privileged bound.\n\n"
+     << "| policy | P(first correct), thesis | P(first correct), here [95% CI] | time to "
+        "container (s), thesis | time to container (s), here |\n|---|---|---|---|---|\n";
+  for (const char* name : {"random", "tsp", "plsa", "expected_time", "ground_truth"}) {
+    const auto fig = Ch9Figures().find(name);
+    const PolicySummary* ours = Find(summaries, name);
+    if (fig == Ch9Figures().end() && !ours) continue;
+    const bool thesis = fig != Ch9Figures().end();
+    os << "| " << name << " | " << (thesis ? Fmt(fig->second.p_first) : "-") << " | "
+       << WithInterval(ours) << " | " << (thesis ? Fmt(fig->second.time_s) : "-") << " | "
+       << (ours && ours->mean_time_to_container_s
+               ? Fmt(*ours->mean_time_to_container_s, "%.1f") + " [" +
+                     Fmt(ours->mean_time_to_container_ci95->lo, "%.1f") + ", " +
+                     Fmt(ours->mean_time_to_container_ci95->hi, "%.1f") + "]"
+               : "-")
+       << " |\n";
+  }
+  os << "Times are means over the queries that reached the right table, with 95% bootstrap "
+        "intervals.\n\n";
+}
 
-void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario,
-                 const std::vector<PolicySummary>& summaries, const std::vector<ResultRow>& rows) {
-  const std::string path = out_dir + "/report.md";
-  std::ofstream os(path + ".tmp");
-  os << "# seekbench report: " << scenario.name << "\n\n"
-     << "- scenario file: `" << scenario.source_file << "` (resolved: `scenario.resolved.yaml`)\n"
+std::vector<ResultRow> RowsOf(const std::vector<ResultRow>& rows, const std::string& variant) {
+  std::vector<ResultRow> out;
+  for (const auto& r : rows) {
+    if (r.variant == variant) out.push_back(r);
+  }
+  return out;
+}
+
+// One variant: its summary and the thesis' figures where it reproduces an experiment.
+void WriteVariant(std::ostream& os, const std::string& h, const std::string& out_dir,
+                  const scenarios::SuiteVariant& variant, const std::vector<ResultRow>& rows) {
+  const scenarios::Scenario& scenario = variant.scenario;
+  const auto summaries = Summarize(rows, scenario.policies);
+  os << h << " Summary\n\n"
      << "- seeds " << scenario.seeds.first << ".." << scenario.seeds.last << ", "
      << scenario.queries.count << " queries per episode, policies: ";
   for (std::size_t i = 0; i < scenario.policies.size(); ++i)
     os << (i ? ", " : "") << scenario.policies[i];
-  os << "\n- code version `" << CodeVersion() << "`, results in `results.sqlite`\n"
-     << "- time to container is sim time"
+  os << "\n- time to container is sim time"
      << (scenario.metrics_exclude_inspection_time ? ", table inspection excluded (as in the thesis)"
                                                   : "")
-     << "; intervals are 95% Wilson intervals\n\n";
-  os << "## Summary\n\n" << SummaryMarkdown(summaries) << "\n";
+     << "; rates with 95% Wilson intervals, mean times with 95% bootstrap intervals\n\n"
+     << SummaryMarkdown(summaries) << "\n";
   bool privileged = false;
   for (const auto& r : rows) privileged = privileged || !r.privileges.empty();
   if (privileged) {
     os << "Rows of `ground_truth` use the privileged `ground_truth_container` oracle: an upper "
-          "bound, "
-          "not a policy a robot could run.\n\n";
+          "bound, not a policy a robot could run.\n\n";
   }
   if (scenario.scene.generator == "thesis_two_rooms" && scenario.queries.task == "rank") {
-    WriteCh4(os, scenario, summaries);
+    WriteCh4(os, h, scenario, summaries);
   } else if (scenario.scene.generator == "thesis_two_rooms") {
-    os << "## Beside the thesis (ch. 9)\n\n"
-       << "The thesis ran a real robot (wall-clock seconds); we run sim time. Its informed policy "
-          "(the \"oracle\") is the PLSA: `plsa` here, after a passive phase of "
-       << scenario.passive_learning.wander_s
-       << " s. `expected_time` goes beyond the thesis; `ground_truth` is the privileged bound.\n\n"
-       << "| policy | P(first correct), thesis | P(first correct), here [95% CI] | time to "
-          "container (s), thesis | time to container (s), here |\n|---|---|---|---|---|\n";
-    std::vector<std::string> names = {"random", "tsp", "plsa", "expected_time", "ground_truth"};
-    for (const auto& name : names) {
-      const auto fig = Ch9Figures().find(name);
-      const PolicySummary* ours = Find(summaries, name);
-      if (fig == Ch9Figures().end() && !ours) continue;
-      const bool thesis = fig != Ch9Figures().end();
-      os << "| " << name << " | " << (thesis ? Fmt(fig->second.p_first) : "-") << " | "
-         << WithInterval(ours) << " | " << (thesis ? Fmt(fig->second.time_s) : "-") << " | "
-         << (ours && ours->mean_time_to_container_s
-                 ? Fmt(*ours->mean_time_to_container_s, "%.1f") + " [" +
-                       Fmt(ours->mean_time_to_container_ci95->lo, "%.1f") + ", " +
-                       Fmt(ours->mean_time_to_container_ci95->hi, "%.1f") + "]"
+    WriteCh9(os, h, scenario, summaries);
+  }
+  if (scenario.passive_learning.wander_s > 0) WriteBufferSection(os, h, out_dir, variant);
+}
+
+// A metric per policy over the sweep's points, one table per swept key's combination.
+void WriteSweep(std::ostream& os, const scenarios::Suite& suite,
+                const std::vector<ResultRow>& rows) {
+  os << "## Over the sweep (";
+  for (std::size_t i = 0; i < suite.sweep_keys.size(); ++i)
+    os << (i ? ", " : "") << "`" << suite.sweep_keys[i] << "`";
+  os << ")\n\nP(first container correct) [95% Wilson] and mean time to the right container "
+        "[95% bootstrap] per policy at each point.\n\n| variant | policy | P(first correct) | "
+        "success | time to container (s) |\n|---|---|---|---|---|\n";
+  for (const auto& v : suite.variants) {
+    for (const auto& s : Summarize(RowsOf(rows, v.id), v.scenario.policies)) {
+      if (s.episodes == 0) continue;
+      os << "| " << v.id << " | " << s.policy << " | " << Fmt(s.p_first_correct) << " ["
+         << Fmt(s.p_first_correct_ci95.lo) << ", " << Fmt(s.p_first_correct_ci95.hi) << "] | "
+         << Fmt(s.success_rate) << " [" << Fmt(s.success_rate_ci95.lo) << ", "
+         << Fmt(s.success_rate_ci95.hi) << "] | "
+         << (s.mean_time_to_container_s
+                 ? Fmt(*s.mean_time_to_container_s, "%.1f") + " [" +
+                       Fmt(s.mean_time_to_container_ci95->lo, "%.1f") + ", " +
+                       Fmt(s.mean_time_to_container_ci95->hi, "%.1f") + "]"
                  : "-")
          << " |\n";
     }
-    os << "Times are means over the queries that reached the right table, with 95% bootstrap "
-          "intervals.\n\n";
   }
-  if (scenario.passive_learning.wander_s > 0) WriteBufferSection(os, out_dir, scenario);
+  os << "\n";
+}
+
+std::string PValue(double p) { return p < 0.001 ? "< 0.001" : Fmt(p, "%.3f"); }
+
+void WritePaired(std::ostream& os, const std::vector<PairedComparison>& comparisons) {
+  if (comparisons.empty()) return;
+  os << "## Paired comparisons\n\n"
+     << "Each pair is one query both policies ran: the same home, start and request (same "
+        "variant, seed and query). Difference = first minus second policy; against "
+        "`ground_truth` it is the regret. Mean difference with a 95% paired bootstrap interval, "
+        "a two-sided sign-flip permutation test, and the seeds a true difference of this size "
+        "needs for 80% power at alpha 0.05.\n\n"
+     << "| metric | policies | pairs | mean difference [95% CI] | p | seeds needed |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& c : comparisons) {
+    const bool time = c.metric == PairedMetric::kTimeToContainer;
+    const char* f = time ? "%+.1f" : "%+.2f";
+    os << "| " << PairedMetricName(c.metric) << (time ? " (s)" : "") << " | " << c.a << " − " << c.b
+       << " | " << c.pairs << " | " << Fmt(c.mean_difference, f) << " [" << Fmt(c.ci95.lo, f)
+       << ", " << Fmt(c.ci95.hi, f) << "] | " << PValue(c.p_value) << " | "
+       << (c.seeds_needed
+               ? std::to_string(*c.seeds_needed) + " (have " + std::to_string(c.seeds) + ")"
+               : std::string("- (no difference)"))
+       << " |\n";
+  }
+  os << "\n";
+}
+
+}  // namespace
+
+void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
+                 const std::vector<ResultRow>& rows) {
+  const std::string path = out_dir + "/report.md";
+  std::ofstream os(path + ".tmp");
+  os << "# seekbench report: " << suite.name << "\n\n"
+     << "- " << (suite.variants.size() == 1 ? "scenario" : "suite") << " file: `"
+     << suite.source_file << "` (resolved: `suite.resolved.yaml`, `resolved/`)\n"
+     << "- code version `"
+     << (rows.empty() ? std::string(CodeVersion()) : rows.front().code_version)
+     << "`, results in `results.sqlite`";
+  if (suite.variants.size() > 1) os << ", " << suite.variants.size() << " variants";
+  os << "\n\n";
+  const bool one = suite.variants.size() == 1;
+  for (const auto& v : suite.variants) {
+    if (!one) os << "## " << v.id << "\n\n";
+    WriteVariant(os, one ? "##" : "###", out_dir, v, RowsOf(rows, v.id));
+  }
+  if (!suite.sweep_keys.empty()) WriteSweep(os, suite, rows);
+  WritePaired(os, CompareAll(rows, suite.variants.front().scenario.policies));
   std::map<std::string, std::map<std::string, int>> reasons;
   for (const auto& r : rows) {
     if (r.status != "success") ++reasons[r.policy][r.failure_reason];
@@ -176,18 +265,20 @@ void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario
   }
   os << "\n## Episodes\n\nTop-down maps: the robot's true path per query (one colour each), the "
         "target as a star, numbers at the approach points in visiting order.\n\n";
-  std::map<std::pair<std::string, long long>, std::pair<int, int>> episodes;
+  std::map<std::tuple<std::string, std::string, long long>, std::pair<int, int>> episodes;
+  bool rank = false;
   for (const auto& r : rows) {
-    auto& e = episodes[{r.policy, r.seed}];
+    auto& e = episodes[{r.variant, r.policy, r.seed}];
     e.first += r.status == "success";
     ++e.second;
   }
+  for (const auto& v : suite.variants) rank = rank || v.scenario.queries.task == "rank";
   for (const auto& [key, counts] : episodes) {
-    const std::string name = key.first + "_seed" + std::to_string(key.second);
-    os << "- " << name << ": " << counts.first << "/" << counts.second
-       << (scenario.queries.task == "rank" ? " ranked right — " : " found — ");
-    if (std::filesystem::exists(out_dir + "/episodes/" + name + ".png")) {
-      os << "![" << name << "](episodes/" << name << ".png)\n";
+    const std::string id = EpisodeId(std::get<0>(key), std::get<1>(key), std::get<2>(key));
+    os << "- " << id << ": " << counts.first << "/" << counts.second
+       << (rank ? " ranked right — " : " found — ");
+    if (std::filesystem::exists(out_dir + "/episodes/" + id + ".png")) {
+      os << "![" << id << "](episodes/" << id << ".png)\n";
     } else {
       os << "(no picture)\n";
     }

@@ -8,12 +8,13 @@
 
 #include "eval/result.h"
 #include "eval/stats.h"
-#include "scenarios/scenario.h"
+#include "scenarios/suite.h"
 
 namespace seekbench::eval {
 
 /// Writes `<out_dir>/report.md` atomically. @throws std::runtime_error.
-void WriteReport(const std::string& out_dir, const scenarios::Scenario& scenario,
-                 const std::vector<PolicySummary>& summaries, const std::vector<ResultRow>& rows);
+/// `rows`: the suite's rows of one code version.
+void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
+                 const std::vector<ResultRow>& rows);
 
 }  // namespace seekbench::eval

@@ -11,6 +11,9 @@ struct ResultRow {
   std::string suite;
   std::string scenario;       // scenario name
   std::string scenario_hash;  // hex FNV-1a of the resolved scenario YAML
+  /// The suite variant (scenarios::SuiteVariant::id): the scenario name, plus the sweep point.
+  std::string variant;
+  std::string params;  // the sweep point as a JSON object, "" without a sweep
   long long seed{0};
   std::string policy;
   int query_index{0};

@@ -27,6 +27,7 @@ CREATE TABLE IF NOT EXISTS episodes (
   status TEXT NOT NULL,
   failure_reason TEXT NOT NULL,
   wall_time_s REAL NOT NULL,
+  variant TEXT NOT NULL DEFAULT '',
   PRIMARY KEY (suite, scenario_hash, seed, policy, code_version)
 );
 CREATE TABLE IF NOT EXISTS results (
@@ -57,6 +58,8 @@ CREATE TABLE IF NOT EXISTS results (
   target_table INTEGER NOT NULL DEFAULT -1,
   semantic_scores TEXT NOT NULL DEFAULT '',
   fallback TEXT NOT NULL DEFAULT '',
+  variant TEXT NOT NULL DEFAULT '',
+  params TEXT NOT NULL DEFAULT '',
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   PRIMARY KEY (suite, scenario_hash, seed, policy, query_index, code_version)
 );
@@ -64,8 +67,8 @@ CREATE TABLE IF NOT EXISTS results (
 
 constexpr const char* kInsertEpisodeSql =
     "INSERT OR REPLACE INTO episodes (suite, scenario_hash, seed, policy, code_version, "
-    "config_yaml, status, failure_reason, wall_time_s) "
-    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)";
+    "config_yaml, status, failure_reason, wall_time_s, variant) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
 
 constexpr const char* kDeleteEpisodeRowsSql =
     "DELETE FROM results "
@@ -76,9 +79,9 @@ constexpr const char* kInsertRowSql =
     "query, code_version, privileges, status, failure_reason, first_correct, "
     "time_to_container_s, path_length_m, containers_visited, sim_time_s, wall_time_s, "
     "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans, "
-    "request, target_table, semantic_scores, fallback) "
+    "request, target_table, semantic_scores, fallback, variant, params) "
     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
-    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27)";
+    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29)";
 
 // Columns added after the first schema, with their definitions: a store written by an older
 // seekbench gains them on open (older rows read NULL or 0).
@@ -92,10 +95,15 @@ constexpr std::pair<const char*, const char*> kAddedColumns[] = {
     {"target_table", "INTEGER NOT NULL DEFAULT -1"},
     {"semantic_scores", "TEXT NOT NULL DEFAULT ''"},
     {"fallback", "TEXT NOT NULL DEFAULT ''"},
+    {"variant", "TEXT NOT NULL DEFAULT ''"},
+    {"params", "TEXT NOT NULL DEFAULT ''"},
+};
+constexpr std::pair<const char*, const char*> kAddedEpisodeColumns[] = {
+    {"variant", "TEXT NOT NULL DEFAULT ''"},
 };
 
-constexpr const char* kHasEpisodeSql =
-    "SELECT 1 FROM episodes "
+constexpr const char* kEpisodeStatusSql =
+    "SELECT status FROM episodes "
     "WHERE suite = ?1 AND scenario_hash = ?2 AND seed = ?3 AND policy = ?4 AND code_version = ?5 "
     "LIMIT 1";
 
@@ -105,9 +113,14 @@ constexpr const char* kSelectRowsSql =
     "privileges, status, failure_reason, first_correct, time_to_container_s, path_length_m, "
     "containers_visited, sim_time_s, wall_time_s, trajectory_hash, spl, collisions, "
     "localization_error_m, localization_error_max_m, replans, request, target_table, "
-    "semantic_scores, fallback "
-    "FROM results WHERE suite = ?1 "
-    "ORDER BY policy, seed, query_index, scenario_hash, code_version";
+    "semantic_scores, fallback, variant, params FROM results ";
+constexpr const char* kRowsOrderSql =
+    " ORDER BY suite, variant, policy, seed, query_index, scenario_hash, code_version";
+
+constexpr const char* kSelectEpisodesSql =
+    "SELECT suite, scenario_hash, seed, policy, code_version, config_yaml, status, "
+    "failure_reason, wall_time_s, variant FROM episodes "
+    "ORDER BY suite, variant, policy, seed, scenario_hash, code_version";
 
 [[noreturn]] void ThrowSqlite(const std::string& path, const std::string& what,
                               const std::string& sqlite_message) {
@@ -306,6 +319,17 @@ ResultStore ResultStore::Open(const std::string& path) {
       Exec(db, path, sql.c_str(), std::string("adding column ") + name);
     }
   }
+  {
+    std::set<std::string> have;
+    Statement info(db, store.path_, "PRAGMA table_info(episodes)");
+    while (info.Step()) have.insert(info.Text(1));
+    for (const auto& [name, definition] : kAddedEpisodeColumns) {
+      if (have.count(name)) continue;
+      const std::string sql =
+          std::string("ALTER TABLE episodes ADD COLUMN ") + name + " " + definition;
+      Exec(db, path, sql.c_str(), std::string("adding column ") + name);
+    }
+  }
   transaction.Commit();
   return store;
 }
@@ -339,6 +363,7 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
     insert_episode.Bind(7, episode.status);
     insert_episode.Bind(8, episode.failure_reason);
     insert_episode.Bind(9, episode.wall_time_s);
+    insert_episode.Bind(10, episode.variant);
     insert_episode.Run();
 
     Statement delete_rows(db_, path_, kDeleteEpisodeRowsSql);
@@ -376,25 +401,43 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(25, row.target_table);
       insert_row.Bind(26, row.semantic_scores);
       insert_row.Bind(27, row.fallback);
+      insert_row.Bind(28, row.variant);
+      insert_row.Bind(29, row.params);
       insert_row.Run();
     }
   }  // Statements are finalized before COMMIT.
   transaction.Commit();
 }
 
+std::optional<std::string> ResultStore::EpisodeStatus(const std::string& suite,
+                                                      const std::string& scenario_hash,
+                                                      long long seed, const std::string& policy,
+                                                      const std::string& code_version) const {
+  SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::EpisodeStatus on a moved-from store");
+  Statement query(db_, path_, kEpisodeStatusSql);
+  query.BindEpisodeKey(suite, scenario_hash, seed, policy, code_version);
+  if (!query.Step()) return std::nullopt;
+  return query.Text(0);
+}
+
 bool ResultStore::HasEpisode(const std::string& suite, const std::string& scenario_hash,
                              long long seed, const std::string& policy,
                              const std::string& code_version) const {
-  SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::HasEpisode on a moved-from store");
-  Statement query(db_, path_, kHasEpisodeSql);
-  query.BindEpisodeKey(suite, scenario_hash, seed, policy, code_version);
-  return query.Step();
+  return EpisodeStatus(suite, scenario_hash, seed, policy, code_version).has_value();
 }
 
 std::vector<ResultRow> ResultStore::Rows(const std::string& suite) const {
+  return SelectRows("WHERE suite = ?1", suite);
+}
+
+std::vector<ResultRow> ResultStore::AllRows() const { return SelectRows("", ""); }
+
+std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
+                                               const std::string& suite) const {
   SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::Rows on a moved-from store");
-  Statement query(db_, path_, kSelectRowsSql);
-  query.Bind(1, suite);
+  const std::string sql = kSelectRowsSql + where + kRowsOrderSql;
+  Statement query(db_, path_, sql.c_str());
+  if (!where.empty()) query.Bind(1, suite);
   std::vector<ResultRow> rows;
   while (query.Step()) {
     ResultRow row;
@@ -425,9 +468,41 @@ std::vector<ResultRow> ResultStore::Rows(const std::string& suite) const {
     row.target_table = query.Int(24);
     row.semantic_scores = query.Text(25);
     row.fallback = query.Text(26);
+    row.variant = query.Text(27);
+    if (row.variant.empty()) row.variant = row.scenario;  // a store from before suites
+    row.params = query.Text(28);
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+std::vector<EpisodeRecord> ResultStore::Episodes() const {
+  SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::Episodes on a moved-from store");
+  Statement query(db_, path_, kSelectEpisodesSql);
+  std::vector<EpisodeRecord> episodes;
+  while (query.Step()) {
+    EpisodeRecord ep;
+    ep.suite = query.Text(0);
+    ep.scenario_hash = query.Text(1);
+    ep.seed = query.Int64(2);
+    ep.policy = query.Text(3);
+    ep.code_version = query.Text(4);
+    ep.config_yaml = query.Text(5);
+    ep.status = query.Text(6);
+    ep.failure_reason = query.Text(7);
+    ep.wall_time_s = query.Double(8);
+    ep.variant = query.Text(9);
+    episodes.push_back(std::move(ep));
+  }
+  return episodes;
+}
+
+void ResultStore::SetMaxPageCount(long long pages) {
+  SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::SetMaxPageCount on a moved-from store");
+  const std::string sql = "PRAGMA max_page_count=" + std::to_string(pages);
+  Statement pragma(db_, path_, sql.c_str());
+  while (pragma.Step()) {
+  }
 }
 
 }  // namespace seekbench::eval

@@ -2,6 +2,7 @@
 /// Durable store of scored episodes: one SQLite file per suite run, safe to resume and to share
 /// between worker processes (WAL mode, 10 s busy timeout).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct EpisodeRecord {
   std::string status;          // e.g. "success" | "failure"
   std::string failure_reason;  // "" when the episode ran to its end
   double wall_time_s{0.0};     // wall-clock time of the whole episode
+  std::string variant;         // the suite variant (scenarios::SuiteVariant::id)
 };
 
 /// A SQLite database with two tables: `episodes` (one row per EpisodeRecord) and `results`
@@ -53,6 +55,14 @@ class ResultStore {
   ///   error; the transaction is rolled back, so the store is as it was before the call.
   void WriteEpisode(const EpisodeRecord& episode, const std::vector<ResultRow>& rows);
 
+  /// The stored status of the episode with this key ("completed" | "failed"), nullopt if it
+  /// has not been written.
+  /// @throws std::runtime_error on a SQLite error.
+  std::optional<std::string> EpisodeStatus(const std::string& suite,
+                                           const std::string& scenario_hash, long long seed,
+                                           const std::string& policy,
+                                           const std::string& code_version) const;
+
   /// True if an episode with this key has been written.
   /// @throws std::runtime_error on a SQLite error.
   bool HasEpisode(const std::string& suite, const std::string& scenario_hash, long long seed,
@@ -62,12 +72,21 @@ class ResultStore {
   /// query_index (then scenario_hash and code_version, so the order is total).
   /// @throws std::runtime_error on a SQLite error.
   std::vector<ResultRow> Rows(const std::string& suite) const;
+  /// Every query row of every suite, ordered by suite, variant, policy, seed, query_index.
+  std::vector<ResultRow> AllRows() const;
+  /// Every episode record, ordered by suite, variant, policy, seed.
+  std::vector<EpisodeRecord> Episodes() const;
+
+  /// Caps the database at `pages` pages (SQLite's max_page_count; never below its current
+  /// size): a write that needs more fails with SQLITE_FULL, as on a full disk.
+  void SetMaxPageCount(long long pages);
 
   /// The path the store was opened with.
   const std::string& path() const { return path_; }
 
  private:
   ResultStore(std::string path, sqlite3* db);
+  std::vector<ResultRow> SelectRows(const std::string& where, const std::string& suite) const;
 
   std::string path_;
   sqlite3* db_{nullptr};  // Owned; null only in a moved-from object.

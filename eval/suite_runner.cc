@@ -1,5 +1,6 @@
 #include "eval/suite_runner.h"
 
+#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -38,6 +40,7 @@ const char* CodeVersion() { return SEEKBENCH_GIT_VERSION; }
 namespace {
 
 struct Job {
+  int variant;  // index into suite.variants
   long long seed;
   std::string policy;
 };
@@ -47,9 +50,8 @@ struct Running {
   pid_t pid;
   std::chrono::steady_clock::time_point start;
   std::string result_path;
+  double peak_rss_mb{0.0};
 };
-
-std::string EpisodeName(const Job& j) { return j.policy + "_seed" + std::to_string(j.seed); }
 
 std::string FormatDuration(double s) {
   char buf[32];
@@ -62,12 +64,22 @@ std::string FormatDuration(double s) {
   return buf;
 }
 
+// Resident memory of a process in MiB (0 if it is gone).
+double ResidentMb(pid_t pid) {
+  std::ifstream is("/proc/" + std::to_string(pid) + "/statm");
+  long long size = 0, resident = 0;
+  if (!(is >> size >> resident)) return 0.0;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+
 // The child: run, score, draw, hand the rows over in a file; never returns.
-[[noreturn]] void RunChild(const scenarios::Scenario& scenario, const Job& job,
+[[noreturn]] void RunChild(const scenarios::SuiteVariant& variant, const Job& job,
                            const AgentModels& models, const SuiteOptions& opt,
                            const std::string& out_dir, const std::string& result_path) {
   int code = 0;
   std::string text;
+  const scenarios::Scenario& scenario = variant.scenario;
+  const std::string base = out_dir + "/episodes/" + EpisodeId(variant.id, job.policy, job.seed);
   try {
     const EpisodeTrace trace = RunEpisode(scenario, job.seed, job.policy, models);
     JudgeParams jp;
@@ -75,24 +87,21 @@ std::string FormatDuration(double s) {
     const std::vector<ResultRow> rows = Score(trace, jp);
     {
       // What the agent believed at the end: its world model.
-      std::ofstream(out_dir + "/episodes/" + EpisodeName(job) + ".world.json")
-          << trace.world_model.ToJson() << "\n";
+      std::ofstream(base + ".world.json") << trace.world_model.ToJson() << "\n";
       // The executive's timeline, one event a line, next to the picture.
-      WriteTimeline(trace, out_dir + "/episodes/" + EpisodeName(job) + ".timeline.txt");
+      WriteTimeline(trace, base + ".timeline.txt");
       // The PLSA's buffer curve (thesis ch. 4 Fig. 9), from what the robot learned.
       if (models.words && !trace.learned_images.empty()) {
-        WriteBufferCsv(BufferCurve(trace, *models.words), trace.spec,
-                       out_dir + "/episodes/" + EpisodeName(job) + ".buffer.csv");
+        WriteBufferCsv(BufferCurve(trace, *models.words), trace.spec, base + ".buffer.csv");
       }
     }
     if (opt.pictures) {
       WriteWorldModelPicture(trace.world_model, trace.spec.footprint,
-                             scenario.name + " / " + job.policy + " / seed " +
+                             variant.id + " / " + job.policy + " / seed " +
                                  std::to_string(job.seed) + ": the agent's world model",
-                             out_dir + "/episodes/" + EpisodeName(job) + ".world.png");
-      WriteTopDown(trace,
-                   scenario.name + " / " + job.policy + " / seed " + std::to_string(job.seed),
-                   out_dir + "/episodes/" + EpisodeName(job) + ".png");
+                             base + ".world.png");
+      WriteTopDown(trace, variant.id + " / " + job.policy + " / seed " + std::to_string(job.seed),
+                   base + ".png");
     }
     text = RowsToYaml(rows, trace.failure_reason);
   } catch (const std::exception& e) {
@@ -126,37 +135,100 @@ std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job
 
 }  // namespace
 
-SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& options) {
+Shard ParseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard shard;
+  try {
+    std::size_t used_i = 0, used_n = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    shard.index = std::stoi(text.substr(0, slash), &used_i);
+    shard.count = std::stoi(text.substr(slash + 1), &used_n);
+    if (used_i != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard '" + text + "': expected i/N, e.g. 0/4");
+  }
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("--shard '" + text +
+                                "': expected i/N with N >= 1 and 0 <= i < N (shards are "
+                                "numbered from 0, like Slurm array tasks)");
+  }
+  return shard;
+}
+
+std::string EpisodeId(const std::string& variant, const std::string& policy, long long seed) {
+  return variant + "/" + policy + "_seed" + std::to_string(seed);
+}
+
+int DefaultWorkers() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options) {
   // Everything that can fail on bad input is checked before the output folder is touched.
   const AgentModels models = LoadAgentModels(options.models_path);
-  if (const std::string why = NeedsWordVectors(scenario, scenario.policies);
-      !why.empty() && !models.words) {
-    throw std::runtime_error(why + ", and there are no word vectors at " +
-                             WordVectorsPath(options.models_path) +
-                             " (convert them: seekbench semantics convert --out " +
-                             WordVectorsPath(options.models_path) + ")");
+  for (const auto& v : suite.variants) {
+    if (const std::string why = NeedsWordVectors(v.scenario, v.scenario.policies);
+        !why.empty() && !models.words) {
+      throw std::runtime_error(why + ", and there are no word vectors at " +
+                               WordVectorsPath(options.models_path) +
+                               " (convert them: seekbench semantics convert --out " +
+                               WordVectorsPath(options.models_path) + ")");
+    }
   }
   SuiteOutcome outcome;
-  outcome.out_dir = options.out_dir.empty() ? "out/" + scenario.name : options.out_dir;
+  outcome.out_dir = options.out_dir.empty() ? "out/" + suite.name : options.out_dir;
   const std::string out_dir = outcome.out_dir;
-  fs::create_directories(out_dir + "/episodes");
-  fs::create_directories(out_dir + "/.work");
-  {
-    std::ofstream os(out_dir + "/scenario.resolved.yaml.tmp");
-    os << scenarios::ResolvedYaml(scenario);
+  const std::string work_dir = out_dir + "/.work/" + std::to_string(getpid());
+  fs::create_directories(work_dir);
+  fs::create_directories(out_dir + "/resolved");
+  auto write_atomic = [](const std::string& path, const std::string& text) {
+    {
+      std::ofstream os(path + ".tmp");
+      os << text;
+      if (!os) throw std::runtime_error("cannot write " + path);
+    }
+    fs::rename(path + ".tmp", path);
+  };
+  write_atomic(out_dir + "/suite.resolved.yaml", scenarios::ResolvedSuiteYaml(suite));
+  std::vector<std::string> hashes, configs;
+  for (const auto& v : suite.variants) {
+    fs::create_directories(out_dir + "/episodes/" + v.id);
+    configs.push_back(scenarios::ResolvedYaml(v.scenario));
+    hashes.push_back(scenarios::ScenarioHash(v.scenario));
+    write_atomic(out_dir + "/resolved/" + v.id + ".yaml", configs.back());
   }
-  fs::rename(out_dir + "/scenario.resolved.yaml.tmp", out_dir + "/scenario.resolved.yaml");
   ResultStore store = ResultStore::Open(out_dir + "/results.sqlite");
-  const std::string hash = scenarios::ScenarioHash(scenario);
-  const std::string config = scenarios::ResolvedYaml(scenario);
+  if (options.store_max_pages > 0) store.SetMaxPageCount(options.store_max_pages);
+  {
+    std::map<std::string, int> other_versions;
+    for (const auto& ep : store.Episodes()) {
+      if (ep.suite == suite.name && ep.code_version != CodeVersion())
+        ++other_versions[ep.code_version];
+    }
+    for (const auto& [version, n] : other_versions) {
+      std::cerr << "seekbench: " << store.path() << " holds " << n << " episodes of suite '"
+                << suite.name << "' from code version '" << version << "'; this is '"
+                << CodeVersion()
+                << "': they are kept apart (rows are keyed by code version) and not reused\n";
+    }
+  }
 
   std::vector<Job> jobs;
-  for (const auto& policy : scenario.policies) {
-    for (long long seed = scenario.seeds.first; seed <= scenario.seeds.last; ++seed) {
-      if (store.HasEpisode(scenario.name, hash, seed, policy, CodeVersion())) {
-        ++outcome.episodes_skipped;
-      } else {
-        jobs.push_back({seed, policy});
+  int index = 0;
+  for (int vi = 0; vi < static_cast<int>(suite.variants.size()); ++vi) {
+    const scenarios::Scenario& sc = suite.variants[vi].scenario;
+    for (const auto& policy : sc.policies) {
+      for (long long seed = sc.seeds.first; seed <= sc.seeds.last; ++seed, ++index) {
+        if (index % options.shard.count != options.shard.index) continue;
+        const auto status =
+            store.EpisodeStatus(suite.name, hashes[vi], seed, policy, CodeVersion());
+        if (status && !(options.rerun_failed && *status == "failed")) {
+          ++outcome.episodes_skipped;
+        } else {
+          jobs.push_back({vi, seed, policy});
+        }
       }
     }
   }
@@ -164,7 +236,8 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
   const int total = static_cast<int>(jobs.size());
   if (outcome.episodes_skipped > 0) {
     std::cerr << "seekbench: " << outcome.episodes_skipped << " episodes already in "
-              << store.path() << ", skipping them\n";
+              << store.path() << ", skipping them"
+              << (options.rerun_failed ? " (failed ones are run again)" : "") << "\n";
   }
   const auto suite_start = std::chrono::steady_clock::now();
   std::vector<Running> running;
@@ -175,51 +248,78 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
     const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
+    const std::string id = EpisodeId(suite.variants[job.variant].id, job.policy, job.seed);
     std::ostringstream line;
-    line << "[" << done << "/" << total << "] " << EpisodeName(job) << ": " << status << " ("
+    line << "[" << done << "/" << total << "] " << id << ": " << status << " ("
          << FormatDuration(wall) << ")";
     if (tty) {
-      std::cerr << "\r\033[K" << line.str() << "  ETA " << FormatDuration(eta)
+      char rate[64];
+      std::snprintf(rate, sizeof(rate), "%.1f", elapsed > 0 ? done / elapsed * 60.0 : 0.0);
+      std::cerr << "\r\033[K" << line.str() << "  | " << outcome.episodes_failed << " failed, "
+                << rate << " episodes/min, ETA " << FormatDuration(eta)
                 << (done == total ? "\n" : "") << std::flush;
     } else {
       std::cerr << line.str() << "\n";
     }
   };
-  const int workers = std::max(1, options.workers);
+  auto stop_all = [&]() {
+    for (auto& r : running) {
+      kill(r.pid, SIGKILL);
+      waitpid(r.pid, nullptr, 0);
+    }
+    running.clear();
+    fs::remove_all(work_dir);
+  };
+  const int workers = options.workers > 0 ? options.workers : DefaultWorkers();
+  const double timeout_s = suite.limits.timeout_s;
+  const double memory_mb = suite.limits.memory_mb;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < workers) {
       const Job job = jobs[next++];
-      const std::string result_path = out_dir + "/.work/" + EpisodeName(job) + ".yaml";
+      const std::string result_path = work_dir + "/" + std::to_string(next) + ".yaml";
       fs::remove(result_path);
       std::fflush(nullptr);
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0) RunChild(scenario, job, models, options, out_dir, result_path);
+      if (pid == 0)
+        RunChild(suite.variants[job.variant], job, models, options, out_dir, result_path);
       running.push_back({job, pid, std::chrono::steady_clock::now(), result_path});
     }
-    // Reap one finished child (or kill one past its wall-clock limit).
+    // Reap one finished child (or kill one past its limits).
     bool reaped = false;
     for (auto it = running.begin(); it != running.end() && !reaped;) {
       int status = 0;
       const pid_t r = waitpid(it->pid, &status, WNOHANG);
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
-      if (r == 0 && wall > options.episode_wall_timeout_s) {
+      std::string killed;
+      if (r == 0) {
+        const double rss = ResidentMb(it->pid);
+        it->peak_rss_mb = std::max(it->peak_rss_mb, rss);
+        char buf[160];
+        if (wall > timeout_s) {
+          killed = "wall_timeout: killed after " + FormatDuration(wall);
+        } else if (memory_mb > 0 && rss > memory_mb) {
+          std::snprintf(buf, sizeof(buf),
+                        "memory_limit: killed at %.0f MiB resident (limit %.0f MiB)", rss,
+                        memory_mb);
+          killed = buf;
+        } else {
+          ++it;
+          continue;
+        }
         kill(it->pid, SIGKILL);
         waitpid(it->pid, &status, 0);
-        status = -1;
-      } else if (r == 0) {
-        ++it;
-        continue;
       }
+      const Job job = it->job;
+      const scenarios::SuiteVariant& variant = suite.variants[job.variant];
       std::vector<ResultRow> rows;
-      std::string episode_failure;
-      if (status == -1) {
-        episode_failure = "wall_timeout: killed after " + FormatDuration(wall);
-      } else if (WIFSIGNALED(status)) {
+      std::string episode_failure = killed;
+      if (killed.empty() && WIFSIGNALED(status)) {
         episode_failure = std::string("crash: signal ") + std::to_string(WTERMSIG(status)) + " (" +
                           strsignal(WTERMSIG(status)) + ")";
-      } else {
+        if (WTERMSIG(status) == SIGKILL) episode_failure += ", perhaps the kernel's OOM killer";
+      } else if (killed.empty()) {
         std::ifstream is(it->result_path);
         std::stringstream ss;
         ss << is.rdbuf();
@@ -230,48 +330,69 @@ SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& o
           rows = RowsFromYaml(ss.str(), &episode_failure);
         }
       }
-      if (rows.empty()) rows = FailedRows(scenario, it->job, episode_failure);
+      if (rows.empty()) rows = FailedRows(variant.scenario, job, episode_failure);
       EpisodeRecord ep;
-      ep.suite = scenario.name;
-      ep.scenario_hash = hash;
-      ep.seed = it->job.seed;
-      ep.policy = it->job.policy;
+      ep.suite = suite.name;
+      ep.scenario_hash = hashes[job.variant];
+      ep.seed = job.seed;
+      ep.policy = job.policy;
       ep.code_version = CodeVersion();
-      ep.config_yaml = config;
+      ep.config_yaml = configs[job.variant];
       ep.failure_reason = episode_failure;
+      ep.variant = variant.id;
       int successes = 0;
       for (auto& row : rows) {
-        row.suite = scenario.name;
-        row.scenario = scenario.name;
-        row.scenario_hash = hash;
-        row.seed = it->job.seed;
-        row.policy = it->job.policy;
+        row.suite = suite.name;
+        row.scenario = variant.scenario.name;
+        row.scenario_hash = ep.scenario_hash;
+        row.variant = variant.id;
+        row.params = variant.ParamsJson();
+        row.seed = job.seed;
+        row.policy = job.policy;
         row.code_version = CodeVersion();
         successes += row.status == "success";
       }
       ep.status = episode_failure.empty() ? "completed" : "failed";
-      ep.wall_time_s = rows.empty() ? wall : rows.front().wall_time_s;
-      store.WriteEpisode(ep, rows);
+      ep.wall_time_s =
+          rows.empty() || rows.front().wall_time_s == 0 ? wall : rows.front().wall_time_s;
       fs::remove(it->result_path);
-      ++outcome.episodes_run;
-      std::ostringstream st;
-      st << successes << "/" << rows.size() << (scenario.queries.task == "rank" ? " ranked right" : " found");
-      if (!episode_failure.empty()) st << ", " << episode_failure;
-      report(it->job, st.str(), wall);
       it = running.erase(it);
       reaped = true;
+      try {
+        store.WriteEpisode(ep, rows);
+      } catch (const std::runtime_error& e) {
+        stop_all();
+        throw std::runtime_error(
+            "cannot store episode " + EpisodeId(variant.id, job.policy, job.seed) + ": " +
+            e.what() + ". The store keeps the " + std::to_string(outcome.episodes_run) +
+            " episodes this run finished before (one transaction each) and everything stored "
+            "earlier; free space and run the same command again to resume.");
+      }
+      ++outcome.episodes_run;
+      if (!episode_failure.empty()) ++outcome.episodes_failed;
+      std::ostringstream st;
+      st << successes << "/" << rows.size()
+         << (variant.scenario.queries.task == "rank" ? " ranked right" : " found");
+      if (!episode_failure.empty()) st << ", " << episode_failure;
+      report(job, st.str(), wall);
     }
     if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  fs::remove_all(out_dir + "/.work");
-  // This run's rows: the requested seeds and policies, this scenario and code version.
-  for (const auto& r : store.Rows(scenario.name)) {
-    if (r.scenario_hash != hash || r.code_version != CodeVersion()) continue;
-    if (r.seed < scenario.seeds.first || r.seed > scenario.seeds.last) continue;
-    if (std::find(scenario.policies.begin(), scenario.policies.end(), r.policy) ==
-        scenario.policies.end())
-      continue;
-    outcome.rows.push_back(r);
+  fs::remove_all(work_dir);
+  std::error_code ignored;
+  fs::remove(out_dir + "/.work", ignored);  // only if no other run uses it
+  // This run's rows: the suite's variants, seeds and policies, this code version.
+  for (const auto& r : store.Rows(suite.name)) {
+    if (r.code_version != CodeVersion()) continue;
+    for (std::size_t vi = 0; vi < suite.variants.size(); ++vi) {
+      const scenarios::Scenario& sc = suite.variants[vi].scenario;
+      if (r.scenario_hash != hashes[vi] || r.seed < sc.seeds.first || r.seed > sc.seeds.last)
+        continue;
+      if (std::find(sc.policies.begin(), sc.policies.end(), r.policy) == sc.policies.end())
+        continue;
+      outcome.rows.push_back(r);
+      break;
+    }
   }
   return outcome;
 }

@@ -1,37 +1,58 @@
 #pragma once
-/// Runs a scenario's episodes (seeds x policies), each in its own process, and keeps every
-/// finished episode in the result store (one transaction each), so a killed run resumes
-/// where it stopped. A crash, signal or wall-clock timeout becomes that episode's recorded
-/// failure; the suite goes on.
+/// Runs a suite's episodes (variants x policies x seeds), each in its own process, N at a time,
+/// and keeps every finished episode in the result store (one transaction each), so a killed
+/// run resumes where it stopped. A crash, signal, wall-clock timeout or memory overrun becomes
+/// that episode's recorded failure; the suite goes on.
 
 #include <string>
 #include <vector>
 
 #include "eval/result.h"
-#include "scenarios/scenario.h"
+#include "scenarios/suite.h"
 
 namespace seekbench::eval {
 
+/// A deterministic slice of a suite's episodes: those whose index in the suite's episode order
+/// is `index` modulo `count`.
+struct Shard {
+  int index{0};
+  int count{1};
+};
+
+/// Parses "i/N" with 0 <= i < N. @throws std::invalid_argument naming `text`.
+Shard ParseShard(const std::string& text);
+
 struct SuiteOptions {
-  std::string out_dir;      // default: out/<scenario name>
-  std::string models_path;  // the recognizer (seekbench train recognizer): folder or file
-  int workers{1};
-  double episode_wall_timeout_s{1800.0};
-  bool pictures{true};  // a top-down trajectory picture per episode
+  std::string out_dir;       // default: out/<suite name>
+  std::string models_path;   // the recognizer (seekbench train recognizer): folder or file
+  int workers{0};            // episodes at once; 0: the number of cores
+  bool pictures{true};       // a top-down trajectory picture per episode
+  bool rerun_failed{false};  // run again the stored episodes that failed (crash, timeout, ...)
+  Shard shard;
+  long long store_max_pages{0};  // > 0: cap the store (simulates a full disk in tests)
 };
 
 struct SuiteOutcome {
   std::string out_dir;
-  std::vector<ResultRow> rows;  // this run's rows (requested seeds and policies), from the store
+  std::vector<ResultRow> rows;  // this run's rows (the suite's variants, seeds and policies)
   int episodes_run{0};
   int episodes_skipped{0};  // already in the store
+  int episodes_failed{0};   // of those run: crashed, killed, timed out, errors
 };
 
 /// The code version stamped into rows (git describe at configure time).
 const char* CodeVersion();
 
+/// The folder-relative id of an episode: "<variant>/<policy>_seed<N>"; its files are
+/// episodes/<id>.*.
+std::string EpisodeId(const std::string& variant, const std::string& policy, long long seed);
+
+/// The number of cores this process may use.
+int DefaultWorkers();
+
 /// @throws ConfigError / std::runtime_error for bad input (missing models) before any output
-/// is written.
-SuiteOutcome RunSuite(const scenarios::Scenario& scenario, const SuiteOptions& options);
+/// is written; std::runtime_error when the store cannot take a finished episode (a full disk),
+/// after stopping the other episodes (the store keeps what was written before).
+SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options);
 
 }  // namespace seekbench::eval

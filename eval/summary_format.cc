@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/json.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -51,17 +53,6 @@ std::array<std::string, kColumns> Cells(const PolicySummary& s) {
           s.episodes ? Fixed(s.collisions_per_query, 2) : kMissing,
           s.mean_localization_error_m ? Fixed(*s.mean_localization_error_m, 3) : kMissing,
           s.episodes ? Fixed(s.replans_per_query, 2) : kMissing};
-}
-
-std::string JsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string JsonNumber(const std::optional<double>& value) {
-  return value.has_value() ? JsonNumber(*value) : "null";
 }
 
 std::string JsonInterval(const Interval& interval) {
@@ -116,46 +107,6 @@ std::string MarkdownRow(const std::array<std::string, kColumns>& cells) {
 }
 
 }  // namespace
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (byte < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(byte));
-          out += buffer;
-        } else {
-          out += c;  // UTF-8 passes through unchanged.
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
 
 std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries) {
   std::vector<std::array<std::string, kColumns>> lines;

@@ -10,14 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "core/json.h"
 #include "eval/stats.h"
 
 namespace seekbench::eval {
 
+using seekbench::JsonNumber;
+using seekbench::JsonString;
+
 /// An aligned plain-text table, one line per summary after a header and a rule, each line
 /// ending in '\n'.
-/// `text` as a JSON string literal (quotes, backslashes and control characters escaped).
-std::string JsonString(const std::string& text);
 
 std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries);
 

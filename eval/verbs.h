@@ -11,11 +11,37 @@ struct RunArgs {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string seeds, policies, out_dir, models{"models/"};
-  int workers{1};
+  int workers{0};     // 0: the number of cores
+  std::string shard;  // "i/N"
+  bool rerun_failed{false};
+  long long store_max_pages{0};
   bool json{false};
   bool no_pictures{false};
 };
+/// `run` and `suite run`: a scenario file (a one-scenario suite) or a suite file.
 int RunVerb(const RunArgs& a);
+
+/// A results folder (what `run --out` wrote).
+struct ResultsArgs {
+  std::string dir;
+  std::string code_version;   // report: which code version's rows (default: this build's)
+  std::string format{"csv"};  // export: csv | jsonl
+  std::string out;            // export: file (default stdout)
+  bool json{false};
+};
+/// `report DIR`: report.md (and the summary) again from the store.
+int ReportVerb(const ResultsArgs& a);
+/// `export DIR`: every stored row as CSV or JSON Lines.
+int ExportVerb(const ResultsArgs& a);
+
+struct MergeArgs {
+  std::vector<std::string> inputs;  // results folders of one suite's shards
+  std::string out;
+  bool allow_mixed_versions{false};
+  bool json{false};
+};
+/// `merge`: the shards' stores and episode files into one folder, then its report.
+int MergeVerb(const MergeArgs& a);
 
 struct RenderArgs {
   std::string scenario;

@@ -1,4 +1,4 @@
-add_library(seekbench_scenarios scenario.cc)
+add_library(seekbench_scenarios scenario.cc suite.cc)
 add_library(seekbench::scenarios ALIAS seekbench_scenarios)
 # scenes/ only for the SceneParams struct the loader binds.
 target_link_libraries(seekbench_scenarios PUBLIC seekbench::core seekbench::scenes)

@@ -128,11 +128,12 @@ TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
   EXPECT_EQ(r.out.find("seekbench:"), std::string::npos) << "logs must go to stderr";
   EXPECT_TRUE(fs::exists(out + "/results.sqlite"));
   EXPECT_TRUE(fs::exists(out + "/report.md"));
-  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.png"));
-  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.timeline.txt"));
-  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.world.json"));
-  EXPECT_TRUE(fs::exists(out + "/episodes/tsp_seed1.world.png"));
-  EXPECT_TRUE(fs::exists(out + "/scenario.resolved.yaml"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/cli_small/tsp_seed1.png"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/cli_small/tsp_seed1.timeline.txt"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/cli_small/tsp_seed1.world.json"));
+  EXPECT_TRUE(fs::exists(out + "/episodes/cli_small/tsp_seed1.world.png"));
+  EXPECT_TRUE(fs::exists(out + "/suite.resolved.yaml"));
+  EXPECT_TRUE(fs::exists(out + "/resolved/cli_small.yaml"));
   // A second run finds everything stored and runs nothing, with the same summary.
   const Result again = RunCli(args);
   ASSERT_EQ(again.code, 0) << again.err;

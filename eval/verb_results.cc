@@ -1,0 +1,170 @@
+// Verbs over a results folder: report, export, merge.
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "eval/export.h"
+#include "eval/load.h"
+#include "eval/report.h"
+#include "eval/result_store.h"
+#include "eval/stats.h"
+#include "eval/suite_runner.h"
+#include "eval/summary_format.h"
+#include "eval/verbs.h"
+
+namespace seekbench::eval {
+namespace fs = std::filesystem;
+
+namespace {
+
+ResultStore OpenExisting(const std::string& dir) {
+  const std::string path = dir + "/results.sqlite";
+  if (!fs::is_regular_file(path)) {
+    throw ConfigError(path + ": no result store there (is " + dir + " a results folder?)");
+  }
+  return ResultStore::Open(path);
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream is(path, std::ios::binary);
+  std::stringstream ss;
+  ss << is.rdbuf();
+  return ss.str();
+}
+
+// The code version a report covers: `wanted`, else this build's if stored, else the newest.
+std::string PickCodeVersion(const std::vector<EpisodeRecord>& episodes, const std::string& suite,
+                            const std::string& wanted, const std::vector<ResultRow>& rows) {
+  std::set<std::string> versions;
+  for (const auto& e : episodes) {
+    if (e.suite == suite) versions.insert(e.code_version);
+  }
+  if (!wanted.empty()) {
+    if (!versions.count(wanted)) {
+      std::string list;
+      for (const auto& v : versions) list += (list.empty() ? "" : ", ") + v;
+      throw ConfigError("--code-version '" + wanted + "': the store holds {" + list + "}");
+    }
+    return wanted;
+  }
+  if (versions.count(CodeVersion())) return CodeVersion();
+  if (versions.empty()) return CodeVersion();
+  // The one whose rows were written last (created_at is not read back: the last row wins).
+  return rows.empty() ? *versions.rbegin() : rows.back().code_version;
+}
+
+}  // namespace
+
+int ReportVerb(const ResultsArgs& a) {
+  const scenarios::Suite suite = LoadResultsSuite(a.dir);
+  const ResultStore store = OpenExisting(a.dir);
+  const std::vector<ResultRow> all = store.Rows(suite.name);
+  const std::string version = PickCodeVersion(store.Episodes(), suite.name, a.code_version, all);
+  std::vector<ResultRow> rows;
+  std::set<std::string> others;
+  for (const auto& r : all) {
+    if (r.code_version == version) {
+      rows.push_back(r);
+    } else {
+      others.insert(r.code_version);
+    }
+  }
+  for (const auto& v : others) {
+    std::cerr << "seekbench: the store also holds rows of code version '" << v
+              << "' (not in this report; --code-version " << v << " reports them)\n";
+  }
+  WriteReport(a.dir, suite, rows);
+  const auto summaries = Summarize(rows, suite.variants.front().scenario.policies);
+  if (a.json) {
+    std::cout << SummaryJson(suite.name, summaries) << std::endl;
+  } else {
+    std::cout << FormatSummaryTable(summaries);
+  }
+  std::cerr << "seekbench: " << rows.size() << " rows of code version '" << version
+            << "'; report in " << a.dir << "/report.md\n";
+  return 0;
+}
+
+int ExportVerb(const ResultsArgs& a) {
+  const ResultStore store = OpenExisting(a.dir);
+  const std::vector<ResultRow> rows = store.AllRows();
+  const std::string text = a.format == "csv" ? RowsCsv(rows) : RowsJsonl(rows);
+  if (a.out.empty()) {
+    std::cout << text << std::flush;
+  } else {
+    {
+      std::ofstream os(a.out + ".tmp", std::ios::binary);
+      os << text;
+      if (!os) throw std::runtime_error("cannot write " + a.out);
+    }
+    fs::rename(a.out + ".tmp", a.out);
+    std::cerr << "seekbench: " << rows.size() << " rows to " << a.out << "\n";
+  }
+  return 0;
+}
+
+int MergeVerb(const MergeArgs& a) {
+  // Everything is checked before the output is touched.
+  std::vector<std::string> inputs = a.inputs;
+  const std::string suite_yaml = Slurp(inputs.front() + "/suite.resolved.yaml");
+  std::set<std::string> versions;
+  for (const auto& dir : inputs) {
+    if (fs::equivalent(fs::absolute(dir), fs::absolute(a.out)) ||
+        (fs::exists(a.out) && fs::equivalent(dir, a.out))) {
+      throw ConfigError("merge: the output folder " + a.out + " is also an input");
+    }
+    LoadResultsSuite(dir);
+    if (Slurp(dir + "/suite.resolved.yaml") != suite_yaml) {
+      throw ConfigError("merge: " + dir + " ran another suite (or other settings) than " +
+                        inputs.front() + ": their suite.resolved.yaml differ");
+    }
+    for (const auto& e : OpenExisting(dir).Episodes()) versions.insert(e.code_version);
+  }
+  if (versions.size() > 1 && !a.allow_mixed_versions) {
+    std::string list;
+    for (const auto& v : versions) list += (list.empty() ? "" : ", ") + v;
+    throw ConfigError("merge: the inputs hold rows of several code versions {" + list +
+                      "}; a merged store would mix them. Rerun the shards with one build, or "
+                      "pass --allow-mixed-versions (rows stay keyed by code version)");
+  }
+  fs::create_directories(a.out);
+  fs::copy(inputs.front() + "/suite.resolved.yaml", a.out + "/suite.resolved.yaml",
+           fs::copy_options::overwrite_existing);
+  ResultStore out = ResultStore::Open(a.out + "/results.sqlite");
+  int episodes = 0, rows_merged = 0;
+  for (const auto& dir : inputs) {
+    for (const char* sub : {"resolved", "episodes"}) {
+      if (fs::is_directory(dir + "/" + sub)) {
+        fs::copy(dir + "/" + sub, a.out + "/" + sub,
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      }
+    }
+    const ResultStore in = OpenExisting(dir);
+    std::map<std::tuple<std::string, std::string, long long, std::string, std::string>,
+             std::vector<ResultRow>>
+        by_episode;
+    for (auto& r : in.AllRows()) {
+      by_episode[{r.suite, r.scenario_hash, r.seed, r.policy, r.code_version}].push_back(r);
+    }
+    for (const auto& ep : in.Episodes()) {
+      const auto& rows =
+          by_episode[{ep.suite, ep.scenario_hash, ep.seed, ep.policy, ep.code_version}];
+      out.WriteEpisode(ep, rows);
+      ++episodes;
+      rows_merged += static_cast<int>(rows.size());
+    }
+  }
+  std::cerr << "seekbench: merged " << episodes << " episodes (" << rows_merged << " rows) from "
+            << inputs.size() << " folders into " << a.out << "/results.sqlite\n";
+  ResultsArgs report;
+  report.dir = a.out;
+  report.json = a.json;
+  return ReportVerb(report);
+}
+
+}  // namespace seekbench::eval
