@@ -11,7 +11,8 @@ add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_b
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 
-add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc)
+add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc
+               test/paired_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(eval_test PRIVATE
   SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
@@ -33,7 +34,7 @@ set_tests_properties(derive_test_word_vectors PROPERTIES FIXTURES_SETUP word_vec
 add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
                test/perception_cli_test.cc
                test/stability_test.cc
-               test/boundary_test.cc)
+               test/boundary_test.cc test/suite_run_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval GTest::gtest_main)
 target_compile_definitions(eval_scenario_test PRIVATE
   SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}"

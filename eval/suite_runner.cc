@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -180,8 +182,21 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
   SuiteOutcome outcome;
   outcome.out_dir = options.out_dir.empty() ? "out/" + suite.name : options.out_dir;
   const std::string out_dir = outcome.out_dir;
+  // Episodes hand their rows over in .work/<pid of the run>/; a killed run's folder is stale.
   const std::string work_dir = out_dir + "/.work/" + std::to_string(getpid());
+  if (fs::is_directory(out_dir + "/.work")) {
+    for (const auto& entry : fs::directory_iterator(out_dir + "/.work")) {
+      const std::string name = entry.path().filename().string();
+      const pid_t pid = static_cast<pid_t>(std::atoll(name.c_str()));
+      if (pid > 0 && kill(pid, 0) != 0 && errno == ESRCH) fs::remove_all(entry.path());
+    }
+  }
   fs::create_directories(work_dir);
+  const auto remove_work_dir = [&]() {
+    fs::remove_all(work_dir);
+    std::error_code ignored;
+    fs::remove(out_dir + "/.work", ignored);  // only if no other run uses it
+  };
   fs::create_directories(out_dir + "/resolved");
   auto write_atomic = [](const std::string& path, const std::string& text) {
     {
@@ -268,7 +283,7 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
       waitpid(r.pid, nullptr, 0);
     }
     running.clear();
-    fs::remove_all(work_dir);
+    remove_work_dir();
   };
   const int workers = options.workers > 0 ? options.workers : DefaultWorkers();
   const double timeout_s = suite.limits.timeout_s;
@@ -378,9 +393,7 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
     }
     if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  fs::remove_all(work_dir);
-  std::error_code ignored;
-  fs::remove(out_dir + "/.work", ignored);  // only if no other run uses it
+  remove_work_dir();
   // This run's rows: the suite's variants, seeds and policies, this code version.
   for (const auto& r : store.Rows(suite.name)) {
     if (r.code_version != CodeVersion()) continue;

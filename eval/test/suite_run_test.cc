@@ -1,0 +1,257 @@
+// Suites as a user runs them: workers and shards give the same rows, a suite killed with
+// SIGKILL resumes to the same store, limits become recorded failures, bad input fails clearly.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "eval/result_store.h"
+#include "eval/test/cli_run.h"
+
+namespace seekbench::eval {
+namespace {
+namespace fs = std::filesystem;
+
+using testing::RunCli;
+
+std::string Dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/suite_" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A small suite: 2 sweep points x 2 policies x 2 seeds, one query an episode.
+std::string WriteSuite(const std::string& dir, const std::string& episode = "{timeout_s: 300}") {
+  std::ofstream(dir + "/small.yaml")
+      << "name: small\nrobot: {camera: {width: 320, height: 240}}\nqueries: {count: 1}\n";
+  std::ofstream(dir + "/suite.yaml")
+      << "suite: small_suite\nscenarios: [small.yaml]\nseeds: 0..1\npolicies: [tsp, random]\n"
+         "sweep:\n  scene.objects_per_table: [1, 2]\nepisode: "
+      << episode << "\n";
+  return dir + "/suite.yaml";
+}
+
+std::string Models() { return std::string(" --models ") + testing::kModels; }
+
+// Every stored row without the wall-clock column, sorted: what must not depend on how the
+// suite was run.
+std::string Rows(const std::string& out) {
+  const auto r = RunCli("export " + out + " --format jsonl");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> lines;
+  std::stringstream ss(r.out);
+  static const std::regex kWall(R"("wall_time_s": [^,]+, )");
+  for (std::string line; std::getline(ss, line);)
+    lines.push_back(std::regex_replace(line, kWall, ""));
+  std::sort(lines.begin(), lines.end());
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  return all;
+}
+
+TEST(SuiteRunTest, WorkersShardsAndMergeGiveTheSameRows) {
+  const std::string dir = Dir("workers");
+  const std::string suite = WriteSuite(dir);
+  const auto one = RunCli("suite run " + suite + Models() + " --workers 1 --out " + dir + "/w1");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const auto two = RunCli("suite run " + suite + Models() + " --workers 2 --out " + dir + "/w2");
+  ASSERT_EQ(two.code, 0) << two.err;
+  const std::string reference = Rows(dir + "/w1");
+  EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 8);
+  EXPECT_NE(reference.find("\"variant\": \"small~objects_per_table=2\""), std::string::npos);
+  EXPECT_NE(reference.find("\"params\": \"{\\\"scene.objects_per_table\\\": 2}\""),
+            std::string::npos)
+      << reference;
+  EXPECT_EQ(Rows(dir + "/w2"), reference);
+  for (int i = 0; i < 3; ++i) {
+    const auto s = RunCli("suite run " + suite + Models() + " --shard " + std::to_string(i) +
+                          "/3 --out " + dir + "/s" + std::to_string(i));
+    ASSERT_EQ(s.code, 0) << s.err;
+  }
+  const auto merged =
+      RunCli("merge " + dir + "/s0 " + dir + "/s1 " + dir + "/s2 --out " + dir + "/merged");
+  ASSERT_EQ(merged.code, 0) << merged.err;
+  EXPECT_EQ(Rows(dir + "/merged"), reference);
+  EXPECT_TRUE(fs::exists(dir + "/merged/report.md"));
+  EXPECT_TRUE(fs::exists(dir + "/merged/episodes/small~objects_per_table=1/tsp_seed0.png"));
+  // The report names the sweep and compares the policies paired.
+  const std::string report = testing::Slurp(dir + "/w1/report.md");
+  EXPECT_NE(report.find("## Over the sweep (`scene.objects_per_table`)"), std::string::npos);
+  EXPECT_NE(report.find("## Paired comparisons"), std::string::npos);
+  EXPECT_NE(report.find("| time_to_container_s (s) | tsp − random |"), std::string::npos) << report;
+}
+
+TEST(SuiteRunTest, SigkillAtRandomPointsThenResumeGivesTheSameStore) {
+  const std::string dir = Dir("kill");
+  const std::string suite = WriteSuite(dir);
+  const auto ref = RunCli("suite run " + suite + Models() + " --workers 2 --out " + dir + "/ref");
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const std::string out = dir + "/killed";
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> delay_ms(300, 2500);
+  for (int k = 0; k < 4; ++k) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      setpgid(0, 0);  // the suite and its episodes: killed together, as when a node dies
+      const std::string models = testing::kModels;
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      execl(testing::kSeekbench, "seekbench", "suite", "run", suite.c_str(), "--models",
+            models.c_str(), "--workers", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    setpgid(pid, pid);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    kill(-pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    // Between kills the store is whole: every stored episode has all its rows.
+    if (fs::exists(out + "/results.sqlite")) {
+      const ResultStore store = ResultStore::Open(out + "/results.sqlite");
+      EXPECT_EQ(store.AllRows().size(), store.Episodes().size()) << "kill " << k;
+    }
+  }
+  const auto resumed = RunCli("suite run " + suite + Models() + " --workers 2 --out " + out);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(Rows(out), Rows(dir + "/ref"));
+  const ResultStore store = ResultStore::Open(out + "/results.sqlite");
+  EXPECT_EQ(store.Episodes().size(), 8u);
+}
+
+TEST(SuiteRunTest, LimitsBecomeRecordedFailuresAndRerunFailedRetriesThem) {
+  const std::string dir = Dir("limits");
+  const std::string suite = WriteSuite(dir, "{timeout_s: 300, memory_mb: 1}");
+  const auto r = RunCli("suite run " + suite + Models() + " --out " + dir + "/out");
+  ASSERT_EQ(r.code, 0) << r.err;  // failed episodes are results, not errors
+  EXPECT_NE(r.err.find("8 failed to run"), std::string::npos) << r.err;
+  std::string rows = Rows(dir + "/out");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 8);
+  EXPECT_NE(rows.find("\"failure_reason\": \"memory_limit: killed at"), std::string::npos) << rows;
+  // A plain rerun keeps the failures; --rerun-failed with a looser limit runs them again.
+  WriteSuite(dir, "{timeout_s: 300, memory_mb: 8000}");
+  const auto again = RunCli("suite run " + suite + Models() + " --out " + dir + "/out");
+  EXPECT_NE(again.err.find("8 episodes already in"), std::string::npos) << again.err;
+  const auto rerun =
+      RunCli("suite run " + suite + Models() + " --rerun-failed --out " + dir + "/out");
+  ASSERT_EQ(rerun.code, 0) << rerun.err;
+  EXPECT_NE(rerun.err.find("8 episodes run (0 failed to run)"), std::string::npos) << rerun.err;
+  rows = Rows(dir + "/out");
+  EXPECT_EQ(rows.find("memory_limit"), std::string::npos) << rows;
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 8);
+  // A wall-clock timeout: three queries take longer than a second.
+  std::ofstream(dir + "/slow.yaml") << "name: slow\nrobot: {camera: {width: 320, height: 240}}\n"
+                                       "queries: {count: 3}\n";
+  std::ofstream(dir + "/slow_suite.yaml")
+      << "suite: slow\nscenarios: [slow.yaml]\nseeds: 0\npolicies: [tsp]\n"
+         "episode: {timeout_s: 1}\n";
+  const auto slow =
+      RunCli("suite run " + dir + "/slow_suite.yaml" + Models() + " --out " + dir + "/slow");
+  ASSERT_EQ(slow.code, 0) << slow.err;
+  rows = Rows(dir + "/slow");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3);  // every planned query, failed
+  EXPECT_NE(rows.find("\"failure_reason\": \"wall_timeout: killed after"), std::string::npos)
+      << rows;
+}
+
+TEST(SuiteRunTest, BadInputFailsClearlyAndLeavesTheStoreConsistent) {
+  const std::string dir = Dir("bad");
+  WriteSuite(dir);
+  struct Case {
+    std::string yaml, expect;
+  };
+  const Case cases[] = {
+      {"suite: s\nscenarios:\n  - small.yaml\n  - nowhere.yaml\n",
+       "bad_missing.yaml:4: key 'scenarios[1]': expected a scenario file that exists"},
+      {"suite: s\nscenarios: [small.yaml]\nsweep:\n  scene.nope: [1, 2]\n",
+       "bad_sweep.yaml:4: key 'sweep.scene.nope' (value 1)"},
+      {"suite: s\nscenarios: [small.yaml]\nsweep:\n  queries.count: []\n",
+       "bad_empty.yaml:4: key 'sweep.queries.count': expected a non-empty list"},
+      {"suite: s\nscenarios: [small.yaml]\nepisode: {timeout: 3}\n",
+       "bad_episode.yaml:3: key 'episode.timeout': unknown key"},
+  };
+  const char* names[] = {"bad_missing.yaml", "bad_sweep.yaml", "bad_empty.yaml",
+                         "bad_episode.yaml"};
+  for (int i = 0; i < 4; ++i) {
+    std::ofstream(dir + "/" + names[i]) << cases[i].yaml;
+    const auto r = RunCli("suite run " + dir + "/" + names[i] + Models() + " --out " + dir + "/o");
+    EXPECT_EQ(r.code, 2) << names[i] << ": " << r.err;
+    EXPECT_NE(r.err.find(cases[i].expect), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/o")) << names[i];
+  }
+  for (const char* shard : {"3/2", "0/0", "-1/2", "1", "a/b"}) {
+    const auto r = RunCli("suite run " + dir + "/suite.yaml --shard " + shard + Models() +
+                          " --out " + dir + "/o");
+    EXPECT_EQ(r.code, 2) << shard << ": " << r.err;
+    EXPECT_NE(r.err.find("--shard '" + std::string(shard) + "'"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/o"));
+  }
+  // A full disk: the store cannot grow, the run stops with a clear message, and what is
+  // stored stays whole; freeing space (no cap) resumes.
+  const std::string full = dir + "/full";
+  const auto f =
+      RunCli("suite run " + dir + "/suite.yaml --store-max-pages 1" + Models() + " --out " + full);
+  EXPECT_EQ(f.code, 1) << f.err;
+  EXPECT_NE(f.err.find("database or disk is full"), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("run the same command again to resume"), std::string::npos) << f.err;
+  {
+    const ResultStore store = ResultStore::Open(full + "/results.sqlite");
+    EXPECT_EQ(store.AllRows().size(), store.Episodes().size());
+  }
+  EXPECT_FALSE(fs::exists(full + "/.work"));
+  const auto resumed = RunCli("suite run " + dir + "/suite.yaml" + Models() + " --out " + full);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  // A store holding another code version's episodes: said so; both are kept, keyed apart.
+  {
+    ResultStore store = ResultStore::Open(full + "/results.sqlite");
+    EpisodeRecord old;
+    old.suite = "small_suite";
+    old.scenario_hash = "0123456789abcdef";
+    old.policy = "tsp";
+    old.code_version = "v0-old";
+    old.config_yaml = "{}";
+    old.status = "completed";
+    old.failure_reason = "";
+    store.WriteEpisode(old, {});
+  }
+  const auto other = RunCli("suite run " + dir + "/suite.yaml" + Models() + " --out " + full);
+  ASSERT_EQ(other.code, 0) << other.err;
+  EXPECT_NE(other.err.find("from code version 'v0-old'"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("8 episodes already in"), std::string::npos) << other.err;
+  // Merging stores of different code versions is refused unless asked for.
+  const std::string old_dir = dir + "/old";
+  fs::create_directories(old_dir);
+  fs::copy(full + "/suite.resolved.yaml", old_dir + "/suite.resolved.yaml");
+  fs::copy(full + "/resolved", old_dir + "/resolved");
+  {
+    ResultStore store = ResultStore::Open(old_dir + "/results.sqlite");
+    EpisodeRecord old;
+    old.suite = "small_suite";
+    old.scenario_hash = "0123456789abcdef";
+    old.policy = "tsp";
+    old.code_version = "v0-old";
+    old.config_yaml = "{}";
+    old.status = "completed";
+    store.WriteEpisode(old, {});
+  }
+  const auto mixed = RunCli("merge " + full + " " + old_dir + " --out " + dir + "/m");
+  EXPECT_EQ(mixed.code, 2) << mixed.err;
+  EXPECT_NE(mixed.err.find("several code versions"), std::string::npos) << mixed.err;
+  EXPECT_FALSE(fs::exists(dir + "/m"));
+}
+
+}  // namespace
+}  // namespace seekbench::eval
