@@ -22,14 +22,14 @@ struct Tally {
   double time_sum_s{0.0};
   int time_samples{0};
   std::vector<double> times;
-  double path_sum_m{0.0};
-  double spl_sum{0.0};
-  int spl_samples{0};
-  int collisions{0};
-  double localization_sum_m{0.0};
-  int localization_samples{0};
-  int replans{0};
+  std::vector<double> paths, spls, collisions, localization, replans;
 };
+
+double Mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
 
 PolicySummary Finish(const std::string& policy, const Tally& tally) {
   PolicySummary summary;
@@ -42,41 +42,74 @@ PolicySummary Finish(const std::string& policy, const Tally& tally) {
   if (tally.rows > 0) {
     summary.success_rate = static_cast<double>(tally.successes) / tally.rows;
     summary.p_first_correct = static_cast<double>(tally.first_correct) / tally.rows;
-    summary.mean_path_length_m = tally.path_sum_m / tally.rows;
-    summary.collisions_per_query = static_cast<double>(tally.collisions) / tally.rows;
-    summary.replans_per_query = static_cast<double>(tally.replans) / tally.rows;
+    summary.mean_path_length_m = Mean(tally.paths);
+    summary.mean_path_length_ci95 = BootstrapMeanInterval(tally.paths);
+    summary.collisions_per_query = Mean(tally.collisions);
+    summary.collisions_per_query_ci95 = BootstrapMeanInterval(tally.collisions);
+    summary.replans_per_query = Mean(tally.replans);
+    summary.replans_per_query_ci95 = BootstrapMeanInterval(tally.replans);
   }
-  if (tally.spl_samples > 0) summary.mean_spl = tally.spl_sum / tally.spl_samples;
-  if (tally.localization_samples > 0) {
-    summary.mean_localization_error_m = tally.localization_sum_m / tally.localization_samples;
+  if (!tally.spls.empty()) {
+    summary.mean_spl = Mean(tally.spls);
+    summary.mean_spl_ci95 = BootstrapMeanInterval(tally.spls);
+  }
+  if (!tally.localization.empty()) {
+    summary.mean_localization_error_m = Mean(tally.localization);
+    summary.mean_localization_error_ci95 = BootstrapMeanInterval(tally.localization);
   }
   if (tally.time_samples > 0) {
     summary.mean_time_to_container_s = tally.time_sum_s / tally.time_samples;
     summary.mean_time_to_container_ci95 = BootstrapMeanInterval(tally.times);
+    summary.median_time_to_container_s = Median(tally.times);
+    summary.median_time_to_container_ci95 = BootstrapMedianInterval(tally.times);
   }
   return summary;
 }
 
 }  // namespace
 
-Interval BootstrapMeanInterval(const std::vector<double>& values, int resamples,
-                               std::uint64_t seed) {
-  if (values.empty()) throw std::invalid_argument("BootstrapMeanInterval: no values");
-  if (resamples < 1) throw std::invalid_argument("BootstrapMeanInterval: resamples < 1");
+namespace {
+
+template <class Statistic>
+Interval Bootstrap(const char* what, const std::vector<double>& values, int resamples,
+                   std::uint64_t seed, Statistic statistic) {
+  if (values.empty()) throw std::invalid_argument(std::string(what) + ": no values");
+  if (resamples < 1) throw std::invalid_argument(std::string(what) + ": resamples < 1");
   Rng rng(seed);
   const int n = static_cast<int>(values.size());
-  std::vector<double> means(resamples);
+  std::vector<double> stats(resamples), sample(n);
   for (int r = 0; r < resamples; ++r) {
-    double sum = 0;
-    for (int i = 0; i < n; ++i) sum += values[rng.UniformInt(0, n - 1)];
-    means[r] = sum / n;
+    for (int i = 0; i < n; ++i) sample[i] = values[rng.UniformInt(0, n - 1)];
+    stats[r] = statistic(sample);
   }
-  std::sort(means.begin(), means.end());
+  std::sort(stats.begin(), stats.end());
   auto at = [&](double q) {
-    return means[std::clamp(static_cast<int>(std::floor(q * (resamples - 1) + 0.5)), 0,
+    return stats[std::clamp(static_cast<int>(std::floor(q * (resamples - 1) + 0.5)), 0,
                             resamples - 1)];
   };
   return {at(0.025), at(0.975)};
+}
+
+}  // namespace
+
+double Median(std::vector<double> values) {
+  if (values.empty()) throw std::invalid_argument("Median: no values");
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + mid));
+}
+
+Interval BootstrapMeanInterval(const std::vector<double>& values, int resamples,
+                               std::uint64_t seed) {
+  return Bootstrap("BootstrapMeanInterval", values, resamples, seed, Mean);
+}
+
+Interval BootstrapMedianInterval(const std::vector<double>& values, int resamples,
+                                 std::uint64_t seed) {
+  return Bootstrap("BootstrapMedianInterval", values, resamples, seed,
+                   [](const std::vector<double>& v) { return Median(v); });
 }
 
 Interval WilsonInterval(int successes, int n, double z) {
@@ -129,14 +162,11 @@ std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
       tally.times.push_back(*row.time_to_container_s);
       ++tally.time_samples;
     }
-    tally.path_sum_m += row.path_length_m;
-    if (row.spl) tally.spl_sum += *row.spl, ++tally.spl_samples;
-    tally.collisions += row.collisions;
-    if (row.localization_error_m) {
-      tally.localization_sum_m += *row.localization_error_m;
-      ++tally.localization_samples;
-    }
-    tally.replans += row.replans;
+    tally.paths.push_back(row.path_length_m);
+    if (row.spl) tally.spls.push_back(*row.spl);
+    tally.collisions.push_back(row.collisions);
+    if (row.localization_error_m) tally.localization.push_back(*row.localization_error_m);
+    tally.replans.push_back(row.replans);
   }
 
   std::vector<PolicySummary> summaries;

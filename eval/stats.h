@@ -35,11 +35,18 @@ struct PolicySummary {
   std::optional<double> mean_time_to_container_s;
   std::optional<Interval> mean_time_to_container_ci95;  // seeded percentile bootstrap
   int time_samples{0};                                  // rows that have time_to_container_s
-  std::optional<double> mean_path_length_m;             // over all rows; nullopt when episodes == 0
-  std::optional<double> mean_spl;                       // over rows with an SPL (target reachable)
+  std::optional<double> median_time_to_container_s;
+  std::optional<Interval> median_time_to_container_ci95;  // seeded percentile bootstrap
+  std::optional<double> mean_path_length_m;  // over all rows; nullopt when episodes == 0
+  std::optional<Interval> mean_path_length_ci95;
+  std::optional<double> mean_spl;  // over rows with an SPL (target reachable)
+  std::optional<Interval> mean_spl_ci95;
   double collisions_per_query{0.0};
+  std::optional<Interval> collisions_per_query_ci95;
   std::optional<double> mean_localization_error_m;
+  std::optional<Interval> mean_localization_error_ci95;
   double replans_per_query{0.0};
+  std::optional<Interval> replans_per_query_ci95;
 };
 
 /// Percentile bootstrap interval (95%) of the mean of `values`: `resamples` resamples drawn
@@ -47,6 +54,11 @@ struct PolicySummary {
 /// @throws std::invalid_argument for no values.
 Interval BootstrapMeanInterval(const std::vector<double>& values, int resamples = 2000,
                                std::uint64_t seed = 20261215);
+/// The same for the median (the mean of the two middle values for an even count).
+Interval BootstrapMedianInterval(const std::vector<double>& values, int resamples = 2000,
+                                 std::uint64_t seed = 20261215);
+/// The median of `values`. @throws std::invalid_argument for no values.
+double Median(std::vector<double> values);
 
 /// One summary per policy in `policy_order` (in that order; a policy with no rows gets
 /// episodes == 0), then one per other policy present in `rows`, sorted by name.

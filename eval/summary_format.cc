@@ -16,10 +16,11 @@
 namespace seekbench::eval {
 namespace {
 
-constexpr int kColumns = 10;
+constexpr int kColumns = 11;
 constexpr std::array<const char*, kColumns> kHeaders = {
-    "policy",        "episodes", "success",      "P(first correct)", "mean time to container (s)",
-    "mean path (m)", "SPL",      "collisions/q", "loc. error (m)",   "replans/q"};
+    "policy",          "episodes",      "success", "P(first correct)", "mean time to container (s)",
+    "median time (s)", "mean path (m)", "SPL",     "collisions/q",     "loc. error (m)",
+    "replans/q"};
 constexpr const char* kMissing = "-";
 
 std::string Fixed(double value, int decimals) {
@@ -33,8 +34,12 @@ std::string RateCell(double rate, const Interval& ci, int episodes) {
   return Fixed(rate, 2) + " [" + Fixed(ci.lo, 2) + ", " + Fixed(ci.hi, 2) + "]";
 }
 
-std::string MeanCell(const std::optional<double>& mean) {
-  return mean.has_value() ? Fixed(*mean, 1) : kMissing;
+// A mean (or median) with its interval, "-" when there is none.
+std::string MeanCell(const std::optional<double>& mean, const std::optional<Interval>& ci,
+                     int decimals) {
+  if (!mean || !ci) return kMissing;
+  return Fixed(*mean, decimals) + " [" + Fixed(ci->lo, decimals) + ", " + Fixed(ci->hi, decimals) +
+         "]";
 }
 
 // The cells of one summary, in kHeaders order; the policy name is left unescaped.
@@ -43,16 +48,15 @@ std::array<std::string, kColumns> Cells(const PolicySummary& s) {
           std::to_string(s.episodes),
           RateCell(s.success_rate, s.success_rate_ci95, s.episodes),
           RateCell(s.p_first_correct, s.p_first_correct_ci95, s.episodes),
-          s.mean_time_to_container_s && s.mean_time_to_container_ci95
-              ? Fixed(*s.mean_time_to_container_s, 1) + " [" +
-                    Fixed(s.mean_time_to_container_ci95->lo, 1) + ", " +
-                    Fixed(s.mean_time_to_container_ci95->hi, 1) + "]"
-              : kMissing,
-          MeanCell(s.mean_path_length_m),
-          s.mean_spl ? Fixed(*s.mean_spl, 2) : kMissing,
-          s.episodes ? Fixed(s.collisions_per_query, 2) : kMissing,
-          s.mean_localization_error_m ? Fixed(*s.mean_localization_error_m, 3) : kMissing,
-          s.episodes ? Fixed(s.replans_per_query, 2) : kMissing};
+          MeanCell(s.mean_time_to_container_s, s.mean_time_to_container_ci95, 1),
+          MeanCell(s.median_time_to_container_s, s.median_time_to_container_ci95, 1),
+          MeanCell(s.mean_path_length_m, s.mean_path_length_ci95, 1),
+          MeanCell(s.mean_spl, s.mean_spl_ci95, 2),
+          MeanCell(s.episodes ? std::optional<double>(s.collisions_per_query) : std::nullopt,
+                   s.collisions_per_query_ci95, 2),
+          MeanCell(s.mean_localization_error_m, s.mean_localization_error_ci95, 3),
+          MeanCell(s.episodes ? std::optional<double>(s.replans_per_query) : std::nullopt,
+                   s.replans_per_query_ci95, 2)};
 }
 
 std::string JsonInterval(const Interval& interval) {
@@ -70,15 +74,23 @@ std::string JsonPolicy(const PolicySummary& s) {
   out += ", \"p_first_correct\": " + (has_rows ? JsonNumber(s.p_first_correct) : "null");
   out += ", \"p_first_correct_ci95\": " + JsonInterval(s.p_first_correct_ci95);
   out += ", \"mean_time_to_container_s\": " + JsonNumber(s.mean_time_to_container_s);
-  out += ", \"mean_time_to_container_ci95\": " + (s.mean_time_to_container_ci95
-                                                      ? JsonInterval(*s.mean_time_to_container_ci95)
-                                                      : std::string("null"));
+  const auto ci = [](const std::optional<Interval>& i) {
+    return i ? JsonInterval(*i) : std::string("null");
+  };
+  out += ", \"mean_time_to_container_ci95\": " + ci(s.mean_time_to_container_ci95);
+  out += ", \"median_time_to_container_s\": " + JsonNumber(s.median_time_to_container_s);
+  out += ", \"median_time_to_container_ci95\": " + ci(s.median_time_to_container_ci95);
   out += ", \"time_samples\": " + std::to_string(s.time_samples);
   out += ", \"mean_path_length_m\": " + JsonNumber(s.mean_path_length_m);
+  out += ", \"mean_path_length_ci95\": " + ci(s.mean_path_length_ci95);
   out += ", \"mean_spl\": " + JsonNumber(s.mean_spl);
+  out += ", \"mean_spl_ci95\": " + ci(s.mean_spl_ci95);
   out += ", \"collisions_per_query\": " + (has_rows ? JsonNumber(s.collisions_per_query) : "null");
+  out += ", \"collisions_per_query_ci95\": " + ci(s.collisions_per_query_ci95);
   out += ", \"mean_localization_error_m\": " + JsonNumber(s.mean_localization_error_m);
+  out += ", \"mean_localization_error_ci95\": " + ci(s.mean_localization_error_ci95);
   out += ", \"replans_per_query\": " + (has_rows ? JsonNumber(s.replans_per_query) : "null");
+  out += ", \"replans_per_query_ci95\": " + ci(s.replans_per_query_ci95);
   out += "}";
   return out;
 }
@@ -151,11 +163,28 @@ std::string SummaryJson(const std::string& suite, const std::vector<PolicySummar
   return out;
 }
 
+std::string SuiteSummaryJson(const std::string& suite, const std::vector<PolicySummary>& pooled,
+                             const std::vector<VariantSummaries>& variants) {
+  std::string out = SummaryJson(suite, pooled);
+  out.pop_back();  // the closing brace
+  out += ", \"variants\": [";
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    out += (v ? ", " : "") + std::string("{\"id\": ") + JsonString(variants[v].id) +
+           ", \"params\": " + (variants[v].params_json.empty() ? "{}" : variants[v].params_json) +
+           ", \"policies\": [";
+    for (std::size_t i = 0; i < variants[v].summaries.size(); ++i) {
+      out += (i ? ", " : "") + JsonPolicy(variants[v].summaries[i]);
+    }
+    out += "]}";
+  }
+  return out + "]}";
+}
+
 std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {
   std::array<std::string, kColumns> header;
   for (int c = 0; c < kColumns; ++c) header[c] = kHeaders[c];
   std::string out = MarkdownRow(header);
-  out += "|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  out += "|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PolicySummary& s : summaries) {
     std::array<std::string, kColumns> cells = Cells(s);
     cells[0] = MarkdownCell(cells[0]);

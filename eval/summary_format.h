@@ -2,10 +2,11 @@
 /// Renderings of per-policy summaries: a plain-text table for the terminal, one JSON object for
 /// machines, and a GitHub Markdown table for reports.
 ///
-/// Columns everywhere: policy, episodes, success (rate [95% CI]), P(first correct) (rate
-/// [95% CI]), mean time to container (s), mean path (m). Rates are shown with two decimals,
-/// means with one; a value that is missing (no rows, or no row with a time) is shown as `-`
-/// in the tables and as null in JSON.
+/// Columns everywhere: policy, episodes, then every rate with its 95% Wilson interval and every
+/// mean or median with its 95% seeded bootstrap interval (no bare means): success, P(first
+/// correct), mean and median time to container (s), mean path (m), SPL, collisions, localization
+/// error, replans per query. A value that is missing (no rows, or no row with a time) is shown
+/// as `-` in the tables and as null in JSON.
 
 #include <string>
 #include <vector>
@@ -30,6 +31,17 @@ std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries);
 /// Numbers are printed in their shortest round-trip form; rates of a policy with no rows, absent
 /// means and non-finite numbers are null.
 std::string SummaryJson(const std::string& suite, const std::vector<PolicySummary>& summaries);
+
+/// One suite variant's summaries.
+struct VariantSummaries {
+  std::string id;
+  std::string params_json;  // "" without a sweep
+  std::vector<PolicySummary> summaries;
+};
+
+/// SummaryJson over all variants pooled, plus "variants": [{"id", "params", "policies"}].
+std::string SuiteSummaryJson(const std::string& suite, const std::vector<PolicySummary>& pooled,
+                             const std::vector<VariantSummaries>& variants);
 
 /// A GitHub Markdown table, each line ending in '\n'; `|` in policy names is escaped.
 std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries);

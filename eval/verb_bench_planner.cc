@@ -49,12 +49,6 @@ double LeastClearance(const planning::OccupancyGrid& grid,
   return least;
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int BenchPlannerVerb(const BenchPlannerArgs& a) {
@@ -111,7 +105,8 @@ int BenchPlannerVerb(const BenchPlannerArgs& a) {
     }
   }
   if (tty) std::fprintf(stderr, "\n");
-  const double ma = Median(astar.ms), mo = Median(ompl.ms);
+  const double ma = astar.ms.empty() ? 0.0 : Median(astar.ms);
+  const double mo = ompl.ms.empty() ? 0.0 : Median(ompl.ms);
   char buf[1024];
   std::snprintf(buf, sizeof(buf),
                 "planner bench (%s, seeds %s, %d pairs >= %.1f m apart, one core):\n"

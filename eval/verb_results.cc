@@ -79,12 +79,7 @@ int ReportVerb(const ResultsArgs& a) {
               << "' (not in this report; --code-version " << v << " reports them)\n";
   }
   WriteReport(a.dir, suite, rows);
-  const auto summaries = Summarize(rows, suite.variants.front().scenario.policies);
-  if (a.json) {
-    std::cout << SummaryJson(suite.name, summaries) << std::endl;
-  } else {
-    std::cout << FormatSummaryTable(summaries);
-  }
+  PrintSuiteSummary(suite, rows, a.json);
   std::cerr << "seekbench: " << rows.size() << " rows of code version '" << version
             << "'; report in " << a.dir << "/report.md\n";
   return 0;

@@ -10,6 +10,30 @@
 
 namespace seekbench::eval {
 
+void PrintSuiteSummary(const scenarios::Suite& suite, const std::vector<ResultRow>& rows,
+                       bool json) {
+  const std::vector<std::string>& order = suite.variants.front().scenario.policies;
+  const auto pooled = Summarize(rows, order);
+  if (suite.variants.size() == 1) {
+    std::cout << (json ? SummaryJson(suite.name, pooled) + "\n" : FormatSummaryTable(pooled));
+    return;
+  }
+  std::vector<VariantSummaries> variants;
+  for (const auto& v : suite.variants) {
+    std::vector<ResultRow> mine;
+    for (const auto& r : rows) {
+      if (r.variant == v.id) mine.push_back(r);
+    }
+    variants.push_back({v.id, v.ParamsJson(), Summarize(mine, v.scenario.policies)});
+  }
+  if (json) {
+    std::cout << SuiteSummaryJson(suite.name, pooled, variants) << "\n";
+    return;
+  }
+  for (const auto& v : variants)
+    std::cout << v.id << "\n" << FormatSummaryTable(v.summaries) << "\n";
+}
+
 int RunVerb(const RunArgs& a) {
   std::vector<std::string> overrides = a.overrides;
   if (!a.seeds.empty()) overrides.push_back("seeds=" + a.seeds);
@@ -25,12 +49,7 @@ int RunVerb(const RunArgs& a) {
   opt.store_max_pages = a.store_max_pages;
   const SuiteOutcome outcome = RunSuite(suite, opt);
   WriteReport(outcome.out_dir, suite, outcome.rows);
-  const auto summaries = Summarize(outcome.rows, suite.variants.front().scenario.policies);
-  if (a.json) {
-    std::cout << SummaryJson(suite.name, summaries) << std::endl;
-  } else {
-    std::cout << FormatSummaryTable(summaries);
-  }
+  PrintSuiteSummary(suite, outcome.rows, a.json);
   std::cerr << "seekbench: " << outcome.episodes_run << " episodes run (" << outcome.episodes_failed
             << " failed to run), " << outcome.episodes_skipped << " already stored; results in "
             << outcome.out_dir << "/results.sqlite, report in " << outcome.out_dir

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "eval/result.h"
+#include "scenarios/suite.h"
+
 namespace seekbench::eval {
 
 struct RunArgs {
@@ -18,6 +21,10 @@ struct RunArgs {
   bool json{false};
   bool no_pictures{false};
 };
+/// The summary on stdout: one table (or JSON object) per suite; per variant for a sweep.
+void PrintSuiteSummary(const scenarios::Suite& suite, const std::vector<ResultRow>& rows,
+                       bool json);
+
 /// `run` and `suite run`: a scenario file (a one-scenario suite) or a suite file.
 int RunVerb(const RunArgs& a);
 

@@ -72,5 +72,18 @@ TEST(PairedTest, PairsOnlyCommonQueriesAndSaysWhatItNeeds) {
   EXPECT_THROW(ComparePaired(rows, "slow", "slow", PairedMetric::kSuccess), std::invalid_argument);
 }
 
+TEST(PairedTest, MedianAndItsBootstrapInterval) {
+  EXPECT_DOUBLE_EQ(Median({3, 1, 2}), 2.0);
+  EXPECT_DOUBLE_EQ(Median({4, 1, 3, 2}), 2.5);
+  EXPECT_THROW(Median({}), std::invalid_argument);
+  const std::vector<double> v = {1, 2, 3, 4, 5, 6, 7, 8, 9, 100};
+  const Interval ci = BootstrapMedianInterval(v);
+  EXPECT_LE(ci.lo, 5.5);
+  EXPECT_GE(ci.hi, 5.5);
+  EXPECT_LT(ci.hi, 100.0);  // the median resists the outlier; the mean's interval does not
+  EXPECT_GT(BootstrapMeanInterval(v).hi, ci.hi);
+  EXPECT_EQ(BootstrapMedianInterval(v).lo, ci.lo);  // seeded
+}
+
 }  // namespace
 }  // namespace seekbench::eval

@@ -165,12 +165,17 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
                        "{\"policy\": \"random\", \"episodes\": 3, \"successes\": 2, "
                        "\"success_rate\": 0.6666666666666666, \"success_rate_ci95\": ["))
       << json;
-  EXPECT_TRUE(Contains(json,
-                       "\"mean_time_to_container_s\": 15, \"mean_time_to_container_ci95\": [10, 20], "
-                       "\"time_samples\": 2, "
-                       "\"mean_path_length_m\": 3, \"mean_spl\": 0.25, "
-                       "\"collisions_per_query\": 1, \"mean_localization_error_m\": 0.02, "
-                       "\"replans_per_query\": 1}"))
+  EXPECT_TRUE(
+      Contains(json,
+               "\"mean_time_to_container_s\": 15, \"mean_time_to_container_ci95\": [10, 20], "
+               "\"median_time_to_container_s\": 15, "
+               "\"median_time_to_container_ci95\": [10, 20], \"time_samples\": 2, "
+               "\"mean_path_length_m\": 3, \"mean_path_length_ci95\": [1, 6], "
+               "\"mean_spl\": 0.25, \"mean_spl_ci95\": [0, 0.5], "
+               "\"collisions_per_query\": 1, \"collisions_per_query_ci95\": [0, 2], "
+               "\"mean_localization_error_m\": 0.02, "
+               "\"mean_localization_error_ci95\": [0.01, 0.03], "
+               "\"replans_per_query\": 1, \"replans_per_query_ci95\": [0, 3]}"))
       << json;
   // tsp has rows but no times; oracle has no rows at all.
   EXPECT_TRUE(Contains(json,
@@ -179,20 +184,28 @@ TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
       << json;
   EXPECT_TRUE(Contains(json,
                        "\"mean_time_to_container_s\": null, \"mean_time_to_container_ci95\": null, "
-                       "\"time_samples\": 0, "
-                       "\"mean_path_length_m\": 4.5, \"mean_spl\": null, "
-                       "\"collisions_per_query\": 0, \"mean_localization_error_m\": null, "
-                       "\"replans_per_query\": 0}"))
+                       "\"median_time_to_container_s\": null, "
+                       "\"median_time_to_container_ci95\": null, \"time_samples\": 0, "
+                       "\"mean_path_length_m\": 4.5, \"mean_path_length_ci95\": [4, 5], "
+                       "\"mean_spl\": null, \"mean_spl_ci95\": null, "
+                       "\"collisions_per_query\": 0, \"collisions_per_query_ci95\": [0, 0], "
+                       "\"mean_localization_error_m\": null, "
+                       "\"mean_localization_error_ci95\": null, "
+                       "\"replans_per_query\": 0, \"replans_per_query_ci95\": [0, 0]}"))
       << json;
   EXPECT_TRUE(Contains(json,
                        "{\"policy\": \"oracle\", \"episodes\": 0, \"successes\": 0, "
                        "\"success_rate\": null, \"success_rate_ci95\": [0, 1], "
                        "\"p_first_correct\": null, \"p_first_correct_ci95\": [0, 1], "
                        "\"mean_time_to_container_s\": null, \"mean_time_to_container_ci95\": null, "
-                       "\"time_samples\": 0, "
-                       "\"mean_path_length_m\": null, \"mean_spl\": null, "
-                       "\"collisions_per_query\": null, \"mean_localization_error_m\": null, "
-                       "\"replans_per_query\": null}"))
+                       "\"median_time_to_container_s\": null, "
+                       "\"median_time_to_container_ci95\": null, \"time_samples\": 0, "
+                       "\"mean_path_length_m\": null, \"mean_path_length_ci95\": null, "
+                       "\"mean_spl\": null, \"mean_spl_ci95\": null, "
+                       "\"collisions_per_query\": null, \"collisions_per_query_ci95\": null, "
+                       "\"mean_localization_error_m\": null, "
+                       "\"mean_localization_error_ci95\": null, "
+                       "\"replans_per_query\": null, \"replans_per_query_ci95\": null}"))
       << json;
 }
 
@@ -249,20 +262,23 @@ TEST(SummaryMarkdownTest, IsAGithubTable) {
   summaries[0].policy = "a|b";
   const std::string md = SummaryMarkdown(summaries);
   EXPECT_EQ(md.rfind("| policy | episodes | success | P(first correct) | "
-                     "mean time to container (s) | mean path (m) | SPL | collisions/q | "
+                     "mean time to container (s) | median time (s) | mean path (m) | SPL | "
+                     "collisions/q | "
                      "loc. error (m) | replans/q |\n|:---|",
                      0),
             0u)
       << md;
-  EXPECT_TRUE(Contains(md,
-                       "| a\\|b | 2 | 0.00 [0.00, 0.66] | 0.00 [0.00, 0.66] | - | 4.5 | - | 0.00 "
-                       "| - | 0.00 |\n"))
+  EXPECT_TRUE(
+      Contains(md,
+               "| a\\|b | 2 | 0.00 [0.00, 0.66] | 0.00 [0.00, 0.66] | - | - | 4.5 [4.0, 5.0] "
+               "| - | 0.00 [0.00, 0.00] | - | 0.00 [0.00, 0.00] |\n"))
       << md;
-  EXPECT_TRUE(Contains(md, "| oracle | 0 | - | - | - | - | - | - | - | - |\n")) << md;
+  EXPECT_TRUE(Contains(md, "| oracle | 0 | - | - | - | - | - | - | - | - | - |\n")) << md;
   EXPECT_TRUE(Contains(
       md,
-      "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 [10.0, 20.0] | 3.0 | 0.25 "
-      "| 1.00 | 0.020 | 1.00 |"))
+      "| random | 3 | 0.67 [0.21, 0.94] | 0.33 [0.06, 0.79] | 15.0 [10.0, 20.0] | 15.0 [10.0, "
+      "20.0] | 3.0 [1.0, 6.0] | 0.25 [0.00, 0.50] | 1.00 [0.00, 2.00] | 0.020 [0.010, 0.030] | "
+      "1.00 [0.00, 3.00] |"))
       << md;
 }
 
