@@ -1,9 +1,9 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc)
+            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc regress.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
-  PRIVATE seekbench::sim SQLite::SQLite3 opencv::core opencv::imgproc opencv::imgcodecs)
+  PRIVATE seekbench::sim SQLite::SQLite3 nlohmann_json::nlohmann_json opencv::core opencv::imgproc opencv::imgcodecs)
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
@@ -12,7 +12,7 @@ target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench
                       opencv::core opencv::imgproc opencv::imgcodecs)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc
-               test/paired_test.cc)
+               test/paired_test.cc test/regress_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(eval_test PRIVATE
   SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
@@ -43,3 +43,9 @@ target_compile_definitions(eval_scenario_test PRIVATE
 add_dependencies(eval_scenario_test seekbench)
 gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
                      DISCOVERY_TIMEOUT 60)
+
+# The CI smoke gate: a small suite against its committed baseline (baselines/smoke.json).
+add_test(NAME smoke_suite_regress
+         COMMAND sh -c "rm -rf smoke && '$<TARGET_FILE:seekbench>' suite run '${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml' --models '${SEEKBENCH_TEST_MODELS}' --out smoke --no-pictures && '$<TARGET_FILE:seekbench>' regress --baseline '${PROJECT_SOURCE_DIR}/baselines/smoke.json' smoke"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors")

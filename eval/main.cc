@@ -79,6 +79,25 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"csv", "jsonl"}))
       ->capture_default_str();
   export_cmd->add_option("--out", results.out, "Write to this file (default: stdout)");
+  RegressArgs regress;
+  auto* regress_cmd = app.add_subcommand(
+      "regress",
+      "Compare a results folder with a baseline: identical rows pass; otherwise every metric "
+      "must stay within its tolerance band (exact when the code version is the baseline's)");
+  regress_cmd->add_option("dir", regress.dir, "Results folder (run --out)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  regress_cmd
+      ->add_option("--baseline", regress.baseline, "Baseline file, e.g. baselines/smoke.json")
+      ->required();
+  regress_cmd->add_flag("--update", regress.update,
+                        "Write the baseline from DIR and show what changed against the old one");
+  regress_cmd->add_flag("--exact", regress.exact,
+                        "Fail on any changed row, whatever the code version");
+  regress_cmd->add_option("--code-version", regress.code_version,
+                          "Compare this code version's rows (default: this build's, else the "
+                          "newest stored)");
+  regress_cmd->add_flag("--json", regress.json, "Print the comparison as one JSON object");
   MergeArgs merge;
   auto* merge_cmd = app.add_subcommand(
       "merge",
@@ -331,6 +350,7 @@ int main(int argc, char** argv) {
     if (report_cmd->parsed()) return ReportVerb(results);
     if (export_cmd->parsed()) return ExportVerb(results);
     if (merge_cmd->parsed()) return MergeVerb(merge);
+    if (regress_cmd->parsed()) return RegressVerb(regress);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
     if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);

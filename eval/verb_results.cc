@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "eval/export.h"
 #include "eval/load.h"
+#include "eval/regress.h"
 #include "eval/report.h"
 #include "eval/result_store.h"
 #include "eval/stats.h"
@@ -58,17 +59,16 @@ std::string PickCodeVersion(const std::vector<EpisodeRecord>& episodes, const st
   return rows.empty() ? *versions.rbegin() : rows.back().code_version;
 }
 
-}  // namespace
-
-int ReportVerb(const ResultsArgs& a) {
-  const scenarios::Suite suite = LoadResultsSuite(a.dir);
-  const ResultStore store = OpenExisting(a.dir);
+// The suite's rows of one code version (see PickCodeVersion), saying which others exist.
+std::vector<ResultRow> SuiteRows(const std::string& dir, const scenarios::Suite& suite,
+                                 const std::string& wanted, std::string* version) {
+  const ResultStore store = OpenExisting(dir);
   const std::vector<ResultRow> all = store.Rows(suite.name);
-  const std::string version = PickCodeVersion(store.Episodes(), suite.name, a.code_version, all);
+  *version = PickCodeVersion(store.Episodes(), suite.name, wanted, all);
   std::vector<ResultRow> rows;
   std::set<std::string> others;
   for (const auto& r : all) {
-    if (r.code_version == version) {
+    if (r.code_version == *version) {
       rows.push_back(r);
     } else {
       others.insert(r.code_version);
@@ -76,13 +76,67 @@ int ReportVerb(const ResultsArgs& a) {
   }
   for (const auto& v : others) {
     std::cerr << "seekbench: the store also holds rows of code version '" << v
-              << "' (not in this report; --code-version " << v << " reports them)\n";
+              << "' (left out; --code-version " << v << " takes them)\n";
   }
+  return rows;
+}
+
+}  // namespace
+
+int ReportVerb(const ResultsArgs& a) {
+  const scenarios::Suite suite = LoadResultsSuite(a.dir);
+  std::string version;
+  const std::vector<ResultRow> rows = SuiteRows(a.dir, suite, a.code_version, &version);
   WriteReport(a.dir, suite, rows);
   PrintSuiteSummary(suite, rows, a.json);
   std::cerr << "seekbench: " << rows.size() << " rows of code version '" << version
             << "'; report in " << a.dir << "/report.md\n";
   return 0;
+}
+
+int RegressVerb(const RegressArgs& a) {
+  const scenarios::Suite suite = LoadResultsSuite(a.dir);
+  std::string version;
+  const std::vector<ResultRow> rows = SuiteRows(a.dir, suite, a.code_version, &version);
+  if (rows.empty()) throw ConfigError(a.dir + ": no rows of suite '" + suite.name + "' to compare");
+  std::optional<Baseline> old;
+  if (fs::exists(a.baseline) || !a.update) old = LoadBaseline(a.baseline);
+  if (old && old->suite != suite.name) {
+    throw ConfigError(a.baseline + ": a baseline of suite '" + old->suite + "', but " + a.dir +
+                      " ran suite '" + suite.name + "'");
+  }
+  const Baseline current = MakeBaseline(suite, rows, old ? old->tolerance : DefaultTolerance());
+  if (a.update) {
+    if (old)
+      std::cout << "changes against the old baseline:\n"
+                << FormatRegress(Regress(*old, current, false), false);
+    const std::string tmp = a.baseline + ".tmp";
+    {
+      std::ofstream os(tmp);
+      os << BaselineJson(current);
+      if (!os) throw std::runtime_error("cannot write " + a.baseline);
+    }
+    fs::rename(tmp, a.baseline);
+    std::cerr << "seekbench: baseline " << a.baseline << " written from " << rows.size()
+              << " rows of code version '" << version << "'\n";
+    return 0;
+  }
+  const bool exact = a.exact || old->code_version == version;
+  const RegressResult result = Regress(*old, current, exact);
+  if (a.json) {
+    std::cout << RegressJson(result) << "\n";
+  } else {
+    std::cout << "seekbench regress: " << a.dir << " (code " << version << ") against "
+              << a.baseline << " (code " << old->code_version << ")" << (exact ? ", exact" : "")
+              << "\n"
+              << FormatRegress(result, exact);
+  }
+  if (!result.passed) {
+    std::cerr << "seekbench: regression against " << a.baseline
+              << "; if the change is intended: seekbench regress --baseline " << a.baseline << " "
+              << a.dir << " --update\n";
+  }
+  return result.passed ? 0 : 1;
 }
 
 int ExportVerb(const ResultsArgs& a) {

@@ -41,6 +41,17 @@ int ReportVerb(const ResultsArgs& a);
 /// `export DIR`: every stored row as CSV or JSON Lines.
 int ExportVerb(const ResultsArgs& a);
 
+struct RegressArgs {
+  std::string dir;
+  std::string baseline;
+  std::string code_version;
+  bool update{false};  // write the baseline from DIR (showing what changed)
+  bool exact{false};   // any row difference fails (automatic when the code versions match)
+  bool json{false};
+};
+/// `regress`: DIR against a baseline; exit 1 when a metric left its tolerance band.
+int RegressVerb(const RegressArgs& a);
+
 struct MergeArgs {
   std::vector<std::string> inputs;  // results folders of one suite's shards
   std::string out;
