@@ -7,7 +7,7 @@ target_link_libraries(seekbench_eval
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc)
+               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc)
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 

@@ -98,6 +98,30 @@ int main(int argc, char** argv) {
                           "Compare this code version's rows (default: this build's, else the "
                           "newest stored)");
   regress_cmd->add_flag("--json", regress.json, "Print the comparison as one JSON object");
+  SlurmArgs slurm;
+  auto* slurm_cmd = app.add_subcommand(
+      "slurm",
+      "Write an sbatch job array (task i runs shard i/N of the suite, resuming from its store "
+      "when requeued) and a merge job; prints the line that submits both");
+  slurm_cmd->add_option("suite", slurm.suite, "Suite (or scenario) YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  slurm_cmd->add_option("overrides", slurm.overrides, "Scenario overrides key=value");
+  slurm_cmd->add_option("--array", slurm.array, "Array tasks (shards)")
+      ->required()
+      ->check(CLI::Range(1, 100000));
+  slurm_cmd->add_option("--partition", slurm.partition, "Slurm partition");
+  slurm_cmd->add_option("--time", slurm.time, "Time limit per task (Slurm format, e.g. 2:00:00)");
+  slurm_cmd->add_option("--cpus-per-task", slurm.cpus_per_task, "Cores per task (its workers)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  slurm_cmd->add_option("--mem", slurm.mem_mb, "Memory per task (MiB)");
+  slurm_cmd->add_option("--seeds", slurm.seeds, "Seed range (overrides the files')");
+  slurm_cmd->add_option("--policies", slurm.policies, "Comma-separated policies");
+  slurm_cmd->add_option("--out", slurm.out, "Results folder (default out/<suite name>)");
+  slurm_cmd->add_option("--models", slurm.models, "Models folder (or recognizer file)")
+      ->capture_default_str();
+  slurm_cmd->add_flag("--no-pictures", slurm.no_pictures, "Skip per-episode pictures");
   MergeArgs merge;
   auto* merge_cmd = app.add_subcommand(
       "merge",
@@ -351,6 +375,7 @@ int main(int argc, char** argv) {
     if (export_cmd->parsed()) return ExportVerb(results);
     if (merge_cmd->parsed()) return MergeVerb(merge);
     if (regress_cmd->parsed()) return RegressVerb(regress);
+    if (slurm_cmd->parsed()) return SlurmVerb(slurm);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
     if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);

@@ -52,6 +52,19 @@ struct RegressArgs {
 /// `regress`: DIR against a baseline; exit 1 when a metric left its tolerance band.
 int RegressVerb(const RegressArgs& a);
 
+struct SlurmArgs {
+  std::string suite;
+  std::vector<std::string> overrides;
+  std::string seeds, policies, out, models{"models/"};
+  int array{1};
+  int cpus_per_task{2};
+  std::string partition, time;
+  long long mem_mb{0};
+  bool no_pictures{false};
+};
+/// `slurm`: writes <out>/slurm/array.sbatch (task i runs shard i/N) and merge.sbatch.
+int SlurmVerb(const SlurmArgs& a);
+
 struct MergeArgs {
   std::vector<std::string> inputs;  // results folders of one suite's shards
   std::string out;
