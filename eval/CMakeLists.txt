@@ -1,13 +1,21 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc regress.cc)
+            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc regress.cc plots.cc
+            report_html.cc replay_log.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
   PRIVATE seekbench::sim SQLite::SQLite3 nlohmann_json::nlohmann_json opencv::core opencv::imgproc opencv::imgcodecs)
+# cmark-gfm renders report.md into the self-contained report.html (Debian: libcmark-gfm-dev,
+# libcmark-gfm-extensions-dev; no CMake package, so the files are found directly).
+find_path(CMARK_GFM_INCLUDE_DIR cmark-gfm.h REQUIRED)
+find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
+find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
+target_include_directories(seekbench_eval PRIVATE ${CMARK_GFM_INCLUDE_DIR})
+target_link_libraries(seekbench_eval PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc)
+               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc verb_bench_suite.cc)
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 

@@ -320,6 +320,30 @@ int main(int argc, char** argv) {
   bench_planner->add_flag("--json", bench_pl.json, "Print the figures as one JSON object");
   bench_planner->add_option("--json-out", bench_pl.json_out, "Also write the JSON to this file");
 
+  BenchSuiteArgs bench_su;
+  auto* bench_suite = bench_cmd->add_subcommand(
+      "suite",
+      "The ch. 9 suite at scale (default 100 seeds x random, tsp, plsa x 5 queries) with N "
+      "workers; throughput with 1 vs N workers and the harness's overhead against a bare "
+      "in-process loop of the same episodes");
+  bench_suite->add_option("--scenario", bench_su.scenario, "Scenario (or suite) file")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  bench_suite->add_option("--seeds", bench_su.seeds, "Seeds of the full run")
+      ->capture_default_str();
+  bench_suite
+      ->add_option("--scaling-seeds", bench_su.scaling_seeds,
+                   "Seeds of the bare / 1-worker / N-worker comparison")
+      ->capture_default_str();
+  bench_suite->add_option("--policies", bench_su.policies, "Policies")->capture_default_str();
+  bench_suite->add_option("--models", bench_su.models, "Models folder")->capture_default_str();
+  bench_suite->add_option("--out", bench_su.out, "Results folder (default out/bench_suite)");
+  bench_suite->add_option("--workers", bench_su.workers, "Workers (default: the cores)")
+      ->check(CLI::Range(1, 256));
+  bench_suite->add_flag("--skip-full", bench_su.skip_full, "Only the scaling comparison");
+  bench_suite->add_flag("--json", bench_su.json, "Print the figures as one JSON object");
+  bench_suite->add_option("--json-out", bench_su.json_out, "Also write the JSON to this file");
+
   auto* scene_cmd = app.add_subcommand("scene", "Look at the homes a scenario generates");
   scene_cmd->require_subcommand(1);
   SceneArgs scene;
@@ -379,6 +403,7 @@ int main(int argc, char** argv) {
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
     if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);
+    if (bench_suite->parsed()) return BenchSuiteVerb(bench_su);
     if (eval_perception->parsed()) return EvalPerceptionVerb(perc);
     if (bench_perception->parsed()) return BenchPerceptionVerb(bench_perc);
     if (preview->parsed()) return ScenePreviewVerb(scene);

@@ -1,13 +1,18 @@
 #include "eval/report.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 #include "eval/buffer_curve.h"
 #include "eval/paired.h"
+#include "eval/plots.h"
+#include "eval/report_html.h"
 #include "eval/suite_runner.h"
 #include "eval/summary_format.h"
 
@@ -114,7 +119,8 @@ void WriteBufferSection(std::ostream& os, const std::string& h, const std::strin
 }
 
 // Thesis ch. 9: P(first correct) and time to the right table.
-void WriteCh9(std::ostream& os, const std::string& h, const scenarios::Scenario& scenario,
+void WriteCh9(std::ostream& os, const std::string& h, const std::string& out_dir,
+              const std::string& variant, const scenarios::Scenario& scenario,
               const std::vector<PolicySummary>& summaries) {
   os << h << " Beside the thesis (ch. 9)\n\n"
      << "The thesis ran a real robot (wall-clock seconds); we run sim time. Its informed policy "
@@ -139,6 +145,39 @@ void WriteCh9(std::ostream& os, const std::string& h, const scenarios::Scenario&
   }
   os << "Times are means over the queries that reached the right table, with 95% bootstrap "
         "intervals.\n\n";
+  // The thesis' figures beside ours, as bars.
+  std::vector<std::string> labels;
+  std::vector<double> thesis_p, thesis_t;
+  std::vector<Bar> ours_p, ours_t;
+  for (const char* name : {"random", "tsp", "plsa"}) {
+    const PolicySummary* ours = Find(summaries, name);
+    if (!ours) continue;
+    labels.push_back(name);
+    thesis_p.push_back(Ch9Figures().at(name).p_first);
+    thesis_t.push_back(Ch9Figures().at(name).time_s);
+    ours_p.push_back({name, ours->p_first_correct, ours->p_first_correct_ci95.lo,
+                      ours->p_first_correct_ci95.hi});
+    const auto& t = ours->mean_time_to_container_s;
+    const auto& ci = ours->mean_time_to_container_ci95;
+    ours_t.push_back({name, t ? *t : NAN, ci ? ci->lo : NAN, ci ? ci->hi : NAN});
+  }
+  if (labels.empty()) return;
+  std::string why;
+  const std::string p_png = "plots/ch9_p_first_" + variant + ".png";
+  const std::string t_png = "plots/ch9_time_" + variant + ".png";
+  if (PlotBarPairs(labels, "thesis (real robot)", thesis_p, "here, 95% Wilson", ours_p,
+                   "P(first container correct): the thesis (ch. 9) beside ours", "P(first correct)",
+                   out_dir + "/" + p_png, &why)) {
+    os << "![ch. 9 P(first correct), thesis beside ours](" << p_png << ")\n";
+  }
+  if (PlotBarPairs(labels, "thesis (wall-clock s)", thesis_t, "here (sim s), 95% bootstrap", ours_t,
+                   "Time to the right container: the thesis (ch. 9) beside ours", "seconds",
+                   out_dir + "/" + t_png, &why)) {
+    os << "![ch. 9 time to container, thesis beside ours](" << t_png << ")\n";
+  } else {
+    os << "(no plot: " << why << ")\n";
+  }
+  os << "\n";
 }
 
 std::vector<ResultRow> RowsOf(const std::vector<ResultRow>& rows, const std::string& variant) {
@@ -173,13 +212,13 @@ void WriteVariant(std::ostream& os, const std::string& h, const std::string& out
   if (scenario.scene.generator == "thesis_two_rooms" && scenario.queries.task == "rank") {
     WriteCh4(os, h, scenario, summaries);
   } else if (scenario.scene.generator == "thesis_two_rooms") {
-    WriteCh9(os, h, scenario, summaries);
+    WriteCh9(os, h, out_dir, variant.id, scenario, summaries);
   }
   if (scenario.passive_learning.wander_s > 0) WriteBufferSection(os, h, out_dir, variant);
 }
 
 // A metric per policy over the sweep's points, one table per swept key's combination.
-void WriteSweep(std::ostream& os, const scenarios::Suite& suite,
+void WriteSweep(std::ostream& os, const std::string& out_dir, const scenarios::Suite& suite,
                 const std::vector<ResultRow>& rows) {
   os << "## Over the sweep (";
   for (std::size_t i = 0; i < suite.sweep_keys.size(); ++i)
@@ -203,11 +242,91 @@ void WriteSweep(std::ostream& os, const scenarios::Suite& suite,
     }
   }
   os << "\n";
+  // Lines over each numeric swept key; the other keys split the series.
+  for (const std::string& key : suite.sweep_keys) {
+    std::map<std::string, std::vector<SeriesPoint>> p_first, time;
+    bool numeric = true;
+    for (const auto& v : suite.variants) {
+      double x = 0.0;
+      std::string others;
+      for (const auto& [k, value] : v.params) {
+        if (k == key) {
+          char* end = nullptr;
+          x = std::strtod(value.c_str(), &end);
+          numeric = numeric && end && *end == '\0' && !value.empty();
+        } else {
+          others += ", " + k.substr(k.rfind('.') + 1) + "=" + value;
+        }
+      }
+      for (const auto& s : Summarize(RowsOf(rows, v.id), v.scenario.policies)) {
+        if (s.episodes == 0) continue;
+        p_first[s.policy + others].push_back(
+            {x, s.p_first_correct, s.p_first_correct_ci95.lo, s.p_first_correct_ci95.hi});
+        if (s.mean_time_to_container_s) {
+          time[s.policy + others].push_back({x, *s.mean_time_to_container_s,
+                                             s.mean_time_to_container_ci95->lo,
+                                             s.mean_time_to_container_ci95->hi});
+        }
+      }
+    }
+    if (!numeric) continue;
+    const std::string name = key.substr(key.rfind('.') + 1);
+    std::string why;
+    const std::string p_png = "plots/sweep_p_first_" + name + ".png";
+    const std::string t_png = "plots/sweep_time_" + name + ".png";
+    if (PlotLines(p_first, "P(first container correct) over " + key, key,
+                  "P(first correct), 95% Wilson", out_dir + "/" + p_png, &why)) {
+      os << "![P(first correct) over " << key << "](" << p_png << ")\n";
+    }
+    if (PlotLines(time, "Mean time to the right container over " + key, key,
+                  "seconds (sim), 95% bootstrap", out_dir + "/" + t_png, &why)) {
+      os << "![time to container over " << key << "](" << t_png << ")\n";
+    }
+    os << "\n";
+  }
 }
+
+// Every policy pooled over the variants: P(first correct) with its interval and the
+// distribution of the time to the right container.
+void WritePlots(std::ostream& os, const std::string& out_dir, const scenarios::Suite& suite,
+                const std::vector<ResultRow>& rows) {
+  const auto summaries = Summarize(rows, suite.variants.front().scenario.policies);
+  std::vector<Bar> bars;
+  std::map<std::string, std::vector<double>> times;
+  for (const auto& s : summaries) {
+    if (s.episodes == 0) continue;
+    bars.push_back(
+        {s.policy, s.p_first_correct, s.p_first_correct_ci95.lo, s.p_first_correct_ci95.hi});
+  }
+  for (const auto& r : rows) {
+    if (r.time_to_container_s) times[r.policy].push_back(*r.time_to_container_s);
+  }
+  if (bars.empty()) return;
+  const std::string pooled =
+      suite.variants.size() > 1
+          ? ", pooled over the " + std::to_string(suite.variants.size()) + " variants"
+          : "";
+  os << "## Plots\n\n";
+  std::string why;
+  if (PlotBars(bars, "P(first container correct) per policy, 95% Wilson" + pooled,
+               "P(first correct)", true, out_dir + "/plots/p_first.png", &why)) {
+    os << "![P(first correct) per policy](plots/p_first.png)\n";
+  } else {
+    os << "(no plot: " << why << ")\n";
+  }
+  if (PlotEcdf(times, "Time to the right container (queries that reached it)" + pooled,
+               "sim seconds", out_dir + "/plots/time_ecdf.png", &why)) {
+    os << "![time to container, ECDF](plots/time_ecdf.png)\n";
+  }
+  os << "\n";
+}
+
+constexpr std::size_t kEpisodesShown = 40;  // with map and timeline; the rest as a list
 
 std::string PValue(double p) { return p < 0.001 ? "< 0.001" : Fmt(p, "%.3f"); }
 
-void WritePaired(std::ostream& os, const std::vector<PairedComparison>& comparisons) {
+void WritePaired(std::ostream& os, const std::string& out_dir,
+                 const std::vector<PairedComparison>& comparisons) {
   if (comparisons.empty()) return;
   os << "## Paired comparisons\n\n"
      << "Each pair is one query both policies ran: the same home, start and request (same "
@@ -229,6 +348,18 @@ void WritePaired(std::ostream& os, const std::vector<PairedComparison>& comparis
        << " |\n";
   }
   os << "\n";
+  std::vector<Bar> diffs;
+  for (const auto& c : comparisons) {
+    if (c.metric == PairedMetric::kTimeToContainer && c.pairs > 1) {
+      diffs.push_back({c.a + " - " + c.b, c.mean_difference, c.ci95.lo, c.ci95.hi});
+    }
+  }
+  std::string why;
+  if (PlotDifferences(diffs, "Paired difference in time to the right container, 95% bootstrap",
+                      "seconds (first minus second policy; vs ground_truth: the regret)",
+                      out_dir + "/plots/paired_time.png", &why)) {
+    os << "![paired differences](plots/paired_time.png)\n\n";
+  }
 }
 
 }  // namespace
@@ -236,6 +367,7 @@ void WritePaired(std::ostream& os, const std::vector<PairedComparison>& comparis
 void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
                  const std::vector<ResultRow>& rows) {
   const std::string path = out_dir + "/report.md";
+  std::filesystem::create_directories(out_dir + "/plots");
   std::ofstream os(path + ".tmp");
   os << "# seekbench report: " << suite.name << "\n\n"
      << "- " << (suite.variants.size() == 1 ? "scenario" : "suite") << " file: `"
@@ -250,8 +382,9 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
     if (!one) os << "## " << v.id << "\n\n";
     WriteVariant(os, one ? "##" : "###", out_dir, v, RowsOf(rows, v.id));
   }
-  if (!suite.sweep_keys.empty()) WriteSweep(os, suite, rows);
-  WritePaired(os, CompareAll(rows, suite.variants.front().scenario.policies));
+  WritePlots(os, out_dir, suite, rows);
+  if (!suite.sweep_keys.empty()) WriteSweep(os, out_dir, suite, rows);
+  WritePaired(os, out_dir, CompareAll(rows, suite.variants.front().scenario.policies));
   std::map<std::string, std::map<std::string, int>> reasons;
   for (const auto& r : rows) {
     if (r.status != "success") ++reasons[r.policy][r.failure_reason];
@@ -264,7 +397,8 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
     os << "\n";
   }
   os << "\n## Episodes\n\nTop-down maps: the robot's true path per query (one colour each), the "
-        "target as a star, numbers at the approach points in visiting order.\n\n";
+        "target as a star, numbers at the approach points in visiting order; below each, the "
+        "executive's timeline.";
   std::map<std::tuple<std::string, std::string, long long>, std::pair<int, int>> episodes;
   bool rank = false;
   for (const auto& r : rows) {
@@ -273,19 +407,37 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
     ++e.second;
   }
   for (const auto& v : suite.variants) rank = rank || v.scenario.queries.task == "rank";
+  if (episodes.size() > kEpisodesShown) {
+    os << " The first " << kEpisodesShown << " of " << episodes.size()
+       << " episodes are shown; every episode's files are under `episodes/`.";
+  }
+  os << "\n\n";
+  std::size_t shown = 0;
   for (const auto& [key, counts] : episodes) {
     const std::string id = EpisodeId(std::get<0>(key), std::get<1>(key), std::get<2>(key));
-    os << "- " << id << ": " << counts.first << "/" << counts.second
-       << (rank ? " ranked right — " : " found — ");
+    const std::string outcome = std::to_string(counts.first) + "/" + std::to_string(counts.second) +
+                                (rank ? " ranked right" : " found");
+    if (shown++ >= kEpisodesShown) {
+      os << "- " << id << ": " << outcome << "\n";
+      continue;
+    }
+    os << "### " << id << ": " << outcome << "\n\n";
     if (std::filesystem::exists(out_dir + "/episodes/" + id + ".png")) {
-      os << "![" << id << "](episodes/" << id << ".png)\n";
-    } else {
-      os << "(no picture)\n";
+      os << "![" << id << "](episodes/" << id << ".png)\n\n";
+    }
+    std::ifstream timeline(out_dir + "/episodes/" + id + ".timeline.txt");
+    if (timeline) {
+      std::stringstream text;
+      text << timeline.rdbuf();
+      std::string t = text.str();
+      if (!t.empty() && t.back() != '\n') t += '\n';
+      os << "```text\n" << t << "```\n\n";
     }
   }
   os.close();
   if (!os) throw std::runtime_error("cannot write " + path);
   std::filesystem::rename(path + ".tmp", path);
+  WriteHtmlReport(out_dir);
 }
 
 }  // namespace seekbench::eval

@@ -7,10 +7,13 @@
 
 namespace seekbench::eval {
 
-std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& episode_failure) {
+std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& episode_failure,
+                       const EpisodeTiming& timing) {
   YAML::Emitter e;
   e.SetDoublePrecision(17);
   e << YAML::BeginMap << YAML::Key << "episode_failure" << YAML::Value << episode_failure;
+  e << YAML::Key << "episode_s" << YAML::Value << timing.episode_s;
+  e << YAML::Key << "outputs_s" << YAML::Value << timing.outputs_s;
   e << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
   for (const auto& r : rows) {
     e << YAML::BeginMap;
@@ -52,11 +55,16 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
   return e.c_str();
 }
 
-std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episode_failure) {
+std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episode_failure,
+                                    EpisodeTiming* timing) {
   std::vector<ResultRow> rows;
   try {
     const YAML::Node root = YAML::Load(yaml);
     *episode_failure = root["episode_failure"].as<std::string>("");
+    if (timing) {
+      timing->episode_s = root["episode_s"].as<double>(0.0);
+      timing->outputs_s = root["outputs_s"].as<double>(0.0);
+    }
     for (const auto& n : root["rows"]) {
       ResultRow r;
       r.query_index = n["query_index"].as<int>();

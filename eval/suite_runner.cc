@@ -23,12 +23,14 @@
 #include "eval/buffer_curve.h"
 #include "eval/episode.h"
 #include "eval/judge.h"
+#include "eval/replay_log.h"
 #include "eval/result_store.h"
 #include "eval/row_io.h"
 #include "eval/timeline.h"
 #include "eval/topdown.h"
 #include "eval/train_recognizer.h"
 #include "eval/world_picture.h"
+#include "sim/world.h"
 
 #ifndef SEEKBENCH_GIT_VERSION
 #define SEEKBENCH_GIT_VERSION "unknown"
@@ -82,16 +84,32 @@ double ResidentMb(pid_t pid) {
   std::string text;
   const scenarios::Scenario& scenario = variant.scenario;
   const std::string base = out_dir + "/episodes/" + EpisodeId(variant.id, job.policy, job.seed);
+  EpisodeTiming timing;
   try {
-    const EpisodeTrace trace = RunEpisode(scenario, job.seed, job.policy, models);
+    const auto t0 = std::chrono::steady_clock::now();
+    ReplayRecorder replay(opt.replay_hz);
+    EpisodeHooks hooks;
+    if (opt.replay_hz > 0) {
+      hooks.on_tick = [&replay](const sim::World& world, double t) {
+        replay.Record(world.model(), world.data(), t);
+      };
+    }
+    const EpisodeTrace trace = RunEpisode(scenario, job.seed, job.policy, models, hooks);
     JudgeParams jp;
     jp.exclude_inspection_time = scenario.metrics_exclude_inspection_time;
     const std::vector<ResultRow> rows = Score(trace, jp);
+    const auto t1 = std::chrono::steady_clock::now();
+    timing.episode_s = std::chrono::duration<double>(t1 - t0).count();
     {
       // What the agent believed at the end: its world model.
       std::ofstream(base + ".world.json") << trace.world_model.ToJson() << "\n";
       // The executive's timeline, one event a line, next to the picture.
       WriteTimeline(trace, base + ".timeline.txt");
+      // Enough to replay the episode (video, view) without re-running the stack.
+      if (opt.replay_hz > 0) {
+        replay.Write(base + ".replay", scenarios::ResolvedYaml(scenario), job.seed, job.policy,
+                     variant.id, trace);
+      }
       // The PLSA's buffer curve (thesis ch. 4 Fig. 9), from what the robot learned.
       if (models.words && !trace.learned_images.empty()) {
         WriteBufferCsv(BufferCurve(trace, *models.words), trace.spec, base + ".buffer.csv");
@@ -105,7 +123,8 @@ double ResidentMb(pid_t pid) {
       WriteTopDown(trace, variant.id + " / " + job.policy + " / seed " + std::to_string(job.seed),
                    base + ".png");
     }
-    text = RowsToYaml(rows, trace.failure_reason);
+    timing.outputs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    text = RowsToYaml(rows, trace.failure_reason, timing);
   } catch (const std::exception& e) {
     text = RowsToYaml({}, std::string("error: ") + e.what());
     code = 3;
@@ -155,6 +174,11 @@ Shard ParseShard(const std::string& text) {
                                 "numbered from 0, like Slurm array tasks)");
   }
   return shard;
+}
+
+double SuiteTiming::OverheadFraction() const {
+  if (wall_s <= 0.0 || workers < 1) return 0.0;
+  return (child_wall_s - episode_s + store_s) / (workers * wall_s);
 }
 
 std::string EpisodeId(const std::string& variant, const std::string& policy, long long seed) {
@@ -342,7 +366,10 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
           episode_failure =
               "crash: exit " + std::to_string(WEXITSTATUS(status)) + " without a result";
         } else {
-          rows = RowsFromYaml(ss.str(), &episode_failure);
+          EpisodeTiming timing;
+          rows = RowsFromYaml(ss.str(), &episode_failure, &timing);
+          outcome.timing.episode_s += timing.episode_s;
+          outcome.timing.outputs_s += timing.outputs_s;
         }
       }
       if (rows.empty()) rows = FailedRows(variant.scenario, job, episode_failure);
@@ -373,8 +400,12 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
       fs::remove(it->result_path);
       it = running.erase(it);
       reaped = true;
+      outcome.timing.child_wall_s += wall;
       try {
+        const auto s0 = std::chrono::steady_clock::now();
         store.WriteEpisode(ep, rows);
+        outcome.timing.store_s +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
       } catch (const std::runtime_error& e) {
         stop_all();
         throw std::runtime_error(
@@ -394,6 +425,9 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
     if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   remove_work_dir();
+  outcome.timing.workers = workers;
+  outcome.timing.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
   // This run's rows: the suite's variants, seeds and policies, this code version.
   for (const auto& r : store.Rows(suite.name)) {
     if (r.code_version != CodeVersion()) continue;

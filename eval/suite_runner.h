@@ -30,6 +30,20 @@ struct SuiteOptions {
   bool rerun_failed{false};  // run again the stored episodes that failed (crash, timeout, ...)
   Shard shard;
   long long store_max_pages{0};  // > 0: cap the store (simulates a full disk in tests)
+  double replay_hz{10.0};        // episodes/<id>.replay frames per sim second; 0: none
+};
+
+/// Where a suite run's time went (wall clock, seconds), to measure the harness itself.
+struct SuiteTiming {
+  double wall_s{0.0};  // the whole run, store open to the last write
+  int workers{1};
+  double child_wall_s{0.0};  // sum over episodes: fork to reap
+  double episode_s{0.0};     // sum over episodes: RunEpisode + Score inside the child
+  double outputs_s{0.0};     // sum over episodes: the child writing the episode's files
+  double store_s{0.0};       // sum over episodes: the store transaction
+  /// (child_wall - episode + store) / (workers x wall): process start and exit, handing the
+  /// rows over, the episode's files, the store and the progress line, against all worker time.
+  double OverheadFraction() const;
 };
 
 struct SuiteOutcome {
@@ -38,6 +52,7 @@ struct SuiteOutcome {
   int episodes_run{0};
   int episodes_skipped{0};  // already in the store
   int episodes_failed{0};   // of those run: crashed, killed, timed out, errors
+  SuiteTiming timing;
 };
 
 /// The code version stamped into rows (git describe at configure time).

@@ -163,6 +163,21 @@ struct BenchScenesArgs {
 /// `bench scenes`: generation and compile time of a home, and physics with vs without objects.
 int BenchScenesVerb(const BenchScenesArgs& a);
 
+struct BenchSuiteArgs {
+  std::string scenario{"scenarios/thesis/ch9_policies.yaml"};
+  std::string seeds{"0..99"};
+  std::string scaling_seeds{"0..1"};
+  std::string policies{"random,tsp,plsa"};
+  std::string models{"models/"};
+  std::string out;  // default out/bench_suite
+  int workers{0};   // default: the cores
+  bool skip_full{false};
+  bool json{false};
+  std::string json_out;
+};
+/// `bench suite`: suite wall time, 1 vs N worker throughput, harness overhead vs a bare loop.
+int BenchSuiteVerb(const BenchSuiteArgs& a);
+
 struct BenchPlannerArgs {
   std::string scenario{"scenarios/thesis/ch8_apartment.yaml"};
   std::string seeds{"0..2"};

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "eval/report_html.h"
 
 namespace seekbench::eval {
 namespace {
@@ -80,6 +81,15 @@ TEST(RegressTest, BaselineRoundTripsThroughJson) {
   std::ofstream(path) << "{\"suite\": 3}";
   EXPECT_THROW(LoadBaseline(path), ConfigError);
   EXPECT_THROW(LoadBaseline("/no/such/baseline.json"), ConfigError);
+}
+
+TEST(ReportHtmlTest, Base64MatchesRfc4648) {
+  EXPECT_EQ(Base64(""), "");
+  EXPECT_EQ(Base64("f"), "Zg==");
+  EXPECT_EQ(Base64("fo"), "Zm8=");
+  EXPECT_EQ(Base64("foo"), "Zm9v");
+  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(Base64(std::string("\xff\x00\x10", 3)), "/wAQ");
 }
 
 }  // namespace
