@@ -1,6 +1,6 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
             episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc regress.cc plots.cc
-            report_html.cc replay_log.cc)
+            report_html.cc replay_log.cc replay_scene.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
   PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
@@ -15,7 +15,7 @@ target_link_libraries(seekbench_eval PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${C
 target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc verb_bench_suite.cc)
+               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc verb_bench_suite.cc verb_video.cc)
 target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
                       opencv::core opencv::imgproc opencv::imgcodecs)
 
@@ -43,12 +43,13 @@ add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/c
                test/perception_cli_test.cc
                test/stability_test.cc
                test/boundary_test.cc test/suite_run_test.cc)
-target_link_libraries(eval_scenario_test PRIVATE seekbench::eval GTest::gtest_main)
+target_link_libraries(eval_scenario_test PRIVATE seekbench::eval seekbench::sim GTest::gtest_main
+                      opencv::core opencv::imgcodecs)
 target_compile_definitions(eval_scenario_test PRIVATE
   SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}"
   SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
-  SEEKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(eval_scenario_test seekbench)
+  SEEKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEEKBENCH_VIEW_BINARY="$<TARGET_FILE:seekbench-view>")
+add_dependencies(eval_scenario_test seekbench seekbench-view)
 gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
                      DISCOVERY_TIMEOUT 60)
 
@@ -57,3 +58,9 @@ add_test(NAME smoke_suite_regress
          COMMAND sh -c "rm -rf smoke && '$<TARGET_FILE:seekbench>' suite run '${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml' --models '${SEEKBENCH_TEST_MODELS}' --out smoke --no-pictures && '$<TARGET_FILE:seekbench>' regress --baseline '${PROJECT_SOURCE_DIR}/baselines/smoke.json' smoke"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors")
+
+# The interactive viewer: its own program (GLFW window), linked by nothing else.
+find_package(glfw3 3.3 REQUIRED)
+add_executable(seekbench-view view/main.cc)
+target_link_libraries(seekbench-view PRIVATE seekbench::eval seekbench::sim mujoco::mujoco glfw
+                      CLI11::CLI11)

@@ -135,6 +135,34 @@ int main(int argc, char** argv) {
                       "Merge rows of different code versions (they stay keyed apart)");
   merge_cmd->add_flag("--json", merge.json, "Print the merged summary as one JSON object");
 
+  VideoArgs video;
+  auto* video_cmd = app.add_subcommand(
+      "video",
+      "Replay an episode from its log (no stack re-run) into an MP4: a camera following the "
+      "robot, the head camera as an inset, query / policy / action / sim time overlaid");
+  video_cmd->add_option("dir", video.dir, "Results folder (run --out)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  video_cmd
+      ->add_option("--episode", video.episode,
+                   "Episode id, <variant>/<policy>_seed<N> (see report.md)")
+      ->required();
+  video_cmd->add_option("--out", video.out, "MP4 file")->required();
+  video_cmd->add_option("--fps", video.fps, "Frames per second")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 120.0));
+  video_cmd->add_option("--speed", video.speed, "Sim seconds per video second")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 100.0));
+  video_cmd->add_option("--width", video.width, "Width")
+      ->capture_default_str()
+      ->check(CLI::Range(64, 4096));
+  video_cmd->add_option("--height", video.height, "Height")
+      ->capture_default_str()
+      ->check(CLI::Range(48, 4096));
+  video_cmd->add_option("--backend", video.backend, "osmesa or egl (default: the scenario's)")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
+
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render",
                                         "Render a scene off-screen (OSMesa or EGL, no display): a "
@@ -395,6 +423,7 @@ int main(int argc, char** argv) {
     if (const int code = RunSemanticsCli(semantics); code >= 0) return code;
     if (run_cmd->parsed() || suite_run_cmd->parsed()) return RunVerb(run);
     if (render_cmd->parsed()) return RenderVerb(render);
+    if (video_cmd->parsed()) return VideoVerb(video);
     if (report_cmd->parsed()) return ReportVerb(results);
     if (export_cmd->parsed()) return ExportVerb(results);
     if (merge_cmd->parsed()) return MergeVerb(merge);

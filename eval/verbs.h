@@ -74,6 +74,16 @@ struct MergeArgs {
 /// `merge`: the shards' stores and episode files into one folder, then its report.
 int MergeVerb(const MergeArgs& a);
 
+struct VideoArgs {
+  std::string dir, episode, out;
+  double fps{10.0};
+  double speed{1.0};  // sim seconds per video second
+  int width{960}, height{540};
+  std::string backend;  // default: the scenario's
+};
+/// `video`: an episode replayed from its log, off-screen, to MP4.
+int VideoVerb(const VideoArgs& a);
+
 struct RenderArgs {
   std::string scenario;
   std::vector<std::string> overrides;

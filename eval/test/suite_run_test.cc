@@ -11,19 +11,27 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <regex>
 #include <sstream>
 #include <thread>
 
+#include "eval/episode.h"
+#include "eval/load.h"
+#include "eval/replay_log.h"
 #include "eval/result_store.h"
 #include "eval/test/cli_run.h"
+#include "robots/shelly.h"
+#include "sim/world.h"
 
 namespace seekbench::eval {
 namespace {
 namespace fs = std::filesystem;
 
 using testing::RunCli;
+constexpr const char* kViewer = SEEKBENCH_VIEW_BINARY;
 
 std::string Dir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/suite_" + name;
@@ -251,6 +259,78 @@ TEST(SuiteRunTest, BadInputFailsClearlyAndLeavesTheStoreConsistent) {
   EXPECT_EQ(mixed.code, 2) << mixed.err;
   EXPECT_NE(mixed.err.find("several code versions"), std::string::npos) << mixed.err;
   EXPECT_FALSE(fs::exists(dir + "/m"));
+}
+
+TEST(ReplayTest, TheLogReplaysTheTrueTrajectory) {
+  const std::string dir = Dir("replay_unit");
+  WriteSuite(dir);
+  const auto scenario = LoadScenarioFile(dir + "/small.yaml", {});
+  const AgentModels models = LoadAgentModels(testing::kModels);
+  ReplayRecorder recorder(10.0);
+  EpisodeHooks hooks;
+  hooks.on_tick = [&](const sim::World& w, double t) { recorder.Record(w.model(), w.data(), t); };
+  const EpisodeTrace trace = RunEpisode(scenario, 0, "tsp", models, hooks);
+  ASSERT_GT(recorder.frames(), 50u);
+  const std::string path = ::testing::TempDir() + "/replay_unit.replay";
+  recorder.Write(path, scenarios::ResolvedYaml(scenario), 0, "tsp", "small", trace);
+  const ReplayLog log = ReadReplayLog(path);
+  EXPECT_EQ(log.frames.size(), recorder.frames());
+  EXPECT_EQ(log.policy, "tsp");
+  ASSERT_EQ(log.queries.size(), trace.queries.size());
+  EXPECT_EQ(log.queries[0].request, trace.queries[0].request);
+  EXPECT_EQ(log.events.size(), trace.events.size());
+  // Put each frame into a fresh model of the same home: the base is where the run had it.
+  sim::World world(EpisodeMjcf(scenario, EpisodeScene(scenario, 0)), robots::ShellyParams{});
+  int compared = 0;
+  for (const auto& sample : trace.trajectory) {
+    const std::size_t f = log.FrameAt(sample.stamp_s);
+    if (std::abs(log.frames[f].stamp_s - sample.stamp_s) > 1e-9) continue;
+    ApplyReplayState(log.frames[f], world.model(), world.data());
+    const Pose2 p = world.BasePose();
+    EXPECT_NEAR(p.x_m, sample.truth.x_m, 1e-4) << sample.stamp_s;
+    EXPECT_NEAR(p.y_m, sample.truth.y_m, 1e-4) << sample.stamp_s;
+    ++compared;
+  }
+  EXPECT_GT(compared, 50);
+  // A damaged file is refused with its name.
+  std::ofstream(path, std::ios::binary | std::ios::app) << "junk";
+  EXPECT_THROW(ReadReplayLog(path), std::runtime_error);
+  std::ofstream(::testing::TempDir() + "/not_a.replay") << "hello";
+  EXPECT_THROW(ReadReplayLog(::testing::TempDir() + "/not_a.replay"), std::runtime_error);
+}
+
+TEST(ReplayTest, VideoAndViewerReplayAnEpisodeFromItsLog) {
+  const std::string dir = Dir("video");
+  std::ofstream(dir + "/small.yaml")
+      << "name: small\nrobot: {camera: {width: 320, height: 240}}\nqueries: {count: 1}\n";
+  const auto run = RunCli("run " + dir + "/small.yaml --seeds 0 --policies tsp --no-pictures" +
+                          Models() + " --out " + dir + "/out");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const std::string id = "small/tsp_seed0";
+  const auto video = RunCli("video " + dir + "/out --episode " + id + " --out " + dir +
+                            "/ep.mp4 --width 320 --height 240 --speed 4");
+  ASSERT_EQ(video.code, 0) << video.err;
+  EXPECT_GT(fs::file_size(dir + "/ep.mp4"), 10000u);
+  EXPECT_NE(video.err.find(" frames at 10 fps"), std::string::npos) << video.err;
+  const auto missing =
+      RunCli("video " + dir + "/out --episode small/tsp_seed9 --out " + dir + "/x.mp4");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("no episode 'small/tsp_seed9'"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir + "/x.mp4"));
+  // The interactive viewer, on a virtual display, draws the episode at t = 10 s.
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "no xvfb-run";
+  const std::string shot = dir + "/view.png";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(kViewer) + " " +
+                          dir + "/out --episode " + id + " --seek 10 --width 640 --height 480 " +
+                          "--screenshot " + shot + " >" + dir + "/view.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::Slurp(dir + "/view.log");
+  const cv::Mat img = cv::imread(shot);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 640);
+  EXPECT_EQ(img.rows, 480);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(img, mean, stddev);
+  EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 20.0) << "a blank window";
 }
 
 }  // namespace

@@ -1,0 +1,88 @@
+// `seekbench video`: an episode replayed from its log (episodes/<id>.replay), off-screen: a
+// third-person camera following the robot, the head camera as an inset, and an overlay with
+// the query, policy, current action and sim time. No part of the stack runs again.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgproc.hpp>
+
+#include "eval/episode.h"
+#include "eval/load.h"
+#include "eval/replay_scene.h"
+#include "eval/verbs.h"
+#include "robots/shelly.h"
+#include "sim/renderer.h"
+#include "sim/video.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace fs = std::filesystem;
+
+int VideoVerb(const VideoArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  ReplayScene scene(a.dir, a.episode, a.width, a.height);
+  const sim::GlBackend backend =
+      sim::ParseGlBackend(a.backend.empty() ? scene.scenario.sim.render_backend : a.backend);
+  const mjModel* m = scene.world->model();
+  mjData* d = scene.world->data();
+  const int inset_w = a.width / 3 / 4 * 4, inset_h = inset_w * 3 / 4;
+  sim::Renderer main(m, backend, a.width, a.height);
+  sim::Renderer head(m, backend, inset_w, inset_h);
+  const int head_camera = scene.world->CameraId(robots::ShellyNames::kCamera);
+  const std::string tmp = a.out + ".tmp.mp4";
+  sim::VideoWriter video(tmp, a.fps, a.width, a.height);
+  const double t0 = scene.log.frames.front().stamp_s, t1 = scene.log.frames.back().stamp_s;
+  double azimuth = std::nan("");
+  sim::RenderedFrame frame, inset;
+  RgbImage out;
+  out.width = a.width;
+  out.height = a.height;
+  for (double t = t0; t <= t1 + 1e-9; t += a.speed / a.fps) {
+    ApplyReplayState(scene.log.frames[scene.log.FrameAt(t)], m, d);
+    const Pose2 base = scene.world->BasePose();
+    // Behind the robot, turning smoothly after it.
+    const double behind = base.yaw_rad * 180.0 / M_PI + 180.0;
+    if (std::isnan(azimuth)) azimuth = behind;
+    azimuth += std::remainder(behind - azimuth, 360.0) * 0.15;
+    main.RenderOrbit(d, Eigen::Vector3d(base.x_m, base.y_m, 0.5), 4.5, azimuth, -58.0,
+                     sim::RenderRequest{true, false, false}, &frame);
+    head.Render(d, head_camera, sim::RenderRequest{true, false, false}, &inset);
+    cv::Mat img(a.height, a.width, CV_8UC3, frame.rgb.data.data());
+    cv::Mat small(inset_h, inset_w, CV_8UC3, inset.rgb.data.data());
+    const cv::Rect where(a.width - inset_w - 10, 10, inset_w, inset_h);
+    small.copyTo(img(where));
+    cv::rectangle(img, where, cv::Scalar(255, 255, 255), 2);
+    const auto lines = OverlayLines(scene.log, t);
+    const int line_h = std::max(18, a.height / 28);
+    cv::rectangle(img,
+                  cv::Rect(0, a.height - line_h * int(lines.size()) - 10, a.width,
+                           line_h * int(lines.size()) + 10),
+                  cv::Scalar(0, 0, 0), cv::FILLED);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      cv::putText(
+          img, lines[i], cv::Point(10, a.height - line_h * int(lines.size() - i) + line_h - 8),
+          cv::FONT_HERSHEY_SIMPLEX, line_h / 30.0, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    }
+    out.data.assign(img.data, img.data + img.total() * 3);
+    video.Add(out);
+  }
+  const int frames = video.frames();
+  video.Close();
+  fs::rename(tmp, a.out);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr,
+               "seekbench: wrote %s (%d frames at %.0f fps, %.1f s of sim time at %gx, %.1f s "
+               "wall: %.1fx real time)\n",
+               a.out.c_str(), frames, a.fps, t1 - t0, a.speed, wall, (t1 - t0) / wall);
+  return 0;
+}
+
+}  // namespace seekbench::eval
