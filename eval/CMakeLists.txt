@@ -57,7 +57,9 @@ gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED "object_mod
 add_test(NAME smoke_suite_regress
          COMMAND sh -c "rm -rf smoke && '$<TARGET_FILE:seekbench>' suite run '${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml' --models '${SEEKBENCH_TEST_MODELS}' --out smoke --no-pictures && '$<TARGET_FILE:seekbench>' regress --baseline '${PROJECT_SOURCE_DIR}/baselines/smoke.json' smoke"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors")
+# COST: the longest test starts first, so it does not run alone at the end.
+set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
+                     COST 1000)
 
 # The interactive viewer: its own program (GLFW window), linked by nothing else.
 find_package(glfw3 3.3 REQUIRED)
