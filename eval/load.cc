@@ -23,6 +23,11 @@ scenarios::Suite LoadSuiteFile(const std::string& path, const std::vector<std::s
 
 scenarios::Suite LoadResultsSuite(const std::string& out_dir) {
   const std::string path = out_dir + "/suite.resolved.yaml";
+  // A results folder from before suites: one scenario, resolved next to the store.
+  if (!std::filesystem::is_regular_file(path) &&
+      std::filesystem::is_regular_file(out_dir + "/scenario.resolved.yaml")) {
+    return scenarios::SuiteOfScenario(LoadScenarioFile(out_dir + "/scenario.resolved.yaml", {}));
+  }
   if (!std::filesystem::is_regular_file(path)) {
     throw ConfigError(path + ": missing; is " + out_dir +
                       " a results folder (seekbench run / suite run --out)?");

@@ -476,6 +476,15 @@ std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
   return rows;
 }
 
+std::string ResultStore::LatestCodeVersion(const std::string& suite) const {
+  SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::LatestCodeVersion on a moved-from store");
+  Statement query(db_, path_,
+                  "SELECT code_version FROM results WHERE suite = ?1 "
+                  "ORDER BY created_at DESC, rowid DESC LIMIT 1");
+  query.Bind(1, suite);
+  return query.Step() ? query.Text(0) : std::string();
+}
+
 std::vector<EpisodeRecord> ResultStore::Episodes() const {
   SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::Episodes on a moved-from store");
   Statement query(db_, path_, kSelectEpisodesSql);

@@ -74,6 +74,8 @@ class ResultStore {
   std::vector<ResultRow> Rows(const std::string& suite) const;
   /// Every query row of every suite, ordered by suite, variant, policy, seed, query_index.
   std::vector<ResultRow> AllRows() const;
+  /// The code version of the suite's most recently written row ("" if none).
+  std::string LatestCodeVersion(const std::string& suite) const;
   /// Every episode record, ordered by suite, variant, policy, seed.
   std::vector<EpisodeRecord> Episodes() const;
 

@@ -123,7 +123,9 @@ int BenchSuiteVerb(const BenchSuiteArgs& a) {
     const SuiteTiming& t = all->timing;
     text << "  full suite (seeds " << a.seeds << ", " << all->episodes_run << " episodes, "
          << all->episodes_failed << " failed to run): " << Fixed(t.wall_s / 60.0, 1)
-         << " min (target <= 30 min on 2 cores)\n"
+         << " min (target <= 30 min on 2 cores); " << Fixed(all->episodes_run / t.wall_s * 60.0, 2)
+         << " episodes/min = " << Fixed(all->episodes_run / t.wall_s * 60.0 / (workers * rate_1), 3)
+         << " x " << workers << " x the 1-worker rate\n"
          << "    harness overhead " << Fixed(100.0 * t.OverheadFraction(), 2)
          << "% of worker time (target <= 2%): process start/exit and handover "
          << Fixed(t.child_wall_s - t.episode_s - t.outputs_s, 1) << " s, episode files "
@@ -148,6 +150,8 @@ int BenchSuiteVerb(const BenchSuiteArgs& a) {
          << ", \"full_failed\": " << all->episodes_failed
          << ", \"full_wall_s\": " << JsonNumber(t.wall_s)
          << ", \"full_overhead\": " << JsonNumber(t.OverheadFraction())
+         << ", \"full_scaling_efficiency\": "
+         << JsonNumber(all->episodes_run / t.wall_s * 60.0 / (workers * rate_1))
          << ", \"full_child_wall_s\": " << JsonNumber(t.child_wall_s)
          << ", \"full_episode_s\": " << JsonNumber(t.episode_s)
          << ", \"full_outputs_s\": " << JsonNumber(t.outputs_s)

@@ -40,7 +40,7 @@ std::string Slurp(const std::string& path) {
 
 // The code version a report covers: `wanted`, else this build's if stored, else the newest.
 std::string PickCodeVersion(const std::vector<EpisodeRecord>& episodes, const std::string& suite,
-                            const std::string& wanted, const std::vector<ResultRow>& rows) {
+                            const std::string& wanted, const std::string& latest) {
   std::set<std::string> versions;
   for (const auto& e : episodes) {
     if (e.suite == suite) versions.insert(e.code_version);
@@ -55,8 +55,8 @@ std::string PickCodeVersion(const std::vector<EpisodeRecord>& episodes, const st
   }
   if (versions.count(CodeVersion())) return CodeVersion();
   if (versions.empty()) return CodeVersion();
-  // The one whose rows were written last (created_at is not read back: the last row wins).
-  return rows.empty() ? *versions.rbegin() : rows.back().code_version;
+  // The one whose rows were written last.
+  return latest.empty() ? *versions.rbegin() : latest;
 }
 
 // The suite's rows of one code version (see PickCodeVersion), saying which others exist.
@@ -64,7 +64,8 @@ std::vector<ResultRow> SuiteRows(const std::string& dir, const scenarios::Suite&
                                  const std::string& wanted, std::string* version) {
   const ResultStore store = OpenExisting(dir);
   const std::vector<ResultRow> all = store.Rows(suite.name);
-  *version = PickCodeVersion(store.Episodes(), suite.name, wanted, all);
+  *version =
+      PickCodeVersion(store.Episodes(), suite.name, wanted, store.LatestCodeVersion(suite.name));
   std::vector<ResultRow> rows;
   std::set<std::string> others;
   for (const auto& r : all) {
@@ -121,7 +122,10 @@ int RegressVerb(const RegressArgs& a) {
               << " rows of code version '" << version << "'\n";
     return 0;
   }
-  const bool exact = a.exact || old->code_version == version;
+  // Same clean code version: nothing may change. A "-dirty" version names uncommitted edits,
+  // so equal dirty versions may still be different code: the bands decide.
+  const bool dirty = version.size() >= 6 && version.compare(version.size() - 6, 6, "-dirty") == 0;
+  const bool exact = a.exact || (old->code_version == version && !dirty);
   const RegressResult result = Regress(*old, current, exact);
   if (a.json) {
     std::cout << RegressJson(result) << "\n";
