@@ -279,6 +279,23 @@ void CheckRowsBelongTo(const EpisodeRecord& ep, const std::vector<ResultRow>& ro
   }
 }
 
+// Adds the columns of `added` that `table` lacks (a store written by an older seekbench).
+template <std::size_t N>
+void AddMissingColumns(sqlite3* db, const std::string& path, const char* table,
+                       const std::pair<const char*, const char*> (&added)[N]) {
+  std::set<std::string> have;
+  {
+    Statement info(db, path, (std::string("PRAGMA table_info(") + table + ")").c_str());
+    while (info.Step()) have.insert(info.Text(1));
+  }
+  for (const auto& [name, definition] : added) {
+    if (have.count(name)) continue;
+    const std::string sql =
+        std::string("ALTER TABLE ") + table + " ADD COLUMN " + name + " " + definition;
+    Exec(db, path, sql.c_str(), std::string("adding column ") + name);
+  }
+}
+
 }  // namespace
 
 ResultStore ResultStore::Open(const std::string& path) {
@@ -308,28 +325,8 @@ ResultStore ResultStore::Open(const std::string& path) {
 
   Transaction transaction(db, store.path_);
   Exec(db, path, kSchemaSql, "creating the schema");
-  {
-    std::set<std::string> have;
-    Statement info(db, store.path_, "PRAGMA table_info(results)");
-    while (info.Step()) have.insert(info.Text(1));
-    for (const auto& [name, definition] : kAddedColumns) {
-      if (have.count(name)) continue;
-      const std::string sql =
-          std::string("ALTER TABLE results ADD COLUMN ") + name + " " + definition;
-      Exec(db, path, sql.c_str(), std::string("adding column ") + name);
-    }
-  }
-  {
-    std::set<std::string> have;
-    Statement info(db, store.path_, "PRAGMA table_info(episodes)");
-    while (info.Step()) have.insert(info.Text(1));
-    for (const auto& [name, definition] : kAddedEpisodeColumns) {
-      if (have.count(name)) continue;
-      const std::string sql =
-          std::string("ALTER TABLE episodes ADD COLUMN ") + name + " " + definition;
-      Exec(db, path, sql.c_str(), std::string("adding column ") + name);
-    }
-  }
+  AddMissingColumns(db, store.path_, "results", kAddedColumns);
+  AddMissingColumns(db, store.path_, "episodes", kAddedEpisodeColumns);
   transaction.Commit();
   return store;
 }

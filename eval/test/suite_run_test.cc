@@ -175,6 +175,19 @@ TEST(SuiteRunTest, LimitsBecomeRecordedFailuresAndRerunFailedRetriesThem) {
       << rows;
 }
 
+// An episode of suite small_suite from another code version ("v0-old").
+void WriteOldEpisode(const std::string& store_path) {
+  ResultStore store = ResultStore::Open(store_path);
+  EpisodeRecord old;
+  old.suite = "small_suite";
+  old.scenario_hash = "0123456789abcdef";
+  old.policy = "tsp";
+  old.code_version = "v0-old";
+  old.config_yaml = "{}";
+  old.status = "completed";
+  store.WriteEpisode(old, {});
+}
+
 TEST(SuiteRunTest, BadInputFailsClearlyAndLeavesTheStoreConsistent) {
   const std::string dir = Dir("bad");
   WriteSuite(dir);
@@ -223,18 +236,7 @@ TEST(SuiteRunTest, BadInputFailsClearlyAndLeavesTheStoreConsistent) {
   const auto resumed = RunCli("suite run " + dir + "/suite.yaml" + Models() + " --out " + full);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   // A store holding another code version's episodes: said so; both are kept, keyed apart.
-  {
-    ResultStore store = ResultStore::Open(full + "/results.sqlite");
-    EpisodeRecord old;
-    old.suite = "small_suite";
-    old.scenario_hash = "0123456789abcdef";
-    old.policy = "tsp";
-    old.code_version = "v0-old";
-    old.config_yaml = "{}";
-    old.status = "completed";
-    old.failure_reason = "";
-    store.WriteEpisode(old, {});
-  }
+  WriteOldEpisode(full + "/results.sqlite");
   const auto other = RunCli("suite run " + dir + "/suite.yaml" + Models() + " --out " + full);
   ASSERT_EQ(other.code, 0) << other.err;
   EXPECT_NE(other.err.find("from code version 'v0-old'"), std::string::npos) << other.err;
@@ -244,17 +246,7 @@ TEST(SuiteRunTest, BadInputFailsClearlyAndLeavesTheStoreConsistent) {
   fs::create_directories(old_dir);
   fs::copy(full + "/suite.resolved.yaml", old_dir + "/suite.resolved.yaml");
   fs::copy(full + "/resolved", old_dir + "/resolved");
-  {
-    ResultStore store = ResultStore::Open(old_dir + "/results.sqlite");
-    EpisodeRecord old;
-    old.suite = "small_suite";
-    old.scenario_hash = "0123456789abcdef";
-    old.policy = "tsp";
-    old.code_version = "v0-old";
-    old.config_yaml = "{}";
-    old.status = "completed";
-    store.WriteEpisode(old, {});
-  }
+  WriteOldEpisode(old_dir + "/results.sqlite");
   const auto mixed = RunCli("merge " + full + " " + old_dir + " --out " + dir + "/m");
   EXPECT_EQ(mixed.code, 2) << mixed.err;
   EXPECT_NE(mixed.err.find("several code versions"), std::string::npos) << mixed.err;
