@@ -473,6 +473,17 @@ std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
   return rows;
 }
 
+std::map<std::string, int> ResultStore::EpisodesPerCodeVersion(const std::string& suite) const {
+  SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::EpisodesPerCodeVersion on a moved-from store");
+  Statement query(db_, path_,
+                  "SELECT code_version, COUNT(*) FROM episodes WHERE suite = ?1 "
+                  "GROUP BY code_version");
+  query.Bind(1, suite);
+  std::map<std::string, int> counts;
+  while (query.Step()) counts[query.Text(0)] = query.Int(1);
+  return counts;
+}
+
 std::string ResultStore::LatestCodeVersion(const std::string& suite) const {
   SEEKBENCH_DEMAND(db_ != nullptr, "ResultStore::LatestCodeVersion on a moved-from store");
   Statement query(db_, path_,

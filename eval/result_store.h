@@ -2,6 +2,7 @@
 /// Durable store of scored episodes: one SQLite file per suite run, safe to resume and to share
 /// between worker processes (WAL mode, 10 s busy timeout).
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,6 +75,8 @@ class ResultStore {
   std::vector<ResultRow> Rows(const std::string& suite) const;
   /// Every query row of every suite, ordered by suite, variant, policy, seed, query_index.
   std::vector<ResultRow> AllRows() const;
+  /// Episodes of `suite` stored per code version.
+  std::map<std::string, int> EpisodesPerCodeVersion(const std::string& suite) const;
   /// The code version of the suite's most recently written row ("" if none).
   std::string LatestCodeVersion(const std::string& suite) const;
   /// Every episode record, ordered by suite, variant, policy, seed.

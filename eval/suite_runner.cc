@@ -241,11 +241,8 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
   ResultStore store = ResultStore::Open(out_dir + "/results.sqlite");
   if (options.store_max_pages > 0) store.SetMaxPageCount(options.store_max_pages);
   {
-    std::map<std::string, int> other_versions;
-    for (const auto& ep : store.Episodes()) {
-      if (ep.suite == suite.name && ep.code_version != CodeVersion())
-        ++other_versions[ep.code_version];
-    }
+    std::map<std::string, int> other_versions = store.EpisodesPerCodeVersion(suite.name);
+    other_versions.erase(CodeVersion());
     for (const auto& [version, n] : other_versions) {
       std::cerr << "seekbench: " << store.path() << " holds " << n << " episodes of suite '"
                 << suite.name << "' from code version '" << version << "'; this is '"

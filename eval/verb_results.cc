@@ -39,12 +39,10 @@ std::string Slurp(const std::string& path) {
 }
 
 // The code version a report covers: `wanted`, else this build's if stored, else the newest.
-std::string PickCodeVersion(const std::vector<EpisodeRecord>& episodes, const std::string& suite,
+std::string PickCodeVersion(const std::map<std::string, int>& per_version,
                             const std::string& wanted, const std::string& latest) {
   std::set<std::string> versions;
-  for (const auto& e : episodes) {
-    if (e.suite == suite) versions.insert(e.code_version);
-  }
+  for (const auto& [version, n] : per_version) versions.insert(version);
   if (!wanted.empty()) {
     if (!versions.count(wanted)) {
       std::string list;
@@ -64,8 +62,8 @@ std::vector<ResultRow> SuiteRows(const std::string& dir, const scenarios::Suite&
                                  const std::string& wanted, std::string* version) {
   const ResultStore store = OpenExisting(dir);
   const std::vector<ResultRow> all = store.Rows(suite.name);
-  *version =
-      PickCodeVersion(store.Episodes(), suite.name, wanted, store.LatestCodeVersion(suite.name));
+  *version = PickCodeVersion(store.EpisodesPerCodeVersion(suite.name), wanted,
+                             store.LatestCodeVersion(suite.name));
   std::vector<ResultRow> rows;
   std::set<std::string> others;
   for (const auto& r : all) {
@@ -167,8 +165,7 @@ int MergeVerb(const MergeArgs& a) {
   const std::string suite_yaml = Slurp(inputs.front() + "/suite.resolved.yaml");
   std::set<std::string> versions;
   for (const auto& dir : inputs) {
-    if (fs::equivalent(fs::absolute(dir), fs::absolute(a.out)) ||
-        (fs::exists(a.out) && fs::equivalent(dir, a.out))) {
+    if (fs::exists(a.out) && fs::equivalent(dir, a.out)) {
       throw ConfigError("merge: the output folder " + a.out + " is also an input");
     }
     LoadResultsSuite(dir);
