@@ -28,7 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(OpenCVParts REQUIRED)  # core, imgproc, imgcodecs, videoio, ml, objdetect
 # Only the PCL modules perception/ uses (no io or visualization: those pull VTK and Qt).
 find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus segmentation
-             search kdtree features surface)
+             search kdtree octree features surface)
 find_package(OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(ompl 1.5 REQUIRED)  # the SE(2) planner `bench planner` measures A* against

@@ -33,10 +33,17 @@ double Rng::Uniform(double lo, double hi) {
 }
 
 double Rng::Normal(double mean, double stddev) {
+  if (has_spare_normal_) {
+    has_spare_normal_ = false;
+    return mean + stddev * spare_normal_;
+  }
   double u1 = Uniform(0.0, 1.0);
   const double u2 = Uniform(0.0, 1.0);
   if (u1 < 1e-300) u1 = 1e-300;
-  return mean + stddev * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  const double radius = std::sqrt(-2.0 * std::log(u1)), angle = 2.0 * M_PI * u2;
+  spare_normal_ = radius * std::sin(angle);
+  has_spare_normal_ = true;
+  return mean + stddev * radius * std::cos(angle);
 }
 
 int Rng::UniformInt(int lo, int hi) {

@@ -18,6 +18,7 @@ class Rng {
   std::uint64_t seed() const { return seed_; }
 
   double Uniform(double lo, double hi);
+  /// Box-Muller: each pair of uniforms gives two normals, the second kept for the next call.
   double Normal(double mean, double stddev);
   /// Uniform integer in [lo, hi].
   int UniformInt(int lo, int hi);
@@ -26,6 +27,8 @@ class Rng {
  private:
   std::uint64_t seed_;
   std::mt19937_64 engine_;
+  double spare_normal_{0.0};
+  bool has_spare_normal_{false};
 };
 
 /// 64-bit FNV-1a over bytes; used for config hashes and trajectory hashes.

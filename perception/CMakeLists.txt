@@ -6,6 +6,7 @@ add_library(seekbench_perception cloud.cc tabletop.cc table_detection.cc attenti
 add_library(seekbench::perception ALIAS seekbench_perception)
 target_link_libraries(seekbench_perception PUBLIC seekbench::core seekbench::robots
   PRIVATE pcl_common pcl_filters pcl_sample_consensus pcl_segmentation pcl_search pcl_kdtree
+          pcl_octree
           pcl_features pcl_surface FLANN::FLANN opencv::core opencv::imgproc opencv::ml
           opencv::objdetect nlohmann_json::nlohmann_json)
 

@@ -3,7 +3,7 @@
 #include <pcl/features/normal_3d.h>
 #include <pcl/features/vfh.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/search/kdtree.h>
+#include <pcl/search/octree.h>
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
@@ -32,7 +32,8 @@ std::vector<float> Vfh(const PointCloud& cloud, const std::vector<int>& idx,
   grid.setLeafSize(p.voxel_m, p.voxel_m, p.voxel_m);
   grid.filter(*down);
   if (down->size() < 10) return {};
-  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  // PCL's octree rather than its FLANN kd-tree (tabletop.cc says why).
+  auto tree = std::make_shared<pcl::search::Octree<pcl::PointXYZ>>(p.normal_radius_m);
   auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   ne.setInputCloud(down);
@@ -52,7 +53,7 @@ std::vector<float> Vfh(const PointCloud& cloud, const std::vector<int>& idx,
   pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
   vfh.setInputCloud(pts_ok);
   vfh.setInputNormals(normals_ok);
-  vfh.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  vfh.setSearchMethod(tree);  // Feature requires one; the global descriptor searches nothing
   vfh.setViewPoint(vp.x(), vp.y(), vp.z());
   pcl::PointCloud<pcl::VFHSignature308> out;
   vfh.compute(out);

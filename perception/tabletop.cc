@@ -2,6 +2,7 @@
 
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
+#include <pcl/search/octree.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/extract_polygonal_prism_data.h>
 #include <pcl/segmentation/sac_segmentation.h>
@@ -170,7 +171,10 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
   // 4. Euclidean clustering of the prism's points.
   auto objects = std::make_shared<Xyz>();
   pcl::copyPointCloud(*candidate_cloud, in_prism, *objects);
-  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  // PCL's octree, not its FLANN kd-tree: the clusters are the same (connected components
+  // within the tolerance), but each FLANN radius search enters an OpenMP region (two futex
+  // calls, even with one thread) and sorts its results.
+  auto tree = std::make_shared<pcl::search::Octree<pcl::PointXYZ>>(params.cluster_tolerance_m);
   tree->setInputCloud(objects);
   std::vector<pcl::PointIndices> clusters;
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;

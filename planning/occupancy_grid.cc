@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 
 namespace seekbench::planning {
@@ -208,22 +209,42 @@ bool OccupancyGrid::IntegrateScan(const Eigen::Vector2d& sensor_W,
     hit_stamp_[Index(c)] = scan_stamp_;
     hits.push_back(Index(c));
   }
-  const double step = 0.5 * p_.resolution_m;
+  const double res = p_.resolution_m;
+  const Eigen::Vector2d g0 = (sensor_W - origin_) / res;  // the sensor in cell units
+  if (!(g0.x() >= 0 && g0.y() >= 0 && g0.x() < width_ && g0.y() < height_)) {
+    for (int i : hits) add(i, 2);
+    return changed_;
+  }
   for (std::size_t k = 0; k < ends_W.size(); ++k) {
     const Eigen::Vector2d d = ends_W[k] - sensor_W;
     const double range = d.norm();
     if (range < 1e-6) continue;
     const Eigen::Vector2d u = d / range;
-    // Clear what the beam crossed, up to a cell short of its end.
-    const double clear_to = std::min(range - 2 * p_.resolution_m, p_.laser_mark_range_m);
-    int last = -1;
-    for (double s = 0; s < clear_to; s += step) {
-      const Eigen::Vector2i c = ToCell(sensor_W + s * u);
-      if (!InBounds(c)) break;
-      const int i = Index(c);
+    // Clear every cell the beam crosses up to a cell short of its end: a grid traversal
+    // (Amanatides and Woo), one visit per cell, with t the distance along the beam.
+    const double clear_to = std::min(range - 2 * res, p_.laser_mark_range_m);
+    int cx = static_cast<int>(g0.x()), cy = static_cast<int>(g0.y());
+    const int step_x = u.x() > 0 ? 1 : -1, step_y = u.y() > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double dt_x = u.x() != 0 ? res / std::abs(u.x()) : inf;
+    const double dt_y = u.y() != 0 ? res / std::abs(u.y()) : inf;
+    double next_x = u.x() != 0 ? (u.x() > 0 ? cx + 1 - g0.x() : g0.x() - cx) * dt_x : inf;
+    double next_y = u.y() != 0 ? (u.y() > 0 ? cy + 1 - g0.y() : g0.y() - cy) * dt_y : inf;
+    for (double t = 0; t < clear_to;) {
+      const int i = cy * width_ + cx;
       crossed_[i] = 1;
-      if (i != last && evidence_[i] > 0 && hit_stamp_[i] != scan_stamp_ && !pinned_[i]) add(i, -1);
-      last = i;
+      if (evidence_[i] > 0 && hit_stamp_[i] != scan_stamp_ && !pinned_[i]) add(i, -1);
+      if (next_x < next_y) {
+        t = next_x;
+        next_x += dt_x;
+        cx += step_x;
+        if (cx < 0 || cx >= width_) break;
+      } else {
+        t = next_y;
+        next_y += dt_y;
+        cy += step_y;
+        if (cy < 0 || cy >= height_) break;
+      }
     }
   }
   for (int i : hits) add(i, 2);

@@ -108,9 +108,11 @@ struct SimConfig {
   /// Objects at rest farther than this from the robot rest kinematically and cost no physics
   /// (sim::World::SetSleepRadius); 0: every object is a free body simulated all the time.
   double sleep_radius_m{0.35};
-  /// How many objects near the robot can be simulated at once (carriers); more near objects
-  /// are pinned (they collide but do not move).
-  int max_simulated_objects{8};
+  /// How many objects near the robot can be simulated at once (carriers); a near object left
+  /// without one does not collide (the timeline notes it). A parked carrier still costs a free
+  /// body's physics every step: 8 made a ch. 9 episode ~7% slower than 4, with the same
+  /// trajectories (no ch. 9 or smoke episode has more than 4 objects near at once).
+  int max_simulated_objects{4};
 };
 
 struct Scenario {

@@ -1,7 +1,9 @@
 #include "sim/sensors.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace seekbench::sim {
@@ -17,7 +19,13 @@ void ApplyDepthNoise(const DepthNoiseParams& p, double fx, DepthImage* depth, Rn
     if (!p.enabled) continue;
     const double sigma = p.sigma_a_m + p.sigma_b_per_m * (z - 0.4) * (z - 0.4);
     double noisy = z + rng->Normal(0.0, sigma);
-    const double disparity = std::round(fb / noisy / p.disparity_step_px) * p.disparity_step_px;
+    // Quantized to disparity steps; for q > 0 truncating q + 0.5 rounds as std::round does,
+    // without its library call (one per pixel).
+    const double q = fb / noisy / p.disparity_step_px;
+    const double disparity =
+        q > 0 && q < 1e15
+            ? static_cast<double>(static_cast<std::int64_t>(q + 0.5)) * p.disparity_step_px
+            : 0.0;
     noisy = disparity > 0 ? fb / disparity : 0.0;
     z = (noisy < p.min_range_m || noisy > p.max_range_m) ? 0.0f : static_cast<float>(noisy);
   }
@@ -55,6 +63,62 @@ std::vector<std::int32_t> HeadCamera::CaptureGeomIds(const World& world) {
   return scratch_.segmentation;
 }
 
+namespace {
+
+// mj_ray's own filter (MuJoCo 2.2, engine_ray.c): no excluded body, visible, in a seen group.
+bool RayEliminated(const mjModel* m, int g, const mjtByte* groups) {
+  const int mat = m->geom_matid[g];
+  if (mat < 0 ? m->geom_rgba[4 * g + 3] == 0 : m->mat_rgba[4 * mat + 3] == 0) return true;
+  return groups[std::clamp(m->geom_group[g], 0, mjNGROUP - 1)] == 0;
+}
+
+// A geom that some beam of the scan may hit: its beams are those within `half_width_rad` of
+// `bearing_rad` in the laser frame (half_width >= pi: every beam).
+struct BeamCandidate {
+  int geom;
+  double bearing_rad, half_width_rad;
+};
+
+// Every beam of a scan lies in the laser's xy plane through its origin, so a geom whose
+// bounding sphere misses that plane, lies wholly beyond the range or outside a beam's bearing
+// is never hit by it. The bounds are conservative (MuJoCo's own broad phase trusts the same
+// spheres), so testing only the candidates gives mj_ray's ranges exactly.
+std::vector<BeamCandidate> ScanCandidates(const mjModel* m, const mjData* d,
+                                          const Eigen::Isometry3d& X_WL, double range_max_m,
+                                          const mjtByte* groups) {
+  constexpr double kMargin = 1e-6;
+  std::vector<BeamCandidate> out;
+  const Eigen::Matrix3d R_LW = X_WL.linear().transpose();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (RayEliminated(m, g, groups)) continue;
+    const double rb = m->geom_rbound[g];
+    if (!(rb > 0)) {  // planes have no bounding sphere
+      out.push_back({g, 0.0, 4 * M_PI});
+      continue;
+    }
+    const Eigen::Vector3d c_L =
+        R_LW * (Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) - X_WL.translation());
+    if (std::abs(c_L.z()) > rb + kMargin || c_L.norm() - rb > range_max_m + kMargin) continue;
+    const double r_plane = std::sqrt(std::max(0.0, rb * rb - c_L.z() * c_L.z())) + kMargin;
+    const double d_plane = std::hypot(c_L.x(), c_L.y());
+    if (d_plane <= r_plane) {
+      out.push_back({g, 0.0, 4 * M_PI});
+      continue;
+    }
+    out.push_back({g, std::atan2(c_L.y(), c_L.x()), std::asin(r_plane / d_plane) + kMargin});
+  }
+  return out;
+}
+
+// |a - b| wrapped to [0, pi], for a, b within [-2 pi, 2 pi].
+double AngleGap(double a, double b) {
+  double gap = std::abs(a - b);
+  while (gap > M_PI) gap = std::abs(gap - 2 * M_PI);
+  return gap;
+}
+
+}  // namespace
+
 LaserScan CastScan(const World& world, const Eigen::Isometry3d& X_WL, const LaserParams& p,
                    double stamp_s, Rng* rng) {
   LaserScan scan;
@@ -65,14 +129,31 @@ LaserScan CastScan(const World& world, const Eigen::Isometry3d& X_WL, const Lase
   const int n = static_cast<int>(std::lround(p.fov_rad / p.increment_rad)) + 1;
   scan.ranges_m.resize(n);
   const mjtByte groups[mjNGROUP] = {1, 1, 0, 0, 0, 0};
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const std::vector<BeamCandidate> candidates = ScanCandidates(m, d, X_WL, p.range_max_m, groups);
   const Eigen::Vector3d origin = X_WL.translation();
   const mjtNum pnt[3] = {origin.x(), origin.y(), origin.z()};
   for (int i = 0; i < n; ++i) {
     const double a = scan.angle_min_rad + i * p.increment_rad;
     const Eigen::Vector3d dir = X_WL.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
     const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
-    int geom = -1;
-    const double r = mj_ray(world.model(), world.data(), pnt, vec, groups, 1, -1, &geom);
+    // The nearest hit, as mj_ray dispatches and keeps it.
+    double r = -1;
+    for (const BeamCandidate& c : candidates) {
+      if (c.half_width_rad < M_PI && AngleGap(a, c.bearing_rad) > c.half_width_rad) continue;
+      const int g = c.geom;
+      double hit;
+      if (m->geom_type[g] == mjGEOM_MESH) {
+        hit = mj_rayMesh(m, d, g, pnt, vec);
+      } else if (m->geom_type[g] == mjGEOM_HFIELD) {
+        hit = mj_rayHfield(m, d, g, pnt, vec);
+      } else {
+        hit = mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, pnt,
+                          vec, m->geom_type[g]);
+      }
+      if (hit >= 0 && (hit < r || r < 0)) r = hit;
+    }
     if (r < 0 || r > p.range_max_m) {
       scan.ranges_m[i] = static_cast<float>(p.range_max_m + 1.0);
     } else {

@@ -47,5 +47,22 @@ TEST(RngTest, NormalHasRoughlyRightMoments) {
   EXPECT_NEAR(std::sqrt(sum2 / n - mean * mean), 2.0, 0.05);
 }
 
+// Both halves of a Box-Muller pair are used: consecutive draws must still be independent
+// (uncorrelated, and so are their squares, which share the pair's radius).
+TEST(RngTest, NormalPairHalvesAreIndependent) {
+  Rng r(5);
+  const int n = 20000;
+  double sxy = 0, sx2y2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.Normal(0.0, 1.0), y = r.Normal(0.0, 1.0);
+    sxy += x * y;
+    sx2y2 += x * x * y * y;
+  }
+  EXPECT_NEAR(sxy / n, 0.0, 0.03);
+  EXPECT_NEAR(sx2y2 / n, 1.0, 0.1);  // E[x^2 y^2] = 1 for independent unit normals
+  Rng a(5), b(5);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(a.Normal(0.0, 1.0), b.Normal(0.0, 1.0));
+}
+
 }  // namespace
 }  // namespace seekbench
