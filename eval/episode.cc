@@ -392,6 +392,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     }
     obs.tilt_lines = std::move(*lines);
     lines->clear();
+    if (hooks.on_observation) hooks.on_observation(obs);
     return obs;
   };
 

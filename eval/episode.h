@@ -100,6 +100,8 @@ struct EpisodeTrace {
 struct EpisodeHooks {
   /// Called after every control tick (e.g. to record video frames).
   std::function<void(const sim::World&, double stamp_s)> on_tick;
+  /// Called with every observation the agent receives (e.g. to log sensor frames).
+  std::function<void(const Observation&)> on_observation;
   /// Stop after this much sim time (render --video); infinite by default.
   double max_sim_s{1e18};
 };

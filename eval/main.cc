@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
     cmd->add_flag("--json", run.json,
                   "Print the summary as one JSON object on stdout (logs go to stderr)");
     cmd->add_flag("--no-pictures", run.no_pictures, "Skip the per-episode top-down pictures");
+    cmd->add_flag("--log-sensors", run.log_sensors,
+                  "Also keep every RGB-D frame (JPEG RGB, millimetre PNG depth) and laser scan "
+                  "the agent received in the episodes' replay logs (`video` then shows the "
+                  "recorded head camera)");
   };
   auto* run_cmd = app.add_subcommand(
       "run",
@@ -122,6 +126,8 @@ int main(int argc, char** argv) {
   slurm_cmd->add_option("--models", slurm.models, "Models folder (or recognizer file)")
       ->capture_default_str();
   slurm_cmd->add_flag("--no-pictures", slurm.no_pictures, "Skip per-episode pictures");
+  slurm_cmd->add_flag("--log-sensors", slurm.log_sensors,
+                      "Sensor frames in the replay logs (as run --log-sensors)");
   MergeArgs merge;
   auto* merge_cmd = app.add_subcommand(
       "merge",

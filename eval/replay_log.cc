@@ -2,10 +2,14 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,7 +18,16 @@ namespace {
 
 constexpr char kMagic[4] = {'S', 'B', 'R', 'P'};
 constexpr std::uint32_t kVersion = 1;
-enum Tag : std::uint32_t { kMeta = 1, kQueries = 2, kEvents = 3, kFrames = 4 };
+enum Tag : std::uint32_t {
+  kMeta = 1,
+  kQueries = 2,
+  kEvents = 3,
+  kFrames = 4,
+  kCamera = 5,
+  kScans = 6
+};
+constexpr int kJpegQuality = 90;
+constexpr std::uint16_t kNoRange = 0xFFFF;  // a range that does not fit 16 bits of millimetres
 
 template <class T>
 void Put(std::string* out, T v) {
@@ -63,6 +76,51 @@ class Reader {
   std::string path_;
   std::size_t at_{0};
 };
+
+void PutPose(std::string* out, const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  for (int i = 0; i < 3; ++i) Put<double>(out, X.translation()[i]);
+  for (const double v : {q.w(), q.x(), q.y(), q.z()}) Put<double>(out, v);
+}
+Eigen::Isometry3d GetPose(Reader* r) {
+  Eigen::Vector3d p;
+  for (int i = 0; i < 3; ++i) p[i] = r->Get<double>();
+  const double w = r->Get<double>(), x = r->Get<double>(), y = r->Get<double>(),
+               z = r->Get<double>();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  X.translation() = p;
+  return X;
+}
+
+void PutScan(std::string* out, const LaserScan& scan) {
+  Put<double>(out, scan.stamp_s);
+  Put<double>(out, scan.angle_min_rad);
+  Put<double>(out, scan.angle_increment_rad);
+  Put<double>(out, scan.range_max_m);
+  Put<std::uint32_t>(out, static_cast<std::uint32_t>(scan.ranges_m.size()));
+  for (const float r : scan.ranges_m) {
+    const double mm = std::round(1000.0 * r);
+    Put<std::uint16_t>(out, std::isfinite(r) && mm >= 0 && mm < kNoRange
+                                ? static_cast<std::uint16_t>(mm)
+                                : kNoRange);
+  }
+}
+LaserScan GetScan(Reader* r) {
+  LaserScan scan;
+  scan.stamp_s = r->Get<double>();
+  scan.angle_min_rad = r->Get<double>();
+  scan.angle_increment_rad = r->Get<double>();
+  scan.range_max_m = r->Get<double>();
+  const auto n = r->Get<std::uint32_t>();
+  scan.ranges_m.reserve(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto mm = r->Get<std::uint16_t>();
+    scan.ranges_m.push_back(mm == kNoRange ? std::numeric_limits<float>::infinity()
+                                           : static_cast<float>(mm / 1000.0));
+  }
+  return scan;
+}
 
 std::vector<float> StateOf(const mjModel* m, const mjData* d) {
   std::vector<float> s;
@@ -122,6 +180,91 @@ void ReplayRecorder::Record(const mjModel_* m, const mjData_* d, double stamp_s)
   ++frames_;
 }
 
+const ReplayCameraFrame* ReplayLog::CameraAt(double t) const {
+  const auto it =
+      std::upper_bound(camera.begin(), camera.end(), t,
+                       [](double v, const ReplayCameraFrame& f) { return v < f.stamp_s; });
+  return it == camera.begin() ? nullptr : &*(it - 1);
+}
+
+RgbdFrame DecodeCameraFrame(const ReplayCameraFrame& frame) {
+  RgbdFrame f;
+  f.stamp_s = frame.stamp_s;
+  f.intrinsics = frame.intrinsics;
+  f.X_BC = frame.X_BC;
+  const auto bytes = [](const std::string& s) {
+    return cv::Mat(1, static_cast<int>(s.size()), CV_8U, const_cast<char*>(s.data()));
+  };
+  const cv::Mat bgr = cv::imdecode(bytes(frame.rgb_jpeg), cv::IMREAD_COLOR);
+  const cv::Mat mm = cv::imdecode(bytes(frame.depth_png), cv::IMREAD_ANYDEPTH);
+  if (bgr.empty() || bgr.type() != CV_8UC3 || mm.empty() || mm.type() != CV_16U ||
+      mm.size() != bgr.size()) {
+    throw std::runtime_error("replay log: a camera frame at t = " + std::to_string(frame.stamp_s) +
+                             " s does not decode");
+  }
+  f.rgb.width = f.depth.width = bgr.cols;
+  f.rgb.height = f.depth.height = bgr.rows;
+  f.rgb.data.resize(3 * bgr.total());
+  f.depth.depth_m.resize(mm.total());
+  for (int v = 0; v < bgr.rows; ++v) {
+    for (int u = 0; u < bgr.cols; ++u) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(v, u);
+      std::uint8_t* out = &f.rgb.data[3 * (v * bgr.cols + u)];
+      out[0] = p[2];
+      out[1] = p[1];
+      out[2] = p[0];
+      f.depth.depth_m[v * bgr.cols + u] = static_cast<float>(mm.at<std::uint16_t>(v, u) / 1000.0);
+    }
+  }
+  return f;
+}
+
+void ReplayRecorder::RecordObservation(const Observation& obs) {
+  if (!obs.base_scan.ranges_m.empty()) {
+    Put<std::uint8_t>(&scan_bytes_, 0);
+    PutScan(&scan_bytes_, obs.base_scan);
+    ++scans_;
+  }
+  for (const TiltScanLine& line : obs.tilt_lines) {
+    Put<std::uint8_t>(&scan_bytes_, 1);
+    PutScan(&scan_bytes_, line.scan);
+    Put<double>(&scan_bytes_, line.tilt_rad);
+    PutPose(&scan_bytes_, line.X_BL);
+    ++scans_;
+  }
+  if (!obs.rgbd) return;
+  const RgbdFrame& f = *obs.rgbd;
+  cv::Mat bgr(f.rgb.height, f.rgb.width, CV_8UC3);
+  cv::Mat mm(f.depth.height, f.depth.width, CV_16U);
+  for (int v = 0; v < f.rgb.height; ++v) {
+    for (int u = 0; u < f.rgb.width; ++u) {
+      const std::uint8_t* p = f.rgb.at(u, v);
+      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(p[2], p[1], p[0]);
+    }
+  }
+  for (int v = 0; v < f.depth.height; ++v) {
+    for (int u = 0; u < f.depth.width; ++u) {
+      const double d = std::round(1000.0 * f.depth.at(u, v));
+      mm.at<std::uint16_t>(v, u) = d > 0 && d < 65535 ? static_cast<std::uint16_t>(d) : 0;
+    }
+  }
+  std::vector<std::uint8_t> jpeg, png;
+  if (!cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality}) ||
+      !cv::imencode(".png", mm, png)) {
+    throw std::runtime_error(
+        "replay log: cannot encode the camera frame at t = " + std::to_string(f.stamp_s) + " s");
+  }
+  Put<double>(&camera_bytes_, f.stamp_s);
+  for (const double v : {f.intrinsics.fx, f.intrinsics.fy, f.intrinsics.cx, f.intrinsics.cy})
+    Put<double>(&camera_bytes_, v);
+  Put<std::int32_t>(&camera_bytes_, f.intrinsics.width);
+  Put<std::int32_t>(&camera_bytes_, f.intrinsics.height);
+  PutPose(&camera_bytes_, f.X_BC);
+  PutString(&camera_bytes_, std::string(jpeg.begin(), jpeg.end()));
+  PutString(&camera_bytes_, std::string(png.begin(), png.end()));
+  ++camera_frames_;
+}
+
 void ReplayRecorder::Write(const std::string& path, const std::string& scenario_yaml,
                            long long seed, const std::string& policy, const std::string& variant,
                            const EpisodeTrace& trace) const {
@@ -169,6 +312,16 @@ void ReplayRecorder::Write(const std::string& path, const std::string& scenario_
   Put<std::uint64_t>(&frames, frames_);
   frames += frames_bytes_;
   section(kFrames, frames);
+  if (camera_frames_ > 0) {
+    std::string camera;
+    Put<std::uint64_t>(&camera, camera_frames_);
+    section(kCamera, camera + camera_bytes_);
+  }
+  if (scans_ > 0) {
+    std::string scans;
+    Put<std::uint64_t>(&scans, scans_);
+    section(kScans, scans + scan_bytes_);
+  }
   {
     std::ofstream os(path + ".tmp", std::ios::binary);
     os << out;
@@ -251,6 +404,34 @@ ReplayLog ReadReplayLog(const std::string& path) {
         s.mocap_pos.assign(state.begin() + log.nq, state.begin() + log.nq + 3 * log.nmocap);
         s.mocap_quat.assign(state.begin() + log.nq + 3 * log.nmocap, state.end());
         log.frames.push_back(std::move(s));
+      }
+    } else if (tag == kCamera) {
+      const auto count = b.Get<std::uint64_t>();
+      for (std::uint64_t i = 0; i < count; ++i) {
+        ReplayCameraFrame f;
+        f.stamp_s = b.Get<double>();
+        f.intrinsics.fx = b.Get<double>();
+        f.intrinsics.fy = b.Get<double>();
+        f.intrinsics.cx = b.Get<double>();
+        f.intrinsics.cy = b.Get<double>();
+        f.intrinsics.width = b.Get<std::int32_t>();
+        f.intrinsics.height = b.Get<std::int32_t>();
+        f.X_BC = GetPose(&b);
+        f.rgb_jpeg = b.GetString();
+        f.depth_png = b.GetString();
+        log.camera.push_back(std::move(f));
+      }
+    } else if (tag == kScans) {
+      const auto count = b.Get<std::uint64_t>();
+      for (std::uint64_t i = 0; i < count; ++i) {
+        ReplayScan s;
+        s.tilt = b.Get<std::uint8_t>() != 0;
+        s.scan = GetScan(&b);
+        if (s.tilt) {
+          s.tilt_rad = b.Get<double>();
+          s.X_BL = GetPose(&b);
+        }
+        log.scans.push_back(std::move(s));
       }
     }  // Unknown sections are skipped: later versions may add some.
   }

@@ -93,6 +93,9 @@ double ResidentMb(pid_t pid) {
       hooks.on_tick = [&replay](const sim::World& world, double t) {
         replay.Record(world.model(), world.data(), t);
       };
+      if (opt.replay_sensors) {
+        hooks.on_observation = [&replay](const Observation& obs) { replay.RecordObservation(obs); };
+      }
     }
     const EpisodeTrace trace = RunEpisode(scenario, job.seed, job.policy, models, hooks);
     JudgeParams jp;

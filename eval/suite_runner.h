@@ -31,6 +31,7 @@ struct SuiteOptions {
   Shard shard;
   long long store_max_pages{0};  // > 0: cap the store (simulates a full disk in tests)
   double replay_hz{10.0};        // episodes/<id>.replay frames per sim second; 0: none
+  bool replay_sensors{false};    // the replay logs also hold every RGB-D frame and laser scan
 };
 
 /// Where a suite run's time went (wall clock, seconds), to measure the harness itself.

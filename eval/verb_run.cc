@@ -45,6 +45,7 @@ int RunVerb(const RunArgs& a) {
   opt.models_path = a.models;
   opt.workers = a.workers;
   opt.pictures = !a.no_pictures;
+  opt.replay_sensors = a.log_sensors;
   opt.rerun_failed = a.rerun_failed;
   opt.store_max_pages = a.store_max_pages;
   const SuiteOutcome outcome = RunSuite(suite, opt);

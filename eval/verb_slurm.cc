@@ -61,6 +61,7 @@ int SlurmVerb(const SlurmArgs& a) {
       << "\" --workers \"${SLURM_CPUS_PER_TASK:-1}\" --out " << Quote(out)
       << "/shard_\"${SLURM_ARRAY_TASK_ID}\"";
   if (a.no_pictures) run << " --no-pictures";
+  if (a.log_sensors) run << " --log-sensors";
   std::ostringstream header;
   header << "#!/bin/bash\n"
          << "# seekbench suite '" << suite.name << "' as a Slurm job array: task i runs shard i/"

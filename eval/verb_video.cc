@@ -1,6 +1,8 @@
 // `seekbench video`: an episode replayed from its log (episodes/<id>.replay), off-screen: a
 // third-person camera following the robot, the head camera as an inset, and an overlay with
-// the query, policy, current action and sim time. No part of the stack runs again.
+// the query, policy, current action and sim time. No part of the stack runs again. A log with
+// sensor frames (run --log-sensors) shows the head camera's last recorded frame, as the agent
+// received it, instead of rendering one.
 
 #include <unistd.h>
 
@@ -15,6 +17,7 @@
 
 #include "eval/episode.h"
 #include "eval/load.h"
+#include "eval/replay_log.h"
 #include "eval/replay_scene.h"
 #include "eval/verbs.h"
 #include "robots/shelly.h"
@@ -41,6 +44,8 @@ int VideoVerb(const VideoArgs& a) {
   const double t0 = scene.log.frames.front().stamp_s, t1 = scene.log.frames.back().stamp_s;
   double azimuth = std::nan("");
   sim::RenderedFrame frame, inset;
+  const ReplayCameraFrame* shown = nullptr;  // the recorded frame `recorded` holds
+  cv::Mat recorded;
   RgbImage out;
   out.width = a.width;
   out.height = a.height;
@@ -53,11 +58,28 @@ int VideoVerb(const VideoArgs& a) {
     azimuth += std::remainder(behind - azimuth, 360.0) * 0.15;
     main.RenderOrbit(d, Eigen::Vector3d(base.x_m, base.y_m, 0.5), 4.5, azimuth, -58.0,
                      sim::RenderRequest{true, false, false}, &frame);
-    head.Render(d, head_camera, sim::RenderRequest{true, false, false}, &inset);
     cv::Mat img(a.height, a.width, CV_8UC3, frame.rgb.data.data());
-    cv::Mat small(inset_h, inset_w, CV_8UC3, inset.rgb.data.data());
     const cv::Rect where(a.width - inset_w - 10, 10, inset_w, inset_h);
-    small.copyTo(img(where));
+    if (scene.log.camera.empty()) {
+      head.Render(d, head_camera, sim::RenderRequest{true, false, false}, &inset);
+      cv::Mat(inset_h, inset_w, CV_8UC3, inset.rgb.data.data()).copyTo(img(where));
+    } else if (const ReplayCameraFrame* f = scene.log.CameraAt(t)) {
+      if (f != shown) {
+        RgbdFrame decoded = DecodeCameraFrame(*f);
+        cv::resize(cv::Mat(decoded.rgb.height, decoded.rgb.width, CV_8UC3, decoded.rgb.data.data()),
+                   recorded, cv::Size(inset_w, inset_h), 0, 0, cv::INTER_AREA);
+        shown = f;
+      }
+      recorded.copyTo(img(where));
+      char seen[48];
+      std::snprintf(seen, sizeof(seen), "received at %.1f s", f->stamp_s);
+      cv::rectangle(img, cv::Rect(where.x, where.y + where.height - 24, 150, 24),
+                    cv::Scalar(0, 0, 0), cv::FILLED);
+      cv::putText(img, seen, cv::Point(where.x + 6, where.y + where.height - 8),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    } else {
+      img(where).setTo(cv::Scalar(0, 0, 0));  // no frame received yet
+    }
     cv::rectangle(img, where, cv::Scalar(255, 255, 255), 2);
     const auto lines = OverlayLines(scene.log, t);
     const int line_h = std::max(18, a.height / 28);
@@ -78,10 +100,15 @@ int VideoVerb(const VideoArgs& a) {
   fs::rename(tmp, a.out);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string inset_from =
+      scene.log.camera.empty()
+          ? "rendered"
+          : "the " + std::to_string(scene.log.camera.size()) + " recorded frames";
   std::fprintf(stderr,
                "seekbench: wrote %s (%d frames at %.0f fps, %.1f s of sim time at %gx, %.1f s "
-               "wall: %.1fx real time)\n",
-               a.out.c_str(), frames, a.fps, t1 - t0, a.speed, wall, (t1 - t0) / wall);
+               "wall: %.1fx real time; head camera inset: %s)\n",
+               a.out.c_str(), frames, a.fps, t1 - t0, a.speed, wall, (t1 - t0) / wall,
+               inset_from.c_str());
   return 0;
 }
 

@@ -20,6 +20,7 @@ struct RunArgs {
   long long store_max_pages{0};
   bool json{false};
   bool no_pictures{false};
+  bool log_sensors{false};  // RGB-D frames and laser scans in the replay logs
 };
 /// The summary on stdout: one table (or JSON object) per suite; per variant for a sweep.
 void PrintSuiteSummary(const scenarios::Suite& suite, const std::vector<ResultRow>& rows,
@@ -61,6 +62,7 @@ struct SlurmArgs {
   std::string partition, time;
   long long mem_mb{0};
   bool no_pictures{false};
+  bool log_sensors{false};
 };
 /// `slurm`: writes <out>/slurm/array.sbatch (task i runs shard i/N) and merge.sbatch.
 int SlurmVerb(const SlurmArgs& a);

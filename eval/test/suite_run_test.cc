@@ -74,8 +74,12 @@ TEST(SuiteRunTest, WorkersShardsAndMergeGiveTheSameRows) {
   const std::string suite = WriteSuite(dir);
   const auto one = RunCli("suite run " + suite + Models() + " --workers 1 --out " + dir + "/w1");
   ASSERT_EQ(one.code, 0) << one.err;
-  const auto two = RunCli("suite run " + suite + Models() + " --workers 2 --out " + dir + "/w2");
+  // Two workers, logging sensor frames too: neither changes a row.
+  const auto two =
+      RunCli("suite run " + suite + Models() + " --workers 2 --log-sensors --out " + dir + "/w2");
   ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_GT(fs::file_size(dir + "/w2/episodes/small~objects_per_table=1/tsp_seed0.replay"),
+            2 * fs::file_size(dir + "/w1/episodes/small~objects_per_table=1/tsp_seed0.replay"));
   const std::string reference = Rows(dir + "/w1");
   EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 8);
   EXPECT_NE(reference.find("\"variant\": \"small~objects_per_table=2\""), std::string::npos);
@@ -261,6 +265,13 @@ TEST(ReplayTest, TheLogReplaysTheTrueTrajectory) {
   ReplayRecorder recorder(10.0);
   EpisodeHooks hooks;
   hooks.on_tick = [&](const sim::World& w, double t) { recorder.Record(w.model(), w.data(), t); };
+  std::vector<RgbdFrame> seen;  // the first RGB-D frames the agent received
+  std::vector<LaserScan> scans;
+  hooks.on_observation = [&](const Observation& obs) {
+    recorder.RecordObservation(obs);
+    if (obs.rgbd && seen.size() < 3) seen.push_back(*obs.rgbd);
+    if (!obs.base_scan.ranges_m.empty()) scans.push_back(obs.base_scan);
+  };
   const EpisodeTrace trace = RunEpisode(scenario, 0, "tsp", models, hooks);
   ASSERT_GT(recorder.frames(), 50u);
   const std::string path = ::testing::TempDir() + "/replay_unit.replay";
@@ -284,6 +295,34 @@ TEST(ReplayTest, TheLogReplaysTheTrueTrajectory) {
     ++compared;
   }
   EXPECT_GT(compared, 50);
+  // The sensor frames are what the agent received: depth to the millimetre, RGB through JPEG.
+  ASSERT_EQ(log.camera.size(), recorder.camera_frames());
+  ASSERT_GE(log.camera.size(), seen.size());
+  ASSERT_FALSE(seen.empty());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    const RgbdFrame f = DecodeCameraFrame(log.camera[i]);
+    EXPECT_EQ(f.stamp_s, seen[i].stamp_s);
+    ASSERT_EQ(f.rgb.width, seen[i].rgb.width);
+    ASSERT_EQ(f.depth.depth_m.size(), seen[i].depth.depth_m.size());
+    EXPECT_TRUE(f.X_BC.isApprox(seen[i].X_BC, 1e-12));
+    EXPECT_EQ(f.intrinsics.fx, seen[i].intrinsics.fx);
+    double rgb_error = 0;
+    for (std::size_t k = 0; k < f.rgb.data.size(); ++k)
+      rgb_error += std::abs(int(f.rgb.data[k]) - int(seen[i].rgb.data[k]));
+    EXPECT_LT(rgb_error / f.rgb.data.size(), 4.0);  // mean error in 8-bit levels
+    for (std::size_t k = 0; k < f.depth.depth_m.size(); ++k)
+      ASSERT_NEAR(f.depth.depth_m[k], seen[i].depth.depth_m[k], 0.0005 + 1e-6) << k;
+  }
+  std::vector<const ReplayScan*> base;
+  for (const auto& s : log.scans)
+    if (!s.tilt) base.push_back(&s);
+  ASSERT_EQ(base.size(), scans.size());
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    EXPECT_EQ(base[i]->scan.stamp_s, scans[i].stamp_s);
+    ASSERT_EQ(base[i]->scan.ranges_m.size(), scans[i].ranges_m.size());
+    for (std::size_t k = 0; k < scans[i].ranges_m.size(); ++k)
+      ASSERT_NEAR(base[i]->scan.ranges_m[k], scans[i].ranges_m[k], 0.0005 + 1e-6);
+  }
   // A damaged file is refused with its name.
   std::ofstream(path, std::ios::binary | std::ios::app) << "junk";
   EXPECT_THROW(ReadReplayLog(path), std::runtime_error);
@@ -304,6 +343,16 @@ TEST(ReplayTest, VideoAndViewerReplayAnEpisodeFromItsLog) {
   ASSERT_EQ(video.code, 0) << video.err;
   EXPECT_GT(fs::file_size(dir + "/ep.mp4"), 10000u);
   EXPECT_NE(video.err.find(" frames at 10 fps"), std::string::npos) << video.err;
+  EXPECT_NE(video.err.find("head camera inset: rendered"), std::string::npos) << video.err;
+  // With sensor frames in the log, the inset shows what the agent received.
+  const auto logged = RunCli("run " + dir + "/small.yaml --seeds 0 --policies tsp --no-pictures" +
+                             " --log-sensors" + Models() + " --out " + dir + "/logged");
+  ASSERT_EQ(logged.code, 0) << logged.err;
+  const auto recorded = RunCli("video " + dir + "/logged --episode " + id + " --out " + dir +
+                               "/recorded.mp4 --width 320 --height 240 --speed 4");
+  ASSERT_EQ(recorded.code, 0) << recorded.err;
+  EXPECT_NE(recorded.err.find(" recorded frames)"), std::string::npos) << recorded.err;
+  EXPECT_GT(fs::file_size(dir + "/recorded.mp4"), 10000u);
   const auto missing =
       RunCli("video " + dir + "/out --episode small/tsp_seed9 --out " + dir + "/x.mp4");
   EXPECT_EQ(missing.code, 2);
