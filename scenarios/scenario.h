@@ -110,8 +110,8 @@ struct SimConfig {
   double sleep_radius_m{0.35};
   /// How many objects near the robot can be simulated at once (carriers); a near object left
   /// without one does not collide (the timeline notes it). A parked carrier still costs a free
-  /// body's physics every step: 8 made a ch. 9 episode ~7% slower than 4, with the same
-  /// trajectories (no ch. 9 or smoke episode has more than 4 objects near at once).
+  /// body's physics every step: 8 made 6 ch. 9 episodes 6% slower than 4 (71.3 vs 67.4 s),
+  /// with the same results; none of the 300 ch. 9 bench episodes left an object uncarried.
   int max_simulated_objects{4};
 };
 
