@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -206,16 +207,8 @@ RgbdFrame DecodeCameraFrame(const ReplayCameraFrame& frame) {
   f.rgb.height = f.depth.height = bgr.rows;
   f.rgb.data.resize(3 * bgr.total());
   f.depth.depth_m.resize(mm.total());
-  for (int v = 0; v < bgr.rows; ++v) {
-    for (int u = 0; u < bgr.cols; ++u) {
-      const cv::Vec3b p = bgr.at<cv::Vec3b>(v, u);
-      std::uint8_t* out = &f.rgb.data[3 * (v * bgr.cols + u)];
-      out[0] = p[2];
-      out[1] = p[1];
-      out[2] = p[0];
-      f.depth.depth_m[v * bgr.cols + u] = static_cast<float>(mm.at<std::uint16_t>(v, u) / 1000.0);
-    }
-  }
+  cv::cvtColor(bgr, cv::Mat(bgr.size(), CV_8UC3, f.rgb.data.data()), cv::COLOR_BGR2RGB);
+  mm.convertTo(cv::Mat(mm.size(), CV_32F, f.depth.depth_m.data()), CV_32F, 0.001);
   return f;
 }
 
@@ -234,20 +227,12 @@ void ReplayRecorder::RecordObservation(const Observation& obs) {
   }
   if (!obs.rgbd) return;
   const RgbdFrame& f = *obs.rgbd;
-  cv::Mat bgr(f.rgb.height, f.rgb.width, CV_8UC3);
-  cv::Mat mm(f.depth.height, f.depth.width, CV_16U);
-  for (int v = 0; v < f.rgb.height; ++v) {
-    for (int u = 0; u < f.rgb.width; ++u) {
-      const std::uint8_t* p = f.rgb.at(u, v);
-      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(p[2], p[1], p[0]);
-    }
-  }
-  for (int v = 0; v < f.depth.height; ++v) {
-    for (int u = 0; u < f.depth.width; ++u) {
-      const double d = std::round(1000.0 * f.depth.at(u, v));
-      mm.at<std::uint16_t>(v, u) = d > 0 && d < 65535 ? static_cast<std::uint16_t>(d) : 0;
-    }
-  }
+  cv::Mat bgr, mm;  // depth in millimetres, rounded (no return stays 0)
+  cv::cvtColor(
+      cv::Mat(f.rgb.height, f.rgb.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data.data())),
+      bgr, cv::COLOR_RGB2BGR);
+  cv::Mat(f.depth.height, f.depth.width, CV_32F, const_cast<float*>(f.depth.depth_m.data()))
+      .convertTo(mm, CV_16U, 1000.0);
   std::vector<std::uint8_t> jpeg, png;
   if (!cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality}) ||
       !cv::imencode(".png", mm, png)) {
