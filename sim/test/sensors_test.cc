@@ -1,6 +1,7 @@
 #include "sim/sensors.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 
@@ -50,6 +51,42 @@ TEST(BaseLaserTest, SeesWallsNotTheRobot) {
       static_cast<int>(std::lround((-M_PI / 2 - s.angle_min_rad) / s.angle_increment_rad));
   EXPECT_NEAR(s.ranges_m[right], 3.0 - 0.05, 0.01);
   for (float r : s.ranges_m) EXPECT_GT(r, 0.1f);  // never its own body
+}
+
+// CastScan skips geoms no beam can reach; its ranges must be exactly mj_ray's for every beam,
+// for the base laser and for tilted scan planes, across the home.
+TEST(BaseLaserTest, RangesEqualAnMjRayPerBeam) {
+  testing::SceneFixture f(0, 160, 120, 4);
+  LaserParams p;
+  p.range_sigma_m = 0.0;
+  const mjtByte groups[mjNGROUP] = {1, 1, 0, 0, 0, 0};
+  Rng poses(7);
+  int compared = 0, hits = 0;
+  for (int k = 0; k < 12; ++k) {
+    f.world->SetBasePose(
+        Pose2{poses.Uniform(0.5, 7.5), poses.Uniform(0.5, 5.5), poses.Uniform(-M_PI, M_PI)});
+    const double tilt = k % 3 == 0 ? 0.0 : poses.Uniform(-0.6, 0.6);
+    const Eigen::Isometry3d X_WL =
+        f.world->BasePose().ToIsometry() *
+        (k % 3 == 0 ? robots::BaseLaserInBase(f.robot) : robots::TiltLaserInBase(f.robot, tilt));
+    Rng rng(1);
+    const LaserScan s = CastScan(*f.world, X_WL, p, 0.0, &rng);
+    const mjtNum pnt[3] = {X_WL.translation().x(), X_WL.translation().y(), X_WL.translation().z()};
+    for (std::size_t i = 0; i < s.ranges_m.size(); ++i) {
+      const double a = s.angle_min_rad + i * s.angle_increment_rad;
+      const Eigen::Vector3d dir = X_WL.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+      const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
+      int geom = -1;
+      const double r = mj_ray(f.world->model(), f.world->data(), pnt, vec, groups, 1, -1, &geom);
+      const float expected = r < 0 || r > p.range_max_m ? static_cast<float>(p.range_max_m + 1.0)
+                                                        : static_cast<float>(r);
+      ASSERT_EQ(s.ranges_m[i], expected) << "pose " << k << ", beam " << i;
+      ++compared;
+      hits += r >= 0;
+    }
+  }
+  EXPECT_EQ(compared, 12 * 1081);
+  EXPECT_GT(hits, compared / 2);
 }
 
 TEST(TiltingLaserTest, SweepYieldsLinesEvery25ms) {
