@@ -293,20 +293,15 @@ void ReplayRecorder::Write(const std::string& path, const std::string& scenario_
     Put<std::int32_t>(&events, e.table);
   }
   section(kEvents, events);
-  std::string frames;
-  Put<std::uint64_t>(&frames, frames_);
-  frames += frames_bytes_;
-  section(kFrames, frames);
-  if (camera_frames_ > 0) {
-    std::string camera;
-    Put<std::uint64_t>(&camera, camera_frames_);
-    section(kCamera, camera + camera_bytes_);
-  }
-  if (scans_ > 0) {
-    std::string scans;
-    Put<std::uint64_t>(&scans, scans_);
-    section(kScans, scans + scan_bytes_);
-  }
+  // A section of `count` records: the count, then the records' bytes.
+  const auto records = [&section](Tag tag, std::uint64_t count, const std::string& bytes) {
+    std::string body;
+    Put<std::uint64_t>(&body, count);
+    section(tag, body + bytes);
+  };
+  records(kFrames, frames_, frames_bytes_);
+  if (camera_frames_ > 0) records(kCamera, camera_frames_, camera_bytes_);
+  if (scans_ > 0) records(kScans, scans_, scan_bytes_);
   {
     std::ofstream os(path + ".tmp", std::ios::binary);
     os << out;

@@ -211,11 +211,9 @@ bool OccupancyGrid::IntegrateScan(const Eigen::Vector2d& sensor_W,
   }
   const double res = p_.resolution_m;
   const Eigen::Vector2d g0 = (sensor_W - origin_) / res;  // the sensor in cell units
-  if (!(g0.x() >= 0 && g0.y() >= 0 && g0.x() < width_ && g0.y() < height_)) {
-    for (int i : hits) add(i, 2);
-    return changed_;
-  }
-  for (std::size_t k = 0; k < ends_W.size(); ++k) {
+  // A sensor outside the grid clears nothing (its hits still count).
+  const bool inside = g0.x() >= 0 && g0.y() >= 0 && g0.x() < width_ && g0.y() < height_;
+  for (std::size_t k = 0; inside && k < ends_W.size(); ++k) {
     const Eigen::Vector2d d = ends_W[k] - sensor_W;
     const double range = d.norm();
     if (range < 1e-6) continue;
