@@ -41,15 +41,6 @@ set(SEEKBENCH_WORD_VECTORS_JSON
 # The tests' word vectors: a subset the build derives from the package (a ctest fixture).
 set(SEEKBENCH_TEST_WORD_VECTORS ${CMAKE_BINARY_DIR}/eval/word_vectors.sbwv)  # next to the test recognizer
 
-# Version stamped into every result row.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE SEEKBENCH_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT SEEKBENCH_GIT_VERSION)
-  set(SEEKBENCH_GIT_VERSION "unknown")
-endif()
-
 enable_testing()
 include(GoogleTest)
 

@@ -3,7 +3,7 @@ add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc 
             report_html.cc replay_log.cc replay_scene.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)
 target_link_libraries(seekbench_eval
-  PUBLIC seekbench::core seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
+  PUBLIC seekbench::core seekbench::code_version seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
   PRIVATE seekbench::sim SQLite::SQLite3 nlohmann_json::nlohmann_json opencv::core opencv::imgproc opencv::imgcodecs)
 # cmark-gfm renders report.md into the self-contained report.html (Debian: libcmark-gfm-dev,
 # libcmark-gfm-extensions-dev; no CMake package, so the files are found directly).
@@ -12,7 +12,6 @@ find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
 find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
 target_include_directories(seekbench_eval PRIVATE ${CMARK_GFM_INCLUDE_DIR})
 target_link_libraries(seekbench_eval PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
-target_compile_definitions(seekbench_eval PRIVATE SEEKBENCH_GIT_VERSION="${SEEKBENCH_GIT_VERSION}")
 
 add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
                verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc verb_bench_suite.cc verb_video.cc)
@@ -44,7 +43,7 @@ add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/c
                test/stability_test.cc
                test/boundary_test.cc test/suite_run_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval seekbench::sim GTest::gtest_main
-                      opencv::core opencv::imgcodecs)
+                      opencv::core opencv::imgcodecs opencv::videoio)
 target_compile_definitions(eval_scenario_test PRIVATE
   SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}"
   SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
@@ -53,13 +52,28 @@ add_dependencies(eval_scenario_test seekbench seekbench-view)
 gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
                      DISCOVERY_TIMEOUT 60)
 
-# The CI smoke gate: a small suite against its committed baseline (baselines/smoke.json).
+# The CI smoke gate: a small suite against its committed baseline (baselines/smoke.json),
+# exact: any changed row fails until `regress --update` re-records the baseline in the same
+# commit as the change that moved it.
 add_test(NAME smoke_suite_regress
-         COMMAND sh -c "rm -rf smoke && '$<TARGET_FILE:seekbench>' suite run '${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml' --models '${SEEKBENCH_TEST_MODELS}' --out smoke --no-pictures && '$<TARGET_FILE:seekbench>' regress --baseline '${PROJECT_SOURCE_DIR}/baselines/smoke.json' smoke"
+         COMMAND sh -c "rm -rf smoke && '$<TARGET_FILE:seekbench>' suite run '${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml' --models '${SEEKBENCH_TEST_MODELS}' --out smoke --no-pictures && '$<TARGET_FILE:seekbench>' regress --exact --baseline '${PROJECT_SOURCE_DIR}/baselines/smoke.json' smoke"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # COST: the longest test starts first, so it does not run alone at the end.
 set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
-                     COST 1000)
+                     FIXTURES_SETUP smoke_results COST 1000 LABELS gate)
+# The gate itself: the same rows against the baseline with one row's digest altered must fail.
+add_test(NAME smoke_gate_fails_on_one_changed_row
+         COMMAND sh -c "sed '0,/\"[0-9a-f]\\{16\\}\"/s//\"0000000000000000\"/' '${PROJECT_SOURCE_DIR}/baselines/smoke.json' > smoke_one_row.json && ! '$<TARGET_FILE:seekbench>' regress --exact --baseline smoke_one_row.json smoke > smoke_one_row.txt && cat smoke_one_row.txt && grep -q '^1 rows changed, 0 missing, 0 new' smoke_one_row.txt && grep -q '^FAIL' smoke_one_row.txt"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(smoke_gate_fails_on_one_changed_row PROPERTIES
+                     FIXTURES_REQUIRED smoke_results LABELS gate)
+# Physics honesty: no row of the shipped smoke suite had an object near the robot left without
+# a physics carrier (objects that would not have collided).
+add_test(NAME smoke_suite_leaves_no_object_uncarried
+         COMMAND sh -c "'$<TARGET_FILE:seekbench>' export smoke --format jsonl > smoke.jsonl && test -s smoke.jsonl && ! grep -v '\"uncarried_objects\": 0,' smoke.jsonl"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(smoke_suite_leaves_no_object_uncarried PROPERTIES
+                     FIXTURES_REQUIRED smoke_results LABELS gate)
 
 # The interactive viewer: its own program (GLFW window), linked by nothing else.
 find_package(glfw3 3.3 REQUIRED)

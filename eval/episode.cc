@@ -276,7 +276,9 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   policy_options.temperature = scenario.semantics.temperature;
   policy_options.travel_speed_mps = scenario.semantics.travel_speed_mps;
   policy_options.inspection_s = scenario.semantics.inspection_s;
-  auto search = planning::MakeSearchPolicy(policy, &oracle, policy_options);
+  // Only a policy that declares a privilege is handed the oracle.
+  auto search = planning::MakeSearchPolicy(
+      policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle, policy_options);
   trace.privileges = search->privileges();
   planning::AgentParams agent_params;
   agent_params.follower.max_speed_mps = robot.max_speed_mps;
@@ -434,6 +436,11 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     HashPose(&hash, truth);
     if (hooks.on_tick) hooks.on_tick(world, world.time_s());
     trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
+    if (qi >= 0 && world.uncarried() > 0) {
+      QueryRecord& q = trace.queries[qi];
+      q.uncarried_objects = std::max(q.uncarried_objects, world.uncarried());
+      q.uncarried_s += steps_per_tick * scenario.sim.timestep_s;
+    }
     const std::vector<std::string> contacts = world.RobotContactNames(target_body);
     const bool touches = !contacts.empty();
     if (touches && !*touching) {
@@ -511,6 +518,11 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
     q.end_event = agent.events().size();
     const int body = world.BodyId("obj_" + std::to_string(q.target_index));
     if (body >= 0) q.target_position_W = world.Body(body).position_W;
+    for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+      // The body's origin is its bounding box's centre (scenes/mjcf_writer.cc).
+      const sim::BodyPose p = world.Body(world.BodyId("obj_" + std::to_string(i)));
+      q.objects_W.push_back({p.position_W, p.orientation_W, spec.objects[i].size_m});
+    }
     if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) {
       q.outcome = "stopped";
       mark_rest(qi + 1, "stopped");

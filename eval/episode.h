@@ -41,6 +41,13 @@ struct TrajectorySample {
   double localization_error_m{0};
 };
 
+/// An object's true bounding box in the world (centre, orientation, full extents).
+struct TrueBox {
+  Eigen::Vector3d center_W{0, 0, 0};
+  Eigen::Quaterniond orientation_W{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d size_m{0, 0, 0};
+};
+
 struct QueryRecord {
   int index{0};
   std::string category;      // the target's label
@@ -64,6 +71,13 @@ struct QueryRecord {
   std::string outcome;
   std::string failure_detail;                  // the agent's reason, for outcomes it failed
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered
+  /// Every object's true bounding box when the agent answered (index as SceneSpec::objects),
+  /// for the judge's nearest-object test.
+  std::vector<TrueBox> objects_W;
+  /// Objects near the robot left without a physics carrier: the most at once, and the sim
+  /// time during the query that any was left (0 in a sound run).
+  int uncarried_objects{0};
+  double uncarried_s{0.0};
 };
 
 /// Where an episode's wall time went (s).

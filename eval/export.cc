@@ -48,7 +48,12 @@ std::vector<std::pair<const char*, Cell>> Cells(const ResultRow& r) {
           {"wall_time_s", Number(r.wall_time_s)},
           {"trajectory_hash", Text(r.trajectory_hash)},
           {"semantic_scores", Text(r.semantic_scores)},
-          {"fallback", Text(r.fallback)}};
+          {"fallback", Text(r.fallback)},
+          {"reported_object", Text(r.reported_object)},
+          {"reported_distance_m", Number(r.reported_distance_m)},
+          {"target_offset_m", Number(r.target_offset_m)},
+          {"uncarried_objects", Number(static_cast<long long>(r.uncarried_objects))},
+          {"uncarried_s", Number(r.uncarried_s)}};
 }
 
 std::string CsvField(const std::string& s) {

@@ -42,7 +42,29 @@ planning::OccupancyGrid TrueGrid(const scenes::SceneSpec& spec) {
   return planning::OccupancyGrid(map, g);
 }
 
+// Distance from p to a box (0 inside it).
+double DistanceToBox(const TrueBox& b, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p_B = b.orientation_W.conjugate() * (p_W - b.center_W);
+  return (p_B.cwiseAbs() - 0.5 * b.size_m).cwiseMax(0.0).norm();
+}
+
 }  // namespace
+
+int NearestObject(const std::vector<TrueBox>& objects_W, const Eigen::Vector3d& p_W,
+                  double* distance_m) {
+  int best = -1;
+  double best_box = 0.0, best_centre = 0.0;
+  for (int i = 0; i < static_cast<int>(objects_W.size()); ++i) {
+    const double box = DistanceToBox(objects_W[i], p_W);
+    const double centre = (objects_W[i].center_W - p_W).norm();
+    if (best < 0 || box < best_box - 1e-12 ||
+        (std::abs(box - best_box) <= 1e-12 && centre < best_centre)) {
+      best = i, best_box = box, best_centre = centre;
+    }
+  }
+  if (distance_m) *distance_m = best_box;
+  return best;
+}
 
 std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& params) {
   std::vector<ResultRow> rows;
@@ -73,6 +95,8 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       r.semantic_scores += "]";
     }
     r.privileges = privileges;
+    r.uncarried_objects = q.uncarried_objects;
+    r.uncarried_s = q.uncarried_s;
     r.trajectory_hash = hash;
     r.sim_time_s = q.end_s - q.start_s;
     r.wall_time_s = trace.wall_time_s;
@@ -143,12 +167,22 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     } else if (q.outcome == "delivered") {
       r.status = "success";  // the harness saw the target between the fingers at the hand-over
     } else if (q.outcome == "found" && reported) {
-      const double err = (*reported - q.target_position_W).head<2>().norm();
-      if (err <= params.found_tolerance_m) {
-        r.status = "success";
-      } else {
+      // Found: the true object nearest the reported position is the target, and near enough.
+      double distance_m = 0.0;
+      const int nearest = NearestObject(q.objects_W, *reported, &distance_m);
+      if (nearest >= 0) {
+        r.reported_object = trace.spec.objects[nearest].name;
+        r.reported_distance_m = distance_m;
+      }
+      r.target_offset_m = (*reported - q.target_position_W).head<2>().norm();
+      if (nearest != q.target_index) {
         r.status = "failure";
         r.failure_reason = "wrong_object";
+      } else if (distance_m > params.found_tolerance_m) {
+        r.status = "failure";
+        r.failure_reason = "off_target";
+      } else {
+        r.status = "success";
       }
     } else {
       r.status = "failure";

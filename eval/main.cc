@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "core/code_version.h"
 #include "core/error.h"
 #include "eval/suite_runner.h"
 #include "eval/verb_semantics.h"
@@ -13,7 +14,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "seekbench: a physics-simulation test bench for household robots that search for, "
       "grasp and deliver objects"};
-  app.set_version_flag("--version", std::string("seekbench ") + CodeVersion());
+  app.set_version_flag("--version", std::string("seekbench ") + seekbench::CodeVersion() +
+                                        " (commit " + seekbench::CodeCommit() + ")");
   app.require_subcommand(1);
 
   RunArgs run;
@@ -74,6 +76,11 @@ int main(int argc, char** argv) {
                          "Report this code version's rows (default: this build's, else the "
                          "newest stored)");
   report_cmd->add_flag("--json", results.json, "Print the summary as one JSON object");
+  report_cmd
+      ->add_option("--videos", results.videos,
+                   "Replay the first N episodes into videos (episodes/<id>.mp4, 640x360, 4x) "
+                   "and embed them in report.html")
+      ->check(CLI::NonNegativeNumber);
   auto* export_cmd =
       app.add_subcommand("export", "Every stored result row as CSV or JSON Lines, all columns");
   export_cmd->add_option("dir", results.dir, "Results folder (run --out)")

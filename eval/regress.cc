@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/code_version.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "eval/suite_runner.h"
@@ -29,7 +30,10 @@ std::string RowDigest(const ResultRow& r) {
      << (r.time_to_container_s ? *r.time_to_container_s : -1.0) << '|' << r.path_length_m << '|'
      << r.containers_visited << '|' << (r.spl ? *r.spl : -1.0) << '|' << r.collisions << '|'
      << r.replans << '|' << r.sim_time_s << '|' << r.trajectory_hash << '|' << r.query << '|'
-     << r.request << '|' << r.target_table;
+     << r.request << '|' << r.target_table << '|' << r.reported_object << '|'
+     << (r.reported_distance_m ? *r.reported_distance_m : -1.0) << '|'
+     << (r.target_offset_m ? *r.target_offset_m : -1.0) << '|' << r.uncarried_objects << '|'
+     << r.uncarried_s;
   const std::string s = os.str();
   return Hex(Fnv1a64(s.data(), s.size()));
 }

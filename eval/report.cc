@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/code_version.h"
 #include "eval/buffer_curve.h"
 #include "eval/paired.h"
 #include "eval/plots.h"
@@ -424,6 +425,10 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
     os << "### " << id << ": " << outcome << "\n\n";
     if (std::filesystem::exists(out_dir + "/episodes/" + id + ".png")) {
       os << "![" << id << "](episodes/" << id << ".png)\n\n";
+    }
+    // A video of the episode (`report --videos N`, or `video --out episodes/<id>.mp4`).
+    if (std::filesystem::exists(out_dir + "/episodes/" + id + ".mp4")) {
+      os << "![video of " << id << "](episodes/" << id << ".mp4)\n\n";
     }
     std::ifstream timeline(out_dir + "/episodes/" + id + ".timeline.txt");
     if (timeline) {

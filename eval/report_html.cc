@@ -42,7 +42,8 @@ std::string MarkdownToHtml(const std::string& markdown) {
   return out;
 }
 
-// Replaces each <img src="relative.png"> by the file's bytes as a data: URI.
+// Replaces each <img src="relative.png"> by the file's bytes as a data: URI, and each
+// <img src="relative.mp4" ...> by a <video> element holding the file the same way.
 std::string EmbedImages(const std::string& html, const std::string& dir) {
   std::string out;
   std::size_t at = 0;
@@ -53,14 +54,21 @@ std::string EmbedImages(const std::string& html, const std::string& dir) {
     const std::size_t src = start + key.size();
     const std::size_t end = html.find('"', src);
     if (end == std::string::npos) break;
-    out.append(html, at, src - at);
     const std::string path = html.substr(src, end - src);
     const std::string file = dir + "/" + path;
-    if (path.find("://") == std::string::npos && std::filesystem::is_regular_file(file)) {
-      out += "data:image/png;base64," + Base64(Slurp(file));
-    } else {
-      out += path;
+    const bool local =
+        path.find("://") == std::string::npos && std::filesystem::is_regular_file(file);
+    const bool video = path.size() > 4 && path.compare(path.size() - 4, 4, ".mp4") == 0;
+    const std::size_t tag_end = html.find('>', end);
+    if (local && video && tag_end != std::string::npos) {
+      out.append(html, at, start - at);
+      out += "<video controls preload=\"metadata\" src=\"data:video/mp4;base64," +
+             Base64(Slurp(file)) + "\"></video>";
+      at = tag_end + 1;
+      continue;
     }
+    out.append(html, at, src - at);
+    out += local ? "data:image/png;base64," + Base64(Slurp(file)) : path;
     at = end;
   }
   out.append(html, at, std::string::npos);
@@ -74,7 +82,7 @@ table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; }
 th { background: #f2f2f2; }
 tr:nth-child(even) td { background: #fafafa; }
-img { max-width: 100%; border: 1px solid #ddd; margin: 0.4em 0; }
+img, video { max-width: 100%; border: 1px solid #ddd; margin: 0.4em 0; }
 pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; font-size: 0.8em; max-height: 24em; }
 code { font-size: 0.92em; }
 h1, h2 { border-bottom: 1px solid #ddd; padding-bottom: 0.2em; }

@@ -27,8 +27,8 @@ struct ResultRow {
   std::string code_version;
   std::string privileges;      // comma-separated, "" when none ("ground_truth_container")
   std::string status;          // "success" | "failure"
-  std::string failure_reason;  // "" on success; e.g. "not_found", "timeout", "sim_diverged",
-                               // "crash: SIGSEGV"
+  std::string failure_reason;  // "" on success; e.g. "not_found", "wrong_object", "timeout",
+                               // "sim_diverged", "crash: SIGSEGV"
   bool first_correct{false};   // first container visited holds the target
   std::optional<double> time_to_container_s;  // sim time to reach the right container
   double path_length_m{0.0};
@@ -44,6 +44,16 @@ struct ResultRow {
   double sim_time_s{0.0};   // sim time the query took
   double wall_time_s{0.0};  // wall-clock time of the whole episode (not compared in tests)
   std::string trajectory_hash;  // hex FNV-1a of the quantized true base trajectory
+  /// What the robot pointed at when it answered found: the true object nearest the reported
+  /// position (by distance to its bounding box) and that distance; "" and null otherwise.
+  std::string reported_object;
+  std::optional<double> reported_distance_m;
+  /// The horizontal distance from the reported position to the target's true centre.
+  std::optional<double> target_offset_m;
+  /// Objects near the robot left without a physics carrier during the query (they did not
+  /// collide; sim/resting_objects.h): the most at once, and the sim time any was left.
+  int uncarried_objects{0};
+  double uncarried_s{0.0};
 };
 
 }  // namespace seekbench::eval

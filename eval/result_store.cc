@@ -60,6 +60,11 @@ CREATE TABLE IF NOT EXISTS results (
   fallback TEXT NOT NULL DEFAULT '',
   variant TEXT NOT NULL DEFAULT '',
   params TEXT NOT NULL DEFAULT '',
+  reported_object TEXT NOT NULL DEFAULT '',
+  reported_distance_m REAL,
+  target_offset_m REAL,
+  uncarried_objects INTEGER NOT NULL DEFAULT 0,
+  uncarried_s REAL NOT NULL DEFAULT 0,
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   PRIMARY KEY (suite, scenario_hash, seed, policy, query_index, code_version)
 );
@@ -79,9 +84,10 @@ constexpr const char* kInsertRowSql =
     "query, code_version, privileges, status, failure_reason, first_correct, "
     "time_to_container_s, path_length_m, containers_visited, sim_time_s, wall_time_s, "
     "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans, "
-    "request, target_table, semantic_scores, fallback, variant, params) "
+    "request, target_table, semantic_scores, fallback, variant, params, reported_object, "
+    "reported_distance_m, target_offset_m, uncarried_objects, uncarried_s) "
     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
-    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29)";
+    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34)";
 
 // Columns added after the first schema, with their definitions: a store written by an older
 // seekbench gains them on open (older rows read NULL or 0).
@@ -97,6 +103,11 @@ constexpr std::pair<const char*, const char*> kAddedColumns[] = {
     {"fallback", "TEXT NOT NULL DEFAULT ''"},
     {"variant", "TEXT NOT NULL DEFAULT ''"},
     {"params", "TEXT NOT NULL DEFAULT ''"},
+    {"reported_object", "TEXT NOT NULL DEFAULT ''"},
+    {"reported_distance_m", "REAL"},
+    {"target_offset_m", "REAL"},
+    {"uncarried_objects", "INTEGER NOT NULL DEFAULT 0"},
+    {"uncarried_s", "REAL NOT NULL DEFAULT 0"},
 };
 constexpr std::pair<const char*, const char*> kAddedEpisodeColumns[] = {
     {"variant", "TEXT NOT NULL DEFAULT ''"},
@@ -113,7 +124,8 @@ constexpr const char* kSelectRowsSql =
     "privileges, status, failure_reason, first_correct, time_to_container_s, path_length_m, "
     "containers_visited, sim_time_s, wall_time_s, trajectory_hash, spl, collisions, "
     "localization_error_m, localization_error_max_m, replans, request, target_table, "
-    "semantic_scores, fallback, variant, params FROM results ";
+    "semantic_scores, fallback, variant, params, reported_object, reported_distance_m, "
+    "target_offset_m, uncarried_objects, uncarried_s FROM results ";
 constexpr const char* kRowsOrderSql =
     " ORDER BY suite, variant, policy, seed, query_index, scenario_hash, code_version";
 
@@ -400,6 +412,11 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(27, row.fallback);
       insert_row.Bind(28, row.variant);
       insert_row.Bind(29, row.params);
+      insert_row.Bind(30, row.reported_object);
+      insert_row.Bind(31, row.reported_distance_m);
+      insert_row.Bind(32, row.target_offset_m);
+      insert_row.Bind(33, row.uncarried_objects);
+      insert_row.Bind(34, row.uncarried_s);
       insert_row.Run();
     }
   }  // Statements are finalized before COMMIT.
@@ -468,6 +485,11 @@ std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
     row.variant = query.Text(27);
     if (row.variant.empty()) row.variant = row.scenario;  // a store from before suites
     row.params = query.Text(28);
+    row.reported_object = query.Text(29);
+    row.reported_distance_m = query.OptionalDouble(30);
+    row.target_offset_m = query.OptionalDouble(31);
+    row.uncarried_objects = query.Int(32);
+    row.uncarried_s = query.Double(33);
     rows.push_back(std::move(row));
   }
   return rows;

@@ -49,6 +49,11 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
     e << YAML::Key << "sim_time_s" << YAML::Value << r.sim_time_s;
     e << YAML::Key << "wall_time_s" << YAML::Value << r.wall_time_s;
     e << YAML::Key << "trajectory_hash" << YAML::Value << r.trajectory_hash;
+    e << YAML::Key << "reported_object" << YAML::Value << r.reported_object;
+    optional("reported_distance_m", r.reported_distance_m);
+    optional("target_offset_m", r.target_offset_m);
+    e << YAML::Key << "uncarried_objects" << YAML::Value << r.uncarried_objects;
+    e << YAML::Key << "uncarried_s" << YAML::Value << r.uncarried_s;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
@@ -94,6 +99,11 @@ std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episod
       r.sim_time_s = n["sim_time_s"].as<double>();
       r.wall_time_s = n["wall_time_s"].as<double>();
       r.trajectory_hash = n["trajectory_hash"].as<std::string>();
+      r.reported_object = n["reported_object"].as<std::string>("");
+      r.reported_distance_m = optional("reported_distance_m");
+      r.target_offset_m = optional("target_offset_m");
+      r.uncarried_objects = n["uncarried_objects"].as<int>(0);
+      r.uncarried_s = n["uncarried_s"].as<double>(0.0);
       rows.push_back(r);
     }
   } catch (const YAML::Exception& e) {

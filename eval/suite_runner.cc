@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/code_version.h"
 #include "eval/buffer_curve.h"
 #include "eval/episode.h"
 #include "eval/judge.h"
@@ -32,14 +33,8 @@
 #include "eval/world_picture.h"
 #include "sim/world.h"
 
-#ifndef SEEKBENCH_GIT_VERSION
-#define SEEKBENCH_GIT_VERSION "unknown"
-#endif
-
 namespace seekbench::eval {
 namespace fs = std::filesystem;
-
-const char* CodeVersion() { return SEEKBENCH_GIT_VERSION; }
 
 namespace {
 

@@ -56,9 +56,6 @@ struct SuiteOutcome {
   SuiteTiming timing;
 };
 
-/// The code version stamped into rows (git describe at configure time).
-const char* CodeVersion();
-
 /// The folder-relative id of an episode: "<variant>/<policy>_seed<N>"; its files are
 /// episodes/<id>.*.
 std::string EpisodeId(const std::string& variant, const std::string& policy, long long seed);

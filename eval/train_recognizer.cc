@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/code_version.h"
 #include "eval/staged_view.h"
 #include "perception/cloud.h"
 #include "robots/shelly.h"
@@ -12,10 +13,6 @@
 #include "scenes/mjcf_writer.h"
 #include "sim/sensors.h"
 #include "sim/world.h"
-
-#ifndef SEEKBENCH_GIT_VERSION
-#define SEEKBENCH_GIT_VERSION "unknown"
-#endif
 
 namespace seekbench::eval {
 
@@ -26,7 +23,7 @@ std::string TrainProvenance(const TrainParams& p) {
          std::to_string(p.instances_per_category) + " instances x " +
          std::to_string(p.views_per_instance) + " views, " + std::to_string(p.camera_width) + "x" +
          std::to_string(p.camera_height) + ", categories " + (cats.empty() ? "all" : cats) +
-         ", code " SEEKBENCH_GIT_VERSION;
+         ", code " + std::string(CodeVersion());
 }
 
 std::string RecognizerPath(const std::string& folder_or_file) {

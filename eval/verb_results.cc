@@ -6,7 +6,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
+#include "core/code_version.h"
 #include "core/error.h"
 #include "eval/export.h"
 #include "eval/load.h"
@@ -86,6 +88,29 @@ int ReportVerb(const ResultsArgs& a) {
   const scenarios::Suite suite = LoadResultsSuite(a.dir);
   std::string version;
   const std::vector<ResultRow> rows = SuiteRows(a.dir, suite, a.code_version, &version);
+  if (a.videos < 0) throw ConfigError("--videos must be >= 0, not " + std::to_string(a.videos));
+  // The first episodes in the report's order, each replayed from its log into a small video.
+  std::set<std::tuple<std::string, std::string, long long>> episodes;
+  for (const auto& r : rows) episodes.insert({r.variant, r.policy, r.seed});
+  int made = 0;
+  for (const auto& [variant, policy, seed] : episodes) {
+    if (made >= a.videos) break;
+    const std::string id = EpisodeId(variant, policy, seed);
+    if (!fs::exists(a.dir + "/episodes/" + id + ".replay")) continue;
+    VideoArgs v;
+    v.dir = a.dir;
+    v.episode = id;
+    v.out = a.dir + "/episodes/" + id + ".mp4";
+    v.speed = 4.0;
+    v.width = 640;
+    v.height = 360;
+    VideoVerb(v);
+    ++made;
+  }
+  if (made < a.videos) {
+    std::cerr << "seekbench: " << made << " of " << a.videos
+              << " videos made (the other episodes have no replay log)\n";
+  }
   WriteReport(a.dir, suite, rows);
   PrintSuiteSummary(suite, rows, a.json);
   std::cerr << "seekbench: " << rows.size() << " rows of code version '" << version
@@ -120,10 +145,8 @@ int RegressVerb(const RegressArgs& a) {
               << " rows of code version '" << version << "'\n";
     return 0;
   }
-  // Same clean code version: nothing may change. A "-dirty" version names uncommitted edits,
-  // so equal dirty versions may still be different code: the bands decide.
-  const bool dirty = version.size() >= 6 && version.compare(version.size() - 6, 6, "-dirty") == 0;
-  const bool exact = a.exact || (old->code_version == version && !dirty);
+  // The same code version is the same source (core/code_version.h): nothing may change.
+  const bool exact = a.exact || old->code_version == version;
   const RegressResult result = Regress(*old, current, exact);
   if (a.json) {
     std::cout << RegressJson(result) << "\n";

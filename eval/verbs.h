@@ -35,6 +35,7 @@ struct ResultsArgs {
   std::string code_version;   // report: which code version's rows (default: this build's)
   std::string format{"csv"};  // export: csv | jsonl
   std::string out;            // export: file (default stdout)
+  int videos{0};              // report: render the first N episodes' videos and embed them
   bool json{false};
 };
 /// `report DIR`: report.md (and the summary) again from the store.

@@ -44,7 +44,9 @@ class GroundTruthPolicy final : public SearchPolicy {
  public:
   explicit GroundTruthPolicy(const Privileged* p) : privileged_(p) {}
   std::string name() const override { return "ground_truth"; }
-  std::vector<std::string> privileges() const override { return {"ground_truth_container"}; }
+  std::vector<std::string> privileges() const override {
+    return DeclaredPrivileges("ground_truth");
+  }
   int Next(const SearchContext& ctx, Rng*) override {
     const auto target = privileged_->TargetTable(ctx.query);
     if (target &&
@@ -168,9 +170,24 @@ bool IsInformedPolicy(const std::string& name) {
   return name == "plsa" || name == "plsa_direct" || name == "expected_time";
 }
 
+std::vector<std::string> DeclaredPrivileges(const std::string& name) {
+  const auto& names = SearchPolicyNames();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown policy '" + name + "' (known: " + known + ")");
+  }
+  if (name == "ground_truth") return {"ground_truth_container"};
+  return {};
+}
+
 std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name,
                                                const Privileged* privileged,
                                                const PolicyOptions& options) {
+  if (privileged && DeclaredPrivileges(name).empty()) {
+    throw std::invalid_argument("policy '" + name +
+                                "' declares no privilege, so it gets no privileged interface");
+  }
   if (name == "random") return std::make_unique<RandomPolicy>();
   if (name == "tsp") return std::make_unique<TspPolicy>();
   if (name == "frontier") return std::make_unique<FrontierPolicy>();

@@ -77,9 +77,15 @@ const std::vector<std::string>& SearchPolicyNames();
 /// learning phase or earlier queries to have anything to rank by).
 bool IsInformedPolicy(const std::string& name);
 
-/// @param privileged required by "ground_truth" (may be null for the others).
-/// @throws std::invalid_argument for an unknown name, a missing privilege or a fallback that
-/// is itself informed.
+/// The privileges policy `name` declares (what its rows record): {"ground_truth_container"}
+/// for ground_truth, none for the honest ones. Only a policy that declares one is handed the
+/// privileged interface. @throws std::invalid_argument for an unknown name.
+std::vector<std::string> DeclaredPrivileges(const std::string& name);
+
+/// @param privileged required by a policy that declares a privilege, and refused (must be
+/// null) for one that declares none, so an honest policy cannot reach ground truth.
+/// @throws std::invalid_argument for an unknown name, a missing or undeclared privilege, or a
+/// fallback that is itself informed.
 std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name,
                                                const Privileged* privileged,
                                                const PolicyOptions& options = {});

@@ -7,6 +7,7 @@ target_link_libraries(seekbench_sim
 
 add_executable(sim_test test/world_test.cc test/grasp_sim_test.cc test/resting_objects_test.cc test/catalog_sim_test.cc
                         test/renderer_test.cc
-                        test/sensors_test.cc)
-target_link_libraries(sim_test PRIVATE seekbench::sim GTest::gtest_main)
+                        test/sensors_test.cc test/video_test.cc)
+target_link_libraries(sim_test PRIVATE seekbench::sim GTest::gtest_main opencv::core
+                      opencv::videoio)
 gtest_discover_tests(sim_test)

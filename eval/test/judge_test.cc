@@ -31,7 +31,18 @@ EpisodeTrace Trace(const Eigen::Vector3d& reported) {
   q.first_event = 0;
   q.end_event = t.events.size();
   q.outcome = "found";
-  q.target_position_W = Eigen::Vector3d(5.0, 0.0, 0.75);
+  q.target_position_W = Eigen::Vector3d(5.0, 0.0, 0.80);
+  // The mug on B, a bowl 10 cm beside it (boxes 8 x 8 x 10 cm, centres 0.80 m up).
+  for (const char* name : {"mug_0", "bowl_1"}) {
+    scenes::ObjectInstance o;
+    o.name = name;
+    o.table = 1;
+    o.size_m = {0.08, 0.08, 0.10};
+    t.spec.objects.push_back(o);
+  }
+  q.target_index = 0;
+  q.objects_W = {{{5.0, 0.0, 0.80}, Eigen::Quaterniond::Identity(), {0.08, 0.08, 0.10}},
+                 {{5.0, 0.10, 0.80}, Eigen::Quaterniond::Identity(), {0.08, 0.08, 0.10}}};
   t.queries = {q};
   t.privileges = {"ground_truth_container"};
   return t;
@@ -57,6 +68,35 @@ TEST(JudgeTest, WrongPositionIsAFailure) {
   const auto rows = Score(Trace({4.0, 0.5, 0.8}), JudgeParams{});
   EXPECT_EQ(rows[0].status, "failure");
   EXPECT_EQ(rows[0].failure_reason, "wrong_object");
+}
+
+TEST(JudgeTest, TheNearestTrueObjectMustBeTheTarget) {
+  // Inside the mug's box: found, at distance 0.
+  const auto hit = Score(Trace({5.01, 0.0, 0.82}), JudgeParams{});
+  EXPECT_EQ(hit[0].status, "success");
+  EXPECT_EQ(hit[0].reported_object, "mug_0");
+  ASSERT_TRUE(hit[0].reported_distance_m.has_value());
+  EXPECT_NEAR(*hit[0].reported_distance_m, 0.0, 1e-12);
+  // The bowl beside it, 10 cm from the mug's centre (a success by a 0.2 m xy radius): the
+  // neighbour is the nearest object, so the wrong one.
+  const auto neighbour = Score(Trace({5.0, 0.095, 0.80}), JudgeParams{});
+  EXPECT_EQ(neighbour[0].status, "failure");
+  EXPECT_EQ(neighbour[0].failure_reason, "wrong_object");
+  EXPECT_EQ(neighbour[0].reported_object, "bowl_1");
+  // Nearest to the mug, but 0.16 m from its box in 3D: beside the target, not on it.
+  const auto beside = Score(Trace({5.0, -0.20, 0.80}), JudgeParams{});
+  EXPECT_EQ(beside[0].failure_reason, "off_target");
+  EXPECT_NEAR(*beside[0].reported_distance_m, 0.16, 1e-9);
+  // Height counts: 0.15 m above the mug's top.
+  EXPECT_EQ(Score(Trace({5.0, -0.02, 1.00}), JudgeParams{})[0].failure_reason, "off_target");
+  // A rotated box: 5 cm out along x is 1 cm outside the upright mug, inside it turned 45 deg.
+  EXPECT_NEAR(*Score(Trace({5.05, 0.0, 0.80}), JudgeParams{})[0].reported_distance_m, 0.01, 1e-9);
+  EpisodeTrace turned = Trace({5.05, 0.0, 0.80});
+  turned.queries[0].objects_W[0].orientation_W =
+      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
+  EXPECT_NEAR(*Score(turned, JudgeParams{})[0].reported_distance_m, 0.0, 1e-12);
+  double d = -1;
+  EXPECT_EQ(NearestObject({}, Eigen::Vector3d::Zero(), &d), -1);
 }
 
 TEST(JudgeTest, ArrivalFarFromTheTableDoesNotCount) {

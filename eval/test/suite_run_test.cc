@@ -13,6 +13,7 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -344,6 +345,25 @@ TEST(ReplayTest, VideoAndViewerReplayAnEpisodeFromItsLog) {
   EXPECT_GT(fs::file_size(dir + "/ep.mp4"), 10000u);
   EXPECT_NE(video.err.find(" frames at 10 fps"), std::string::npos) << video.err;
   EXPECT_NE(video.err.find("head camera inset: rendered"), std::string::npos) << video.err;
+  // H.264 with its index first, and it decodes.
+  {
+    const std::string bytes = testing::Slurp(dir + "/ep.mp4");
+    EXPECT_NE(bytes.find("avc1"), std::string::npos);
+    EXPECT_LT(bytes.find("moov"), bytes.find("mdat"));
+    cv::VideoCapture capture(dir + "/ep.mp4", cv::CAP_FFMPEG);
+    ASSERT_TRUE(capture.isOpened());
+    cv::Mat frame;
+    ASSERT_TRUE(capture.read(frame));
+    EXPECT_EQ(frame.cols, 320);
+  }
+  // The report replays the first episode into a video and embeds it in report.html.
+  const auto report = RunCli("report " + dir + "/out --videos 1");
+  ASSERT_EQ(report.code, 0) << report.err;
+  EXPECT_TRUE(fs::exists(dir + "/out/episodes/" + id + ".mp4"));
+  const std::string html = testing::Slurp(dir + "/out/report.html");
+  EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"data:video/mp4;base64,"),
+            std::string::npos);
+  EXPECT_NE(RunCli("report " + dir + "/out --videos -1").code, 0);
   // With sensor frames in the log, the inset shows what the agent received.
   const auto logged = RunCli("run " + dir + "/small.yaml --seeds 0 --policies tsp --no-pictures" +
                              " --log-sensors" + Models() + " --out " + dir + "/logged");

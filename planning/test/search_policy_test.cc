@@ -26,11 +26,22 @@ class FixedOracle : public Privileged {
   std::optional<int> TargetTable(const std::string&) const override { return 2; }
 };
 
+// An oracle no honest policy may reach: the process aborts when it is asked.
+class AbortingOracle : public Privileged {
+ public:
+  std::optional<int> TargetTable(const std::string&) const override { std::abort(); }
+};
+
+// The oracle as the episode runner grants it: only to a policy that declares a privilege.
+const Privileged* Granted(const std::string& name, const Privileged* oracle) {
+  return DeclaredPrivileges(name).empty() ? nullptr : oracle;
+}
+
 // The contract every policy must honour.
 TEST(SearchPolicyContractTest, EveryPolicyReturnsAnUnvisitedTable) {
   FixedOracle oracle;
   for (const auto& name : SearchPolicyNames()) {
-    auto policy = MakeSearchPolicy(name, &oracle);
+    auto policy = MakeSearchPolicy(name, Granted(name, &oracle));
     EXPECT_EQ(policy->name(), name);
     Rng rng(3);
     SearchContext ctx = LineContext({0, 1, 2, 3, 4}, 0.5);
@@ -41,6 +52,31 @@ TEST(SearchPolicyContractTest, EveryPolicyReturnsAnUnvisitedTable) {
       ctx.unvisited.erase(it);
     }
   }
+}
+
+TEST(SearchPolicyContractTest, OnlyAPolicyThatDeclaresAPrivilegeReachesTheOracle) {
+  const AbortingOracle oracle;
+  for (const auto& name : SearchPolicyNames()) {
+    const auto declared = DeclaredPrivileges(name);
+    if (declared.empty()) {
+      EXPECT_THROW(MakeSearchPolicy(name, &oracle), std::invalid_argument) << name;
+      // Granted nothing, an honest policy runs a whole search without the oracle.
+      auto policy = MakeSearchPolicy(name, Granted(name, &oracle));
+      EXPECT_TRUE(policy->privileges().empty()) << name;
+      Rng rng(5);
+      SearchContext ctx = LineContext({0, 1, 2, 3}, 1.5);
+      while (!ctx.unvisited.empty()) {
+        const int next = policy->Next(ctx, &rng);
+        ctx.unvisited.erase(std::find(ctx.unvisited.begin(), ctx.unvisited.end(), next));
+      }
+    } else {
+      auto policy = MakeSearchPolicy(name, Granted(name, &oracle));
+      EXPECT_EQ(policy->privileges(), declared) << name;
+      Rng rng(5);
+      EXPECT_DEATH(policy->Next(LineContext({0, 1, 2, 3}, 1.5), &rng), "") << name;
+    }
+  }
+  EXPECT_THROW(DeclaredPrivileges("psychic"), std::invalid_argument);
 }
 
 TEST(SearchPolicyTest, FactoryErrors) {
