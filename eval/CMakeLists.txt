@@ -22,21 +22,22 @@ add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/seman
                test/paired_test.cc test/regress_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(eval_test PRIVATE
-  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
-gtest_discover_tests(eval_test PROPERTIES FIXTURES_REQUIRED word_vectors)
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_UNIT_WORD_VECTORS}")
+gtest_discover_tests(eval_test PROPERTIES LABELS unit)
 
 # A recognizer for the tests, trained once (a ctest fixture) at a small size.
 set(SEEKBENCH_TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_recognizer.yml.gz)
 add_test(NAME train_test_recognizer
          COMMAND seekbench train recognizer --instances 2 --views 3 --width 320 --height 240
                  --out ${SEEKBENCH_TEST_MODELS})
-set_tests_properties(train_test_recognizer PROPERTIES FIXTURES_SETUP object_models)
-# Word vectors for the tests: the catalog's words and perception/test/data/vocabulary.txt.
+set_tests_properties(train_test_recognizer PROPERTIES FIXTURES_SETUP test_models
+                     LABELS integration)
+# Word vectors for the tests: the catalog's words and perception/test/data/vocabulary.txt,
+# derived from the package; byte for byte the unit tests' committed copy.
 add_test(NAME derive_test_word_vectors
-         COMMAND seekbench semantics convert --from ${SEEKBENCH_WORD_VECTORS_JSON}
-                 --vocabulary ${PROJECT_SOURCE_DIR}/perception/test/data/vocabulary.txt
-                 --catalog-words --out ${SEEKBENCH_TEST_WORD_VECTORS})
-set_tests_properties(derive_test_word_vectors PROPERTIES FIXTURES_SETUP word_vectors)
+         COMMAND sh -c "'$<TARGET_FILE:seekbench>' semantics convert --from '${SEEKBENCH_WORD_VECTORS_JSON}' --vocabulary '${PROJECT_SOURCE_DIR}/perception/test/data/vocabulary.txt' --catalog-words --out '${SEEKBENCH_TEST_WORD_VECTORS}' && cmp '${SEEKBENCH_TEST_WORD_VECTORS}' '${SEEKBENCH_UNIT_WORD_VECTORS}'")
+set_tests_properties(derive_test_word_vectors PROPERTIES FIXTURES_SETUP test_models
+                     LABELS integration)
 
 add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
                test/perception_cli_test.cc
@@ -49,7 +50,8 @@ target_compile_definitions(eval_scenario_test PRIVATE
   SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
   SEEKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEEKBENCH_VIEW_BINARY="$<TARGET_FILE:seekbench-view>")
 add_dependencies(eval_scenario_test seekbench seekbench-view)
-gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
+# One fixture name for both set-up tests: a list value would not survive gtest_discover_tests.
+gtest_discover_tests(eval_scenario_test PROPERTIES FIXTURES_REQUIRED test_models LABELS integration
                      DISCOVERY_TIMEOUT 60)
 
 # The CI smoke gate: a small suite against its committed baseline (baselines/smoke.json),
@@ -59,7 +61,7 @@ add_test(NAME smoke_suite_regress
          COMMAND sh -c "rm -rf smoke && '$<TARGET_FILE:seekbench>' suite run '${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml' --models '${SEEKBENCH_TEST_MODELS}' --out smoke --no-pictures && '$<TARGET_FILE:seekbench>' regress --exact --baseline '${PROJECT_SOURCE_DIR}/baselines/smoke.json' smoke"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # COST: the longest test starts first, so it does not run alone at the end.
-set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED "object_models;word_vectors"
+set_tests_properties(smoke_suite_regress PROPERTIES FIXTURES_REQUIRED test_models
                      FIXTURES_SETUP smoke_results COST 1000 LABELS gate)
 # The gate itself: the same rows against the baseline with one row's digest altered must fail.
 add_test(NAME smoke_gate_fails_on_one_changed_row

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/geometry2d.h"
 #include "eval/scene_to_map.h"
 #include "eval/train_recognizer.h"
 #include "planning/table_views.h"
@@ -26,12 +27,9 @@ int SceneTableAt(const scenes::SceneSpec& spec, const Pose2& p) {
   double best_d = 1e18;
   for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
     const auto& t = spec.tables[i];
-    const Eigen::Vector2d d = p.position() - t.pose.position();
-    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-    if (std::abs(c * d.x() + s * d.y()) > 0.5 * t.length_m + 0.3 ||
-        std::abs(-s * d.x() + c * d.y()) > 0.5 * t.width_m + 0.3)
-      continue;
-    if (d.norm() < best_d) best_d = d.norm(), best = i;
+    if (!InRect(t.pose, t.length_m, t.width_m, p.position(), 0.3)) continue;
+    const double d = (p.position() - t.pose.position()).norm();
+    if (d < best_d) best_d = d, best = i;
   }
   return best;
 }

@@ -127,14 +127,14 @@ scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long se
 /// when all rest where the scene put them.
 std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double timestep_s);
 
-/// The scene and the robot as MJCF, sized for the scenario's camera and timestep; objects rest
-/// kinematically with sim.max_simulated_objects carriers unless sim.sleep_radius_m is 0.
 /// The agent's perception parameters from a scenario's `perception` section.
 perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& perception);
 
 /// The head camera's depth noise for a scenario's camera settings.
 sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& camera);
 
+/// The scene and the robot as MJCF, sized for the scenario's camera and timestep; objects rest
+/// kinematically with sim.max_simulated_objects carriers unless sim.sleep_radius_m is 0.
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
 
 /// What the robot knows of kinds of objects: the recognizer and the word vectors.

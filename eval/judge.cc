@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/geometry2d.h"
 #include "eval/scene_to_map.h"
 #include "planning/path_planner.h"
 #include "robots/shelly.h"
@@ -12,11 +13,7 @@ namespace seekbench::eval {
 namespace {
 
 double DistanceToTable(const scenes::Table& t, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d d = p - t.pose.position();
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-  const double u = std::abs(c * d.x() + s * d.y()) - 0.5 * t.length_m;
-  const double v = std::abs(-s * d.x() + c * d.y()) - 0.5 * t.width_m;
-  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+  return DistanceToRect(t.pose, t.length_m, t.width_m, p);
 }
 
 // The true base pose at (or just after) time t.

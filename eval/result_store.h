@@ -22,7 +22,7 @@ struct EpisodeRecord {
   std::string policy;
   std::string code_version;
   std::string config_yaml;     // the resolved configuration the episode ran with
-  std::string status;          // e.g. "success" | "failure"
+  std::string status;          // "completed" | "failed" (the episode's process, not a query)
   std::string failure_reason;  // "" when the episode ran to its end
   double wall_time_s{0.0};     // wall-clock time of the whole episode
   std::string variant;         // the suite variant (scenarios::SuiteVariant::id)

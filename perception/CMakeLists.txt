@@ -16,5 +16,5 @@ add_executable(perception_test test/cloud_test.cc test/tabletop_test.cc test/rec
                test/semantic_memory_test.cc)
 target_link_libraries(perception_test PRIVATE seekbench::perception GTest::gtest_main)
 target_compile_definitions(perception_test PRIVATE
-  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
-gtest_discover_tests(perception_test PROPERTIES FIXTURES_REQUIRED word_vectors)
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_UNIT_WORD_VECTORS}")
+gtest_discover_tests(perception_test PROPERTIES LABELS unit)

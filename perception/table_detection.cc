@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/geometry2d.h"
 #include "perception/internal/pcl_cloud.h"
 
 namespace seekbench::perception {
@@ -172,10 +173,8 @@ int AssociateTable(const DetectedTable& d, const std::vector<TableRegion>& known
     const TableRegion& t = known[i];
     if (std::abs(t.height_m - d.height_m) > max_height_error_m) continue;
     const Eigen::Vector2d rel = d.center_W - t.center_W;
-    const double c = std::cos(t.yaw_rad), s = std::sin(t.yaw_rad);
-    const double u = c * rel.x() + s * rel.y(), v = -s * rel.x() + c * rel.y();
-    if (std::abs(u) > 0.5 * t.length_m + margin_m || std::abs(v) > 0.5 * t.width_m + margin_m)
-      continue;
+    const Pose2 X_WT{t.center_W.x(), t.center_W.y(), t.yaw_rad};
+    if (!InRect(X_WT, t.length_m, t.width_m, d.center_W, margin_m)) continue;
     if (rel.norm() < best_dist) best_dist = rel.norm(), best = i;
   }
   return best;

@@ -15,5 +15,5 @@ add_executable(planning_test test/path_planner_test.cc test/search_policy_test.c
                test/ompl_planner_test.cc test/frontier_test.cc)
 target_link_libraries(planning_test PRIVATE seekbench::planning GTest::gtest_main)
 target_compile_definitions(planning_test PRIVATE
-  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}")
-gtest_discover_tests(planning_test PROPERTIES FIXTURES_REQUIRED word_vectors)
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_UNIT_WORD_VECTORS}")
+gtest_discover_tests(planning_test PROPERTIES LABELS unit)

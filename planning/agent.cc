@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/geometry2d.h"
 #include "perception/cloud.h"
 #include "planning/table_views.h"
 #include "planning/task_planner.h"
@@ -595,9 +596,8 @@ Command Agent::Guard(Command cmd) const {
                                                    Eigen::Rotation2Dd(estimate_.yaw_rad))
                                      .inverse();
   for (const auto& [a, b] : guard_segments_) {
-    const Eigen::Vector2d ab = b - a, p = estimate_.position();
-    const double s = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-    stop_toward(X_BW * (a + s * ab), p_.map_guard_distance_m);
+    const Eigen::Vector2d p = estimate_.position();
+    stop_toward(X_BW * ClosestPointOnSegment(p, a, b), p_.map_guard_distance_m);
   }
   const double reach = robot_.base_radius_m + p_.seen_guard_distance_m + grid_.resolution();
   const Eigen::Vector2i lo = grid_.ToCell(estimate_.position() - Eigen::Vector2d(reach, reach));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/geometry2d.h"
 #include "perception/cloud.h"
 #include "planning/agent.h"
 #include "planning/table_views.h"
@@ -39,10 +40,7 @@ namespace {
 // Whether the tops, grown by `gap_m`, overlap (a corner or the centre of one inside the other).
 bool RectsTouch(const MapTable& a, const MapTable& b, double gap_m) {
   const auto inside = [gap_m](const MapTable& t, const Eigen::Vector2d& p) {
-    const Eigen::Vector2d d = p - t.pose.position();
-    const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-    return std::abs(c * d.x() + s * d.y()) <= 0.5 * t.length_m + gap_m &&
-           std::abs(-s * d.x() + c * d.y()) <= 0.5 * t.width_m + gap_m;
+    return InRect(t.pose, t.length_m, t.width_m, p, gap_m);
   };
   if (inside(a, b.pose.position()) || inside(b, a.pose.position())) return true;
   for (const auto& p : TableCorners(b))
@@ -109,9 +107,8 @@ bool Agent::DetectNewTables(const Observation& obs, const Pose2& pose, double t)
     const Eigen::Vector2d p = q.head<2>().cast<double>();
     bool near_wall = false;
     for (const auto& [a, b] : laser_segments_) {
-      const Eigen::Vector2d ab = b - a;
-      const double u = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-      if ((a + u * ab - p).squaredNorm() < p_.table_wall_margin_m * p_.table_wall_margin_m) {
+      if ((ClosestPointOnSegment(p, a, b) - p).squaredNorm() <
+          p_.table_wall_margin_m * p_.table_wall_margin_m) {
         near_wall = true;
         break;
       }

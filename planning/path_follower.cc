@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry2d.h"
+
 namespace seekbench::planning {
 
 void PathFollower::SetPath(std::vector<Eigen::Vector2d> waypoints, double goal_yaw_rad) {
@@ -27,9 +29,7 @@ Eigen::Vector2d PathFollower::Carrot(const Eigen::Vector2d& p) {
   }
   const Eigen::Vector2d a = path_[segment_], b = path_[std::min(segment_ + 1, path_.size() - 1)];
   const Eigen::Vector2d ab = b - a;
-  const double t =
-      ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 1.0;
-  const Eigen::Vector2d foot = a + t * ab;
+  const Eigen::Vector2d foot = ab.squaredNorm() > 1e-12 ? ClosestPointOnSegment(p, a, b) : b;
   const double remain = (b - foot).norm();
   if (remain > lookahead) return foot + ab.normalized() * lookahead;
   return b;

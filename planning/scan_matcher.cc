@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/geometry2d.h"
+
 namespace seekbench::planning {
 namespace {
 
@@ -20,9 +22,7 @@ void AddRect(const Pose2& c, double l, double w, std::vector<Segment2>* out) {
 double Closest(const Eigen::Vector2d& p, const Segment2& s, Eigen::Vector2d* normal,
                Eigen::Vector2d* foot) {
   const Eigen::Vector2d ab = s.second - s.first;
-  const double len2 = std::max(ab.squaredNorm(), 1e-12);
-  const double t = std::clamp((p - s.first).dot(ab) / len2, 0.0, 1.0);
-  *foot = s.first + t * ab;
+  *foot = ClosestPointOnSegment(p, s.first, s.second);
   *normal = Eigen::Vector2d(-ab.y(), ab.x()).normalized();
   return (p - *foot).norm();
 }

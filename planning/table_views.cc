@@ -4,6 +4,8 @@
 #include <limits>
 #include <optional>
 
+#include "core/geometry2d.h"
+
 namespace seekbench::planning {
 
 std::array<Eigen::Vector2d, 4> TableCorners(const MapTable& t) {
@@ -15,15 +17,10 @@ std::array<Eigen::Vector2d, 4> TableCorners(const MapTable& t) {
 
 bool SeesTable(const OccupancyGrid& grid, const Eigen::Vector2d& p, const MapTable& t) {
   const Eigen::Vector2d to = t.pose.position() - p;
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
   const double step = 0.5 * grid.resolution();
   for (double d = 0; d < to.norm(); d += step) {
     const Eigen::Vector2d q = p + to.normalized() * d;
-    const Eigen::Vector2d r = q - t.pose.position();
-    if (std::abs(c * r.x() + s * r.y()) <= 0.5 * t.length_m &&
-        std::abs(-s * r.x() + c * r.y()) <= 0.5 * t.width_m) {
-      return true;
-    }
+    if (InRect(t.pose, t.length_m, t.width_m, q)) return true;
     if (grid.Occupied(grid.ToCell(q))) return false;
   }
   return true;

@@ -6,4 +6,4 @@ target_link_libraries(seekbench_scenarios PUBLIC seekbench::core seekbench::scen
 add_executable(scenarios_test test/scenario_test.cc test/suite_test.cc)
 target_link_libraries(scenarios_test PRIVATE seekbench::scenarios GTest::gtest_main)
 target_compile_definitions(scenarios_test PRIVATE SEEKBENCH_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-gtest_discover_tests(scenarios_test)
+gtest_discover_tests(scenarios_test PROPERTIES LABELS unit)

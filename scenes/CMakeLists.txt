@@ -7,4 +7,4 @@ target_compile_definitions(seekbench_scenes PRIVATE SEEKBENCH_SCENES_DATA_DIR="$
 
 add_executable(scenes_test test/generate_test.cc test/procedural_test.cc test/catalog_test.cc)
 target_link_libraries(scenes_test PRIVATE seekbench::scenes GTest::gtest_main)
-gtest_discover_tests(scenes_test)
+gtest_discover_tests(scenes_test PROPERTIES LABELS unit)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry2d.h"  // DistanceToRect, DistanceToSegment
 #include "core/types.h"
 
 namespace seekbench::scenes {
@@ -122,13 +123,6 @@ struct SceneSpec {
 /// Unit vector along door d's opening (the direction a leaf closing it runs), from the rooms
 /// it joins: along y for rooms side by side in x, along x otherwise.
 Eigen::Vector2d DoorAxis(const SceneSpec& spec, const Door& d);
-
-/// Distance (m) from p to an oriented rectangle (centre, yaw, full length and width); 0 inside.
-double DistanceToRect(const Pose2& centre, double length_m, double width_m,
-                      const Eigen::Vector2d& p);
-/// Distance (m) from p to the segment a-b.
-double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b);
 
 /// Index of the room containing p, or -1.
 int RoomAt(const SceneSpec& spec, const Eigen::Vector2d& p);

@@ -10,4 +10,4 @@ add_executable(sim_test test/world_test.cc test/grasp_sim_test.cc test/resting_o
                         test/sensors_test.cc test/video_test.cc)
 target_link_libraries(sim_test PRIVATE seekbench::sim GTest::gtest_main opencv::core
                       opencv::videoio)
-gtest_discover_tests(sim_test)
+gtest_discover_tests(sim_test PROPERTIES LABELS integration)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/geometry2d.h"
 #include "robots/shelly.h"
 
 namespace seekbench::sim {
@@ -147,9 +148,7 @@ void RestingObjects::Update(const Robot& robot, double clearance_m) {
     const Eigen::Vector3d x(p[0], p[1], p[2]);
     double to_arm = std::numeric_limits<double>::infinity();
     for (const auto& [a, b] : robot.arm) {
-      const Eigen::Vector3d ab = b - a;
-      const double t = std::clamp((x - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-      to_arm = std::min(to_arm, (a + t * ab - x).norm());
+      to_arm = std::min(to_arm, DistanceToSegment(x, a, b));
     }
     to_gripper[i] = robot.arm.empty() ? 0.0 : (x - robot.arm.back().second).norm();
     near[i] = clearance_m <= 0 ||

@@ -1,6 +1,8 @@
 #pragma once
-/// The simulated world: owns mjModel (constant) and mjData (state), steps at a fixed
-/// timestep, and ends an episode as diverged instead of letting MuJoCo auto-reset.
+/// The simulated world: owns mjModel and mjData (state), steps at a fixed timestep, and ends an
+/// episode as diverged instead of letting MuJoCo auto-reset. The model is not constant: the
+/// resting objects' carriers (sim/resting_objects.h) rewrite their geoms' types, sizes and
+/// collision bits as objects wake and sleep, so copying mjData alone does not snapshot a world.
 
 #include <mujoco/mujoco.h>
 
@@ -72,7 +74,6 @@ class World {
   /// every object (as far as carriers go). The default, 0.35 m, is more than half the largest
   /// object. No effect on models whose objects are plain free bodies.
   void SetSleepRadius(double radius_m);
-  /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   /// Contacts between the robot and anything but the floor (walls, furniture, objects, hazards).
   int RobotContacts() const;
   /// What the robot touches now (as RobotContacts counts), as "<other> (<robot part>)": the
@@ -85,6 +86,7 @@ class World {
   /// Takes object "obj_<index>" out of the home (a person took it from the robot): it rests
   /// on the floor far outside, where no sensor sees it.
   void RemoveObject(int index);
+  /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   int sleeping() const;
   int carried() const;
   int uncarried() const;

@@ -6,17 +6,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/geometry2d.h"
 #include "sim/test/sim_fixture.h"
 
 namespace seekbench::sim {
 namespace {
 
 double DistanceToTable(const scenes::Table& t, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d d = p - t.pose.position();
-  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
-  const double u = std::max(0.0, std::abs(c * d.x() + s * d.y()) - 0.5 * t.length_m);
-  const double v = std::max(0.0, std::abs(-s * d.x() + c * d.y()) - 0.5 * t.width_m);
-  return std::hypot(u, v);
+  return DistanceToRect(t.pose, t.length_m, t.width_m, p);
 }
 
 // Drives the arm from its current joint angles to q over `seconds`, then holds for 0.3 s.
