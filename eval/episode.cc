@@ -97,7 +97,7 @@ perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& c)
 
 sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
   sim::DepthNoiseParams n;
-  n.enabled = c.depth_noise == "kinect";
+  n.enabled = c.depth_noise == scenarios::DepthNoise::kKinect;
   return n;
 }
 
@@ -155,8 +155,9 @@ std::string NeedsWordVectors(const scenarios::Scenario& scenario,
   for (const auto& p : policies) {
     if (p == "plsa" || p == "expected_time") return "policy '" + p + "' ranks by word vectors";
   }
-  if (scenario.queries.wording != "label")
-    return "queries.wording: " + scenario.queries.wording +
+  if (scenario.queries.wording != scenarios::Wording::kLabel)
+    return "queries.wording: " +
+           std::string(EnumName(scenario.queries.wording, scenarios::WordingNames())) +
            " asks in words the robot must understand";
   return "";
 }
@@ -164,12 +165,13 @@ std::string NeedsWordVectors(const scenarios::Scenario& scenario,
 namespace {
 
 // How the query names its object (queries.wording): the label in words, or a synonym.
-std::string Wording(const std::string& category, const std::string& wording, Rng* rng) {
+std::string Wording(const std::string& category, scenarios::Wording wording, Rng* rng) {
   std::string label = category;
   std::replace(label.begin(), label.end(), '_', ' ');
-  if (wording == "label") return label;
+  if (wording == scenarios::Wording::kLabel) return label;
   const auto& synonyms = scenes::FindCategory(category).synonyms;
-  if (synonyms.empty() || (wording == "mixed" && rng->Uniform(0.0, 1.0) < 0.5)) return label;
+  if (synonyms.empty() || (wording == scenarios::Wording::kMixed && rng->Uniform(0.0, 1.0) < 0.5))
+    return label;
   return synonyms[rng->UniformInt(0, static_cast<int>(synonyms.size()) - 1)];
 }
 
@@ -288,14 +290,14 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   agent_params.min_confidence = scenario.perception.min_confidence;
   agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
   agent_params.glimpses = scenario.perception.glimpses;
-  agent_params.deliver = scenario.queries.task == "deliver";
-  agent_params.rank_only = scenario.queries.task == "rank";
+  agent_params.deliver = scenario.queries.task == scenarios::Task::kDeliver;
+  agent_params.rank_only = scenario.queries.task == scenarios::Task::kRank;
   agent_params.semantic_buffer_images = scenario.passive_learning.buffer_images;
   agent_params.keep_learning = scenario.passive_learning.keep_learning;
   planning::Agent agent(PriorMapFromScene(spec, scenario.prior_map), robot, models,
                         std::move(search), agent_params, root.Child("policy"));
   agent.SetWordVectors(agent_models.words);
-  if (scenario.prior_map == "rooms_and_tables") {
+  if (scenario.prior_map == scenarios::PriorMapKind::kRoomsAndTables) {
     for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
       trace.approach_poses.push_back(agent.ApproachPose(i));
     }
@@ -472,9 +474,9 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   const bool passive = scenario.passive_learning.wander_s > 0;
   for (std::size_t qi = 0; qi < trace.queries.size(); ++qi) {
     QueryRecord& q = trace.queries[qi];
-    if ((qi > 0 || passive) && scenario.queries.start != "continue") {
+    if ((qi > 0 || passive) && scenario.queries.start != scenarios::QueryStart::kContinue) {
       // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
-      const Pose2 start = scenario.queries.start == "home"
+      const Pose2 start = scenario.queries.start == scenarios::QueryStart::kHome
                               ? spec.robot_start
                               : scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m,
                                                          robot.base_radius_m, &start_rng);

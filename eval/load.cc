@@ -12,7 +12,6 @@ scenarios::Scenario LoadScenarioFile(const std::string& path,
                                      const std::vector<std::string>& overrides) {
   scenarios::LoadOptions opt;
   opt.known_policies = planning::SearchPolicyNames();
-  opt.known_generators = scenes::GeneratorNames();
   return scenarios::LoadScenario(path, overrides, opt);
 }
 

@@ -61,7 +61,8 @@ void WriteCh4(std::ostream& os, const std::string& h, const scenarios::Scenario&
      << scenario.queries.count << " objects per seed with the project's recognizer, "
      << (ca ? "with cognitive attention (the image cropped to the table)"
             : "without cognitive attention (the full image)")
-     << "; requests worded `" << scenario.queries.wording << "`.\n\n"
+     << "; requests worded `" << EnumName(scenario.queries.wording, scenarios::WordingNames())
+     << "`.\n\n"
      << "| method | thesis | here, P(first correct) [95% CI] |\n|---|---|---|\n"
      << "| PLSA with semantic processing (`plsa`) | " << (ca ? "0.75 (Table 2)" : "-") << " | "
      << WithInterval(Find(summaries, "plsa")) << " |\n"
@@ -210,7 +211,8 @@ void WriteVariant(std::ostream& os, const std::string& h, const std::string& out
     os << "Rows of `ground_truth` use the privileged `ground_truth_container` oracle: an upper "
           "bound, not a policy a robot could run.\n\n";
   }
-  if (scenario.scene.generator == "thesis_two_rooms" && scenario.queries.task == "rank") {
+  if (scenario.scene.generator == "thesis_two_rooms" &&
+      scenario.queries.task == scenarios::Task::kRank) {
     WriteCh4(os, h, scenario, summaries);
   } else if (scenario.scene.generator == "thesis_two_rooms") {
     WriteCh9(os, h, out_dir, variant.id, scenario, summaries);
@@ -407,7 +409,8 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
     e.first += r.status == "success";
     ++e.second;
   }
-  for (const auto& v : suite.variants) rank = rank || v.scenario.queries.task == "rank";
+  for (const auto& v : suite.variants)
+    rank = rank || v.scenario.queries.task == scenarios::Task::kRank;
   if (episodes.size() > kEpisodesShown) {
     os << " The first " << kEpisodesShown << " of " << episodes.size()
        << " episodes are shown; every episode's files are under `episodes/`.";

@@ -4,16 +4,13 @@
 
 namespace seekbench::eval {
 
-planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec, const std::string& mode) {
-  if (mode != "rooms_and_tables" && mode != "rooms" && mode != "none") {
-    throw std::invalid_argument("prior map: expected rooms_and_tables, rooms or none, got '" +
-                                mode + "'");
-  }
+planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec, scenarios::PriorMapKind kind) {
+  using scenarios::PriorMapKind;
   planning::PriorMap m;
-  m.complete = mode == "rooms_and_tables";
+  m.complete = kind == PriorMapKind::kRoomsAndTables;
   m.footprint = {spec.footprint.x0_m, spec.footprint.y0_m, spec.footprint.x1_m,
                  spec.footprint.y1_m};
-  if (mode == "none") {
+  if (kind == PriorMapKind::kNone) {
     m.rooms.push_back({"home", "unknown", m.footprint});
     return m;
   }
@@ -23,7 +20,7 @@ planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec, const std::s
   for (const auto& w : spec.walls) m.walls.push_back({w.a, w.b, w.thickness_m});
   for (const auto& d : spec.doors)
     m.doors.push_back({d.name, d.room_a, d.room_b, d.center, d.width_m, scenes::DoorAxis(spec, d)});
-  if (mode == "rooms") return m;
+  if (kind == PriorMapKind::kRooms) return m;
   for (const auto& t : spec.tables) {
     m.tables.push_back({t.name, t.room, t.pose, t.length_m, t.width_m, t.height_m});
   }

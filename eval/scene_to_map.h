@@ -5,15 +5,17 @@
 
 #include "planning/prior_map.h"
 #include "planning/search_policy.h"
+#include "scenarios/scenario.h"
 #include "scenes/scene_spec.h"
 
 namespace seekbench::eval {
 
-/// The prior map of `mode` (the scenario's `prior_map`): rooms_and_tables (walls, doors, rooms,
+/// The prior map of `kind` (the scenario's `prior_map`): rooms_and_tables (walls, doors, rooms,
 /// furniture, tables), rooms (walls, doors, rooms) or none (the home's bounding rectangle as
-/// one room). @throws std::invalid_argument for another mode.
-planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec,
-                                     const std::string& mode = "rooms_and_tables");
+/// one room).
+planning::PriorMap PriorMapFromScene(
+    const scenes::SceneSpec& spec,
+    scenarios::PriorMapKind kind = scenarios::PriorMapKind::kRoomsAndTables);
 
 /// Ground truth behind the Privileged interface (recorded as "ground_truth_container").
 class GroundTruthOracle final : public planning::Privileged {

@@ -413,7 +413,7 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
       if (!episode_failure.empty()) ++outcome.episodes_failed;
       std::ostringstream st;
       st << successes << "/" << rows.size()
-         << (variant.scenario.queries.task == "rank" ? " ranked right" : " found");
+         << (variant.scenario.queries.task == scenarios::Task::kRank ? " ranked right" : " found");
       if (!episode_failure.empty()) st << ", " << episode_failure;
       report(job, st.str(), wall);
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/params.h"
 #include "scenes/generate.h"
 
 namespace seekbench::scenarios {
@@ -19,23 +20,69 @@ struct SeedRange {
 /// "0..9", "7" -> SeedRange. @throws ConfigError (with `where` as the message prefix).
 SeedRange ParseSeedRange(const std::string& text, const std::string& where);
 
+/// The head camera's depth noise: the Kinect model (sim/sensors.h) or none.
+enum class DepthNoise { kKinect, kNone };
+const EnumNames<DepthNoise>& DepthNoiseNames();
+
 struct CameraConfig {
   int width{640};
   int height{480};
-  std::string depth_noise{"kinect"};  // kinect | none
+  DepthNoise depth_noise{DepthNoise::kKinect};
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("width", &width, 32, 1920);
+    a->Visit("height", &height, 24, 1080);
+    a->VisitEnum("depth_noise", &depth_noise, DepthNoiseNames());
+  }
 };
 
 struct OdometryConfig {
   double translation_noise{0.01};
   double rotation_noise{0.01};
   double drift_yaw_per_m{0.0001};  // systematic; scan matching corrects it
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("translation_noise", &translation_noise, 0.0, 0.5);
+    a->Visit("rotation_noise", &rotation_noise, 0.0, 0.5);
+    a->Visit("drift_yaw_per_m", &drift_yaw_per_m, -0.1, 0.1);
+  }
 };
 
 struct RobotConfig {
   CameraConfig camera;
   OdometryConfig odometry;
   double base_laser_hz{5.0};
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Section("camera", &camera);
+    a->Section("odometry", &odometry);
+    a->Visit("base_laser_hz", &base_laser_hz, 0.0, 50.0);
+  }
 };
+
+/// What the robot is told of the home a priori (eval/scene_to_map.h): walls, doors, rooms and
+/// tables; without the tables; or nothing but the footprint.
+enum class PriorMapKind { kRoomsAndTables, kRooms, kNone };
+const EnumNames<PriorMapKind>& PriorMapKindNames();
+
+/// "find": a query ends when the robot reports the object (the thesis' search tests);
+/// "deliver": it grasps it, carries it back to where the query was asked and hands it over;
+/// "rank": the robot only names the table it would search first (the thesis' ch. 4 test:
+/// success = the first-ranked table holds the object), without moving.
+enum class Task { kFind, kDeliver, kRank };
+const EnumNames<Task>& TaskNames();
+
+/// Where each query starts: "random" places the robot at a new random free pose (as the
+/// thesis did, ch. 9) and tells it that pose; "home" puts it back at the scene's start pose
+/// (ch. 8: every search from the entrance); "continue" starts where the last query ended.
+enum class QueryStart { kRandom, kHome, kContinue };
+const EnumNames<QueryStart>& QueryStartNames();
+
+/// How a query names its object: "label" (the catalog label, "cereal box"), "synonym" (one
+/// of the catalog's other words for it, at random: "cornflakes"; words the recognizer never
+/// outputs) or "mixed" (label or synonym, even odds). The robot reads it as plain English.
+enum class Wording { kLabel, kSynonym, kMixed };
+const EnumNames<Wording>& WordingNames();
 
 struct QueriesConfig {
   int count{5};
@@ -44,22 +91,23 @@ struct QueriesConfig {
   /// distinct_containers), as the thesis' 20 queries of ch. 4.
   bool distinct_objects{false};
   double timeout_s{300.0};  // sim time per query
-  /// Where each query starts: "random" places the robot at a new random free pose (as the
-  /// thesis did, ch. 9) and tells it that pose; "home" puts it back at the scene's start pose
-  /// (ch. 8: every search from the entrance); "continue" starts where the last query ended.
-  std::string start{"random"};
+  QueryStart start{QueryStart::kRandom};
   /// Keep what the robot recognized on tables from one query to the next (its world model's
   /// memory); off, each query starts from the prior map alone, as the thesis tested.
   bool remember_sightings{false};
-  /// "find": a query ends when the robot reports the object (the thesis' search tests);
-  /// "deliver": it grasps it, carries it back to where the query was asked and hands it over;
-  /// "rank": the robot only names the table it would search first (the thesis' ch. 4 test:
-  /// success = the first-ranked table holds the object), without moving.
-  std::string task{"find"};
-  /// How a query names its object: "label" (the catalog label, "cereal box"), "synonym" (one
-  /// of the catalog's other words for it, at random: "cornflakes"; words the recognizer never
-  /// outputs) or "mixed" (label or synonym, even odds). The robot reads it as plain English.
-  std::string wording{"label"};
+  Task task{Task::kFind};
+  Wording wording{Wording::kLabel};
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("count", &count, 1, 20);
+    a->Visit("distinct_containers", &distinct_containers);
+    a->Visit("distinct_objects", &distinct_objects);
+    a->Visit("timeout_s", &timeout_s, 1.0, 36000.0);
+    a->VisitEnum("start", &start, QueryStartNames());
+    a->Visit("remember_sightings", &remember_sightings);
+    a->VisitEnum("task", &task, TaskNames());
+    a->VisitEnum("wording", &wording, WordingNames());
+  }
 };
 
 /// The PLSA's passive learning (thesis ch. 4 sec. 4): before the first query the robot
@@ -71,6 +119,12 @@ struct PassiveLearningConfig {
   double wander_s{0.0};
   int buffer_images{30};
   bool keep_learning{true};
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("wander_s", &wander_s, 0.0, 36000.0);
+    a->Visit("buffer_images", &buffer_images, 1, 10000);
+    a->Visit("keep_learning", &keep_learning);
+  }
 };
 
 /// The informed policies (plsa, plsa_direct, expected_time): what they fall back to when the
@@ -83,6 +137,13 @@ struct SemanticsConfig {
   double temperature{0.05};
   double travel_speed_mps{0.35};
   double inspection_s{5.0};
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitOneOf("fallback", &fallback, {"random", "tsp", "frontier"});
+    a->Visit("temperature", &temperature, 1e-4, 100.0);
+    a->Visit("travel_speed_mps", &travel_speed_mps, 0.01, 5.0);
+    a->Visit("inspection_s", &inspection_s, 0.0, 600.0);
+  }
 };
 
 /// The agent's perception (perception/inspect.h and the executive's acceptance thresholds).
@@ -98,6 +159,22 @@ struct PerceptionConfig {
   double min_confidence{0.5};
   double min_likely_confidence{0.1};
   bool glimpses{true};  // look at tables seen while driving; divert to one showing the query
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("attention", &attention);
+    a->Visit("cloud_stride", &cloud_stride, 1, 8);
+    a->Visit("plane_inlier_m", &plane_inlier_m, 0.001, 0.05);
+    a->Visit("cluster_tolerance_m", &cluster_tolerance_m, 0.002, 0.1);
+    a->Visit("min_cluster_points", &min_cluster_points, 1, 100000);
+    a->Visit("geometry_weight", &geometry_weight, 0.0, 10.0);
+    a->Visit("appearance_weight", &appearance_weight, 0.0, 10.0);
+    a->Require(geometry_weight + appearance_weight > 0, "appearance_weight",
+               "a value > 0 when geometry_weight is 0");
+    a->Visit("top_k", &top_k, 1, 20);
+    a->Visit("min_confidence", &min_confidence, 0.0, 1.0);
+    a->Visit("min_likely_confidence", &min_likely_confidence, 0.0, 1.0);
+    a->Visit("glimpses", &glimpses);
+  }
 };
 
 struct SimConfig {
@@ -113,6 +190,15 @@ struct SimConfig {
   /// body's physics every step: 8 made 6 ch. 9 episodes 6% slower than 4 (71.3 vs 67.4 s),
   /// with the same results; none of the 300 ch. 9 bench episodes left an object uncarried.
   int max_simulated_objects{4};
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("timestep_s", &timestep_s, 0.0002, 0.01);
+    a->Visit("control_period_s", &control_period_s, 0.01, 0.5);
+    a->Visit("settle_s", &settle_s, 0.0, 10.0);
+    a->VisitOneOf("render_backend", &render_backend, {"osmesa", "egl"});
+    a->Visit("sleep_radius_m", &sleep_radius_m, 0.0, 100.0);
+    a->Visit("max_simulated_objects", &max_simulated_objects, 1, 64);
+  }
 };
 
 struct Scenario {
@@ -120,7 +206,7 @@ struct Scenario {
   std::string source_file;
   scenes::SceneParams scene;
   RobotConfig robot;
-  std::string prior_map{"rooms_and_tables"};
+  PriorMapKind prior_map{PriorMapKind::kRoomsAndTables};
   QueriesConfig queries;
   PassiveLearningConfig passive_learning;
   SemanticsConfig semantics;
@@ -129,12 +215,24 @@ struct Scenario {
   SeedRange seeds;
   SimConfig sim;
   bool metrics_exclude_inspection_time{true};
+  /// Every section but name, policies and seeds (LoadScenario and ResolvedYaml add those).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Section("scene", &scene);
+    a->Section("robot", &robot);
+    a->VisitEnum("prior_map", &prior_map, PriorMapKindNames());
+    a->Section("queries", &queries);
+    a->Section("passive_learning", &passive_learning);
+    a->Section("semantics", &semantics);
+    a->Section("perception", &perception);
+    a->Section("sim", &sim);
+    a->Visit("metrics_exclude_inspection_time", &metrics_exclude_inspection_time);
+  }
 };
 
-/// What the loader checks names against (the registries live in other modules).
+/// What the loader checks names against (the policy registry lives in planning/).
 struct LoadOptions {
   std::vector<std::string> known_policies;
-  std::vector<std::string> known_generators;
 };
 
 /// Loads `path`, applies `overrides` ("a.b=value"), validates. @throws ConfigError.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 #include <stdexcept>
 
@@ -16,6 +17,8 @@ void AddWall(SceneSpec* s, double ax, double ay, double bx, double by) {
 }
 
 }  // namespace
+
+bool PriorFileExists(const std::string& path) { return std::filesystem::is_regular_file(path); }
 
 const std::vector<std::string>& GeneratorNames() {
   static const std::vector<std::string> kNames = {"thesis_two_rooms", "thesis_apartment",

@@ -20,7 +20,20 @@ struct HazardParams {
     return closed_doors > 0 || !closed_door_names.empty() || people_in_doorways > 0 ||
            floor_boxes > 0;
   }
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("closed_doors", &closed_doors, 0, 20);
+    a->Visit("closed_door_names", &closed_door_names);
+    a->Visit("people_in_doorways", &people_in_doorways, 0, 20);
+    a->Visit("floor_boxes", &floor_boxes, 0, 30);
+  }
 };
+
+/// The generators `Generate` knows.
+const std::vector<std::string>& GeneratorNames();
+
+/// Whether `path` names a regular file (SceneParams' check of `prior`).
+bool PriorFileExists(const std::string& path);
 
 struct SceneParams {
   std::string generator{"thesis_two_rooms"};
@@ -41,13 +54,45 @@ struct SceneParams {
   /// One instance per category per home, so a query by category has one answer.
   bool unique_categories{true};
   HazardParams hazards;
+  /// Every field with its range (core/params.h); `tables_per_room` is [min, max], [-1, -1] for
+  /// the prior's count per room type.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitOneOf("generator", &generator, GeneratorNames());
+    a->Visit("objects_per_table", &objects_per_table, 1, 4);
+    a->Visit("size_jitter", &size_jitter, 0.0, 0.3);
+    a->Visit("color_jitter", &color_jitter, 0.0, 0.3);
+    a->Visit("robot_clearance_m", &robot_clearance_m, 0.3, 2.0);
+    a->Visit("rooms", &rooms, 1, 12);
+    a->Visit("room_types", &room_types);
+    a->Require(room_types.empty() || static_cast<int>(room_types.size()) == rooms, "room_types",
+               "one type per room (scene.rooms = " + std::to_string(rooms) + ")");
+    std::vector<int> tables_per_room{min_tables_per_room, max_tables_per_room};
+    a->Visit("tables_per_room", &tables_per_room);
+    const bool prior_count = tables_per_room == std::vector<int>{-1, -1};
+    a->Require(
+        tables_per_room.size() == 2 &&
+            (prior_count || (tables_per_room[0] >= 0 && tables_per_room[0] <= tables_per_room[1] &&
+                             tables_per_room[1] <= 6)),
+        "tables_per_room", "[min, max] with 0 <= min <= max <= 6");
+    if (tables_per_room.size() == 2) {
+      min_tables_per_room = tables_per_room[0];
+      max_tables_per_room = tables_per_room[1];
+    }
+    a->Visit("misplaced_rate", &misplaced_rate, 0.0, 1.0);
+    a->Visit("prior", &prior);
+    a->Require(prior.empty() || PriorFileExists(prior), "prior",
+               "a home prior YAML file that exists");
+    a->Visit("min_room_side_m", &min_room_side_m, 1.5, 10.0);
+    a->Visit("door_width_m", &door_width_m, 0.76, 3.0);
+    a->Visit("extra_door_probability", &extra_door_probability, 0.0, 1.0);
+    a->Visit("unique_categories", &unique_categories);
+    a->Section("hazards", &hazards);
+  }
 };
 
 /// Room types a procedural home gets, in order, when the scenario names none.
 const std::vector<std::string>& DefaultRoomTypes();
-
-/// The generators `Generate` knows.
-const std::vector<std::string>& GeneratorNames();
 
 /// Builds the scene `params.generator` names. Deterministic in (params, rng seed).
 /// @throws std::invalid_argument for an unknown generator; std::runtime_error (naming the seed)

@@ -50,7 +50,7 @@ TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
 TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   scenarios::Scenario s = Small();
-  s.queries.task = "deliver";
+  s.queries.task = scenarios::Task::kDeliver;
   const std::set<std::string> outcomes = {"delivered",         "no_grasp",
                                           "grasp_failed",      "person_unreachable",
                                           "nothing_delivered", "wrong_object_delivered",
@@ -93,7 +93,7 @@ TEST(EpisodeTest, WithoutTablesOnTheMapTheRobotExploresFindsThemAndSearchesThem)
   // frontier, adds the tables its camera finds, inspects them; the same seed does the same.
   const auto models = perception::Recognizer::Load(testing::kModels);
   scenarios::Scenario s = Small();
-  s.prior_map = "rooms";
+  s.prior_map = scenarios::PriorMapKind::kRooms;
   s.queries.count = 1;
   const EpisodeTrace t = RunEpisode(s, 0, "frontier", models);
   int explores = 0, found_tables = 0, arrivals = 0;

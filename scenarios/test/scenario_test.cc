@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -11,8 +12,7 @@ namespace seekbench::scenarios {
 namespace {
 
 LoadOptions Known() {
-  return {{"random", "tsp", "frontier", "plsa", "plsa_direct", "expected_time", "ground_truth"},
-          {"thesis_two_rooms"}};
+  return {{"random", "tsp", "frontier", "plsa", "plsa_direct", "expected_time", "ground_truth"}};
 }
 
 std::string Write(const std::string& name, const std::string& text) {
@@ -98,8 +98,8 @@ TEST(ScenarioTest, PerceptionKeysAreStrict) {
 
 TEST(ScenarioTest, PriorMapWithoutTablesTakesNoGroundTruth) {
   const std::string p = Write("prior.yaml", "name: x\npolicies: [frontier, tsp]\n");
-  EXPECT_EQ(LoadScenario(p, {"prior_map=rooms"}, Known()).prior_map, "rooms");
-  EXPECT_EQ(LoadScenario(p, {"prior_map=none"}, Known()).prior_map, "none");
+  EXPECT_EQ(LoadScenario(p, {"prior_map=rooms"}, Known()).prior_map, PriorMapKind::kRooms);
+  EXPECT_EQ(LoadScenario(p, {"prior_map=none"}, Known()).prior_map, PriorMapKind::kNone);
   EXPECT_NE(ErrorOf(p, {"prior_map=floorplan"}).find("key 'prior_map'"), std::string::npos);
   // ground_truth names a table of the prior map: with none on it, the loader says so.
   const std::string gt =
@@ -124,8 +124,8 @@ TEST(ScenarioTest, PassiveLearningSemanticsAndWordingKeysAreStrict) {
   EXPECT_FALSE(s.passive_learning.keep_learning);
   EXPECT_EQ(s.semantics.fallback, "random");
   EXPECT_DOUBLE_EQ(s.semantics.temperature, 0.03);
-  EXPECT_EQ(s.queries.wording, "synonym");
-  EXPECT_EQ(s.queries.task, "rank");
+  EXPECT_EQ(s.queries.wording, Wording::kSynonym);
+  EXPECT_EQ(s.queries.task, Task::kRank);
   EXPECT_TRUE(s.queries.distinct_objects);
   EXPECT_NE(ErrorOf(p, {"semantics.fallback=plsa"}).find("key 'semantics.fallback'"),
             std::string::npos);
@@ -168,6 +168,91 @@ TEST(ScenarioTest, HashIgnoresSeedsButNotPhysics) {
   EXPECT_EQ(ScenarioHash(a), ScenarioHash(b));
   EXPECT_NE(ScenarioHash(a), ScenarioHash(c));
   EXPECT_NE(ResolvedYaml(a).find("timestep_s: 0.002"), std::string::npos);
+}
+
+// Every leaf key of a resolved scenario, dotted ("scene.hazards.floor_boxes"), with its node.
+void LeafKeys(const YAML::Node& map, const std::string& prefix,
+              std::vector<std::pair<std::string, YAML::Node>>* out) {
+  for (const auto& kv : map) {
+    const std::string key = prefix + kv.first.Scalar();
+    if (kv.second.IsMap()) {
+      LeafKeys(kv.second, key + ".", out);
+    } else {
+      out->emplace_back(key, kv.second);
+    }
+  }
+}
+
+TEST(ScenarioParamsTest, EveryFieldRoundTripsAndMovesTheHash) {
+  // One honest policy: prior maps without tables refuse ground_truth.
+  const std::string p = Write("fields.yaml", "name: x\npolicies: [tsp]\n");
+  const Scenario base = LoadScenario(p, {}, Known());
+  const std::string yaml = ResolvedYaml(base);
+  // Read back from its own resolved YAML: the same scenario (every emitted key is a known one).
+  EXPECT_EQ(ResolvedYaml(LoadScenario(Write("fields_back.yaml", yaml), {}, Known())), yaml);
+  std::vector<std::pair<std::string, YAML::Node>> leaves;
+  LeafKeys(YAML::Load(yaml), "", &leaves);
+  EXPECT_GT(leaves.size(), 60u);
+  // Values to try for each key until one loads: numbers nudged, bools flipped, the names of
+  // every mode, lists of the right shape.
+  const std::string prior =
+      std::string(SEEKBENCH_SCENARIOS_DIR) + "/../scenes/data/home_prior.yaml";
+  const std::vector<std::string> names = {
+      "procedural", "none",    "rooms",    "home",
+      "continue",   "deliver", "rank",     "mixed",
+      "synonym",    "random",  "frontier", "egl",
+      prior,        "[1, 2]",  "[door_1]", "[kitchen, kitchen, kitchen, kitchen, kitchen]"};
+  std::vector<std::string> unmoved;
+  for (const auto& [key, node] : leaves) {
+    if (key == "name" || key == "policies" || key == "seeds") continue;  // not hashed
+    std::vector<std::string> tries;
+    const std::string v = node.IsScalar() ? node.Scalar() : "";
+    if (v == "true" || v == "false") {
+      tries.push_back(v == "true" ? "false" : "true");
+    } else if (node.IsScalar()) {
+      try {
+        const double x = std::stod(v);
+        for (double f : {1.1, 0.9, 0.5, 2.0}) {
+          const double y = x * f + (x == 0 ? 0.01 : 0);
+          tries.push_back(std::to_string(y));  // "0" may be a double or an integer
+          tries.push_back(std::to_string(std::llround(y == x ? x + 1 : y + (y > x))));
+        }
+      } catch (const std::invalid_argument&) {
+      }
+    }
+    for (const auto& n : names) tries.push_back(n);
+    bool moved = false;
+    for (const auto& t : tries) {
+      try {
+        const Scenario changed = LoadScenario(p, {key + "=" + t}, Known());
+        if (ResolvedYaml(changed) == yaml) continue;  // the same value again
+        EXPECT_NE(ScenarioHash(changed), ScenarioHash(base)) << key << "=" << t;
+        // And the changed value survives its own round trip.
+        const std::string again = ResolvedYaml(changed);
+        EXPECT_EQ(ResolvedYaml(LoadScenario(Write("fields_changed.yaml", again), {}, Known())),
+                  again)
+            << key;
+        moved = true;
+        break;
+      } catch (const ConfigError&) {
+      }
+    }
+    if (!moved) unmoved.push_back(key);
+  }
+  EXPECT_TRUE(unmoved.empty()) << "no value moved: " << ::testing::PrintToString(unmoved);
+}
+
+TEST(ScenarioParamsTest, EveryTunableIsStrictAndRangeChecked) {
+  const std::string p = Write("clearance.yaml", "name: x\nscene:\n  robot_clearance_m: 5\n");
+  EXPECT_NE(ErrorOf(p).find("clearance.yaml:3: key 'scene.robot_clearance_m': expected a value in"),
+            std::string::npos)
+      << ErrorOf(p);
+  EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "queries.start=teleport"})
+                .find("key 'queries.start': expected one of {random, home, continue}"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "robot.camera.depth_noise=gaussian"})
+                .find("key 'robot.camera.depth_noise': expected one of {kinect, none}"),
+            std::string::npos);
 }
 
 }  // namespace

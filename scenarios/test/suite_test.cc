@@ -11,7 +11,7 @@ namespace seekbench::scenarios {
 namespace {
 
 Scenario Load(const std::string& path, const std::vector<std::string>& overrides) {
-  return LoadScenario(path, overrides, {{"random", "tsp", "ground_truth"}, {"thesis_two_rooms"}});
+  return LoadScenario(path, overrides, {{"random", "tsp", "ground_truth"}});
 }
 
 std::string Dir() {
@@ -50,7 +50,7 @@ TEST(SuiteTest, ExpandsScenariosTimesTheSweepGrid) {
   EXPECT_EQ(s.variants[3].ParamsJson(),
             "{\"scene.misplaced_rate\": 0.25, \"queries.start\": \"home\"}");
   EXPECT_DOUBLE_EQ(s.variants[3].scenario.scene.misplaced_rate, 0.25);
-  EXPECT_EQ(s.variants[3].scenario.queries.start, "home");
+  EXPECT_EQ(s.variants[3].scenario.queries.start, QueryStart::kHome);
   EXPECT_EQ(s.variants[0].scenario.queries.count, 2);
   EXPECT_EQ(s.variants[4].scenario.queries.count, 3);  // the entry's override
   for (const auto& v : s.variants) {
