@@ -82,16 +82,18 @@ std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, Q
 
 }  // namespace
 
-perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& c) {
-  perception::InspectParams p;
-  p.use_attention = c.attention;
-  p.cloud_stride = c.cloud_stride;
-  p.tabletop.plane_inlier_m = c.plane_inlier_m;
-  p.tabletop.cluster_tolerance_m = c.cluster_tolerance_m;
-  p.tabletop.min_cluster_points = c.min_cluster_points;
-  p.recognizer.geometry_weight = c.geometry_weight;
-  p.recognizer.appearance_weight = c.appearance_weight;
-  p.recognizer.top_k = c.top_k;
+planning::AgentParams AgentParamsFor(const scenarios::Scenario& scenario,
+                                     const robots::ShellyParams& robot) {
+  planning::AgentParams p = scenario.agent;
+  p.follower.max_speed_mps = robot.max_speed_mps;
+  p.follower.max_accel_mps2 = robot.max_accel_mps2;
+  p.follower.max_yaw_rate_radps = robot.max_yaw_rate_radps;
+  p.follower.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2;
+  p.remember_sightings = scenario.queries.remember_sightings;
+  p.deliver = scenario.queries.task == scenarios::Task::kDeliver;
+  p.rank_only = scenario.queries.task == scenarios::Task::kRank;
+  p.semantic_buffer_images = scenario.passive_learning.buffer_images;
+  p.keep_learning = scenario.passive_learning.keep_learning;
   return p;
 }
 
@@ -280,20 +282,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   auto search = planning::MakeSearchPolicy(
       policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle, policy_options);
   trace.privileges = search->privileges();
-  planning::AgentParams agent_params;
-  agent_params.follower.max_speed_mps = robot.max_speed_mps;
-  agent_params.follower.max_accel_mps2 = robot.max_accel_mps2;
-  agent_params.follower.max_yaw_rate_radps = robot.max_yaw_rate_radps;
-  agent_params.follower.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2;
-  agent_params.remember_sightings = scenario.queries.remember_sightings;
-  agent_params.inspect = InspectParamsFor(scenario.perception);
-  agent_params.min_confidence = scenario.perception.min_confidence;
-  agent_params.min_likely_confidence = scenario.perception.min_likely_confidence;
-  agent_params.glimpses = scenario.perception.glimpses;
-  agent_params.deliver = scenario.queries.task == scenarios::Task::kDeliver;
-  agent_params.rank_only = scenario.queries.task == scenarios::Task::kRank;
-  agent_params.semantic_buffer_images = scenario.passive_learning.buffer_images;
-  agent_params.keep_learning = scenario.passive_learning.keep_learning;
+  const planning::AgentParams agent_params = AgentParamsFor(scenario, robot);
   planning::Agent agent(PriorMapFromScene(spec, scenario.prior_map), robot, models,
                         std::move(search), agent_params, root.Child("policy"));
   agent.SetWordVectors(agent_models.words);

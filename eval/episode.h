@@ -127,8 +127,11 @@ scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long se
 /// when all rest where the scene put them.
 std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double timestep_s);
 
-/// The agent's perception parameters from a scenario's `perception` section.
-perception::InspectParams InspectParamsFor(const scenarios::PerceptionConfig& perception);
+/// The agent's parameters: the scenario's `agent` and `perception` sections, with what its
+/// other sections set (queries.task, queries.remember_sightings, passive_learning) and the
+/// robot's speed limits.
+planning::AgentParams AgentParamsFor(const scenarios::Scenario& scenario,
+                                     const robots::ShellyParams& robot);
 
 /// The head camera's depth noise for a scenario's camera settings.
 sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& camera);

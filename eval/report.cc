@@ -54,7 +54,7 @@ std::string WithInterval(const PolicySummary* s) {
 // Thesis ch. 4 Tables 1-2: success = the first-ranked table holds the object.
 void WriteCh4(std::ostream& os, const std::string& h, const scenarios::Scenario& scenario,
               const std::vector<PolicySummary>& summaries) {
-  const bool ca = scenario.perception.attention;
+  const bool ca = scenario.agent.inspect.use_attention;
   os << h << " Beside the thesis (ch. 4, Tables 1 and 2)\n\n"
      << "Success is the share of queries whose first-ranked table held the object. The thesis "
         "queried 20 objects once on a real robot with ImageNet CNNs; we query "

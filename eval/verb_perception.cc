@@ -81,7 +81,7 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   PerceptionEvalParams p;
   p.views_per_table = a.views;
   p.near_distance_m = a.near_m;
-  p.inspect = InspectParamsFor(scenario.perception);
+  p.inspect = scenario.agent.inspect;
   if (a.no_attention) p.inspect.use_attention = false;
   const std::vector<long long> seeds = SeedList(a.seeds);
   const auto views = RenderPerceptionViews(scenario, seeds, p, Progress("rendering views"));
@@ -139,7 +139,7 @@ int BenchPerceptionVerb(const PerceptionArgs& a) {
   const perception::Recognizer recognizer = LoadRecognizer(a.models);
   PerceptionEvalParams p;
   p.views_per_table = a.views;
-  p.inspect = InspectParamsFor(scenario.perception);
+  p.inspect = scenario.agent.inspect;
   p.max_distance_m = a.near_m;  // the speed target is for views the robot inspects from
   const auto views =
       RenderPerceptionViews(scenario, SeedList(a.seeds), p, Progress("rendering views"));

@@ -20,6 +20,15 @@ struct AttentionParams {
 
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("min_contour_fraction", &min_contour_fraction, 0.0, 1.0);
+    a->Visit("max_distance_m", &max_distance_m, 0.0, 20.0);
+    a->Visit("max_object_height_m", &max_object_height_m, 0.0, 4.5);
+    a->Visit("contour_samples", &contour_samples, 1, 640);
+    a->Visit("margin_px", &margin_px, 1, 60);
+  }
 };
 
 struct Attention {

@@ -32,6 +32,16 @@ struct RecognizerParams {
 
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("neighbours", &neighbours, 1, 1000);
+    a->Visit("geometry_temperature", &geometry_temperature, 0.001, 10.0);
+    a->Visit("geometry_weight", &geometry_weight, 0.0, 10.0);
+    a->Visit("appearance_weight", &appearance_weight, 0.0, 10.0);
+    a->Visit("top_k", &top_k, 1, 20);
+    a->Visit("max_geometry_distance", &max_geometry_distance, 0.0, 80.0);
+  }
 };
 
 struct Recognition {

@@ -28,6 +28,21 @@ struct TableDetectionParams {
 
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("min_height_m", &min_height_m, 0.0, 3.0);
+    a->Visit("max_height_m", &max_height_m, 0.0, 3.0);
+    a->Visit("leaf_m", &leaf_m, 0.001, 1.0);
+    a->Visit("inlier_m", &inlier_m, 0.001, 1.0);
+    a->Visit("max_tilt_deg", &max_tilt_deg, 0.0, 45.0);
+    a->Visit("max_iterations", &max_iterations, 1, 2000);
+    a->Visit("min_points", &min_points, 1, 1200);
+    a->Visit("close_m", &close_m, 0.0, 1.0);
+    a->Visit("min_width_m", &min_width_m, 0.0, 1.0);
+    a->Visit("min_area_m2", &min_area_m2, 0.0, 1.0);
+    a->Visit("max_planes", &max_planes, 1, 80);
+  }
 };
 
 struct DetectedTable {

@@ -43,6 +43,22 @@ struct TabletopParams {
 
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("plane_search_m", &plane_search_m, 0.0, 1.2);
+    a->Visit("plane_inlier_m", &plane_inlier_m, 0.001, 0.05);
+    a->Visit("max_tilt_deg", &max_tilt_deg, 0.0, 45.0);
+    a->Visit("ransac_iterations", &ransac_iterations, 1, 1000);
+    a->Visit("min_plane_points", &min_plane_points, 1, 1500);
+    a->Visit("above_plane_m", &above_plane_m, 0.0, 1.0);
+    a->Visit("max_object_height_m", &max_object_height_m, 0.0, 4.5);
+    a->Visit("footprint_margin_m", &footprint_margin_m, 0.0, 1.0);
+    a->Visit("cluster_tolerance_m", &cluster_tolerance_m, 0.002, 0.1);
+    a->Visit("min_cluster_points", &min_cluster_points, 1, 100000);
+    a->Visit("min_cluster_thickness_m", &min_cluster_thickness_m, 0.0, 1.0);
+    a->Visit("max_object_extent_m", &max_object_extent_m, 0.0, 5.0);
+  }
 };
 
 /// One segmented object candidate.

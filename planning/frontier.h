@@ -18,6 +18,13 @@ struct FrontierParams {
   double blacklist_radius_m{0.5};
   /// A frontier is driven to from the reachable cell within this of it nearest its centroid.
   double reach_m{0.35};
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("min_cells", &min_cells, 1, 60);
+    a->Visit("blacklist_radius_m", &blacklist_radius_m, 0.0, 5.0);
+    a->Visit("reach_m", &reach_m, 0.0, 3.5);
+  }
 };
 
 struct Frontier {

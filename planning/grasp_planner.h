@@ -50,6 +50,23 @@ struct GraspParams {
   double max_depth_m{0.05};
   double table_clearance_m{0.007};  // finger tips above the supporting plane
   double width_weight_per_m{20.0};  // cost: m of travel one m of width is worth
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("standoff_min_m", &standoff_min_m, 0.0, 3.6);
+    a->Visit("standoff_max_m", &standoff_max_m, 0.0, 6.6);
+    a->Visit("standoff_step_m", &standoff_step_m, 0.001, 1.0);
+    a->Visit("directions", &directions, 4, 360);
+    a->Visit("base_clearance_m", &base_clearance_m, 0.0, 1.0);
+    a->Visit("reach_margin_m", &reach_margin_m, 0.0, 1.0);
+    a->Visit("finger_clearance_m", &finger_clearance_m, 0.0, 1.0);
+    a->Visit("pregrasp_above_m", &pregrasp_above_m, 0.0, 1.0);
+    a->Visit("lift_above_m", &lift_above_m, 0.0, 1.5);
+    a->Visit("depth_fraction", &depth_fraction, 0.05, 1.0);
+    a->Visit("max_depth_m", &max_depth_m, 0.0, 1.0);
+    a->Visit("table_clearance_m", &table_clearance_m, 0.0, 1.0);
+    a->Visit("width_weight_per_m", &width_weight_per_m, 0.0, 200.0);
+  }
 };
 
 struct GraspCandidate {

@@ -27,6 +27,15 @@ struct GridParams {
   double laser_mark_range_m{4.0};
   /// A hit this close to a mapped obstacle is the map's (pose error), not a new obstacle.
   double map_tolerance_m{0.15};
+  /// Every tunable with its range (core/params.h); robot_radius_m comes from the robot model.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("resolution_m", &resolution_m, 0.001, 1.0);
+    a->Visit("hard_margin_m", &hard_margin_m, 0.0, 1.0);
+    a->Visit("inflation_margin_m", &inflation_margin_m, 0.0, 1.0);
+    a->Visit("laser_mark_range_m", &laser_mark_range_m, 0.0, 40.0);
+    a->Visit("map_tolerance_m", &map_tolerance_m, 0.0, 1.5);
+  }
 };
 
 class OccupancyGrid {

@@ -22,6 +22,17 @@ struct FollowerParams {
   /// Near obstacles (SetCautious): a shorter lookahead cuts corners less, at a lower speed.
   double cautious_lookahead_m{0.15};
   double cautious_speed_mps{0.25};
+  /// Every tunable with its range (core/params.h); the four speed and acceleration limits
+  /// come from the robot model (robots/shelly.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("lookahead_m", &lookahead_m, 0.001, 4.0);
+    a->Visit("yaw_gain", &yaw_gain, 0.0, 20.0);
+    a->Visit("goal_tolerance_m", &goal_tolerance_m, 0.001, 1.0);
+    a->Visit("yaw_tolerance_rad", &yaw_tolerance_rad, 0.001, 3.2);
+    a->Visit("cautious_lookahead_m", &cautious_lookahead_m, 0.001, 1.5);
+    a->Visit("cautious_speed_mps", &cautious_speed_mps, 0.0, 2.5);
+  }
 };
 
 class PathFollower {

@@ -19,6 +19,14 @@ struct PathPlanParams {
   double clearance_weight{2.0};
   double tight_weight{4.0};   // extra cost per metre inside radius + inflation margin
   double snap_radius_m{0.4};  // a start/goal in an inflated cell snaps to free space within this
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("clearance_preferred_m", &clearance_preferred_m, 0.0, 6.0);
+    a->Visit("clearance_weight", &clearance_weight, 0.0, 20.0);
+    a->Visit("tight_weight", &tight_weight, 0.0, 40.0);
+    a->Visit("snap_radius_m", &snap_radius_m, 0.0, 4.0);
+  }
 };
 
 struct PlanResult {

@@ -26,6 +26,16 @@ struct ScanMatchParams {
   int iterations{10};
   int min_inliers{40};
   double max_rms_m{0.04};  // accept the match only if it fits this well
+  /// Every tunable with its range (core/params.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("stride", &stride, 1, 16);
+    a->Visit("max_correspondence_m", &max_correspondence_m, 0.001, 3.0);
+    a->Visit("huber_m", &huber_m, 0.001, 1.0);
+    a->Visit("iterations", &iterations, 1, 100);
+    a->Visit("min_inliers", &min_inliers, 1, 400);
+    a->Visit("max_rms_m", &max_rms_m, 0.001, 1.0);
+  }
 };
 
 struct ScanMatchResult {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/params.h"
+#include "planning/agent_params.h"
 #include "scenes/generate.h"
 
 namespace seekbench::scenarios {
@@ -146,34 +147,24 @@ struct SemanticsConfig {
   }
 };
 
-/// The agent's perception (perception/inspect.h and the executive's acceptance thresholds).
-struct PerceptionConfig {
-  bool attention{true};  // crop each view to the attended table (cognitive attention)
-  int cloud_stride{2};
-  double plane_inlier_m{0.012};
-  double cluster_tolerance_m{0.01};
-  int min_cluster_points{40};
-  double geometry_weight{1.0};
-  double appearance_weight{1.0};
-  int top_k{3};
-  double min_confidence{0.5};
-  double min_likely_confidence{0.1};
-  bool glimpses{true};  // look at tables seen while driving; divert to one showing the query
+/// The scenario's `perception` section: the agent's perception of one view
+/// (perception/inspect.h: attention, tabletop segmentation, recognition) and the executive's
+/// acceptance thresholds. Every key is a field of Scenario::agent, bound here and nowhere else.
+struct PerceptionSection {
+  planning::AgentParams* agent;
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("attention", &attention);
-    a->Visit("cloud_stride", &cloud_stride, 1, 8);
-    a->Visit("plane_inlier_m", &plane_inlier_m, 0.001, 0.05);
-    a->Visit("cluster_tolerance_m", &cluster_tolerance_m, 0.002, 0.1);
-    a->Visit("min_cluster_points", &min_cluster_points, 1, 100000);
-    a->Visit("geometry_weight", &geometry_weight, 0.0, 10.0);
-    a->Visit("appearance_weight", &appearance_weight, 0.0, 10.0);
-    a->Require(geometry_weight + appearance_weight > 0, "appearance_weight",
-               "a value > 0 when geometry_weight is 0");
-    a->Visit("top_k", &top_k, 1, 20);
-    a->Visit("min_confidence", &min_confidence, 0.0, 1.0);
-    a->Visit("min_likely_confidence", &min_likely_confidence, 0.0, 1.0);
-    a->Visit("glimpses", &glimpses);
+    perception::InspectParams& in = agent->inspect;
+    a->Visit("attention", &in.use_attention);  // crop each view to the attended table
+    a->Visit("cloud_stride", &in.cloud_stride, 1, 8);
+    a->Section("attention_region", &in.attention);
+    a->Section("tabletop", &in.tabletop);
+    a->Section("recognizer", &in.recognizer);
+    a->Require(in.recognizer.geometry_weight + in.recognizer.appearance_weight > 0, "recognizer",
+               "geometry_weight + appearance_weight > 0");
+    a->Visit("min_confidence", &agent->min_confidence, 0.0, 1.0);
+    a->Visit("min_likely_confidence", &agent->min_likely_confidence, 0.0, 1.0);
+    a->Visit("glimpses", &agent->glimpses);  // look at tables seen while driving; divert
   }
 };
 
@@ -210,7 +201,10 @@ struct Scenario {
   QueriesConfig queries;
   PassiveLearningConfig passive_learning;
   SemanticsConfig semantics;
-  PerceptionConfig perception;
+  /// The agent's tunables: the `agent` section, and the `perception` section for perception
+  /// and acceptance. queries.remember_sightings, queries.task and passive_learning set the
+  /// rest (eval::AgentParamsFor).
+  planning::AgentParams agent;
   std::vector<std::string> policies{"random", "tsp", "ground_truth"};
   SeedRange seeds;
   SimConfig sim;
@@ -224,7 +218,9 @@ struct Scenario {
     a->Section("queries", &queries);
     a->Section("passive_learning", &passive_learning);
     a->Section("semantics", &semantics);
+    PerceptionSection perception{&agent};
     a->Section("perception", &perception);
+    a->Section("agent", &agent);
     a->Section("sim", &sim);
     a->Visit("metrics_exclude_inspection_time", &metrics_exclude_inspection_time);
   }

@@ -40,7 +40,7 @@ TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
   EXPECT_TRUE(found_there);
   // Without glimpses the robot drives on.
   scenarios::Scenario off = Small();
-  off.perception.glimpses = false;
+  off.agent.glimpses = false;
   for (const auto& e : RunEpisode(off, 4, "random", models).events) {
     EXPECT_NE(e.type, "glimpse");
     EXPECT_NE(e.type, "divert");

@@ -79,11 +79,25 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
 
 TEST(ScenarioTest, PerceptionKeysAreStrict) {
   const Scenario s = LoadScenario(
-      Write("perc.yaml", "name: x\nperception: {attention: false, cloud_stride: 1, top_k: 5}\n"),
+      Write("perc.yaml",
+            "name: x\nperception: {attention: false, cloud_stride: 1, recognizer: {top_k: 5}}\n"
+            "agent: {approach_distance_m: 0.9, grid: {inflation_margin_m: 0.05}}\n"),
       {}, Known());
-  EXPECT_FALSE(s.perception.attention);
-  EXPECT_EQ(s.perception.cloud_stride, 1);
-  EXPECT_EQ(s.perception.top_k, 5);
+  EXPECT_FALSE(s.agent.inspect.use_attention);
+  EXPECT_EQ(s.agent.inspect.cloud_stride, 1);
+  EXPECT_EQ(s.agent.inspect.recognizer.top_k, 5);
+  EXPECT_EQ(s.agent.approach_distance_m, 0.9);
+  EXPECT_EQ(s.agent.grid.inflation_margin_m, 0.05);
+  // A key the agent does not have, and one the scenario sets elsewhere, are unknown.
+  EXPECT_NE(ErrorOf(Write("agent_unknown.yaml", "name: x\nagent:\n  warp_speed: 9\n"))
+                .find("agent_unknown.yaml:3: key 'agent.warp_speed': unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Write("agent_twice.yaml", "name: x\nagent: {deliver: true}\n"))
+                .find("key 'agent.deliver': unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Write("agent_range.yaml", "name: x\nagent: {grid: {resolution_m: 0}}\n"))
+                .find("agent_range.yaml:2: key 'agent.grid.resolution_m': expected a value in"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(Write("perc_unknown.yaml", "name: x\nperception:\n  atention: false\n"))
                 .find("perc_unknown.yaml:3: key 'perception.atention': unknown key"),
             std::string::npos);
@@ -91,8 +105,9 @@ TEST(ScenarioTest, PerceptionKeysAreStrict) {
                 .find("key 'perception.min_confidence': expected a value in [0"),
             std::string::npos);
   EXPECT_NE(ErrorOf(Write("perc_zero.yaml",
-                          "name: x\nperception: {geometry_weight: 0, appearance_weight: 0}\n"))
-                .find("key 'perception.appearance_weight'"),
+                          "name: x\nperception: {recognizer: {geometry_weight: 0, "
+                          "appearance_weight: 0}}\n"))
+                .find("key 'perception.recognizer': expected geometry_weight + appearance_weight"),
             std::string::npos);
 }
 

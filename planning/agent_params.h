@@ -1,0 +1,177 @@
+#pragma once
+/// The agent's tunables (planning/agent.h), apart from the Agent so that scenarios/ can bind
+/// them (scenarios/scenario.h: the `agent` and `perception` sections) without the executive.
+
+#include "perception/inspect.h"
+#include "perception/table_detection.h"
+#include "planning/frontier.h"
+#include "planning/grasp_planner.h"
+#include "planning/occupancy_grid.h"
+#include "planning/path_follower.h"
+#include "planning/path_planner.h"
+#include "planning/scan_matcher.h"
+
+namespace seekbench::planning {
+
+struct AgentParams {
+  FollowerParams follower;
+  GridParams grid;
+  PathPlanParams plan;
+  /// Attention, tabletop segmentation and recognition of one view (cloud stride included).
+  perception::InspectParams inspect;
+  double approach_distance_m{0.75};  // table edge to the robot's centre
+  double head_settle_s{0.4};
+  double head_tolerance_rad{0.02};
+  double min_confidence{0.5};
+  /// A label with at least this posterior is written into the world model, and the query
+  /// with it makes the robot look again (or, from the last view, accept a best label).
+  double min_likely_confidence{0.1};
+  double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
+  /// When a view of a table shows something the robot cannot recognize (a partly occluded or
+  /// cut-off object), look again from the table's other free side before moving on.
+  bool second_view{true};
+  /// Correct odometry by matching base-laser scans to the map's walls and furniture, at most
+  /// every match_period_s; a match that would move the estimate more than max_jump_m is
+  /// distrusted.
+  bool localize{true};
+  ScanMatchParams scan_match;
+  double match_period_s{0.5};
+  double max_jump_m{0.3};
+  /// Mark what the base laser sees that the prior map does not show and replan around it.
+  bool laser_obstacles{true};
+  /// Laser points closer than this to the footprint stop motion toward them.
+  double safety_distance_m{0.06};
+  /// The map's walls, furniture and tables, and the cells where the laser saw an obstacle
+  /// (kept after it has left the laser's view: the laser sees nothing behind the base), stop
+  /// motion toward them closer than these to the footprint.
+  double map_guard_distance_m{0.015};
+  double seen_guard_distance_m{0.08};
+  /// Laser points closer than this to the footprint slow the robot (FollowerParams' cautious).
+  double cautious_distance_m{0.2};
+  /// Stuck: moved less than stuck_distance_m in stuck_window_s while driving. The robot backs
+  /// off for backoff_s and replans, at most max_recoveries times per view.
+  double stuck_window_s{4.0};
+  double stuck_distance_m{0.05};
+  double backoff_s{1.5};
+  int max_recoveries{2};
+  int max_replans{12};  // per view, then the view is unreachable
+  /// While driving, look at the tables the head camera sees (cognitive attention: 80% of the
+  /// contour, 2 m), at most once per glimpse_period_s each; where the query is recognized on a
+  /// table not yet searched, divert to it.
+  bool glimpses{true};
+  double glimpse_period_s{1.0};
+  /// Keep what was recognized on tables from one query to the next (the world model's memory);
+  /// off, every query starts from the prior map alone, as the thesis' tests did (ch. 9).
+  bool remember_sightings{false};
+  /// Deliver what was found: grasp it, carry it to whoever asked (where the query began) and
+  /// hand it over. Off, a query ends when the object is found (the thesis' search tests).
+  bool deliver{false};
+  /// Rank only: a query ends with the policy's first choice (logged "ask_oracle"); the robot
+  /// does not move (the thesis' ch. 4 test of the PLSA).
+  bool rank_only{false};
+  GraspParams grasp;
+  int max_grasp_attempts{3};  // grasps tried (each from the next base pose) before giving up
+  double arm_move_s{1.5};     // per arm waypoint
+  double gripper_close_s{1.0};
+  double arm_settle_s{0.3};  // after each arm move
+  /// After lifting, fingers closer than this (each, m) hold nothing.
+  double min_grip_opening_m{0.004};
+  double grasp_look_match_m{0.12};  // the re-segmented object within this of the sighting
+  /// The look before a grasp is taken this far behind the grasp pose: from closer, the
+  /// tilting laser's housing hides the tabletop below the head.
+  double grasp_look_back_m{0.35};
+  /// Exploring (a prior map without its containers): while driving, one RGB-D frame every
+  /// detect_period_s is searched for tables (perception/table_detection.h); a plane is a new
+  /// table if it is large enough and stands on legs.
+  FrontierParams frontier;
+  perception::TableDetectionParams table_detection;
+  double table_wall_margin_m{0.06};  // points this close to the map's walls are not searched
+  double detect_period_s{1.0};
+  int detect_cloud_stride{2};
+  double min_table_side_m{0.3};
+  double min_table_area_m2{0.12};
+  /// A top is a table's if base-laser beams crossed at least this fraction of it (a solid
+  /// block's top they never cross). A plane within merge_height_m of a found table's height
+  /// and merge_gap_m of its top is a part of that table, unless their union would be more
+  /// than max_merge_growth x their areas together (two tables side by side).
+  double min_crossed_fraction{0.6};
+  double merge_height_m{0.04};
+  double merge_gap_m{0.15};
+  double max_merge_growth{1.3};     // the merged top's area at most this x both parts' areas
+  double merge_max_skew_rad{0.17};  // parts' headings (mod 90 deg) within this unite
+  /// Camera points this far above the base laser's plane, up to camera_obstacle_max_z_m, and
+  /// outside the footprint grown by camera_self_margin_m (the robot's own parts), mark the grid.
+  double camera_obstacle_above_laser_m{0.05};
+  double camera_obstacle_max_z_m{1.6};
+  double camera_self_margin_m{0.06};
+  double camera_obstacle_range_m{3.5};
+  /// The PLSA (thesis ch. 4): every picture in which a table is in view by cognitive attention
+  /// (inspect.attention: 80% of its contour, closer than 2 m), at most one per table every
+  /// learn_period_s, adds the labels of what stands on it to that table's buffer of the last
+  /// semantic_buffer_images pictures. keep_learning: also during queries (else only while
+  /// learning passively).
+  int semantic_buffer_images{30};
+  double learn_period_s{1.0};
+  bool keep_learning{true};
+  /// When a request names no label the robot knows, it looks for the label most similar to
+  /// the request (word vectors), if at least this similar.
+  double min_label_similarity{0.2};
+  /// Every tunable with its range (core/params.h), nested structs as sections, but for what
+  /// the scenario sets in its other sections: inspect, min_confidence, min_likely_confidence
+  /// and glimpses (`perception`), remember_sightings, deliver and rank_only (`queries`),
+  /// semantic_buffer_images and keep_learning (`passive_learning`).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Section("follower", &follower);
+    a->Section("grid", &grid);
+    a->Section("plan", &plan);
+    a->Visit("approach_distance_m", &approach_distance_m, 0.0, 7.5);
+    a->Visit("head_settle_s", &head_settle_s, 0.0, 4.0);
+    a->Visit("head_tolerance_rad", &head_tolerance_rad, 0.0, 3.2);
+    a->Visit("nav_timeout_factor", &nav_timeout_factor, 1.0, 30.0);
+    a->Visit("second_view", &second_view);
+    a->Visit("localize", &localize);
+    a->Section("scan_match", &scan_match);
+    a->Visit("match_period_s", &match_period_s, 0.0, 5.0);
+    a->Visit("max_jump_m", &max_jump_m, 0.0, 3.0);
+    a->Visit("laser_obstacles", &laser_obstacles);
+    a->Visit("safety_distance_m", &safety_distance_m, 0.0, 1.0);
+    a->Visit("map_guard_distance_m", &map_guard_distance_m, 0.0, 1.0);
+    a->Visit("seen_guard_distance_m", &seen_guard_distance_m, 0.0, 1.0);
+    a->Visit("cautious_distance_m", &cautious_distance_m, 0.0, 2.0);
+    a->Visit("stuck_window_s", &stuck_window_s, 0.0, 40.0);
+    a->Visit("stuck_distance_m", &stuck_distance_m, 0.0, 1.0);
+    a->Visit("backoff_s", &backoff_s, 0.0, 15.0);
+    a->Visit("max_recoveries", &max_recoveries, 1, 20);
+    a->Visit("max_replans", &max_replans, 1, 120);
+    a->Visit("glimpse_period_s", &glimpse_period_s, 0.0, 10.0);
+    a->Section("grasp", &grasp);
+    a->Visit("max_grasp_attempts", &max_grasp_attempts, 1, 30);
+    a->Visit("arm_move_s", &arm_move_s, 0.0, 15.0);
+    a->Visit("gripper_close_s", &gripper_close_s, 0.0, 10.0);
+    a->Visit("arm_settle_s", &arm_settle_s, 0.0, 3.0);
+    a->Visit("min_grip_opening_m", &min_grip_opening_m, 0.0, 1.0);
+    a->Visit("grasp_look_match_m", &grasp_look_match_m, 0.0, 1.2);
+    a->Visit("grasp_look_back_m", &grasp_look_back_m, 0.0, 3.5);
+    a->Section("frontier", &frontier);
+    a->Section("table_detection", &table_detection);
+    a->Visit("table_wall_margin_m", &table_wall_margin_m, 0.0, 1.0);
+    a->Visit("detect_period_s", &detect_period_s, 0.0, 10.0);
+    a->Visit("detect_cloud_stride", &detect_cloud_stride, 1, 8);
+    a->Visit("min_table_side_m", &min_table_side_m, 0.0, 3.0);
+    a->Visit("min_table_area_m2", &min_table_area_m2, 0.0, 1.2);
+    a->Visit("min_crossed_fraction", &min_crossed_fraction, 0.0, 1.0);
+    a->Visit("merge_height_m", &merge_height_m, 0.0, 1.0);
+    a->Visit("merge_gap_m", &merge_gap_m, 0.0, 1.5);
+    a->Visit("max_merge_growth", &max_merge_growth, 1.0, 4.0);
+    a->Visit("merge_max_skew_rad", &merge_max_skew_rad, 0.0, 3.2);
+    a->Visit("camera_obstacle_above_laser_m", &camera_obstacle_above_laser_m, 0.0, 1.0);
+    a->Visit("camera_obstacle_max_z_m", &camera_obstacle_max_z_m, 0.0, 16.0);
+    a->Visit("camera_self_margin_m", &camera_self_margin_m, 0.0, 1.0);
+    a->Visit("camera_obstacle_range_m", &camera_obstacle_range_m, 0.0, 35.0);
+    a->Visit("learn_period_s", &learn_period_s, 0.0, 10.0);
+    a->Visit("min_label_similarity", &min_label_similarity, 0.0, 1.0);
+  }
+};
+
+}  // namespace seekbench::planning
