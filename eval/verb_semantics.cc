@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -20,6 +21,7 @@
 #include "eval/train_recognizer.h"
 #include "perception/query.h"
 #include "perception/word_vectors.h"
+#include "scenarios/scenario.h"
 #include "scenes/catalog.h"
 
 namespace seekbench::eval {
@@ -205,9 +207,25 @@ int Temperature(const SemanticsArgs& a) {
                       ": not a results folder (no scenario.resolved.yaml and "
                       "results.sqlite; make one with seekbench run)");
   }
-  const std::string suite = YAML::LoadFile(resolved)["name"].as<std::string>();
+  const YAML::Node scenario = YAML::LoadFile(resolved);
+  const std::string suite = scenario["name"].as<std::string>();
+  // Fitted on training seeds only: the scenario's, or 100 and up in a folder that names none.
+  const scenarios::SeedRange training =
+      scenario["training_seeds"]
+          ? scenarios::ParseSeedRange(scenario["training_seeds"].as<std::string>(),
+                                      resolved + ": key 'training_seeds'")
+          : scenarios::SeedRange{100, std::numeric_limits<long long>::max()};
   const ResultStore store = ResultStore::Open(a.results_dir + "/results.sqlite");
-  const TemperatureFit f = FitTemperature(store.Rows(suite));
+  const std::vector<ResultRow> rows = store.Rows(suite);
+  for (const auto& r : rows) {
+    if (r.seed < training.first || r.seed > training.last) {
+      throw ConfigError(a.results_dir + ": seed " + std::to_string(r.seed) +
+                        " is not a training seed (" + std::to_string(training.first) + ".." +
+                        std::to_string(training.last) +
+                        "); fit on a run of the training seeds, never on evaluated ones");
+    }
+  }
+  const TemperatureFit f = FitTemperature(rows);
   if (a.json) {
     std::cout << "{\"suite\": " << Quoted(suite) << ", \"temperature\": " << Fixed(f.temperature, 5)
               << ", \"mean_log_likelihood\": " << Fixed(f.mean_log_likelihood)

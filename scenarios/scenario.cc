@@ -121,6 +121,26 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     s.seeds =
         ParseSeedRange(text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'seeds'");
   }
+  if (top.Has("training_seeds")) {
+    std::string text;
+    top.Get("training_seeds", &text);
+    const YAML::Node n = top.raw("training_seeds");
+    s.training_seeds = ParseSeedRange(
+        text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'training_seeds'");
+  }
+  if (s.training_seeds.first < 100) {
+    top.Fail("training_seeds", "seeds of 100 and up (0..99 are evaluation seeds)");
+  }
+  const bool inside =
+      s.seeds.first >= s.training_seeds.first && s.seeds.last <= s.training_seeds.last;
+  const bool outside =
+      s.seeds.last < s.training_seeds.first || s.seeds.first > s.training_seeds.last;
+  if (!inside && !outside) {
+    top.Fail(top.Has("training_seeds") ? "training_seeds" : "seeds",
+             "seeds all inside the training seeds " + std::to_string(s.training_seeds.first) +
+                 ".." + std::to_string(s.training_seeds.last) +
+                 " (a training run) or all outside them (an evaluation run)");
+  }
   top.CheckNoUnknownKeys();
   return s;
 }
@@ -135,6 +155,8 @@ std::string ResolvedYaml(const Scenario& s) {
   e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
   e << YAML::Key << "seeds" << YAML::Value
     << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));
+  e << YAML::Key << "training_seeds" << YAML::Value
+    << (std::to_string(s.training_seeds.first) + ".." + std::to_string(s.training_seeds.last));
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
@@ -142,6 +164,7 @@ std::string ResolvedYaml(const Scenario& s) {
 std::string ScenarioHash(const Scenario& s) {
   Scenario copy = s;
   copy.seeds = SeedRange{};
+  copy.training_seeds = Scenario{}.training_seeds;
   copy.policies.clear();
   const std::string yaml = ResolvedYaml(copy);
   char buf[17];

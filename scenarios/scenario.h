@@ -206,7 +206,11 @@ struct Scenario {
   /// rest (eval::AgentParamsFor).
   planning::AgentParams agent;
   std::vector<std::string> policies{"random", "tsp", "ground_truth"};
-  SeedRange seeds;
+  SeedRange seeds;  // what a run evaluates (0..99 for reported figures)
+  /// Where the scenario's choices (thresholds, temperatures, weights) are fitted: 100 and up,
+  /// never overlapping the evaluated seeds. A run's `seeds` lie all inside it (a training run)
+  /// or all outside it. Not part of the hash (it does not change an episode).
+  SeedRange training_seeds{100, 119};
   SimConfig sim;
   bool metrics_exclude_inspection_time{true};
   /// Every section but name, policies and seeds (LoadScenario and ResolvedYaml add those).

@@ -219,7 +219,8 @@ TEST(ScenarioParamsTest, EveryFieldRoundTripsAndMovesTheHash) {
       prior,        "[1, 2]",  "[door_1]", "[kitchen, kitchen, kitchen, kitchen, kitchen]"};
   std::vector<std::string> unmoved;
   for (const auto& [key, node] : leaves) {
-    if (key == "name" || key == "policies" || key == "seeds") continue;  // not hashed
+    if (key == "name" || key == "policies" || key == "seeds" || key == "training_seeds")
+      continue;  // not hashed
     std::vector<std::string> tries;
     const std::string v = node.IsScalar() ? node.Scalar() : "";
     if (v == "true" || v == "false") {
@@ -268,6 +269,33 @@ TEST(ScenarioParamsTest, EveryTunableIsStrictAndRangeChecked) {
   EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "robot.camera.depth_noise=gaussian"})
                 .find("key 'robot.camera.depth_noise': expected one of {kinect, none}"),
             std::string::npos);
+}
+
+TEST(ScenarioParamsTest, TrainingSeedsAreApartFromEvaluatedOnes) {
+  // Every shipped scenario names training seeds of 100 and up, apart from the seeds it reports.
+  for (const char* file :
+       {"thesis/ch4_plsa.yaml", "thesis/ch8_apartment.yaml", "thesis/ch8_explore.yaml",
+        "thesis/ch9_policies.yaml", "procedural/homes.yaml", "procedural/plsa_misplaced.yaml"}) {
+    const std::string path = std::string(SEEKBENCH_SCENARIOS_DIR) + "/" + file;
+    const Scenario s = LoadScenario(path, {}, Known());
+    EXPECT_GE(s.training_seeds.first, 100) << file;
+    EXPECT_TRUE(s.seeds.last < s.training_seeds.first || s.seeds.first > s.training_seeds.last)
+        << file;
+    // A training run over its training seeds loads; one straddling them does not.
+    EXPECT_NO_THROW(LoadScenario(path, {"seeds=100..119"}, Known())) << file;
+    EXPECT_NE(ErrorOf(path, {"seeds=90..105"}).find("all inside the training seeds 100..119"),
+              std::string::npos)
+        << file;
+  }
+  const std::string p = Write("train.yaml", "name: x\nseeds: 0..9\ntraining_seeds: 50..60\n");
+  EXPECT_NE(ErrorOf(p).find("train.yaml:3: key 'training_seeds': expected seeds of 100 and up"),
+            std::string::npos)
+      << ErrorOf(p);
+  // Training seeds do not change an episode: not part of the hash, but in the resolved YAML.
+  const Scenario a = LoadScenario(p, {"training_seeds=200..210"}, Known());
+  const Scenario b = LoadScenario(p, {"training_seeds=300..310"}, Known());
+  EXPECT_EQ(ScenarioHash(a), ScenarioHash(b));
+  EXPECT_NE(ResolvedYaml(a).find("training_seeds: 200..210"), std::string::npos);
 }
 
 }  // namespace

@@ -18,3 +18,4 @@ passive_learning: {wander_s: 600, buffer_images: 30, keep_learning: false}
 queries: {count: 20, distinct_objects: true, wording: mixed, task: rank, start: continue}
 policies: [plsa, plsa_direct, random]
 seeds: 0..9
+training_seeds: 100..119   # where choices are fitted; figures come from seeds 0..99

@@ -9,3 +9,4 @@ prior_map: rooms_and_tables
 queries: {count: 5, distinct_containers: true, timeout_s: 400, start: home}
 policies: [random, tsp, ground_truth]
 seeds: 0..4
+training_seeds: 100..119   # where choices are fitted; figures come from seeds 0..99

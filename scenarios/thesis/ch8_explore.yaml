@@ -10,3 +10,4 @@ prior_map: rooms
 queries: {count: 5, distinct_containers: true, timeout_s: 400, start: home}
 policies: [frontier, tsp, random]
 seeds: 0..4
+training_seeds: 100..119   # where choices are fitted; figures come from seeds 0..99

@@ -19,4 +19,5 @@ semantics: {fallback: tsp, temperature: 0.0276, travel_speed_mps: 0.35, inspecti
 queries: {count: 5, distinct_containers: true, timeout_s: 300, start: random}
 policies: [random, tsp, plsa, expected_time, ground_truth]
 seeds: 0..9
+training_seeds: 100..119   # where choices are fitted; figures come from seeds 0..99
 metrics_exclude_inspection_time: true
