@@ -18,6 +18,25 @@ void CheckName(YamlMap* m, const std::string& key, const std::string& value,
   m->Fail(key, "one of {" + list + "}, got '" + value + "'");
 }
 
+// Files written before the perception section nested its parts (stored results, older
+// scenarios) name six keys flat; they are read where they live now. The resolved YAML writes
+// only the nested names.
+void UpgradeLegacyKeys(YAML::Node* root) {
+  YAML::Node perception = (*root)["perception"];
+  if (!perception || !perception.IsMap()) return;
+  const std::pair<const char*, const char*> kMoved[] = {
+      {"plane_inlier_m", "tabletop"},      {"cluster_tolerance_m", "tabletop"},
+      {"min_cluster_points", "tabletop"},  {"geometry_weight", "recognizer"},
+      {"appearance_weight", "recognizer"}, {"top_k", "recognizer"}};
+  for (const auto& [key, section] : kMoved) {
+    if (!perception[key]) continue;
+    YAML::Node nested = perception[section];
+    if (nested && !nested.IsMap()) continue;  // the strict reader says what is wrong
+    if (!nested || !nested[key]) perception[section][key] = perception[key];
+    perception.remove(key);
+  }
+}
+
 }  // namespace
 
 SeedRange ParseSeedRange(const std::string& text, const std::string& where) {
@@ -79,6 +98,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   YAML::Node root = LoadYamlFile(path);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   ApplyOverrides(&root, overrides);
+  UpgradeLegacyKeys(&root);
   YamlMap top(root, path);
   Scenario s;
   s.source_file = path;

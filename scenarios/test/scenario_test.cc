@@ -111,6 +111,26 @@ TEST(ScenarioTest, PerceptionKeysAreStrict) {
             std::string::npos);
 }
 
+TEST(ScenarioTest, OlderFlatPerceptionKeysAreReadWhereTheyLiveNow) {
+  // As stored results from before the perception section nested its parts name them.
+  const Scenario s = LoadScenario(
+      Write("flat.yaml",
+            "name: x\nperception: {plane_inlier_m: 0.02, cluster_tolerance_m: 0.02, "
+            "min_cluster_points: 30, geometry_weight: 2, appearance_weight: 0.5, top_k: 4}\n"),
+      {}, Known());
+  EXPECT_EQ(s.agent.inspect.tabletop.plane_inlier_m, 0.02);
+  EXPECT_EQ(s.agent.inspect.tabletop.cluster_tolerance_m, 0.02);
+  EXPECT_EQ(s.agent.inspect.tabletop.min_cluster_points, 30);
+  EXPECT_EQ(s.agent.inspect.recognizer.geometry_weight, 2.0);
+  EXPECT_EQ(s.agent.inspect.recognizer.appearance_weight, 0.5);
+  EXPECT_EQ(s.agent.inspect.recognizer.top_k, 4);
+  const std::string yaml = ResolvedYaml(s);
+  EXPECT_EQ(yaml.find("\n  top_k"), std::string::npos) << "written nested only";
+  EXPECT_NE(ErrorOf(Write("flat_range.yaml", "name: x\nperception:\n  top_k: 99\n"))
+                .find("key 'perception.recognizer.top_k': expected a value in"),
+            std::string::npos);
+}
+
 TEST(ScenarioTest, PriorMapWithoutTablesTakesNoGroundTruth) {
   const std::string p = Write("prior.yaml", "name: x\npolicies: [frontier, tsp]\n");
   EXPECT_EQ(LoadScenario(p, {"prior_map=rooms"}, Known()).prior_map, PriorMapKind::kRooms);
