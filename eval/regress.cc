@@ -167,8 +167,12 @@ RegressResult Regress(const Baseline& baseline, const Baseline& current, bool ex
     }
     RegressResult::Move move;
     move.before = before;
+    // A band for one policy ("ground_truth/p_first_correct") is absolute: beyond it fails even
+    // inside the baseline's interval, which a few seeds make wide.
+    const auto own = baseline.tolerance.find(before.policy + "/" + before.metric);
     const auto tol = baseline.tolerance.find(before.metric);
-    move.tolerance = tol == baseline.tolerance.end() ? 0.0 : tol->second;
+    const bool absolute = own != baseline.tolerance.end();
+    move.tolerance = absolute ? own->second : tol == baseline.tolerance.end() ? 0.0 : tol->second;
     if (!after) {
       move.after = before;
       move.after.value.reset();
@@ -186,7 +190,7 @@ RegressResult Regress(const Baseline& baseline, const Baseline& current, bool ex
         const bool beyond = std::fabs(*after->value - *before.value) > move.tolerance + 1e-12;
         const bool outside = !before.ci95 || *after->value < before.ci95->lo - 1e-12 ||
                              *after->value > before.ci95->hi + 1e-12;
-        move.out_of_band = beyond && outside;
+        move.out_of_band = beyond && (absolute || outside);
       }
     }
     any_out = any_out || move.out_of_band;

@@ -27,7 +27,9 @@ struct BaselineMetric {
 struct Baseline {
   std::string suite;
   std::string code_version;
-  /// Absolute tolerance per metric name; metrics without one must not move at all.
+  /// Tolerance per metric name: a metric fails when it moved by more than this and left the
+  /// baseline's 95% interval; metrics without one must not move at all. A key
+  /// "<policy>/<metric>" sets that policy's band, which fails beyond it whatever the interval.
   std::map<std::string, double> tolerance;
   std::vector<BaselineMetric> metrics;
   /// "<variant>/<policy>_seed<N>/q<i>" -> digest of the row's deterministic outcome.

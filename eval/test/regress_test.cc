@@ -67,6 +67,25 @@ TEST(RegressTest, IdenticalRowsPassAndChangesAreJudgedByTheirBands) {
   EXPECT_FALSE(Regress(base, MakeBaseline(suite, {}, DefaultTolerance()), false).passed);
 }
 
+TEST(RegressTest, APolicysOwnBandFailsInsideTheInterval) {
+  const auto suite = OneVariant();
+  // 6 of 6 first correct falls to 4 of 6: inside the baseline's wide interval, so the metric's
+  // band lets it through; the policy's own band does not.
+  auto rows = [](int first) {
+    std::vector<ResultRow> r = Rows(6, 6, 10.0);
+    for (int i = first; i < 6; ++i) r[i].first_correct = false;
+    return r;
+  };
+  const Baseline loose = MakeBaseline(suite, rows(6), DefaultTolerance());
+  EXPECT_TRUE(Regress(loose, MakeBaseline(suite, rows(4), DefaultTolerance()), false).passed);
+  auto tight_tolerance = DefaultTolerance();
+  tight_tolerance["tsp/p_first_correct"] = 0.0;
+  const Baseline tight = MakeBaseline(suite, rows(6), tight_tolerance);
+  const auto r = Regress(tight, MakeBaseline(suite, rows(4), tight_tolerance), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(FormatRegress(r, false).find("REGRESSED v / tsp / p_first_correct"), std::string::npos);
+}
+
 TEST(RegressTest, BaselineRoundTripsThroughJson) {
   const Baseline base = MakeBaseline(OneVariant(), Rows(3, 5, 7.5), {{"success_rate", 0.3}});
   const std::string path = ::testing::TempDir() + "/regress_baseline.json";
