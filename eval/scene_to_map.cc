@@ -1,7 +1,5 @@
 #include "eval/scene_to_map.h"
 
-#include <stdexcept>
-
 namespace seekbench::eval {
 
 planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec, scenarios::PriorMapKind kind) {

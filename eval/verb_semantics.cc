@@ -218,10 +218,9 @@ int Temperature(const SemanticsArgs& a) {
   const ResultStore store = ResultStore::Open(a.results_dir + "/results.sqlite");
   const std::vector<ResultRow> rows = store.Rows(suite);
   for (const auto& r : rows) {
-    if (r.seed < training.first || r.seed > training.last) {
+    if (!training.Contains(r.seed)) {
       throw ConfigError(a.results_dir + ": seed " + std::to_string(r.seed) +
-                        " is not a training seed (" + std::to_string(training.first) + ".." +
-                        std::to_string(training.last) +
+                        " is not a training seed (" + training.Text() +
                         "); fit on a run of the training seeds, never on evaluated ones");
     }
   }

@@ -37,6 +37,16 @@ void UpgradeLegacyKeys(YAML::Node* root) {
   }
 }
 
+// Reads `key` as a seed range into *range when present; errors name file, line and key.
+void ReadSeedRange(YamlMap* top, const char* key, SeedRange* range) {
+  if (!top->Has(key)) return;
+  std::string text;
+  top->Get(key, &text);
+  const YAML::Node n = top->raw(key);
+  *range = ParseSeedRange(
+      text, top->file() + ":" + std::to_string(n.Mark().line + 1) + ": key '" + key + "'");
+}
+
 }  // namespace
 
 SeedRange ParseSeedRange(const std::string& text, const std::string& where) {
@@ -134,20 +144,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
                  std::string(EnumName(s.prior_map, PriorMapKindNames())) +
                  " (it names a table of the prior map, which has none); list the policies");
   }
-  if (top.Has("seeds")) {
-    std::string text;
-    top.Get("seeds", &text);
-    const YAML::Node n = top.raw("seeds");
-    s.seeds =
-        ParseSeedRange(text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'seeds'");
-  }
-  if (top.Has("training_seeds")) {
-    std::string text;
-    top.Get("training_seeds", &text);
-    const YAML::Node n = top.raw("training_seeds");
-    s.training_seeds = ParseSeedRange(
-        text, path + ":" + std::to_string(n.Mark().line + 1) + ": key 'training_seeds'");
-  }
+  ReadSeedRange(&top, "seeds", &s.seeds);
+  ReadSeedRange(&top, "training_seeds", &s.training_seeds);
   if (s.training_seeds.first < 100) {
     top.Fail("training_seeds", "seeds of 100 and up (0..99 are evaluation seeds)");
   }
@@ -157,8 +155,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       s.seeds.last < s.training_seeds.first || s.seeds.first > s.training_seeds.last;
   if (!inside && !outside) {
     top.Fail(top.Has("training_seeds") ? "training_seeds" : "seeds",
-             "seeds all inside the training seeds " + std::to_string(s.training_seeds.first) +
-                 ".." + std::to_string(s.training_seeds.last) +
+             "seeds all inside the training seeds " + s.training_seeds.Text() +
                  " (a training run) or all outside them (an evaluation run)");
   }
   top.CheckNoUnknownKeys();
@@ -173,10 +170,8 @@ std::string ResolvedYaml(const Scenario& s) {
   ParamWriter writer(&e);
   copy.Serialize(&writer);
   e << YAML::Key << "policies" << YAML::Value << YAML::Flow << s.policies;
-  e << YAML::Key << "seeds" << YAML::Value
-    << (std::to_string(s.seeds.first) + ".." + std::to_string(s.seeds.last));
-  e << YAML::Key << "training_seeds" << YAML::Value
-    << (std::to_string(s.training_seeds.first) + ".." + std::to_string(s.training_seeds.last));
+  e << YAML::Key << "seeds" << YAML::Value << s.seeds.Text();
+  e << YAML::Key << "training_seeds" << YAML::Value << s.training_seeds.Text();
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

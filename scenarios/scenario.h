@@ -16,6 +16,9 @@ struct SeedRange {
   long long first{0};
   long long last{9};  // inclusive
   int count() const { return static_cast<int>(last - first + 1); }
+  bool Contains(long long seed) const { return seed >= first && seed <= last; }
+  /// "0..9", as ParseSeedRange reads it.
+  std::string Text() const { return std::to_string(first) + ".." + std::to_string(last); }
 };
 
 /// "0..9", "7" -> SeedRange. @throws ConfigError (with `where` as the message prefix).
