@@ -498,7 +498,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
       }
     }
     for (std::size_t e = q.first_event; e < agent.events().size(); ++e) {
-      if (agent.events()[e].type == "fallback") {
+      if (agent.events()[e].type == planning::EventType::kFallback) {
         q.fallback = agent.events()[e].detail;
         break;
       }

@@ -127,7 +127,8 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     std::optional<Eigen::Vector3d> reported;
     for (std::size_t e = q.first_event; e < q.end_event; ++e) {
       const auto& ev = trace.events[e];
-      if (ev.type == "arrived" && ev.table >= 0) {  // -1: a plane the agent took for a table
+      if (ev.type == planning::EventType::kArrived &&
+          ev.table >= 0) {  // -1: a plane the agent took for a table
         const TrajectorySample* s = At(trace, ev.stamp_s);
         const bool really_there =
             s && DistanceToTable(trace.spec.tables[ev.table], s->truth.position()) <=
@@ -141,19 +142,23 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
               ev.stamp_s - q.start_s - (params.exclude_inspection_time ? inspection_s : 0.0);
         }
         arrived_at = ev.stamp_s;
-      } else if ((ev.type == "miss" || ev.type == "found") && arrived_at >= 0) {
+      } else if ((ev.type == planning::EventType::kMiss ||
+                  ev.type == planning::EventType::kFound) &&
+                 arrived_at >= 0) {
         // The visit lasts from arrival to its decision (views from both sides included).
         inspection_s += ev.stamp_s - arrived_at;
         arrived_at = -1.0;
       }
-      if (ev.type == "found") reported = ev.position_W;
-      if (ev.type == "replan" || ev.type == "recovery") ++r.replans;
-      if (ev.type == "unreachable" && ev.table == q.target_table) target_unreachable = true;
+      if (ev.type == planning::EventType::kFound) reported = ev.position_W;
+      if (ev.type == planning::EventType::kReplan || ev.type == planning::EventType::kRecovery)
+        ++r.replans;
+      if (ev.type == planning::EventType::kUnreachable && ev.table == q.target_table)
+        target_unreachable = true;
     }
     if (q.outcome == "ranked") {
       // Rank only: the first table the policy named is the one scored.
       for (std::size_t e = q.first_event; e < q.end_event; ++e) {
-        if (trace.events[e].type != "ask_oracle") continue;
+        if (trace.events[e].type != planning::EventType::kAskOracle) continue;
         r.first_correct = trace.events[e].table == q.target_table;
         break;
       }

@@ -288,7 +288,7 @@ void ReplayRecorder::Write(const std::string& path, const std::string& scenario_
   Put<std::uint32_t>(&events, static_cast<std::uint32_t>(trace.events.size()));
   for (const auto& e : trace.events) {
     Put<double>(&events, e.stamp_s);
-    PutString(&events, e.type);
+    PutString(&events, planning::EventTypeName(e.type));
     PutString(&events, e.detail);
     Put<std::int32_t>(&events, e.table);
   }

@@ -12,10 +12,10 @@ namespace {
 void WriteEvent(const EpisodeTrace& trace, const planning::AgentEvent& ev, std::ostream& tl) {
   char buf[192];
   std::snprintf(buf, sizeof(buf), "  %8.2f s  ", ev.stamp_s);
-  tl << buf << ev.type;
+  tl << buf << planning::EventTypeName(ev.type);
   if (ev.table >= 0) tl << " table " << trace.spec.tables[ev.table].name;
   if (!ev.detail.empty()) tl << ": " << ev.detail;
-  if (ev.type == "arrived") {
+  if (ev.type == planning::EventType::kArrived) {
     // Localization error (odometry vs truth) at this moment.
     for (const auto& smp : trace.trajectory) {
       if (smp.stamp_s + 1e-9 < ev.stamp_s) continue;
@@ -29,7 +29,7 @@ void WriteEvent(const EpisodeTrace& trace, const planning::AgentEvent& ev, std::
       break;
     }
   }
-  if (ev.type == "found") {
+  if (ev.type == planning::EventType::kFound) {
     std::snprintf(buf, sizeof(buf), " at (%.3f, %.3f, %.3f)", ev.position_W.x(), ev.position_W.y(),
                   ev.position_W.z());
     tl << buf;

@@ -101,7 +101,7 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
     int order = 0;
     for (std::size_t e = q.first_event; e < q.end_event; ++e) {
       const auto& ev = trace.events[e];
-      if (ev.type != "arrived" || ev.table < 0) continue;
+      if (ev.type != planning::EventType::kArrived || ev.table < 0) continue;
       const Eigen::Vector2d p = trace.approach_poses[ev.table].position();
       cv::putText(img, std::to_string(++order), px(p) + cv::Point(6 + 10 * (q.index % 3), -6),
                   cv::FONT_HERSHEY_SIMPLEX, 0.45, col, 1, cv::LINE_AA);

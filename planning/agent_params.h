@@ -22,6 +22,8 @@ struct AgentParams {
   double approach_distance_m{0.75};  // table edge to the robot's centre
   double head_settle_s{0.4};
   double head_tolerance_rad{0.02};
+  /// A look (inspect, a grasp's look, waiting for the first base scan) gives up after this.
+  double look_timeout_s{15.0};
   double min_confidence{0.5};
   /// A label with at least this posterior is written into the world model, and the query
   /// with it makes the robot look again (or, from the last view, accept a best label).
@@ -70,7 +72,7 @@ struct AgentParams {
   /// does not move (the thesis' ch. 4 test of the PLSA).
   bool rank_only{false};
   GraspParams grasp;
-  int max_grasp_attempts{3};  // grasps tried (each from the next base pose) before giving up
+  int max_grasp_attempts{3};  // arm grasps tried (from 3x as many base poses) before giving up
   double arm_move_s{1.5};     // per arm waypoint
   double gripper_close_s{1.0};
   double arm_settle_s{0.3};  // after each arm move
@@ -128,6 +130,7 @@ struct AgentParams {
     a->Visit("approach_distance_m", &approach_distance_m, 0.0, 7.5);
     a->Visit("head_settle_s", &head_settle_s, 0.0, 4.0);
     a->Visit("head_tolerance_rad", &head_tolerance_rad, 0.0, 3.2);
+    a->Visit("look_timeout_s", &look_timeout_s, 0.5, 150.0);
     a->Visit("nav_timeout_factor", &nav_timeout_factor, 1.0, 30.0);
     a->Visit("second_view", &second_view);
     a->Visit("localize", &localize);

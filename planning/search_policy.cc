@@ -24,8 +24,9 @@ class TspPolicy final : public SearchPolicy {
 };
 
 // Yamauchi's greedy rule: the nearest. Where the map lacks its containers the executive
-// explores the nearest frontier whenever no found table is left to inspect (agent_explore.cc),
-// so this is frontier-based exploration that inspects any table as soon as it is found.
+// explores the nearest frontier whenever no found table is left to inspect (the explore behaviour,
+// behaviours.h), so this is frontier-based exploration that inspects any table as soon as it is
+// found.
 class FrontierPolicy final : public SearchPolicy {
  public:
   std::string name() const override { return "frontier"; }

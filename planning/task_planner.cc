@@ -37,6 +37,8 @@ const char* ActionKindName(ActionKind kind) {
       return "go_to_person";
     case ActionKind::kHandOver:
       return "hand_over";
+    case ActionKind::kExplore:
+      return "explore";
   }
   return "?";
 }
@@ -48,22 +50,30 @@ std::string ToString(const TaskAction& a, const WorldModel& wm) {
 
 ObjectBelief BeliefAbout(const WorldModel& wm, const std::string& label, NodeId* container) {
   *container = NodeId{};
+  for (NodeId person : wm.Nodes(NodeKind::kPerson)) {
+    for (NodeId o : wm.Targets(EdgeKind::kHolds, person)) {
+      if (wm.node(o).label == label) return ObjectBelief::kDelivered;
+    }
+  }
   for (NodeId robot : wm.Nodes(NodeKind::kRobot)) {
     for (NodeId o : wm.Targets(EdgeKind::kHolds, robot)) {
       if (wm.node(o).label == label) return ObjectBelief::kHeld;
     }
   }
-  for (NodeId o : wm.Nodes(NodeKind::kObject)) {
-    if (wm.node(o).label != label) continue;
-    for (NodeId c : wm.Targets(EdgeKind::kOn, o)) {
-      *container = c;
-      return ObjectBelief::kSeen;
+  for (bool verified : {true, false}) {
+    for (NodeId o : wm.Nodes(NodeKind::kObject)) {
+      if (wm.node(o).label != label || (verified && !wm.node(o).verified)) continue;
+      for (NodeId c : wm.Targets(EdgeKind::kOn, o)) {
+        if (wm.node(c).unreachable) continue;
+        *container = c;
+        return verified ? ObjectBelief::kVerified : ObjectBelief::kSeen;
+      }
     }
   }
   for (NodeId o : wm.Nodes(NodeKind::kObject)) {
     if (wm.node(o).label != label) continue;
     for (NodeId c : wm.Targets(EdgeKind::kBelievedAt, o)) {
-      if (wm.node(c).searched) continue;
+      if (wm.node(c).searched || wm.node(c).unreachable) continue;
       *container = c;
       return ObjectBelief::kBelieved;
     }
@@ -85,9 +95,22 @@ TaskPlan PlanDelivery(const WorldModel& wm, const DeliveryGoal& goal) {
   TaskPlan plan;
   NodeId container;
   const ObjectBelief belief = BeliefAbout(wm, goal.object_label, &container);
+  if (belief == ObjectBelief::kDelivered || (!goal.deliver && belief == ObjectBelief::kVerified)) {
+    plan.status = TaskPlanStatus::kPlanned;  // nothing left to do
+    return plan;
+  }
   if (belief == ObjectBelief::kUnknown) {
-    plan.status = TaskPlanStatus::kPlanned;
-    plan.actions.push_back({ActionKind::kAskOracle, NodeId{}});
+    bool candidate = false;
+    for (NodeId c : wm.Nodes(NodeKind::kContainer)) {
+      candidate = candidate || (!wm.node(c).searched && !wm.node(c).unreachable);
+    }
+    if (candidate || goal.can_explore) {
+      plan.status = TaskPlanStatus::kPlanned;
+      plan.actions.push_back({candidate ? ActionKind::kAskOracle : ActionKind::kExplore, NodeId{}});
+    } else {
+      plan.status = TaskPlanStatus::kExhausted;
+      plan.reason = "no container left to search";
+    }
     return plan;
   }
   const NodeId container_room =
@@ -96,12 +119,14 @@ TaskPlan PlanDelivery(const WorldModel& wm, const DeliveryGoal& goal) {
     plan.reason = "container " + wm.node(container).name + " is in no room";
     return plan;
   }
-  // The plan starts in the robot's room, standing nowhere in particular: it always moves to
-  // the container or person it acts on (a no-op for the executive if it is there already).
-  State start{*wm.RoomOf(robot), NodeId{},
-              belief == ObjectBelief::kHeld   ? Stage::kHeld
-              : belief == ObjectBelief::kSeen ? Stage::kSeen
-                                              : Stage::kBelieved};
+  // The plan starts in the robot's room, at the container or person it stands at if any.
+  const auto at = wm.Targets(EdgeKind::kAt, robot);
+  State start{*wm.RoomOf(robot), at.empty() ? NodeId{} : at.front(),
+              belief == ObjectBelief::kHeld       ? Stage::kHeld
+              : belief == ObjectBelief::kVerified ? Stage::kVerified
+              : belief == ObjectBelief::kSeen     ? Stage::kSeen
+                                                  : Stage::kBelieved};
+  const Stage done = goal.deliver ? Stage::kDelivered : Stage::kVerified;
   std::map<State, std::pair<State, TaskAction>> parent;
   std::deque<State> open{start};
   parent.emplace(start, std::make_pair(start, TaskAction{ActionKind::kAskOracle, NodeId{}}));
@@ -109,7 +134,7 @@ TaskPlan PlanDelivery(const WorldModel& wm, const DeliveryGoal& goal) {
     const State s = open.front();
     open.pop_front();
     ++plan.expanded;
-    if (s.stage == Stage::kDelivered) {
+    if (s.stage == done) {
       for (State x = s; !(x == start);) {
         const auto& [prev, action] = parent.at(x);
         plan.actions.insert(plan.actions.begin(), action);

@@ -22,6 +22,7 @@ enum class ActionKind {
   kGrasp,
   kGoToPerson,
   kHandOver,
+  kExplore,
 };
 const char* ActionKindName(ActionKind kind);
 
@@ -33,9 +34,15 @@ struct TaskAction {
 struct DeliveryGoal {
   std::string object_label;  // what was asked for
   NodeId person;             // who gets it (a kPerson node `in` a room)
+  /// False: the goal is only to find the object (a verified sighting); no grasp, no hand-over.
+  bool deliver{true};
+  /// Where no container is left to search, whether exploring may find more.
+  bool can_explore{false};
 };
 
-enum class TaskPlanStatus { kPlanned, kUnreachable };
+/// kPlanned with no actions: the goal holds already. kExhausted: the object is unknown and no
+/// container is left to search or explore for.
+enum class TaskPlanStatus { kPlanned, kUnreachable, kExhausted };
 
 struct TaskPlan {
   TaskPlanStatus status{TaskPlanStatus::kUnreachable};
@@ -45,13 +52,17 @@ struct TaskPlan {
 };
 
 /// Where the sought object stands in the world model, as the planner sees it.
-enum class ObjectBelief { kUnknown, kBelieved, kSeen, kHeld };
+enum class ObjectBelief { kUnknown, kBelieved, kSeen, kVerified, kHeld, kDelivered };
 
-/// The belief about `label` and the container it concerns (none when unknown or held): held if
-/// the robot `holds` an object with the label; seen if one is `on` a container; believed if
-/// a node with the label is `believed_at` a container not yet searched.
+/// The belief about `label` and the container it concerns (none when unknown, held or
+/// delivered): delivered if a person `holds` an object with the label; held if the robot does;
+/// verified if one that perception accepted is `on` a container; seen if any is; believed if a
+/// node with the label is `believed_at` a container not yet searched. Containers out of reach
+/// count for none.
 ObjectBelief BeliefAbout(const WorldModel& wm, const std::string& label, NodeId* container);
 
+/// The robot starts where it is `at`, if anywhere. Containers are candidates for the search
+/// while neither searched nor unreachable.
 /// @throws std::invalid_argument if the model has no robot `in` a room or `goal.person` is not
 /// a person `in` a room.
 TaskPlan PlanDelivery(const WorldModel& wm, const DeliveryGoal& goal);

@@ -57,6 +57,8 @@ const char* EdgeKindName(EdgeKind kind) {
       return "holds";
     case EdgeKind::kBelievedAt:
       return "believed_at";
+    case EdgeKind::kAt:
+      return "at";
   }
   return "?";
 }
@@ -194,6 +196,8 @@ std::string WorldModel::ToJson() const {
        << "], \"confidence\": " << Num(n.confidence)
        << ", \"searched\": " << (n.searched ? "true" : "false")
        << ", \"blocked\": " << (n.blocked ? "true" : "false")
+       << ", \"unreachable\": " << (n.unreachable ? "true" : "false")
+       << ", \"verified\": " << (n.verified ? "true" : "false")
        << ", \"semantic_dims\": " << n.semantic.size() << ", \"stamp_s\": " << Num(n.stamp_s)
        << "}";
   }
@@ -215,6 +219,8 @@ std::string WorldModel::ToText() const {
     if (!n.label.empty()) os << " (" << n.label << ")";
     if (n.searched) os << " searched";
     if (n.blocked) os << " blocked";
+    if (n.unreachable) os << " unreachable";
+    if (n.verified) os << " verified";
     os << "\n";
   }
   for (const Edge& e : edges_) {

@@ -1,9 +1,10 @@
 #pragma once
 /// The agent's world model, in the spirit of the AGM graphs of the thesis (ch. 4 §3.1, ch. 1.3.4):
 /// a typed multigraph whose nodes are the robot, rooms, doors, containers, objects and the
-/// person to deliver to, and whose edges say `in`, `on`, `connects`, `sees`, `holds` and
-/// `believed_at`. Nodes carry metric attributes (pose, extent, confidence, a semantic vector).
-/// Perception writes into it through Observe(); planners read it. It holds only what the
+/// person to deliver to, and whose edges say `in`, `on`, `connects`, `sees`, `holds`,
+/// `believed_at` and `at` (the robot stands at a container or the person to act on it). Nodes
+/// carry metric attributes (pose, extent, confidence, a semantic vector). The agent's updaters
+/// and behaviours write it (knowledge.h); the task planner reads it. It holds only what the
 /// agent knows (the prior map, its own sightings), never the simulator's ground truth.
 
 #include <Eigen/Core>
@@ -18,7 +19,7 @@
 namespace seekbench::planning {
 
 enum class NodeKind { kRobot, kRoom, kDoor, kContainer, kObject, kPerson };
-enum class EdgeKind { kIn, kOn, kConnects, kSees, kHolds, kBelievedAt };
+enum class EdgeKind { kIn, kOn, kConnects, kSees, kHolds, kBelievedAt, kAt };
 const char* NodeKindName(NodeKind kind);
 const char* EdgeKindName(EdgeKind kind);
 
@@ -40,6 +41,8 @@ struct Node {
   double confidence{1.0};
   bool searched{false};         // containers: inspected without finding what was sought
   bool blocked{false};          // doors: the laser saw the opening closed
+  bool unreachable{false};      // containers: given up as out of reach for the current request
+  bool verified{false};         // objects: perception accepted it as what is sought
   std::vector<float> semantic;  // a semantic vector (the PLSA's), empty if none
   double stamp_s{0};            // sim time of the last update
 };

@@ -30,8 +30,8 @@ TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
   int divert_table = -1;
   bool found_there = false;
   for (const auto& e : t.events) {
-    if (e.type == "divert" && divert_table < 0) divert_table = e.table;
-    if (divert_table >= 0 && e.type == "found") {
+    if (e.type == planning::EventType::kDivert && divert_table < 0) divert_table = e.table;
+    if (divert_table >= 0 && e.type == planning::EventType::kFound) {
       found_there = e.table == divert_table;
       break;
     }
@@ -42,8 +42,8 @@ TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
   scenarios::Scenario off = Small();
   off.agent.glimpses = false;
   for (const auto& e : RunEpisode(off, 4, "random", models).events) {
-    EXPECT_NE(e.type, "glimpse");
-    EXPECT_NE(e.type, "divert");
+    EXPECT_NE(e.type, planning::EventType::kGlimpse);
+    EXPECT_NE(e.type, planning::EventType::kDivert);
   }
 }
 
@@ -63,12 +63,12 @@ TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
       bool was_found = false, grasped = false, went = false;
       for (std::size_t e = q.first_event; e < q.end_event; ++e) {
         const auto& ev = t.events[e];
-        was_found = was_found || ev.type == "found";
-        looked += ev.type == "grasp_look";
-        grasped = grasped || ev.type == "grasped";
-        went = went || (grasped && ev.type == "go_to_person");
+        was_found = was_found || ev.type == planning::EventType::kFound;
+        looked += ev.type == planning::EventType::kGraspLook;
+        grasped = grasped || ev.type == planning::EventType::kGrasped;
+        went = went || (grasped && ev.type == planning::EventType::kGoToPerson);
         // Nothing is grasped before it was found.
-        if (ev.type == "grasp_plan") {
+        if (ev.type == planning::EventType::kGraspPlan) {
           EXPECT_TRUE(was_found);
         }
       }
@@ -98,9 +98,10 @@ TEST(EpisodeTest, WithoutTablesOnTheMapTheRobotExploresFindsThemAndSearchesThem)
   const EpisodeTrace t = RunEpisode(s, 0, "frontier", models);
   int explores = 0, found_tables = 0, arrivals = 0;
   for (const auto& e : t.events) {
-    explores += e.type == "explore";
-    if (e.type == "table_found" && e.table >= 0) ++found_tables;  // a scene table
-    if (e.type == "arrived") {
+    explores += e.type == planning::EventType::kExplore;
+    if (e.type == planning::EventType::kTableFound && e.table >= 0)
+      ++found_tables;  // a scene table
+    if (e.type == planning::EventType::kArrived) {
       ++arrivals;
       EXPECT_GE(e.table, 0) << e.detail;  // only tables are inspected, mapped to the scene's
     }
@@ -245,7 +246,7 @@ TEST(EpisodeTest, AClosedDoorWithNoOtherRouteEndsTheQueryWithAReason) {
     EXPECT_LT(rows[i].sim_time_s, s.queries.timeout_s);  // it gave up; it did not time out
     bool door_seen = false;
     for (std::size_t e = t.queries[i].first_event; e < t.queries[i].end_event; ++e) {
-      door_seen = door_seen || t.events[e].type == "door_blocked";
+      door_seen = door_seen || t.events[e].type == planning::EventType::kDoorBlocked;
     }
     EXPECT_TRUE(door_seen || i > 0) << i;  // seen once, remembered in the world model
   }
@@ -311,7 +312,7 @@ TEST(PlsaEpisodeTest, ThePassivePhaseTeachesTheTablesAndThePlsaRanksByWhatItLear
   EXPECT_GE(tables.size(), 4u) << "pictures of only " << tables.size() << " tables";
   // No "arrived" while learning: the judge scores queries only.
   for (std::size_t e = 0; e < t.queries.front().first_event; ++e)
-    EXPECT_NE(t.events[e].type, "arrived");
+    EXPECT_NE(t.events[e].type, planning::EventType::kArrived);
   JudgeParams jp;
   const auto rows = Score(t, jp);
   ASSERT_EQ(rows.size(), 10u);

@@ -19,10 +19,11 @@ EpisodeTrace Trace(const Eigen::Vector3d& reported) {
   };
   for (int i = 0; i <= 100; ++i) sample(0.1 * i, 0.05 * i);  // 0..5 m in 10 s
   using E = planning::AgentEvent;
-  t.events = {E{0.0, "query", -1, "mug", {}},      E{1.0, "arrived", 0, "", {}},
-              E{3.0, "inspected", 0, "", {}},      E{3.0, "miss", 0, "", {}},
-              E{10.0, "arrived", 1, "", {}},       E{11.0, "inspected", 1, "", {}},
-              E{11.0, "found", 1, "mug", reported}};
+  using T = planning::EventType;
+  t.events = {E{0.0, T::kQuery, -1, "mug", {}},      E{1.0, T::kArrived, 0, "", {}},
+              E{3.0, T::kInspected, 0, "", {}},      E{3.0, T::kMiss, 0, "", {}},
+              E{10.0, T::kArrived, 1, "", {}},       E{11.0, T::kInspected, 1, "", {}},
+              E{11.0, T::kFound, 1, "mug", reported}};
   QueryRecord q;
   q.category = "mug";
   q.target_table = 1;
@@ -119,8 +120,9 @@ TEST(JudgeTest, NavigationFigures) {
     t.trajectory[i].localization_error_m = i % 2 ? 0.03 : 0.01;
   }
   using E = planning::AgentEvent;
+  using T = planning::EventType;
   t.events.insert(t.events.begin() + 4,
-                  {E{5.0, "replan", 1, "", {}}, E{6.0, "recovery", 1, "", {}}});
+                  {E{5.0, T::kReplan, 1, "", {}}, E{6.0, T::kRecovery, 1, "", {}}});
   t.queries[0].end_event = t.events.size();
   const ResultRow r = Score(t, JudgeParams{})[0];
   ASSERT_EQ(r.status, "success");
@@ -137,8 +139,8 @@ TEST(JudgeTest, NavigationFigures) {
   t.spec.hazards.push_back(scenes::Hazard{"wall", scenes::Hazard::Kind::kClosedDoor,
                                           Pose2{2.5, 0, M_PI / 2}, 6.0, 0.1, 2.0, -1});
   t.events.resize(5);
-  t.events.push_back(E{7.0, "unreachable", 1, "no_path", {}});
-  t.events.push_back(E{8.0, "gave_up", -1, "", {}});
+  t.events.push_back(E{7.0, T::kUnreachable, 1, "no_path", {}});
+  t.events.push_back(E{8.0, T::kGaveUp, -1, "", {}});
   t.queries[0].end_event = t.events.size();
   t.queries[0].outcome = "not_found";
   const ResultRow u = Score(t, JudgeParams{})[0];

@@ -50,7 +50,7 @@ TEST(AgentTest, QueryForAnUnknownLabelIsLoggedAndSearched) {
   Observation obs;
   obs.odometry = Pose2{2.5, 1.0, 0.0};
   const Command cmd = agent.Step(obs);
-  EXPECT_EQ(agent.events().back().type, "choose");
+  EXPECT_EQ(agent.events().back().type, EventType::kChoose);
   EXPECT_GT(std::hypot(cmd.vx_mps, cmd.vy_mps), 0.0);
 }
 
@@ -76,7 +76,7 @@ TEST(AgentTest, RequestsThePlsaCannotRankFallBackWithTheReasonLogged) {
     agent.Step(obs);
     std::string fallback;
     for (const auto& e : agent.events()) {
-      if (e.type == "fallback") fallback = e.detail;
+      if (e.type == EventType::kFallback) fallback = e.detail;
     }
     EXPECT_EQ(fallback, c.reason) << "request '" << c.request << "'";
     EXPECT_EQ(agent.state(), QueryState::kSearching);

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "planning/agent.h"
+#include "planning/test/closed_loop.h"
 #include "planning/test/test_map.h"
 
 namespace seekbench::planning {
@@ -50,36 +51,22 @@ Outcome Drive(const PriorMap& map, const std::vector<Segment2>& closed, const Po
   FixedTable oracle(target);
   AgentParams params;
   params.localize = false;  // odometry is perfect here
-  const robots::ShellyParams robot;
-  Agent agent(map, robot, db, MakeSearchPolicy("ground_truth", &oracle), params, Rng(3));
+  Agent agent(map, robots::ShellyParams{}, db, MakeSearchPolicy("ground_truth", &oracle), params,
+              Rng(3));
   std::vector<Segment2> segments = LaserMapSegments(map);
   segments.insert(segments.end(), closed.begin(), closed.end());
-  const Eigen::Isometry3d X_BL = robots::BaseLaserInBase(robot);
+  testing::KinematicLoop loop(segments, start);
   agent.StartQuery("mug", 0.0);
   Outcome run;
-  run.pose = start;
-  const double dt = 0.05;
-  for (double t = 0; t < max_s; t += dt) {
-    Observation obs;
-    obs.stamp_s = t;
-    obs.odometry = run.pose;
-    if (std::fmod(t + 1e-9, 0.2) < dt) {
-      const Eigen::Isometry3d X_WL = run.pose.ToIsometry() * X_BL;
-      const Pose2 laser{X_WL.translation().x(), X_WL.translation().y(), run.pose.yaw_rad};
-      obs.base_scan = testing::CastScan(segments, laser, 1080, 1.5 * M_PI, 30.0);
-      obs.base_scan.stamp_s = t;
-    }
-    const Command cmd = agent.Step(obs);
-    const double c = std::cos(run.pose.yaw_rad), s = std::sin(run.pose.yaw_rad);
-    run.pose.x_m += dt * (c * cmd.vx_mps - s * cmd.vy_mps);
-    run.pose.y_m += dt * (s * cmd.vx_mps + c * cmd.vy_mps);
-    run.pose.yaw_rad = WrapAngle(run.pose.yaw_rad + dt * cmd.wz_radps);
+  while (loop.time() < max_s) {
+    loop.Apply(agent.Step(loop.Observe()));
+    run.pose = loop.pose();
     if (agent.state() != QueryState::kSearching) {
       run.ended = true;
       break;
     }
     const auto& e = agent.events();
-    if (!e.empty() && e.back().type == "arrived") {
+    if (!e.empty() && e.back().type == EventType::kArrived) {
       run.arrived_at_b = e.back().table == 1;
       break;
     }
@@ -91,7 +78,8 @@ Outcome Drive(const PriorMap& map, const std::vector<Segment2>& closed, const Po
 int Count(const Outcome& r, const std::string& type, const std::string& detail = "") {
   int n = 0;
   for (const auto& e : r.events) {
-    n += e.type == type && (detail.empty() || e.detail.find(detail) != std::string::npos);
+    n += EventTypeName(e.type) == type &&
+         (detail.empty() || e.detail.find(detail) != std::string::npos);
   }
   return n;
 }
@@ -124,9 +112,9 @@ TEST(NavigationTest, WithBothDoorsClosedTheTableIsGivenUpWithAReason) {
   // Once B is out of reach the oracle's fallback is A, in the robot's room.
   bool unreachable_b = false;
   for (const auto& e : r.events)
-    unreachable_b = unreachable_b || (e.type == "unreachable" && e.table == 1);
+    unreachable_b = unreachable_b || (e.type == EventType::kUnreachable && e.table == 1);
   EXPECT_TRUE(unreachable_b);
-  EXPECT_EQ(r.events.back().type, "arrived");
+  EXPECT_EQ(r.events.back().type, EventType::kArrived);
   EXPECT_EQ(r.events.back().table, 0);
 }
 

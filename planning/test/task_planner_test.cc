@@ -138,5 +138,47 @@ TEST(TaskPlannerTest, MisuseThrows) {
   EXPECT_THROW(PlanDelivery(empty, {"mug", NodeId{0}}), std::invalid_argument);
 }
 
+TEST(TaskPlannerTest, TheRobotStartsWhereItIsAtAndAFindEndsAtAVerifiedSighting) {
+  Flat f;
+  f.Believe("mug", f.table_b);
+  const NodeId robot = *f.wm.Find("robot");
+  f.wm.RemoveEdgesFrom(EdgeKind::kIn, robot);
+  f.wm.SetEdge(EdgeKind::kIn, robot, *f.wm.Find("B"));
+  f.wm.SetEdge(EdgeKind::kAt, robot, f.table_b);
+  EXPECT_EQ(f.Plan("mug").front(), "inspect_container(table_B)");
+  // Seen there, not yet accepted: verify; accepted: a find is done, a delivery grasps.
+  const NodeId mug = f.wm.Observe("mug", Eigen::Vector3d(6, 3, 0.8), 0.3, f.table_b, 1.0);
+  EXPECT_EQ(f.Plan("mug").front(), "verify_object(table_B)");
+  f.wm.mutable_node(mug).verified = true;
+  DeliveryGoal find{"mug", f.person};
+  find.deliver = false;
+  const TaskPlan done = PlanDelivery(f.wm, find);
+  EXPECT_EQ(done.status, TaskPlanStatus::kPlanned);
+  EXPECT_TRUE(done.actions.empty());
+  EXPECT_EQ(f.Plan("mug").front(), "grasp(table_B)");
+  // Handed over: the goal holds.
+  f.wm.RemoveEdgesFrom(EdgeKind::kOn, mug);
+  f.wm.SetEdge(EdgeKind::kHolds, f.person, mug);
+  EXPECT_TRUE(f.Plan("mug").empty());
+}
+
+TEST(TaskPlannerTest, WithNoContainerLeftItExploresOrIsExhausted) {
+  Flat f;
+  for (NodeId t : {f.table_b, f.table_c}) f.wm.mutable_node(t).searched = true;
+  const TaskPlan none = PlanDelivery(f.wm, {"mug", f.person});
+  EXPECT_EQ(none.status, TaskPlanStatus::kExhausted);
+  EXPECT_EQ(none.reason, "no container left to search");
+  DeliveryGoal explore{"mug", f.person};
+  explore.can_explore = true;
+  const TaskPlan more = PlanDelivery(f.wm, explore);
+  ASSERT_EQ(more.actions.size(), 1u);
+  EXPECT_EQ(more.actions[0].kind, ActionKind::kExplore);
+  // One left that is not out of reach: ask the policy about it.
+  f.wm.mutable_node(f.table_c).searched = false;
+  EXPECT_EQ(f.Plan("mug"), std::vector<std::string>{"ask_oracle()"});
+  f.wm.mutable_node(f.table_c).unreachable = true;
+  EXPECT_EQ(PlanDelivery(f.wm, {"mug", f.person}).status, TaskPlanStatus::kExhausted);
+}
+
 }  // namespace
 }  // namespace seekbench::planning

@@ -1,0 +1,71 @@
+#include "planning/behaviour.h"
+
+#include "core/geometry2d.h"
+
+namespace seekbench::planning {
+
+const char* BehaviourStatusName(BehaviourStatus s) {
+  switch (s) {
+    case BehaviourStatus::kRunning:
+      return "running";
+    case BehaviourStatus::kSucceeded:
+      return "succeeded";
+    case BehaviourStatus::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+void AgentContext::SetArm(Command* cmd) const {
+  if (k.Holding()) {
+    const auto q = ArmReadyPose(robot);
+    cmd->arm_rad.assign(q.begin(), q.end());
+    cmd->gripper_m = 0.0;
+  } else {
+    cmd->arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
+  }
+}
+
+Command AgentContext::Hold() const {
+  Command cmd;
+  cmd.head_pan_rad = k.head_pan_rad;
+  cmd.head_tilt_rad = k.head_tilt_rad;
+  SetArm(&cmd);
+  return cmd;
+}
+
+Command AgentContext::Guard(Command cmd) const {
+  Eigen::Vector2d v(cmd.vx_mps, cmd.vy_mps);
+  const auto stop_toward = [&](const Eigen::Vector2d& q_B, double distance) {
+    const double d = q_B.norm();
+    if (d - robot.base_radius_m > distance || d < 1e-6) return;
+    const Eigen::Vector2d u = q_B / d;
+    const double toward = v.dot(u);
+    if (toward > 0) v -= toward * u;
+  };
+  for (const auto& q : k.scan_B) stop_toward(q, params.safety_distance_m);
+  const Pose2& pose = k.estimate;
+  const Eigen::Isometry2d X_BW =
+      Eigen::Isometry2d(Eigen::Translation2d(pose.position()) * Eigen::Rotation2Dd(pose.yaw_rad))
+          .inverse();
+  for (const auto& [a, b] : k.guard_segments) {
+    stop_toward(X_BW * ClosestPointOnSegment(pose.position(), a, b), params.map_guard_distance_m);
+  }
+  const OccupancyGrid& grid = k.grid;
+  const double reach = robot.base_radius_m + params.seen_guard_distance_m + grid.resolution();
+  const Eigen::Vector2i lo = grid.ToCell(pose.position() - Eigen::Vector2d(reach, reach));
+  const Eigen::Vector2i hi = grid.ToCell(pose.position() + Eigen::Vector2d(reach, reach));
+  for (int y = lo.y(); y <= hi.y(); ++y) {
+    for (int x = lo.x(); x <= hi.x(); ++x) {
+      if (grid.SeenObstacle({x, y})) {
+        stop_toward(X_BW * grid.ToWorld({x, y}),
+                    params.seen_guard_distance_m + 0.5 * grid.resolution());
+      }
+    }
+  }
+  cmd.vx_mps = v.x();
+  cmd.vy_mps = v.y();
+  return cmd;
+}
+
+}  // namespace seekbench::planning

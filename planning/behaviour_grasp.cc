@@ -1,0 +1,267 @@
+// Grasp and HandOver: the arm's part of the delivery.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "perception/inspect.h"
+#include "planning/behaviours.h"
+
+namespace seekbench::planning {
+
+void ArmMotion::Start(std::vector<Move> moves, const std::array<double, 4>& from,
+                      double gripper_from_m, double t) {
+  moves_ = std::move(moves);
+  index_ = 0;
+  from_ = from;
+  gripper_from_m_ = gripper_from_m;
+  start_s_ = t;
+}
+
+bool ArmMotion::Tick(double t, double settle_s, Command* cmd) {
+  const Move& m = moves_[index_];
+  const double s = std::clamp((t - start_s_) / m.duration_s, 0.0, 1.0);
+  cmd->arm_rad.resize(4);
+  for (int i = 0; i < 4; ++i) cmd->arm_rad[i] = from_[i] + s * (m.q[i] - from_[i]);
+  cmd->gripper_m = gripper_from_m_ + s * (m.gripper_m - gripper_from_m_);
+  if (t - start_s_ < m.duration_s + settle_s) return false;
+  // This move is done.
+  from_ = m.q;
+  gripper_from_m_ = m.gripper_m;
+  start_s_ = t;
+  return ++index_ >= moves_.size();
+}
+
+BehaviourResult Grasp::Start(AgentContext& ctx, double t) {
+  Knowledge& k = ctx.k;
+  if (!k.found) return BehaviourResult::Failed("no_grasp: nothing was found to grasp");
+  table_ = k.TableOf(k.graph.Targets(EdgeKind::kOn, k.found_node).empty()
+                         ? NodeId{}
+                         : k.graph.Targets(EdgeKind::kOn, k.found_node).front());
+  grasps_ = PlanGrasps(*k.found, k.grid, ctx.robot, k.estimate.position(), ctx.params.grasp);
+  index_ = 0;
+  attempts_ = 0;
+  poses_tried_ = 0;
+  if (grasps_.candidates.empty()) return BehaviourResult::Failed("no_grasp: " + grasps_.reason);
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << grasps_.candidates.size() << " base poses; best " << grasps_.candidates[0].width_m
+         << " m across the fingers";
+  ctx.Log(t, EventType::kGraspPlan, table_, detail.str());
+  return NextPose(ctx, t);
+}
+
+void Grasp::Abandon(AgentContext& ctx) {
+  if (drive_) drive_->Abandon(ctx);
+}
+
+BehaviourResult Grasp::NextPose(AgentContext& ctx, double t) {
+  const AgentParams& p = ctx.params;
+  const OccupancyGrid& grid = ctx.k.grid;
+  // The budget: max_grasp_attempts arm grasps, and three times as many base poses tried.
+  const int max_poses = 3 * p.max_grasp_attempts;
+  for (; index_ < grasps_.candidates.size(); ++index_) {
+    if (attempts_ >= p.max_grasp_attempts || poses_tried_ >= max_poses) break;
+    // Look first from behind the grasp pose, where the camera sees the tabletop.
+    const Pose2& base = grasps_.candidates[index_].base;
+    const Eigen::Vector2d back =
+        base.position() -
+        p.grasp_look_back_m * Eigen::Vector2d(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
+    const Pose2 look{back.x(), back.y(), base.yaw_rad};
+    const bool free = grid.Free(grid.ToCell(back)) && grid.SegmentFree(back, base.position());
+    drive_ = std::make_unique<Navigate>(
+        Navigate::Goal{free ? look : base, Navigate::Purpose::kGraspApproach, table_});
+    if (drive_->Start(ctx, t).running()) {
+      ++poses_tried_;
+      step_ = Step::kApproach;
+      return BehaviourResult::Running();
+    }
+  }
+  drive_.reset();
+  return BehaviourResult::Failed(
+      "grasp_failed: " + std::to_string(attempts_) + " grasps tried from " +
+      std::to_string(poses_tried_) + " base poses, " +
+      std::to_string(grasps_.candidates.size() - std::min(index_, grasps_.candidates.size())) +
+      " base poses left");
+}
+
+BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt, Command* cmd) {
+  const double t = obs.stamp_s;
+  switch (step_) {
+    case Step::kApproach:
+    case Step::kDriveIn: {
+      const BehaviourResult r = drive_->Tick(ctx, obs, dt, cmd);
+      if (r.running()) return r;
+      if (r.status == BehaviourStatus::kFailed) {
+        if (!r.logged) ctx.Log(t, EventType::kGraspFailed, table_, "grasp pose: " + r.reason);
+        ++index_;
+        return NextPose(ctx, t);
+      }
+      drive_.reset();
+      if (step_ == Step::kApproach) {
+        step_ = Step::kLook;
+        step_start_s_ = t;
+        return BehaviourResult::Running();
+      }
+      *cmd = ctx.Hold();
+      return StartArm(ctx, obs, t);
+    }
+    case Step::kLook:
+      return Look(ctx, obs, t, cmd);
+    case Step::kArm:
+      cmd->head_pan_rad = ctx.k.head_pan_rad;
+      cmd->head_tilt_rad = ctx.k.head_tilt_rad;
+      if (!arm_.Tick(t, ctx.params.arm_settle_s, cmd)) return BehaviourResult::Running();
+      return ArmDone(ctx, obs, t);
+  }
+  return BehaviourResult::Running();
+}
+
+BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t, Command* cmd) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  // Look at the object again from here: it may have moved, and the estimate of the base pose is
+  // better now than it was from the view pose.
+  const Pose2 pose = k.estimate;
+  const Eigen::Vector3d target_B = pose.ToIsometry().inverse() * k.found->centroid_W;
+  const auto [pan, tilt] = robots::HeadLookAt(ctx.robot, target_B);
+  k.head_pan_rad = pan;
+  k.head_tilt_rad = tilt;
+  *cmd = ctx.Hold();
+  cmd->arm_rad[0] = ctx.robot.arm_min_rad[0] + 0.1;  // the folded arm swung aside, out of view
+  const bool aside = std::abs(obs.joints.arm_rad[0] - cmd->arm_rad[0]) < 0.05;
+  if (!obs.rgbd && t - step_start_s_ > p.look_timeout_s) {
+    *cmd = ctx.Hold();
+    std::ostringstream why;
+    why << "no frame within " << p.look_timeout_s << " s";
+    ctx.Log(t, EventType::kGraspFailed, table_, why.str());
+    ++index_;
+    return NextPose(ctx, t);
+  }
+  if (!obs.rgbd) {
+    const bool settled = std::abs(obs.joints.head_pan_rad - pan) < p.head_tolerance_rad &&
+                         std::abs(obs.joints.head_tilt_rad - tilt) < p.head_tolerance_rad;
+    cmd->request_rgbd = t - step_start_s_ >= p.head_settle_s && settled && aside;
+    return BehaviourResult::Running();
+  }
+  *cmd = ctx.Hold();
+  perception::InspectParams params = p.inspect;
+  params.use_attention = false;  // this close the table does not fit the frame
+  const perception::SegmentedView view = perception::SegmentView(
+      *obs.rgbd, pose.ToIsometry() * obs.rgbd->X_BC, k.RegionOf(table_), params);
+  const perception::ObjectCandidate* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const auto& o : view.segmentation.objects) {
+    const double d = (o.centroid_W - k.found->centroid_W).head<2>().norm();
+    if (d < best_d) best_d = d, best = &o;
+  }
+  if (best_d > p.grasp_look_match_m) {
+    std::ostringstream why;
+    why.precision(3);
+    why << "the object is not where it was seen (" << view.segmentation.objects.size() << " objects"
+        << (view.segmentation.plane_found ? "" : ", no table plane");
+    if (best) {
+      why << ", the nearest " << best_d << " m away at (" << best->centroid_W.x() << ", "
+          << best->centroid_W.y() << ") vs (" << k.found->centroid_W.x() << ", "
+          << k.found->centroid_W.y() << ")";
+    }
+    why << ")";
+    ctx.Log(t, EventType::kGraspFailed, table_, why.str());
+    ++index_;
+    return NextPose(ctx, t);
+  }
+  k.found = GraspTarget::Of(*best, view.segmentation.plane_height_m);
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << "object " << best_d << " m from the sighting";
+  ctx.Log(t, EventType::kGraspLook, table_, detail.str());
+  // The grasp pose, facing the object where it is now.
+  Pose2 base = grasps_.candidates[index_].base;
+  const Eigen::Vector2d to = k.found->centroid_W.head<2>() - base.position();
+  base.yaw_rad = std::atan2(to.y(), to.x());
+  drive_ =
+      std::make_unique<Navigate>(Navigate::Goal{base, Navigate::Purpose::kGraspApproach, table_});
+  if (drive_->Start(ctx, t).running()) {
+    step_ = Step::kDriveIn;
+    return BehaviourResult::Running();
+  }
+  ++index_;
+  return NextPose(ctx, t);
+}
+
+BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, double t) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  const Pose2 pose = k.estimate;
+  const Eigen::Vector2d to = k.found->centroid_W.head<2>() - pose.position();
+  const GraspWaypoints w = GraspArmWaypoints(*k.found, pose, ctx.robot, p.grasp);
+  const double width = WidthAcross(*k.found, Eigen::Vector2d(-to.y(), to.x()));
+  const double opening = GripperOpening(ctx.robot, p.grasp);
+  if (!w.ok || width > opening) {
+    ctx.Log(t, EventType::kGraspFailed, table_,
+            !w.ok ? "out of the arm's reach from here" : "too wide from this side");
+    ++index_;
+    return NextPose(ctx, t);
+  }
+  ++attempts_;
+  const auto ready = ArmReadyPose(ctx.robot);
+  const double open = ctx.robot.gripper_max_m;
+  std::array<double, 4> from;
+  std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
+  arm_.Start({{ready, open, p.arm_move_s},
+              {w.pregrasp, open, p.arm_move_s},
+              {w.grasp, open, p.arm_move_s},
+              {w.grasp, 0.0, p.gripper_close_s},
+              {w.lift, 0.0, p.arm_move_s},
+              {ready, 0.0, 2 * p.arm_move_s}},
+             from, obs.joints.gripper_m, t);
+  step_ = Step::kArm;
+  return BehaviourResult::Running();
+}
+
+BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double t) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << "fingers " << obs.joints.gripper_m << " m from the middle";
+  if (obs.joints.gripper_m >= p.min_grip_opening_m) {
+    k.graph.RemoveEdgesFrom(EdgeKind::kOn, k.found_node);
+    k.graph.SetEdge(EdgeKind::kHolds, k.robot, k.found_node, 1.0, t);
+    ctx.Log(t, EventType::kGrasped, table_, detail.str());
+    return BehaviourResult::Succeeded("grasped");
+  }
+  ctx.Log(t, EventType::kGraspFailed, table_, detail.str() + ": nothing held");
+  if (attempts_ >= p.max_grasp_attempts) {
+    return BehaviourResult::Failed("grasp_failed: " + std::to_string(attempts_) +
+                                   " grasps held nothing");
+  }
+  // Try again from the next pose: the look there finds the object where it is now.
+  ++index_;
+  return NextPose(ctx, t);
+}
+
+BehaviourResult HandOver::Start(AgentContext& ctx, double t) {
+  // Hold the object out in front and open the hand once the person has it.
+  const auto out =
+      robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(0.5, 0.0, 1.0), M_PI / 2);
+  const auto ready = ArmReadyPose(ctx.robot);
+  arm_.Start({{out ? *out : ready, 0.0, ctx.params.arm_move_s}}, ready, 0.0, t);
+  return BehaviourResult::Running();
+}
+
+BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double, Command* cmd) {
+  Knowledge& k = ctx.k;
+  const double t = obs.stamp_s;
+  *cmd = Command{};
+  cmd->head_pan_rad = k.head_pan_rad;
+  cmd->head_tilt_rad = k.head_tilt_rad;
+  if (!arm_.Tick(t, ctx.params.arm_settle_s, cmd)) return BehaviourResult::Running();
+  // The person takes it; the hand opens on the next command.
+  k.graph.RemoveEdgesFrom(EdgeKind::kHolds, k.robot);
+  k.graph.SetEdge(EdgeKind::kHolds, k.person, k.found_node, 1.0, t);
+  ctx.Log(t, EventType::kHandOver, -1, k.request.label);
+  return BehaviourResult::Succeeded("handed over");
+}
+
+}  // namespace seekbench::planning

@@ -1,0 +1,148 @@
+// Inspect: aim, capture, recognize; another view where the request is only likely.
+#include <cmath>
+#include <sstream>
+
+#include "perception/inspect.h"
+#include "planning/behaviours.h"
+#include "planning/updaters.h"
+
+namespace seekbench::planning {
+
+BehaviourResult Inspect::Start(AgentContext&, double t) {
+  view_ = 0;
+  capturing_ = false;
+  aim_start_s_ = t;
+  drive_.reset();
+  likely_.reset();
+  return BehaviourResult::Running();
+}
+
+void Inspect::Abandon(AgentContext& ctx) {
+  if (drive_) drive_->Abandon(ctx);
+}
+
+BehaviourResult Inspect::Tick(AgentContext& ctx, const Observation& obs, double dt, Command* cmd) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  const double t = obs.stamp_s;
+  if (drive_) {
+    const BehaviourResult r = drive_->Tick(ctx, obs, dt, cmd);
+    if (r.status == BehaviourStatus::kFailed) return r;
+    if (r.status == BehaviourStatus::kSucceeded) {
+      drive_.reset();
+      capturing_ = false;
+      aim_start_s_ = t;
+    }
+    return BehaviourResult::Running();
+  }
+  if (t - aim_start_s_ > p.look_timeout_s) {
+    *cmd = ctx.Hold();
+    std::ostringstream why;
+    why << "no frame of the table within " << p.look_timeout_s << " s";
+    ctx.Log(t, EventType::kMiss, table_, why.str());
+    return BehaviourResult::Failed(why.str(), true);
+  }
+  if (capturing_) {
+    *cmd = ctx.Hold();
+    if (!obs.rgbd) {
+      cmd->request_rgbd = true;
+      return BehaviourResult::Running();
+    }
+    return Perceive(ctx, obs);
+  }
+  // Aim the head at the table's centre; the frame once it has settled.
+  const MapTable& table = k.map.tables[table_];
+  const Eigen::Vector3d target_W(table.pose.x_m, table.pose.y_m, table.height_m);
+  const Eigen::Vector3d target_B = k.estimate.ToIsometry().inverse() * target_W;
+  const auto [pan, tilt] = robots::HeadLookAt(ctx.robot, target_B);
+  k.head_pan_rad = pan;
+  k.head_tilt_rad = tilt;
+  *cmd = ctx.Hold();
+  const bool settled = std::abs(obs.joints.head_pan_rad - pan) < p.head_tolerance_rad &&
+                       std::abs(obs.joints.head_tilt_rad - tilt) < p.head_tolerance_rad;
+  if (t - aim_start_s_ >= p.head_settle_s && settled) {
+    cmd->request_rgbd = true;
+    capturing_ = true;
+  }
+  return BehaviourResult::Running();
+}
+
+BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  const std::string& query = k.request.label;
+  k.intrinsics = obs.rgbd->intrinsics;
+  const double t = obs.stamp_s;
+  const Eigen::Isometry3d X_WC = k.estimate.ToIsometry() * obs.rgbd->X_BC;
+  // A table found while exploring may have been seen in part: this close view shows it whole.
+  if (!k.map.complete) FindTables(ctx, obs, k.estimate, t);
+  const perception::Inspection seen =
+      perception::InspectTable(*obs.rgbd, X_WC, k.RegionOf(table_), ctx.recognizer, p.inspect);
+  Learn(ctx, table_, seen, t);
+  const perception::TabletopResult& seg = seen.segmentation;
+  std::ostringstream labels;
+  labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
+  // The request is found where it is the best label with min_confidence. Where it is only
+  // likely (best label with less, or among the top-k with min_likely_confidence), the robot
+  // looks again from the table's other side; from the last view it accepts a best label.
+  std::optional<std::pair<double, GraspTarget>> hit, likely;
+  bool unrecognized = false;
+  const NodeId container = k.table_nodes[table_];
+  for (std::size_t i = 0; i < seg.objects.size(); ++i) {
+    const auto& o = seg.objects[i];
+    const perception::Recognition& r = seen.recognitions[i];
+    labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%"
+           << (o.merged ? ", merged" : "") << ")";
+    unrecognized = unrecognized || o.merged || r.label == perception::kUnknownLabel;
+    if (r.label != perception::kUnknownLabel && r.confidence >= p.min_likely_confidence) {
+      k.graph.Observe(r.label, o.centroid_W, r.confidence, container, t);
+    }
+    const GraspTarget target = GraspTarget::Of(o, seg.plane_height_m);
+    if (r.label == query && r.confidence >= p.min_confidence &&
+        (!hit || r.confidence > hit->first)) {
+      hit = std::make_pair(r.confidence, target);
+    }
+    for (std::size_t j = 0; j < r.top_k.size(); ++j) {
+      const auto& [label, posterior] = r.top_k[j];
+      if (label != query || posterior < p.min_likely_confidence) continue;
+      // A best label counts at the last view; a runner-up only earns another look.
+      const double score = j == 0 ? posterior : -posterior;
+      if (!likely || score > likely->first) likely = std::make_pair(score, target);
+    }
+  }
+  ctx.Log(t, EventType::kInspected, table_, labels.str());
+  capturing_ = false;
+  if (ctx.learning) return BehaviourResult::Succeeded("inspected");
+  if (likely && (!likely_ || likely->first > likely_->first)) likely_ = likely;
+  const bool another_view = p.second_view && view_ + 1 < k.views[table_].size();
+  if (!hit && !another_view && likely_ && likely_->first > 0) hit = likely_;
+  if (hit) {
+    ctx.Log(t, EventType::kFound, table_, query, hit->second.centroid_W);
+    k.found = hit->second;
+    k.found_node =
+        k.graph.Observe(query, hit->second.centroid_W, std::abs(hit->first), container, t);
+    k.graph.mutable_node(k.found_node).verified = true;
+    return BehaviourResult::Succeeded("found");
+  }
+  if (another_view && (unrecognized || likely)) {
+    ++view_;
+    ctx.Log(t, EventType::kVerify, table_,
+            likely ? query + " is likely here: looking again" : "an object was not recognized");
+    drive_ = std::make_unique<Navigate>(
+        Navigate::Goal{k.views[table_][view_], Navigate::Purpose::kSecondView, table_});
+    if (drive_->Start(ctx, t).running()) return BehaviourResult::Running();
+    drive_.reset();
+  }
+  ctx.Log(t, EventType::kMiss, table_);
+  k.graph.mutable_node(container).searched = true;
+  // Sightings of the request here were not good enough to accept: the planner must not come
+  // back.
+  for (NodeId o : k.graph.Nodes(NodeKind::kObject)) {
+    if (k.graph.node(o).label == query) k.graph.RemoveEdge(EdgeKind::kOn, o, container);
+  }
+  k.graph.RemoveEdgesFrom(EdgeKind::kBelievedAt, k.sought);
+  k.Drop(table_);
+  return BehaviourResult::Succeeded("miss");
+}
+
+}  // namespace seekbench::planning

@@ -1,0 +1,110 @@
+#pragma once
+/// What the agent knows, in one place: the world model's graph (world_model.h) and its metric
+/// layers (the map with the tables found so far, the occupancy grid, the tables' views, the pose
+/// estimate, the latest base scan, the PLSA's semantic memory). Updaters (updaters.h) write it
+/// from observations; behaviours (behaviour.h) read it and record in it what they found; the
+/// task planner plans from its graph. Nothing in it comes from the simulator.
+
+#include <Eigen/Core>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/types.h"
+#include "perception/query.h"
+#include "perception/semantic_memory.h"
+#include "perception/tabletop.h"
+#include "perception/word_vectors.h"
+#include "planning/agent_params.h"
+#include "planning/grasp_planner.h"
+#include "planning/occupancy_grid.h"
+#include "planning/prior_map.h"
+#include "planning/scan_matcher.h"
+#include "planning/world_model.h"
+#include "robots/shelly.h"
+
+namespace seekbench::planning {
+
+/// The request being served, as understood (request.h).
+struct Request {
+  std::string text;   // as asked
+  std::string label;  // the label sought
+  perception::ParsedQuery parsed;
+  perception::Embedding vector;
+};
+
+struct Knowledge {
+  /// The prior map's rooms, doors and tables as graph nodes and grid cells, and a view of every
+  /// table. @throws std::runtime_error if a table has no free approach pose.
+  Knowledge(PriorMap map, const robots::ShellyParams& robot, const AgentParams& params);
+
+  // The graph and its metric layers.
+  PriorMap map;  // the prior map and the tables found, in the order found
+  OccupancyGrid grid;
+  WorldModel graph;
+  std::vector<std::vector<Pose2>> views;  // per table: the approach pose, then another side
+  std::vector<NodeId> table_nodes;        // per map table
+  std::vector<NodeId> door_nodes;         // per map door
+  NodeId robot, sought, person;
+  std::vector<Segment2> laser_segments;  // the map's walls and furniture
+  std::vector<Segment2> guard_segments;  // those and the tables' outlines
+  /// Counts the updaters' changes a plan may depend on (doors, tables found, sightings in
+  /// passing); the executive replans when it moves.
+  int revision{0};
+  /// Counts the grid's changes from sensing; a drive checks its path when it moves.
+  int grid_revision{0};
+
+  // The robot's own state, as estimated.
+  Pose2 estimate;                               // map <- base: odometry corrected by scan matching
+  std::vector<Eigen::Vector2d> scan_B;          // the latest base scan's returns, base frame
+  bool scanned{false};                          // a base scan was integrated into the grid
+  std::optional<CameraIntrinsics> intrinsics;   // from the first frame
+  double head_pan_rad{0}, head_tilt_rad{0.35};  // where the head is commanded
+
+  // Frames asked for, and what the tables' search keeps.
+  bool glimpse_pending{false};  // a frame for glimpses comes with the next tick
+  bool detect_pending{false};   // a frame for table finding comes with the next tick
+  double last_detect_s{-1e18};
+  std::vector<perception::TableRegion> not_tables;  // planes in no room: never tables
+  std::vector<Eigen::Vector2d> frontier_blacklist;  // frontiers reached or out of reach
+  bool frontiers_exhausted{false};                  // for the current request
+
+  // The request and what was found for it.
+  Request request;
+  std::optional<GraspTarget> found;  // the object accepted for the request, as perceived
+  NodeId found_node;                 // its object node
+
+  // The PLSA.
+  perception::SemanticMemory memory{nullptr, 0, 1};
+  std::vector<std::pair<int, perception::LabelledImage>> learned;  // every picture, in order
+  std::vector<double> last_learn_s;                                // per table
+  std::vector<double> last_glimpse_s;                              // per table
+  /// Path lengths between the tables' approach poses; stale after a door or table changed.
+  std::vector<std::vector<double>> table_distance;
+  bool distances_stale{false};
+
+  const Pose2& ApproachPose(int table) const { return views.at(table).front(); }
+  perception::TableRegion RegionOf(int table) const;
+  /// The map table whose node is `id`, or -1.
+  int TableOf(NodeId id) const;
+  /// Tables not searched for the current request and not given up as unreachable, in map order.
+  std::vector<int> Candidates() const;
+  /// Tables given up as unreachable for the current request, in map order.
+  std::vector<std::string> Unreachable() const;
+  /// Table `table` is no candidate any more: inspected, or out of reach (recorded as such if not
+  /// searched). The belief that the object is there goes.
+  void Drop(int table);
+  /// True while the robot holds something (it believes).
+  bool Holding() const { return !graph.Targets(EdgeKind::kHolds, robot).empty(); }
+  /// Path length on the grid as it is now; infinity if unreachable.
+  double PathLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const PathPlanParams& params) const;
+  /// Replans table_distance where stale.
+  void RefreshTableDistances(const PathPlanParams& params);
+  /// Adds table t's outline to the guard's segments.
+  void GuardTable(const MapTable& t);
+};
+
+}  // namespace seekbench::planning

@@ -1,0 +1,196 @@
+#include "planning/updaters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "perception/attention.h"
+
+namespace seekbench::planning {
+namespace {
+
+Pose2 Compose(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
+  return Pose2{a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m,
+               WrapAngle(a.yaw_rad + b.yaw_rad)};
+}
+
+// c such that Compose(c, b) == a.
+Pose2 Between(const Pose2& a, const Pose2& b) {
+  const double yaw = WrapAngle(a.yaw_rad - b.yaw_rad), c = std::cos(yaw), s = std::sin(yaw);
+  return Pose2{a.x_m - (c * b.x_m - s * b.y_m), a.y_m - (s * b.x_m + c * b.y_m), yaw};
+}
+
+void UpdateDoors(AgentContext& ctx, double t) {
+  Knowledge& k = ctx.k;
+  for (std::size_t i = 0; i < k.map.doors.size(); ++i) {
+    const MapDoor& d = k.map.doors[i];
+    bool passable = false;
+    for (double u = -0.5 * d.width_m; u <= 0.5 * d.width_m && !passable;
+         u += 0.5 * k.grid.resolution()) {
+      const Eigen::Vector2i c = k.grid.ToCell(d.center + u * d.axis);
+      passable = k.grid.Free(c) || !k.grid.Known(c);  // not seen yet: believed open
+    }
+    Node& n = k.graph.mutable_node(k.door_nodes[i]);
+    if (n.blocked == !passable) continue;
+    n.blocked = !passable;
+    n.stamp_s = t;
+    k.distances_stale = true;
+    ++k.revision;
+    ctx.Log(t, passable ? EventType::kDoorOpen : EventType::kDoorBlocked, -1, d.name);
+  }
+}
+
+}  // namespace
+
+Pose2 Localizer::Update(AgentContext& ctx, const Observation& obs) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  k.estimate = Compose(correction_, obs.odometry);
+  if (!p.localize || k.laser_segments.empty() || obs.base_scan.ranges_m.empty() ||
+      obs.stamp_s - last_match_s_ < p.match_period_s) {
+    return k.estimate;
+  }
+  last_match_s_ = obs.stamp_s;
+  const ScanMatchResult r =
+      MatchScan(obs.base_scan, ctx.X_BL, k.estimate, k.laser_segments, p.scan_match);
+  if (r.ok && (r.pose.position() - k.estimate.position()).norm() <= p.max_jump_m) {
+    correction_ = Between(r.pose, obs.odometry);
+    k.estimate = r.pose;
+  }
+  return k.estimate;
+}
+
+void Localizer::Reset() {
+  correction_ = Pose2{};
+  last_match_s_ = -1e18;
+}
+
+void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t) {
+  WorldModel& g = k.graph;
+  Node& n = g.mutable_node(k.robot);
+  n.position_W = Eigen::Vector3d(pose.x_m, pose.y_m, 0);
+  n.yaw_rad = pose.yaw_rad;
+  n.stamp_s = t;
+  // The room the robot is in; in a doorway it stays in the last one (or, at first, the
+  // nearest one).
+  NodeId in, nearest;
+  double nearest_d = std::numeric_limits<double>::infinity();
+  for (NodeId room : g.Nodes(NodeKind::kRoom)) {
+    const Node& r = g.node(room);
+    const double dx = std::max(0.0, std::abs(pose.x_m - r.position_W.x()) - 0.5 * r.extent_m.x());
+    const double dy = std::max(0.0, std::abs(pose.y_m - r.position_W.y()) - 0.5 * r.extent_m.y());
+    if (dx == 0.0 && dy == 0.0) {
+      in = room;
+      break;
+    }
+    if (std::hypot(dx, dy) < nearest_d) nearest_d = std::hypot(dx, dy), nearest = room;
+  }
+  if (!in.valid() && !g.RoomOf(k.robot)) in = nearest;
+  if (in.valid() && !g.HasEdge(EdgeKind::kIn, k.robot, in)) {
+    g.RemoveEdgesFrom(EdgeKind::kIn, k.robot);
+    g.SetEdge(EdgeKind::kIn, k.robot, in, 1.0, t);
+  }
+}
+
+void SeeObstacles(AgentContext& ctx, const Observation& obs, const Pose2& pose) {
+  Knowledge& k = ctx.k;
+  const LaserScan& scan = obs.base_scan;
+  if (scan.ranges_m.empty()) return;
+  k.scan_B.clear();
+  std::vector<Eigen::Vector2d> ends_W;
+  std::vector<std::uint8_t> hit;
+  const Eigen::Isometry3d X_WL = pose.ToIsometry() * ctx.X_BL;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    if (!std::isfinite(r) || r < 0.05) continue;
+    const double a = scan.angle_min_rad + i * scan.angle_increment_rad;
+    const bool is_hit = r < scan.range_max_m;
+    const double range = std::min(r, scan.range_max_m);
+    const Eigen::Vector3d p_L(range * std::cos(a), range * std::sin(a), 0);
+    if (is_hit) k.scan_B.push_back((ctx.X_BL * p_L).head<2>());
+    ends_W.push_back((X_WL * p_L).head<2>());
+    hit.push_back(is_hit);
+  }
+  if (!ctx.params.laser_obstacles) return;
+  k.scanned = true;
+  if (!k.grid.IntegrateScan(X_WL.translation().head<2>(), ends_W, hit)) return;
+  ++k.grid_revision;
+  UpdateDoors(ctx, obs.stamp_s);
+}
+
+void Learn(AgentContext& ctx, int table, const perception::Inspection& view, double t) {
+  Knowledge& k = ctx.k;
+  if (!ctx.learning && !ctx.params.keep_learning) return;
+  // Cognitive attention: the table in view (most of its contour, close enough), at most one
+  // picture per table every learn_period_s.
+  if (!view.attention.in_view || t - k.last_learn_s[table] < ctx.params.learn_period_s - 1e-9)
+    return;
+  k.last_learn_s[table] = t;
+  perception::LabelledImage image;
+  image.stamp_s = t;
+  for (const auto& r : view.recognitions) {
+    if (r.label == perception::kUnknownLabel || r.top_k.empty()) continue;
+    image.objects.push_back(r.top_k);
+  }
+  k.memory.Add(table, image);
+  k.learned.emplace_back(table, std::move(image));
+}
+
+std::vector<int> GlimpseTables(const AgentContext& ctx, const Observation& obs, const Pose2& pose,
+                               double t, int current) {
+  const Knowledge& k = ctx.k;
+  std::vector<int> out;
+  if (!k.intrinsics) return out;  // no frame seen yet: the camera's resolution is unknown
+  const Eigen::Isometry3d X_WC =
+      pose.ToIsometry() *
+      robots::HeadCameraInBase(ctx.robot, obs.joints.head_pan_rad, obs.joints.head_tilt_rad);
+  for (int i : k.Candidates()) {
+    if ((i == current && !ctx.learning) || t - k.last_glimpse_s[i] < ctx.params.glimpse_period_s)
+      continue;
+    if (perception::AttendTable(k.RegionOf(i), *k.intrinsics, X_WC, ctx.params.inspect.attention)
+            .in_view)
+      out.push_back(i);
+  }
+  return out;
+}
+
+bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, double t, int current,
+             const std::string& while_doing) {
+  Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  k.intrinsics = obs.rgbd->intrinsics;
+  const Eigen::Isometry3d X_WC = pose.ToIsometry() * obs.rgbd->X_BC;
+  std::optional<std::pair<double, int>> seen;  // (confidence, table) of the request
+  for (int i : k.Candidates()) {
+    if ((i == current && !ctx.learning) || t - k.last_glimpse_s[i] < p.glimpse_period_s) continue;
+    const perception::TableRegion region = k.RegionOf(i);
+    if (!perception::AttendTable(region, *k.intrinsics, X_WC, p.inspect.attention).in_view)
+      continue;
+    k.last_glimpse_s[i] = t;
+    const perception::Inspection v =
+        perception::InspectTable(*obs.rgbd, X_WC, region, ctx.recognizer, p.inspect);
+    Learn(ctx, i, v, t);
+    std::ostringstream labels;
+    labels << v.segmentation.objects.size() << " objects:";
+    for (const perception::Recognition& r : v.recognitions) {
+      labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
+      if (!ctx.learning && r.label == k.request.label && r.confidence >= p.min_confidence &&
+          (!seen || r.confidence > seen->first))
+        seen = std::make_pair(r.confidence, i);
+    }
+    ctx.Log(t, EventType::kGlimpse, i, labels.str());
+  }
+  if (!seen) return false;
+  // The table where the request was seen is where the object is believed now.
+  ctx.Log(t, EventType::kDivert, seen->second,
+          "saw " + k.request.label + " (" + std::to_string(std::lround(100 * seen->first)) +
+              "%) while " + while_doing);
+  k.graph.RemoveEdgesFrom(EdgeKind::kBelievedAt, k.sought);
+  k.graph.SetEdge(EdgeKind::kBelievedAt, k.sought, k.table_nodes[seen->second], seen->first, t);
+  ++k.revision;
+  return true;
+}
+
+}  // namespace seekbench::planning

@@ -1,0 +1,55 @@
+#pragma once
+/// The agent's updaters: the background work that turns observations into knowledge
+/// (knowledge.h) and writes nothing else. The agent runs localization, the robot's node, the
+/// base scan (grid and doors) and table finding on every tick before the executive; the
+/// glimpses and the PLSA's learning run on the frames behaviours ask for.
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "perception/inspect.h"
+#include "planning/behaviour.h"
+
+namespace seekbench::planning {
+
+/// Odometry corrected by scan matching against the map's walls and furniture (thesis ch. 3):
+/// writes the pose estimate.
+class Localizer {
+ public:
+  Pose2 Update(AgentContext& ctx, const Observation& obs);
+  /// The robot was placed and its odometry restarted at its true pose: forget the correction.
+  void Reset();
+
+ private:
+  Pose2 correction_;  // map <- odometry: estimate = correction o odometry
+  double last_match_s_{-1e18};
+};
+
+/// The robot's node: its pose and the room it is in (in a doorway, the last one).
+void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t);
+
+/// The base scan: its returns in the base frame, and (with laser_obstacles) the occupancy
+/// grid's seen obstacles and free space, then the doors' state (door_blocked, door_open).
+void SeeObstacles(AgentContext& ctx, const Observation& obs, const Pose2& pose);
+
+/// Table finding, where the map lacks the tables: marks what an RGB-D frame shows above the base
+/// laser's plane as obstacles, and searches it for tables, adding (or, seen better, growing)
+/// them in the map, the grid and the graph; true if any was added.
+bool FindTables(AgentContext& ctx, const Observation& obs, const Pose2& pose, double t);
+
+/// The PLSA's learning (thesis ch. 4): a picture of `table` teaches the semantic memory if
+/// attention had it in view and the table's last picture is learn_period_s old.
+void Learn(AgentContext& ctx, int table, const perception::Inspection& view, double t);
+
+/// Candidate tables other than `current` (unless learning) that the head camera sees from
+/// `pose` and were not glimpsed within glimpse_period_s.
+std::vector<int> GlimpseTables(const AgentContext& ctx, const Observation& obs, const Pose2& pose,
+                               double t, int current);
+/// Inspects the glimpsed tables in obs' frame, teaching the PLSA. Where the request is seen (not
+/// while learning), its table becomes the belief (logged as a divert `while` doing something)
+/// and the knowledge's revision moves, so that the executive replans. True if so.
+bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, double t, int current,
+             const std::string& while_doing);
+
+}  // namespace seekbench::planning
