@@ -16,6 +16,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -80,6 +81,23 @@ class ParamReader {
     }
     map_->Fail(key, "one of {" + EnumList(names) + "}");
   }
+  /// A list of distinct enum values.
+  template <class E>
+  void VisitEnumList(const char* key, std::vector<E>* values, const EnumNames<E>& names) {
+    if (!map_->Has(key)) return;
+    std::vector<std::string> texts;
+    map_->Get(key, &texts);
+    std::vector<E> out;
+    for (const std::string& text : texts) {
+      const auto it =
+          std::find_if(names.begin(), names.end(), [&](const auto& n) { return text == n.first; });
+      if (it == names.end() || std::find(out.begin(), out.end(), it->second) != out.end()) {
+        map_->Fail(key, "a list of distinct values from {" + EnumList(names) + "}");
+      }
+      out.push_back(it->second);
+    }
+    *values = std::move(out);
+  }
   /// A nested params struct under `key`; its unknown keys are errors too.
   template <class S>
   void Section(const char* key, S* section) {
@@ -118,6 +136,12 @@ class ParamWriter {
   template <class E>
   void VisitEnum(const char* key, E* value, const EnumNames<E>& names) {
     Emit(key, std::string(EnumName(*value, names)));
+  }
+  template <class E>
+  void VisitEnumList(const char* key, std::vector<E>* values, const EnumNames<E>& names) {
+    std::vector<std::string> texts;
+    for (E v : *values) texts.emplace_back(EnumName(v, names));
+    Emit(key, texts);
   }
   template <class S>
   void Section(const char* key, S* section) {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/geometry2d.h"
+#include "eval/ground_truth.h"
 #include "eval/scene_to_map.h"
 #include "eval/train_recognizer.h"
 #include "planning/table_views.h"
@@ -272,7 +273,7 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   Rng query_rng = root.Child("queries");
   trace.queries = PickQueries(spec, scenario.queries, &query_rng);
 
-  GroundTruthOracle oracle(spec);
+  const GroundTruth oracle(spec, &world);
   planning::PolicyOptions policy_options;
   policy_options.fallback = scenario.semantics.fallback;
   policy_options.temperature = scenario.semantics.temperature;
@@ -282,10 +283,15 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   auto search = planning::MakeSearchPolicy(
       policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle, policy_options);
   trace.privileges = search->privileges();
+  const planning::PrivilegeSet swaps{scenario.privileges};
+  for (const auto& [name, p] : planning::PrivilegeNames()) {
+    if (swaps.Has(p)) trace.privileges.push_back(name);
+  }
   const planning::AgentParams agent_params = AgentParamsFor(scenario, robot);
   planning::Agent agent(PriorMapFromScene(spec, scenario.prior_map), robot, models,
                         std::move(search), agent_params, root.Child("policy"));
   agent.SetWordVectors(agent_models.words);
+  agent.GrantPrivileges(swaps.on.empty() ? nullptr : &oracle, swaps);
   if (scenario.prior_map == scenarios::PriorMapKind::kRoomsAndTables) {
     for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
       trace.approach_poses.push_back(agent.ApproachPose(i));

@@ -367,6 +367,68 @@ void WritePaired(std::ostream& os, const std::string& out_dir,
 
 }  // namespace
 
+// How much of the failure each module causes: per policy, the rows grouped by the modules the
+// scenario swapped for ground truth (`privileges`), each group's success against the group with
+// none on the same seeds and queries.
+void WriteAblation(std::ostream& os, const std::vector<ResultRow>& rows) {
+  using Key = std::tuple<long long, int, std::string>;  // seed, query index, query
+  std::map<std::string, std::map<std::string, std::map<Key, const ResultRow*>>> groups;
+  for (const auto& r : rows) {
+    std::string swaps;
+    std::stringstream list(r.privileges);
+    for (std::string p; std::getline(list, p, ',');) {
+      if (p != "ground_truth_container") swaps += (swaps.empty() ? "" : ", ") + p;
+    }
+    groups[r.policy][swaps][Key{r.seed, r.query_index, r.query}] = &r;
+  }
+  bool any = false;
+  for (const auto& [policy, by_swaps] : groups) any = any || by_swaps.size() > 1;
+  if (!any) return;
+  os << "## Ablation: failure by module\n\n"
+        "The same seeds and queries with modules swapped for ground truth (the scenario's "
+        "`privileges`). The gain is the success rate over the queries both rows ran minus that "
+        "without a swap: the share of queries the module's errors cost.\n\n"
+        "| policy | ground truth for | queries | success [95% Wilson] | gain over none | "
+        "failures |\n|---|---|---|---|---|---|\n";
+  for (const auto& [policy, by_swaps] : groups) {
+    const auto none = by_swaps.find("");
+    for (const auto& [swaps, by_key] : by_swaps) {
+      int ok = 0;
+      std::map<std::string, int> reasons;
+      for (const auto& [key, r] : by_key) {
+        ok += r->status == "success";
+        if (r->status != "success") ++reasons[r->failure_reason];
+      }
+      const int n = static_cast<int>(by_key.size());
+      const Interval ci = WilsonInterval(ok, n);
+      os << "| " << policy << " | " << (swaps.empty() ? "none" : swaps) << " | " << n << " | "
+         << Fmt(n ? static_cast<double>(ok) / n : 0.0) << " [" << Fmt(ci.lo) << ", " << Fmt(ci.hi)
+         << "] | ";
+      if (none != by_swaps.end() && !swaps.empty()) {
+        int both = 0, gain = 0;
+        for (const auto& [key, r] : by_key) {
+          const auto base = none->second.find(key);
+          if (base == none->second.end()) continue;
+          ++both;
+          gain += (r->status == "success") - (base->second->status == "success");
+        }
+        os << (both ? (gain >= 0 ? "+" : "") + Fmt(static_cast<double>(gain) / both) : "-") << " ("
+           << both << " queries)";
+      } else {
+        os << "-";
+      }
+      os << " | ";
+      bool first = true;
+      for (const auto& [reason, count] : reasons) {
+        os << (first ? "" : ", ") << reason << " x" << count;
+        first = false;
+      }
+      os << (reasons.empty() ? "none" : "") << " |\n";
+    }
+  }
+  os << "\n";
+}
+
 void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
                  const std::vector<ResultRow>& rows) {
   const std::string path = out_dir + "/report.md";
@@ -388,6 +450,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   WritePlots(os, out_dir, suite, rows);
   if (!suite.sweep_keys.empty()) WriteSweep(os, out_dir, suite, rows);
   WritePaired(os, out_dir, CompareAll(rows, suite.variants.front().scenario.policies));
+  WriteAblation(os, rows);
   std::map<std::string, std::map<std::string, int>> reasons;
   for (const auto& r : rows) {
     if (r.status != "success") ++reasons[r.policy][r.failure_reason];

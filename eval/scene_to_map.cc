@@ -26,11 +26,4 @@ planning::PriorMap PriorMapFromScene(const scenes::SceneSpec& spec, scenarios::P
   return m;
 }
 
-std::optional<int> GroundTruthOracle::TargetTable(const std::string& query) const {
-  for (const auto& o : spec_.objects) {
-    if (o.category == query) return o.table;
-  }
-  return std::nullopt;
-}
-
 }  // namespace seekbench::eval

@@ -1,7 +1,7 @@
 #pragma once
 /// What the scenario grants the agent: the prior map derived from the ground-truth scene
-/// (walls, doors, rooms and tables; never objects), and the privileged oracle that only
-/// flagged policies receive.
+/// (walls, doors, rooms and tables; never objects). The privileged ground truth is
+/// eval/ground_truth.h.
 
 #include "planning/prior_map.h"
 #include "planning/search_policy.h"
@@ -16,15 +16,5 @@ namespace seekbench::eval {
 planning::PriorMap PriorMapFromScene(
     const scenes::SceneSpec& spec,
     scenarios::PriorMapKind kind = scenarios::PriorMapKind::kRoomsAndTables);
-
-/// Ground truth behind the Privileged interface (recorded as "ground_truth_container").
-class GroundTruthOracle final : public planning::Privileged {
- public:
-  explicit GroundTruthOracle(const scenes::SceneSpec& spec) : spec_(spec) {}
-  std::optional<int> TargetTable(const std::string& query) const override;
-
- private:
-  const scenes::SceneSpec& spec_;
-};
 
 }  // namespace seekbench::eval

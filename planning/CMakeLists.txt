@@ -1,7 +1,7 @@
 # The agent's planning: maps, policies, navigation, the executive. Links no simulator.
 add_library(seekbench_planning occupancy_grid.cc path_planner.cc path_follower.cc
             search_policy.cc world_model.cc task_planner.cc scan_matcher.cc grasp_planner.cc
-            ompl_planner.cc frontier.cc table_views.cc
+            ompl_planner.cc frontier.cc table_views.cc privileged.cc
             # The agent: knowledge, updaters, behaviours, the executive, and their wiring.
             agent_event.cc knowledge.cc updaters.cc updater_tables.cc request.cc behaviour.cc
             behaviour_navigate.cc behaviour_inspect.cc behaviour_grasp.cc behaviour_explore.cc

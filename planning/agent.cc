@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "planning/request.h"
 
@@ -18,6 +19,14 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
       follower_(p_.follower),
       ctx_{p_, robot_, recognizer_, k_, events_, follower_, robots::BaseLaserInBase(robot_)},
       executive_(&ctx_, policy_.get(), &rng_) {}
+
+void Agent::GrantPrivileges(const Privileged* privileged, PrivilegeSet which) {
+  if (!which.on.empty() && !privileged) {
+    throw std::invalid_argument("privileges " + which.Text() + " without ground truth to grant");
+  }
+  ctx_.privileged = privileged;
+  ctx_.privileges = std::move(which);
+}
 
 void Agent::SetWordVectors(std::shared_ptr<const perception::WordVectors> words) {
   words_ = std::move(words);
@@ -53,7 +62,9 @@ Command Agent::Step(const Observation& obs) {
   const bool learning = state() == QueryState::kLearning;
   if (state() != QueryState::kSearching && !learning) return ctx_.Hold();
   // The updaters: what the robot knows after this observation.
-  const Pose2 pose = localizer_.Update(ctx_, obs);
+  const Pose2 pose = ctx_.privileges.Has(Privilege::kLocalization)
+                         ? (k_.estimate = ctx_.privileged->TruePose())
+                         : localizer_.Update(ctx_, obs);
   UpdateRobotNode(k_, pose, t);
   if (place_person_ && !learning) {
     place_person_ = false;

@@ -40,6 +40,9 @@ class Agent {
   /// The robot was placed and its odometry restarted at its true pose (the experimenter told
   /// it where it is): forget the scan-matching correction.
   void ResetLocalization() { localizer_.Reset(); }
+  /// Swaps modules for ground truth (the scenario's `privileges`, for ablations).
+  /// @throws std::invalid_argument if `which` is not empty and `privileged` is null.
+  void GrantPrivileges(const Privileged* privileged, PrivilegeSet which);
   /// The semantic model (word vectors) of the PLSA and of query understanding; without one,
   /// requests must name a label and only direct matching ranks tables.
   void SetWordVectors(std::shared_ptr<const perception::WordVectors> words);

@@ -1,6 +1,7 @@
 #include "planning/behaviour.h"
 
 #include "core/geometry2d.h"
+#include "perception/attention.h"
 
 namespace seekbench::planning {
 
@@ -14,6 +15,34 @@ const char* BehaviourStatusName(BehaviourStatus s) {
       return "failed";
   }
   return "?";
+}
+
+perception::Inspection AgentContext::See(const RgbdFrame& frame, const Eigen::Isometry3d& X_WC,
+                                         const perception::TableRegion& table,
+                                         const perception::InspectParams& p) const {
+  if (!privileges.Has(Privilege::kPerception)) {
+    return perception::InspectTable(frame, X_WC, table, recognizer, p);
+  }
+  // Ground truth: the objects the simulator says the frame shows, each labelled for certain.
+  perception::Inspection out;
+  out.attention = perception::AttendTable(table, frame.intrinsics, X_WC, p.attention);
+  if (p.use_attention && out.attention.roi.empty()) return out;  // the table is out of the image
+  out.segmentation.plane_found = true;
+  out.segmentation.plane_height_m = table.height_m;
+  for (const TrueObject& o : privileged->ObjectsInView(frame, table)) {
+    perception::ObjectCandidate c;
+    c.centroid_W = o.centroid_W;
+    c.extent_m = o.extent_m;
+    c.yaw_rad = o.yaw_rad;
+    c.num_points = 1;
+    out.segmentation.objects.push_back(c);
+    perception::Recognition r;
+    r.label = r.geometry_label = r.appearance_label = o.label;
+    r.confidence = 1.0;
+    r.top_k = {{o.label, 1.0}};
+    out.recognitions.push_back(r);
+  }
+  return out;
 }
 
 void AgentContext::SetArm(Command* cmd) const {

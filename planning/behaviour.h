@@ -9,11 +9,13 @@
 #include <vector>
 
 #include "core/types.h"
+#include "perception/inspect.h"
 #include "perception/recognizer.h"
 #include "planning/agent_event.h"
 #include "planning/agent_params.h"
 #include "planning/knowledge.h"
 #include "planning/path_follower.h"
+#include "planning/privileged.h"
 #include "robots/shelly.h"
 
 namespace seekbench::planning {
@@ -49,6 +51,9 @@ struct AgentContext {
   PathFollower& follower;
   Eigen::Isometry3d X_BL;  // the base laser in the base frame
   bool learning{false};    // the PLSA's passive phase
+  /// Ground truth the scenario's `privileges` swap in for modules (null and empty: none).
+  const Privileged* privileged{nullptr};
+  PrivilegeSet privileges;
 
   void Log(double t, EventType type, int table, const std::string& detail = "",
            const Eigen::Vector3d& p = Eigen::Vector3d::Zero()) const {
@@ -59,6 +64,12 @@ struct AgentContext {
   Command Hold() const;
   /// Sets the arm and gripper for driving or waiting: folded and open, or holding the object.
   void SetArm(Command* cmd) const;
+  /// What the frame shows on `table`: the perception module's segmentation and recognition
+  /// (perception/inspect.h) or, with the `perception` privilege, the true objects in view.
+  /// @param X_WC the camera's optical frame as the robot estimates it.
+  perception::Inspection See(const RgbdFrame& frame, const Eigen::Isometry3d& X_WC,
+                             const perception::TableRegion& table,
+                             const perception::InspectParams& params) const;
   /// `cmd` without motion toward laser returns within safety_distance_m of the footprint, the
   /// map within map_guard_distance_m and seen obstacles within seen_guard_distance_m.
   Command Guard(Command cmd) const;

@@ -1,4 +1,5 @@
 // Explore (frontiers of the known space) and AskPolicy (which table next).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -100,11 +101,22 @@ BehaviourResult AskPolicy::Start(AgentContext& ctx, double t) {
   AddSemantics(k, words_, &sc);
   std::string note;
   sc.note = &note;
-  const int next = policy_->Next(sc, rng_);
+  int next = -1;
+  std::string who = policy_->name();
+  if (ctx.privileges.Has(Privilege::kTargetTable)) {
+    // The ablation's swap: the table that holds the object, while it is a candidate.
+    const std::optional<int> target = ctx.privileged->TargetTable(k.request.label);
+    if (target &&
+        std::find(sc.unvisited.begin(), sc.unvisited.end(), *target) != sc.unvisited.end()) {
+      next = *target;
+      who = "target_table (privileged)";
+    }
+  }
+  if (next < 0) next = policy_->Next(sc, rng_);
   if (!note.empty()) ctx.Log(t, EventType::kFallback, next, note);
   k.graph.RemoveEdgesFrom(EdgeKind::kBelievedAt, k.sought);
   k.graph.SetEdge(EdgeKind::kBelievedAt, k.sought, k.table_nodes[next], 1.0, t);
-  ctx.Log(t, EventType::kAskOracle, next, policy_->name());
+  ctx.Log(t, EventType::kAskOracle, next, who);
   return BehaviourResult::Succeeded("asked");
 }
 

@@ -147,8 +147,13 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
   *cmd = ctx.Hold();
   perception::InspectParams params = p.inspect;
   params.use_attention = false;  // this close the table does not fit the frame
-  const perception::SegmentedView view = perception::SegmentView(
-      *obs.rgbd, pose.ToIsometry() * obs.rgbd->X_BC, k.RegionOf(table_), params);
+  const Eigen::Isometry3d X_WC = pose.ToIsometry() * obs.rgbd->X_BC;
+  perception::SegmentedView view;
+  if (ctx.privileges.Has(Privilege::kPerception)) {
+    view.segmentation = ctx.See(*obs.rgbd, X_WC, k.RegionOf(table_), params).segmentation;
+  } else {
+    view = perception::SegmentView(*obs.rgbd, X_WC, k.RegionOf(table_), params);
+  }
   const perception::ObjectCandidate* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& o : view.segmentation.objects) {

@@ -76,8 +76,7 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
   const Eigen::Isometry3d X_WC = k.estimate.ToIsometry() * obs.rgbd->X_BC;
   // A table found while exploring may have been seen in part: this close view shows it whole.
   if (!k.map.complete) FindTables(ctx, obs, k.estimate, t);
-  const perception::Inspection seen =
-      perception::InspectTable(*obs.rgbd, X_WC, k.RegionOf(table_), ctx.recognizer, p.inspect);
+  const perception::Inspection seen = ctx.See(*obs.rgbd, X_WC, k.RegionOf(table_), p.inspect);
   Learn(ctx, table_, seen, t);
   const perception::TabletopResult& seg = seen.segmentation;
   std::ostringstream labels;

@@ -17,17 +17,9 @@
 #include "core/rng.h"
 #include "core/types.h"
 #include "planning/prior_map.h"
+#include "planning/privileged.h"
 
 namespace seekbench::planning {
-
-/// Privileged information (DESIGN.md): off by default, explicit, and recorded with results.
-/// The evaluator implements it from ground truth; no agent code does.
-class Privileged {
- public:
-  virtual ~Privileged() = default;
-  /// The table that holds the object requested by `query`, if any.
-  virtual std::optional<int> TargetTable(const std::string& query) const = 0;
-};
 
 struct SearchContext {
   const PriorMap* map{nullptr};

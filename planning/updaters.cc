@@ -169,8 +169,7 @@ bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, doubl
     if (!perception::AttendTable(region, *k.intrinsics, X_WC, p.inspect.attention).in_view)
       continue;
     k.last_glimpse_s[i] = t;
-    const perception::Inspection v =
-        perception::InspectTable(*obs.rgbd, X_WC, region, ctx.recognizer, p.inspect);
+    const perception::Inspection v = ctx.See(*obs.rgbd, X_WC, region, p.inspect);
     Learn(ctx, i, v, t);
     std::ostringstream labels;
     labels << v.segmentation.objects.size() << " objects:";

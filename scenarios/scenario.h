@@ -8,6 +8,7 @@
 
 #include "core/params.h"
 #include "planning/agent_params.h"
+#include "planning/privileged.h"
 #include "scenes/generate.h"
 
 namespace seekbench::scenarios {
@@ -208,6 +209,9 @@ struct Scenario {
   /// and acceptance. queries.remember_sightings, queries.task and passive_learning set the
   /// rest (eval::AgentParamsFor).
   planning::AgentParams agent;
+  /// Modules swapped for ground truth, for ablations (planning/privileged.h); recorded in the
+  /// rows. Empty: none.
+  std::vector<planning::Privilege> privileges;
   std::vector<std::string> policies{"random", "tsp", "ground_truth"};
   SeedRange seeds;  // what a run evaluates (0..99 for reported figures)
   /// Where the scenario's choices (thresholds, temperatures, weights) are fitted: 100 and up,
@@ -229,6 +233,7 @@ struct Scenario {
     a->Section("perception", &perception);
     a->Section("agent", &agent);
     a->Section("sim", &sim);
+    a->VisitEnumList("privileges", &privileges, planning::PrivilegeNames());
     a->Visit("metrics_exclude_inspection_time", &metrics_exclude_inspection_time);
   }
 };

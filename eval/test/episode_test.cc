@@ -159,6 +159,32 @@ TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
   EXPECT_GE(successes, 1);
 }
 
+TEST(EpisodeTest, ModulesSwappedForGroundTruthAreRecordedAndDoTheirPart) {
+  const auto models = perception::Recognizer::Load(testing::kModels);
+  scenarios::Scenario s = Small();
+  s.privileges = {planning::Privilege::kPerception, planning::Privilege::kLocalization,
+                  planning::Privilege::kTargetTable};
+  const EpisodeTrace t = RunEpisode(s, 1, "tsp", models);
+  const auto rows = Score(t, {});
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.privileges, "target_table,perception,localization");
+    // The target's table first, the object recognized for certain, the pose exact.
+    EXPECT_EQ(r.status, "success") << r.failure_reason;
+    EXPECT_TRUE(r.first_correct);
+    EXPECT_EQ(r.containers_visited, 1);
+    ASSERT_TRUE(r.localization_error_m.has_value());
+    EXPECT_LT(*r.localization_error_m, 1e-6);
+  }
+  int inspected = 0;
+  for (const auto& e : t.events) {
+    if (e.type != planning::EventType::kInspected) continue;
+    ++inspected;
+    EXPECT_NE(e.detail.find("(100%)"), std::string::npos) << e.detail;
+  }
+  EXPECT_GE(inspected, 2);
+}
+
 TEST(EpisodeTest, HonestPoliciesCarryNoPrivilegesAndSearchUntilFound) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   const EpisodeTrace trace = RunEpisode(Small(), 2, "tsp", models);
