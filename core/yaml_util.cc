@@ -26,7 +26,10 @@ std::string YamlMap::Dotted(const std::string& key) const {
 int YamlMap::LineOf(const std::string& key) const {
   if (node_ && node_.IsMap()) {
     for (const auto& kv : node_) {
-      if (kv.first.Scalar() == key) return kv.first.Mark().line + 1;
+      if (kv.first.Scalar() != key) continue;
+      // A key moved in by an upgrade of older keys has no place in the file; its value has.
+      const int line = kv.first.Mark().line >= 0 ? kv.first.Mark().line : kv.second.Mark().line;
+      if (line >= 0) return line + 1;
     }
     if (node_.Mark().line >= 0) return node_.Mark().line + 1;
   }

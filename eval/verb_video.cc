@@ -59,7 +59,12 @@ int VideoVerb(const VideoArgs& a) {
     main.RenderOrbit(d, Eigen::Vector3d(base.x_m, base.y_m, 0.5), 4.5, azimuth, -58.0,
                      sim::RenderRequest{true, false, false}, &frame);
     cv::Mat img(a.height, a.width, CV_8UC3, frame.rgb.data.data());
-    const cv::Rect where(a.width - inset_w - 10, 10, inset_w, inset_h);
+    // The text at the top, where a player's controls do not cover it; the inset below it.
+    const auto lines = OverlayLines(scene.log, t);
+    const int line_h = std::max(18, a.height / 28);
+    const int band_h = line_h * int(lines.size()) + 10;
+    const cv::Rect where(a.width - inset_w - 10, std::min(band_h + 10, a.height - inset_h), inset_w,
+                         inset_h);
     if (scene.log.camera.empty()) {
       head.Render(d, head_camera, sim::RenderRequest{true, false, false}, &inset);
       cv::Mat(inset_h, inset_w, CV_8UC3, inset.rgb.data.data()).copyTo(img(where));
@@ -81,16 +86,10 @@ int VideoVerb(const VideoArgs& a) {
       img(where).setTo(cv::Scalar(0, 0, 0));  // no frame received yet
     }
     cv::rectangle(img, where, cv::Scalar(255, 255, 255), 2);
-    const auto lines = OverlayLines(scene.log, t);
-    const int line_h = std::max(18, a.height / 28);
-    cv::rectangle(img,
-                  cv::Rect(0, a.height - line_h * int(lines.size()) - 10, a.width,
-                           line_h * int(lines.size()) + 10),
-                  cv::Scalar(0, 0, 0), cv::FILLED);
+    cv::rectangle(img, cv::Rect(0, 0, a.width, band_h), cv::Scalar(0, 0, 0), cv::FILLED);
     for (std::size_t i = 0; i < lines.size(); ++i) {
-      cv::putText(
-          img, lines[i], cv::Point(10, a.height - line_h * int(lines.size() - i) + line_h - 8),
-          cv::FONT_HERSHEY_SIMPLEX, line_h / 30.0, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+      cv::putText(img, lines[i], cv::Point(10, line_h * int(i + 1) - 2), cv::FONT_HERSHEY_SIMPLEX,
+                  line_h / 30.0, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     }
     out.data.assign(img.data, img.data + img.total() * 3);
     video.Add(out);

@@ -127,8 +127,9 @@ TEST(ScenarioTest, OlderFlatPerceptionKeysAreReadWhereTheyLiveNow) {
   const std::string yaml = ResolvedYaml(s);
   EXPECT_EQ(yaml.find("\n  top_k"), std::string::npos) << "written nested only";
   EXPECT_NE(ErrorOf(Write("flat_range.yaml", "name: x\nperception:\n  top_k: 99\n"))
-                .find("key 'perception.recognizer.top_k': expected a value in"),
-            std::string::npos);
+                .find("flat_range.yaml:3: key 'perception.recognizer.top_k': expected a value in"),
+            std::string::npos)
+      << "the line the older key stands on";
 }
 
 TEST(ScenarioTest, PriorMapWithoutTablesTakesNoGroundTruth) {
