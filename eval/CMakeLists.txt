@@ -1,5 +1,5 @@
 add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            ground_truth.cc
+            ground_truth.cc episode_files.cc
             episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc regress.cc plots.cc
             report_html.cc replay_log.cc replay_scene.cc)
 add_library(seekbench::eval ALIAS seekbench_eval)

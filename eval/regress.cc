@@ -9,7 +9,7 @@
 #include "core/code_version.h"
 #include "core/error.h"
 #include "core/rng.h"
-#include "eval/suite_runner.h"
+#include "eval/episode_files.h"
 
 namespace seekbench::eval {
 namespace {

@@ -11,10 +11,10 @@
 
 #include "core/code_version.h"
 #include "eval/buffer_curve.h"
+#include "eval/episode_files.h"
 #include "eval/paired.h"
 #include "eval/plots.h"
 #include "eval/report_html.h"
-#include "eval/suite_runner.h"
 #include "eval/summary_format.h"
 
 namespace seekbench::eval {

@@ -21,16 +21,13 @@
 #include <thread>
 
 #include "core/code_version.h"
-#include "eval/buffer_curve.h"
 #include "eval/episode.h"
+#include "eval/episode_files.h"
 #include "eval/judge.h"
 #include "eval/replay_log.h"
 #include "eval/result_store.h"
 #include "eval/row_io.h"
-#include "eval/timeline.h"
-#include "eval/topdown.h"
 #include "eval/train_recognizer.h"
-#include "eval/world_picture.h"
 #include "sim/world.h"
 
 namespace seekbench::eval {
@@ -98,29 +95,8 @@ double ResidentMb(pid_t pid) {
     const std::vector<ResultRow> rows = Score(trace, jp);
     const auto t1 = std::chrono::steady_clock::now();
     timing.episode_s = std::chrono::duration<double>(t1 - t0).count();
-    {
-      // What the agent believed at the end: its world model.
-      std::ofstream(base + ".world.json") << trace.world_model.ToJson() << "\n";
-      // The executive's timeline, one event a line, next to the picture.
-      WriteTimeline(trace, base + ".timeline.txt");
-      // Enough to replay the episode (video, view) without re-running the stack.
-      if (opt.replay_hz > 0) {
-        replay.Write(base + ".replay", scenarios::ResolvedYaml(scenario), job.seed, job.policy,
-                     variant.id, trace);
-      }
-      // The PLSA's buffer curve (thesis ch. 4 Fig. 9), from what the robot learned.
-      if (models.words && !trace.learned_images.empty()) {
-        WriteBufferCsv(BufferCurve(trace, *models.words), trace.spec, base + ".buffer.csv");
-      }
-    }
-    if (opt.pictures) {
-      WriteWorldModelPicture(trace.world_model, trace.spec.footprint,
-                             variant.id + " / " + job.policy + " / seed " +
-                                 std::to_string(job.seed) + ": the agent's world model",
-                             base + ".world.png");
-      WriteTopDown(trace, variant.id + " / " + job.policy + " / seed " + std::to_string(job.seed),
-                   base + ".png");
-    }
+    WriteEpisodeFiles(trace, variant, job.policy, job.seed, models,
+                      opt.replay_hz > 0 ? &replay : nullptr, opt.pictures, base);
     timing.outputs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     text = RowsToYaml(rows, trace.failure_reason, timing);
   } catch (const std::exception& e) {
@@ -177,10 +153,6 @@ Shard ParseShard(const std::string& text) {
 double SuiteTiming::OverheadFraction() const {
   if (wall_s <= 0.0 || workers < 1) return 0.0;
   return (child_wall_s - episode_s + store_s) / (workers * wall_s);
-}
-
-std::string EpisodeId(const std::string& variant, const std::string& policy, long long seed) {
-  return variant + "/" + policy + "_seed" + std::to_string(seed);
 }
 
 int DefaultWorkers() {

@@ -56,10 +56,6 @@ struct SuiteOutcome {
   SuiteTiming timing;
 };
 
-/// The folder-relative id of an episode: "<variant>/<policy>_seed<N>"; its files are
-/// episodes/<id>.*.
-std::string EpisodeId(const std::string& variant, const std::string& policy, long long seed);
-
 /// The number of cores this process may use.
 int DefaultWorkers();
 

@@ -10,13 +10,13 @@
 
 #include "core/code_version.h"
 #include "core/error.h"
+#include "eval/episode_files.h"
 #include "eval/export.h"
 #include "eval/load.h"
 #include "eval/regress.h"
 #include "eval/report.h"
 #include "eval/result_store.h"
 #include "eval/stats.h"
-#include "eval/suite_runner.h"
 #include "eval/summary_format.h"
 #include "eval/verbs.h"
 
