@@ -33,7 +33,7 @@ std::vector<std::pair<const char*, Cell>> Cells(const ResultRow& r) {
           {"target_table", Number(static_cast<long long>(r.target_table))},
           {"code_version", Text(r.code_version)},
           {"privileges", Text(r.privileges)},
-          {"status", Text(r.status)},
+          {"status", Text(RowStatusName(r.status))},
           {"failure_reason", Text(r.failure_reason)},
           {"first_correct", Number(static_cast<long long>(r.first_correct))},
           {"time_to_container_s", Number(r.time_to_container_s)},

@@ -164,10 +164,11 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       }
     }
     if (q.outcome == "ranked") {
-      r.status = r.first_correct ? "success" : "failure";
+      r.status = r.first_correct ? RowStatus::kSuccess : RowStatus::kFailure;
       if (!r.first_correct) r.failure_reason = "wrong_first_choice";
     } else if (q.outcome == "delivered") {
-      r.status = "success";  // the harness saw the target between the fingers at the hand-over
+      r.status =
+          RowStatus::kSuccess;  // the harness saw the target between the fingers at the hand-over
     } else if (q.outcome == "found" && reported) {
       // Found: the true object nearest the reported position is the target, and near enough.
       double distance_m = 0.0;
@@ -178,16 +179,16 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       }
       r.target_offset_m = (*reported - q.target_position_W).head<2>().norm();
       if (nearest != q.target_index) {
-        r.status = "failure";
+        r.status = RowStatus::kFailure;
         r.failure_reason = "wrong_object";
       } else if (distance_m > params.found_tolerance_m) {
-        r.status = "failure";
+        r.status = RowStatus::kFailure;
         r.failure_reason = "off_target";
       } else {
-        r.status = "success";
+        r.status = RowStatus::kSuccess;
       }
     } else {
-      r.status = "failure";
+      r.status = RowStatus::kFailure;
       r.failure_reason = (q.outcome == "sim_diverged" || q.outcome == "unstable_scene") &&
                                  !trace.failure_reason.empty()
                              ? trace.failure_reason
@@ -195,7 +196,8 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
                                                                           : q.outcome;
     }
     if (shortest && q.outcome != "ranked") {  // a rank-only query goes nowhere
-      r.spl = r.status == "success" ? *shortest / std::max(r.path_length_m, *shortest) : 0.0;
+      r.spl =
+          r.status == RowStatus::kSuccess ? *shortest / std::max(r.path_length_m, *shortest) : 0.0;
     }
     rows.push_back(r);
   }

@@ -21,7 +21,7 @@ std::optional<double> Value(const ResultRow& r, PairedMetric metric) {
     case PairedMetric::kFirstCorrect:
       return r.first_correct ? 1.0 : 0.0;
     case PairedMetric::kSuccess:
-      return r.status == "success" ? 1.0 : 0.0;
+      return r.status == RowStatus::kSuccess ? 1.0 : 0.0;
   }
   return std::nullopt;
 }

@@ -26,7 +26,7 @@ std::string Hex(std::uint64_t h) {
 std::string RowDigest(const ResultRow& r) {
   std::ostringstream os;
   os.precision(17);
-  os << r.status << '|' << r.failure_reason << '|' << r.first_correct << '|'
+  os << RowStatusName(r.status) << '|' << r.failure_reason << '|' << r.first_correct << '|'
      << (r.time_to_container_s ? *r.time_to_container_s : -1.0) << '|' << r.path_length_m << '|'
      << r.containers_visited << '|' << (r.spl ? *r.spl : -1.0) << '|' << r.collisions << '|'
      << r.replans << '|' << r.sim_time_s << '|' << r.trajectory_hash << '|' << r.query << '|'

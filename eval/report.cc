@@ -387,7 +387,8 @@ void WriteAblation(std::ostream& os, const std::vector<ResultRow>& rows) {
   os << "## Ablation: failure by module\n\n"
         "The same seeds and queries with modules swapped for ground truth (the scenario's "
         "`privileges`). The gain is the success rate over the queries both rows ran minus that "
-        "without a swap: the share of queries the module's errors cost.\n\n"
+        "without a swap (95% paired bootstrap interval, sign-flip p): the share of queries the "
+        "module's errors cost.\n\n"
         "| policy | ground truth for | queries | success [95% Wilson] | gain over none | "
         "failures |\n|---|---|---|---|---|---|\n";
   for (const auto& [policy, by_swaps] : groups) {
@@ -396,8 +397,8 @@ void WriteAblation(std::ostream& os, const std::vector<ResultRow>& rows) {
       int ok = 0;
       std::map<std::string, int> reasons;
       for (const auto& [key, r] : by_key) {
-        ok += r->status == "success";
-        if (r->status != "success") ++reasons[r->failure_reason];
+        ok += r->status == RowStatus::kSuccess;
+        if (r->status != RowStatus::kSuccess) ++reasons[r->failure_reason];
       }
       const int n = static_cast<int>(by_key.size());
       const Interval ci = WilsonInterval(ok, n);
@@ -405,15 +406,22 @@ void WriteAblation(std::ostream& os, const std::vector<ResultRow>& rows) {
          << Fmt(n ? static_cast<double>(ok) / n : 0.0) << " [" << Fmt(ci.lo) << ", " << Fmt(ci.hi)
          << "] | ";
       if (none != by_swaps.end() && !swaps.empty()) {
-        int both = 0, gain = 0;
+        std::vector<double> gains;  // per query both ran: +1, 0 or -1
         for (const auto& [key, r] : by_key) {
           const auto base = none->second.find(key);
           if (base == none->second.end()) continue;
-          ++both;
-          gain += (r->status == "success") - (base->second->status == "success");
+          gains.push_back((r->status == RowStatus::kSuccess) -
+                          (base->second->status == RowStatus::kSuccess));
         }
-        os << (both ? (gain >= 0 ? "+" : "") + Fmt(static_cast<double>(gain) / both) : "-") << " ("
-           << both << " queries)";
+        if (gains.empty()) {
+          os << "-";
+        } else {
+          double mean = 0;
+          for (double g : gains) mean += g / gains.size();
+          const Interval g_ci = BootstrapMeanInterval(gains);
+          os << (mean >= 0 ? "+" : "") << Fmt(mean) << " [" << Fmt(g_ci.lo) << ", " << Fmt(g_ci.hi)
+             << "], p " << PValue(SignFlipPValue(gains)) << " (" << gains.size() << " queries)";
+        }
       } else {
         os << "-";
       }
@@ -453,7 +461,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   WriteAblation(os, rows);
   std::map<std::string, std::map<std::string, int>> reasons;
   for (const auto& r : rows) {
-    if (r.status != "success") ++reasons[r.policy][r.failure_reason];
+    if (r.status != RowStatus::kSuccess) ++reasons[r.policy][r.failure_reason];
   }
   os << "## Failures\n\n";
   if (reasons.empty()) os << "None.\n\n";
@@ -469,7 +477,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   bool rank = false;
   for (const auto& r : rows) {
     auto& e = episodes[{r.variant, r.policy, r.seed}];
-    e.first += r.status == "success";
+    e.first += r.status == RowStatus::kSuccess;
     ++e.second;
   }
   for (const auto& v : suite.variants)

@@ -2,9 +2,23 @@
 /// One scored query-episode: the unit the result store keeps and the summary aggregates.
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace seekbench::eval {
+
+/// A row's verdict: the query succeeded or failed (failure_reason says how).
+enum class RowStatus { kSuccess, kFailure };
+/// "success" or "failure", as the store, the exports and the row transport write it.
+inline const char* RowStatusName(RowStatus s) {
+  return s == RowStatus::kSuccess ? "success" : "failure";
+}
+/// @throws std::invalid_argument for a text other than "success" or "failure".
+inline RowStatus ParseRowStatus(const std::string& text) {
+  if (text == "success") return RowStatus::kSuccess;
+  if (text == "failure") return RowStatus::kFailure;
+  throw std::invalid_argument("a row status '" + text + "'; expected \"success\" or \"failure\"");
+}
 
 /// Key: (suite, scenario_hash, seed, policy, query_index, code_version).
 struct ResultRow {
@@ -25,8 +39,8 @@ struct ResultRow {
   std::string semantic_scores;
   std::string fallback;  // an informed policy's first fallback and why, "" if none
   std::string code_version;
-  std::string privileges;      // comma-separated, "" when none ("ground_truth_container")
-  std::string status;          // "success" | "failure"
+  std::string privileges;  // comma-separated, "" when none ("ground_truth_container")
+  RowStatus status{RowStatus::kFailure};
   std::string failure_reason;  // "" on success; e.g. "not_found", "wrong_object", "timeout",
                                // "sim_diverged", "crash: SIGSEGV"
   bool first_correct{false};   // first container visited holds the target

@@ -392,7 +392,7 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(7, row.query);
       insert_row.Bind(8, row.code_version);
       insert_row.Bind(9, row.privileges);
-      insert_row.Bind(10, row.status);
+      insert_row.Bind(10, std::string(RowStatusName(row.status)));
       insert_row.Bind(11, row.failure_reason);
       insert_row.Bind(12, row.first_correct);
       insert_row.Bind(13, row.time_to_container_s);
@@ -464,7 +464,7 @@ std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
     row.query = query.Text(6);
     row.code_version = query.Text(7);
     row.privileges = query.Text(8);
-    row.status = query.Text(9);
+    row.status = ParseRowStatus(query.Text(9));
     row.failure_reason = query.Text(10);
     row.first_correct = query.Int(11) != 0;
     row.time_to_container_s = query.OptionalDouble(12);

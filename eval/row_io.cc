@@ -24,7 +24,7 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
     e << YAML::Key << "semantic_scores" << YAML::Value << r.semantic_scores;
     e << YAML::Key << "fallback" << YAML::Value << r.fallback;
     e << YAML::Key << "privileges" << YAML::Value << r.privileges;
-    e << YAML::Key << "status" << YAML::Value << r.status;
+    e << YAML::Key << "status" << YAML::Value << RowStatusName(r.status);
     e << YAML::Key << "failure_reason" << YAML::Value << r.failure_reason;
     e << YAML::Key << "first_correct" << YAML::Value << r.first_correct;
     e << YAML::Key << "time_to_container_s" << YAML::Value;
@@ -79,7 +79,7 @@ std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episod
       r.semantic_scores = n["semantic_scores"].as<std::string>("");
       r.fallback = n["fallback"].as<std::string>("");
       r.privileges = n["privileges"].as<std::string>("");
-      r.status = n["status"].as<std::string>();
+      r.status = ParseRowStatus(n["status"].as<std::string>());
       r.failure_reason = n["failure_reason"].as<std::string>("");
       r.first_correct = n["first_correct"].as<bool>();
       if (n["time_to_container_s"] && !n["time_to_container_s"].IsNull()) {

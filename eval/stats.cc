@@ -147,14 +147,7 @@ std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
   std::map<std::string, Tally> tallies;  // Sorted by policy name.
   for (const ResultRow& row : rows) {
     Tally& tally = tallies[row.policy];
-    if (row.status == "success") {
-      ++tally.successes;
-    } else if (row.status != "failure") {
-      throw std::invalid_argument(
-          "Summarize: row (suite '" + row.suite + "', policy '" + row.policy + "', seed " +
-          std::to_string(row.seed) + ", query_index " + std::to_string(row.query_index) +
-          ") has status '" + row.status + "'; expected \"success\" or \"failure\"");
-    }
+    if (row.status == RowStatus::kSuccess) ++tally.successes;
     ++tally.rows;
     if (row.first_correct) ++tally.first_correct;
     if (row.time_to_container_s.has_value()) {

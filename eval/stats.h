@@ -62,8 +62,7 @@ double Median(std::vector<double> values);
 
 /// One summary per policy in `policy_order` (in that order; a policy with no rows gets
 /// episodes == 0), then one per other policy present in `rows`, sorted by name.
-/// @throws std::invalid_argument if `policy_order` names a policy twice, or a row's status is
-///   neither "success" nor "failure".
+/// @throws std::invalid_argument if `policy_order` names a policy twice.
 std::vector<PolicySummary> Summarize(const std::vector<ResultRow>& rows,
                                      const std::vector<std::string>& policy_order);
 

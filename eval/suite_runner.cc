@@ -121,7 +121,7 @@ std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job
     r.query = q.category;
     r.request = q.request;
     r.target_table = q.target_table;
-    r.status = "failure";
+    r.status = RowStatus::kFailure;
     r.failure_reason = reason;
     rows.push_back(r);
   }
@@ -359,7 +359,7 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
         row.seed = job.seed;
         row.policy = job.policy;
         row.code_version = CodeVersion();
-        successes += row.status == "success";
+        successes += row.status == RowStatus::kSuccess;
       }
       ep.status = episode_failure.empty() ? "completed" : "failed";
       ep.wall_time_s =

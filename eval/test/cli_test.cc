@@ -26,12 +26,31 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 TEST(CliTest, HelpExplainsEveryVerb) {
-  for (const char* verb :
-       {"", "run", "render", "train recognizer", "bench sim", "bench scenes", "scene preview",
-        "scene stats", "catalog list", "catalog render", "eval perception", "bench perception",
-        "semantics convert", "semantics nearest", "semantics similarity", "semantics parse",
-        "semantics temperature", "suite run", "report", "export", "merge", "regress", "slurm",
-        "video", "bench suite"}) {
+  for (const char* verb : {"",
+                           "run",
+                           "render",
+                           "train recognizer",
+                           "bench sim",
+                           "bench scenes",
+                           "scene preview",
+                           "scene stats",
+                           "catalog list",
+                           "catalog render",
+                           "eval perception",
+                           "bench perception",
+                           "semantics convert",
+                           "semantics nearest",
+                           "semantics similarity",
+                           "semantics parse",
+                           "semantics temperature",
+                           "suite run",
+                           "report",
+                           "export",
+                           "merge",
+                           "regress",
+                           "slurm",
+                           "video",
+                           "bench suite"}) {
     const Result r = RunCli(std::string(verb) + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;

@@ -152,7 +152,7 @@ TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
   for (const auto& r : rows) {
     EXPECT_TRUE(r.first_correct);
     EXPECT_EQ(r.privileges, "ground_truth_container");
-    if (r.status != "success") continue;
+    if (r.status != RowStatus::kSuccess) continue;
     ++successes;
     EXPECT_EQ(r.containers_visited, 1);
   }
@@ -170,7 +170,7 @@ TEST(EpisodeTest, ModulesSwappedForGroundTruthAreRecordedAndDoTheirPart) {
   for (const auto& r : rows) {
     EXPECT_EQ(r.privileges, "target_table,perception,localization");
     // The target's table first, the object recognized for certain, the pose exact.
-    EXPECT_EQ(r.status, "success") << r.failure_reason;
+    EXPECT_EQ(r.status, RowStatus::kSuccess) << r.failure_reason;
     EXPECT_TRUE(r.first_correct);
     EXPECT_EQ(r.containers_visited, 1);
     ASSERT_TRUE(r.localization_error_m.has_value());
@@ -347,7 +347,7 @@ TEST(PlsaEpisodeTest, ThePassivePhaseTeachesTheTablesAndThePlsaRanksByWhatItLear
     const QueryRecord& q = t.queries[i];
     EXPECT_FALSE(q.request.empty());
     EXPECT_EQ(q.semantic_scores.size(), t.spec.tables.size());
-    EXPECT_EQ(rows[i].failure_reason.empty(), rows[i].status == "success");
+    EXPECT_EQ(rows[i].failure_reason.empty(), rows[i].status == RowStatus::kSuccess);
     EXPECT_EQ(rows[i].path_length_m, 0.0);  // rank only: the robot does not move
     right += rows[i].first_correct;
     // The first choice is the table with the highest similarity.

@@ -53,7 +53,7 @@ TEST(JudgeTest, ScoresArrivalTimeWithoutInspectionAndPath) {
   const auto rows = Score(Trace({5.05, 0.0, 0.8}), JudgeParams{});
   ASSERT_EQ(rows.size(), 1u);
   const ResultRow& r = rows[0];
-  EXPECT_EQ(r.status, "success");
+  EXPECT_EQ(r.status, RowStatus::kSuccess);
   EXPECT_FALSE(r.first_correct);
   ASSERT_TRUE(r.time_to_container_s.has_value());
   EXPECT_NEAR(*r.time_to_container_s, 10.0 - 2.0, 1e-9);  // the 2 s at table A excluded
@@ -67,21 +67,21 @@ TEST(JudgeTest, ScoresArrivalTimeWithoutInspectionAndPath) {
 
 TEST(JudgeTest, WrongPositionIsAFailure) {
   const auto rows = Score(Trace({4.0, 0.5, 0.8}), JudgeParams{});
-  EXPECT_EQ(rows[0].status, "failure");
+  EXPECT_EQ(rows[0].status, RowStatus::kFailure);
   EXPECT_EQ(rows[0].failure_reason, "wrong_object");
 }
 
 TEST(JudgeTest, TheNearestTrueObjectMustBeTheTarget) {
   // Inside the mug's box: found, at distance 0.
   const auto hit = Score(Trace({5.01, 0.0, 0.82}), JudgeParams{});
-  EXPECT_EQ(hit[0].status, "success");
+  EXPECT_EQ(hit[0].status, RowStatus::kSuccess);
   EXPECT_EQ(hit[0].reported_object, "mug_0");
   ASSERT_TRUE(hit[0].reported_distance_m.has_value());
   EXPECT_NEAR(*hit[0].reported_distance_m, 0.0, 1e-12);
   // The bowl beside it, 10 cm from the mug's centre (a success by a 0.2 m xy radius): the
   // neighbour is the nearest object, so the wrong one.
   const auto neighbour = Score(Trace({5.0, 0.095, 0.80}), JudgeParams{});
-  EXPECT_EQ(neighbour[0].status, "failure");
+  EXPECT_EQ(neighbour[0].status, RowStatus::kFailure);
   EXPECT_EQ(neighbour[0].failure_reason, "wrong_object");
   EXPECT_EQ(neighbour[0].reported_object, "bowl_1");
   // Nearest to the mug, but 0.16 m from its box in 3D: beside the target, not on it.
@@ -125,7 +125,7 @@ TEST(JudgeTest, NavigationFigures) {
                   {E{5.0, T::kReplan, 1, "", {}}, E{6.0, T::kRecovery, 1, "", {}}});
   t.queries[0].end_event = t.events.size();
   const ResultRow r = Score(t, JudgeParams{})[0];
-  ASSERT_EQ(r.status, "success");
+  ASSERT_EQ(r.status, RowStatus::kSuccess);
   // The robot drove the 5 m straight line: as short as the shortest path.
   ASSERT_TRUE(r.spl.has_value());
   EXPECT_NEAR(*r.spl, 1.0, 0.02);

@@ -16,7 +16,7 @@ ResultRow Row(const std::string& policy, long long seed, int query, std::optiona
   r.query_index = query;
   r.time_to_container_s = time;
   r.first_correct = first;
-  r.status = time ? "success" : "failure";
+  r.status = time ? RowStatus::kSuccess : RowStatus::kFailure;
   return r;
 }
 

@@ -25,7 +25,7 @@ std::vector<ResultRow> Rows(int successes, int n, double time) {
     r.policy = "tsp";
     r.seed = i;
     r.code_version = "c1";
-    r.status = i < successes ? "success" : "failure";
+    r.status = i < successes ? RowStatus::kSuccess : RowStatus::kFailure;
     r.first_correct = i < successes;
     r.time_to_container_s = time + i;
     r.trajectory_hash = "h" + std::to_string(i);

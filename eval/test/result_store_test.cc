@@ -57,7 +57,7 @@ ResultRow MakeRow(const EpisodeRecord& ep, int query_index) {
   row.query = query_index % 2 == 0 ? "mug" : "book";
   row.code_version = ep.code_version;
   row.privileges = "ground_truth_container";
-  row.status = query_index == 1 ? "failure" : "success";
+  row.status = query_index == 1 ? RowStatus::kFailure : RowStatus::kSuccess;
   row.failure_reason = query_index == 1 ? "not_found" : "";
   row.first_correct = query_index == 0;
   if (query_index != 1) row.time_to_container_s = 12.5 + 0.1 * query_index;

@@ -24,7 +24,7 @@ ResultRow Row(const std::string& policy, long long seed, bool success, bool firs
   row.suite = "smoke";
   row.policy = policy;
   row.seed = seed;
-  row.status = success ? "success" : "failure";
+  row.status = success ? RowStatus::kSuccess : RowStatus::kFailure;
   row.failure_reason = success ? "" : "not_found";
   row.first_correct = first_correct;
   row.time_to_container_s = time_s;
@@ -145,13 +145,14 @@ TEST(SummarizeTest, PolicyWithoutRowsIsEmpty) {
 
 TEST(SummarizeTest, RejectsBadInput) {
   EXPECT_THROW(Summarize({}, {"tsp", "tsp"}), std::invalid_argument);
-  ResultRow odd = Row("tsp", 3, true, false, std::nullopt, 1.0);
-  odd.status = "crashed";
+  // A status is one of two words wherever rows are read back (store, row transport).
+  EXPECT_EQ(ParseRowStatus("success"), RowStatus::kSuccess);
+  EXPECT_EQ(ParseRowStatus("failure"), RowStatus::kFailure);
   try {
-    Summarize({odd}, kOrder);
+    ParseRowStatus("crashed");
     ADD_FAILURE() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_TRUE(Contains(e.what(), "status 'crashed'")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "row status 'crashed'")) << e.what();
   }
 }
 
@@ -314,7 +315,7 @@ TEST(BootstrapTest, SummariesCarryTheTimeInterval) {
     ResultRow r;
     r.policy = "tsp";
     r.seed = i;
-    r.status = "success";
+    r.status = RowStatus::kSuccess;
     r.time_to_container_s = 10.0 + i;
     rows.push_back(r);
   }
