@@ -4,20 +4,16 @@
 
 #include <cmath>
 
+#include "eval/test/rows.h"
+
 namespace seekbench::eval {
 namespace {
 
 ResultRow Row(const std::string& policy, long long seed, int query, std::optional<double> time,
               bool first) {
-  ResultRow r;
-  r.variant = "v";
-  r.policy = policy;
-  r.seed = seed;
-  r.query_index = query;
-  r.time_to_container_s = time;
-  r.first_correct = first;
-  r.status = time ? RowStatus::kSuccess : RowStatus::kFailure;
-  return r;
+  testing::TestRow row(policy, seed, query);
+  if (time) row.Success(time);
+  return row.FirstCorrect(first);
 }
 
 TEST(PairedTest, SignFlipIsExactForSmallSamples) {

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "eval/report_html.h"
+#include "eval/test/rows.h"
 
 namespace seekbench::eval {
 namespace {
@@ -20,16 +21,10 @@ scenarios::Suite OneVariant() {
 std::vector<ResultRow> Rows(int successes, int n, double time) {
   std::vector<ResultRow> rows;
   for (int i = 0; i < n; ++i) {
-    ResultRow r;
-    r.variant = "v";
-    r.policy = "tsp";
-    r.seed = i;
-    r.code_version = "c1";
-    r.status = i < successes ? RowStatus::kSuccess : RowStatus::kFailure;
-    r.first_correct = i < successes;
-    r.time_to_container_s = time + i;
-    r.trajectory_hash = "h" + std::to_string(i);
-    rows.push_back(r);
+    testing::TestRow r("tsp", i);
+    if (i < successes) r.Success();
+    rows.push_back(
+        r.FirstCorrect(i < successes).Time(time + i).Trajectory("h" + std::to_string(i)));
   }
   return rows;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "eval/summary_format.h"
+#include "eval/test/rows.h"
 
 namespace seekbench::eval {
 namespace {
@@ -20,16 +21,9 @@ bool Contains(const std::string& text, const std::string& part) {
 
 ResultRow Row(const std::string& policy, long long seed, bool success, bool first_correct,
               std::optional<double> time_s, double path_m) {
-  ResultRow row;
-  row.suite = "smoke";
-  row.policy = policy;
-  row.seed = seed;
-  row.status = success ? RowStatus::kSuccess : RowStatus::kFailure;
-  row.failure_reason = success ? "" : "not_found";
-  row.first_correct = first_correct;
-  row.time_to_container_s = time_s;
-  row.path_length_m = path_m;
-  return row;
+  testing::TestRow row(policy, seed);
+  if (success) row.Success();
+  return row.Time(time_s).FirstCorrect(first_correct).Path(path_m);
 }
 
 // random: 3 rows, 2 successes, 1 first-correct, times {10, -, 20}, paths {1, 2, 6}.

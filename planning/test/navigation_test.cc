@@ -9,19 +9,11 @@
 
 #include "planning/agent.h"
 #include "planning/test/closed_loop.h"
+#include "planning/test/fakes.h"
 #include "planning/test/test_map.h"
 
 namespace seekbench::planning {
 namespace {
-
-class FixedTable : public Privileged {
- public:
-  explicit FixedTable(int table) : table_(table) {}
-  std::optional<int> TargetTable(const std::string&) const override { return table_; }
-
- private:
-  int table_;
-};
 
 // The two rooms of TwoRoomMap with two 1 m doors in the shared wall, at (5, 1) and (5, 3).
 PriorMap TwoDoorMap() {
@@ -48,7 +40,7 @@ struct Outcome {
 Outcome Drive(const PriorMap& map, const std::vector<Segment2>& closed, const Pose2& start,
               int target, double max_s = 120.0) {
   const perception::Recognizer db = testing::MugRecognizer();
-  FixedTable oracle(target);
+  const testing::FixedOracle oracle(target);
   AgentParams params;
   params.localize = false;  // odometry is perfect here
   Agent agent(map, robots::ShellyParams{}, db, MakeSearchPolicy("ground_truth", &oracle), params,

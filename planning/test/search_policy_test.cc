@@ -7,6 +7,8 @@
 #include <numeric>
 #include <set>
 
+#include "planning/test/fakes.h"
+
 namespace seekbench::planning {
 namespace {
 
@@ -21,16 +23,7 @@ SearchContext LineContext(std::vector<double> xs, double robot_x) {
   return ctx;
 }
 
-class FixedOracle : public Privileged {
- public:
-  std::optional<int> TargetTable(const std::string&) const override { return 2; }
-};
-
-// An oracle no honest policy may reach: the process aborts when it is asked.
-class AbortingOracle : public Privileged {
- public:
-  std::optional<int> TargetTable(const std::string&) const override { std::abort(); }
-};
+using testing::AbortingOracle;
 
 // The oracle as the episode runner grants it: only to a policy that declares a privilege.
 const Privileged* Granted(const std::string& name, const Privileged* oracle) {
@@ -39,7 +32,7 @@ const Privileged* Granted(const std::string& name, const Privileged* oracle) {
 
 // The contract every policy must honour.
 TEST(SearchPolicyContractTest, EveryPolicyReturnsAnUnvisitedTable) {
-  FixedOracle oracle;
+  const testing::FixedOracle oracle(2);
   for (const auto& name : SearchPolicyNames()) {
     auto policy = MakeSearchPolicy(name, Granted(name, &oracle));
     EXPECT_EQ(policy->name(), name);
@@ -82,13 +75,13 @@ TEST(SearchPolicyContractTest, OnlyAPolicyThatDeclaresAPrivilegeReachesTheOracle
 TEST(SearchPolicyTest, FactoryErrors) {
   EXPECT_THROW(MakeSearchPolicy("psychic", nullptr), std::invalid_argument);
   EXPECT_THROW(MakeSearchPolicy("ground_truth", nullptr), std::invalid_argument);
-  FixedOracle oracle;
+  const testing::FixedOracle oracle(2);
   EXPECT_EQ(MakeSearchPolicy("ground_truth", &oracle)->privileges().size(), 1u);
   EXPECT_TRUE(MakeSearchPolicy("tsp", nullptr)->privileges().empty());
 }
 
 TEST(SearchPolicyTest, GroundTruthGoesStraightToTheTarget) {
-  FixedOracle oracle;
+  const testing::FixedOracle oracle(2);
   auto p = MakeSearchPolicy("ground_truth", &oracle);
   Rng rng(0);
   EXPECT_EQ(p->Next(LineContext({0, 1, 2, 3}, 0.0), &rng), 2);
