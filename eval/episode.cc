@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "core/geometry2d.h"
 #include "eval/ground_truth.h"
@@ -243,19 +244,66 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
   return PickQueries(spec, scenario.queries, &query_rng);
 }
 
-EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
-                        const std::string& policy, const AgentModels& agent_models,
-                        const EpisodeHooks& hooks) {
-  const perception::Recognizer& models = agent_models.recognizer;
-  if (const std::string why = NeedsWordVectors(scenario, {policy});
-      !why.empty() && !agent_models.words) {
-    throw std::invalid_argument(why + ", and the models have none (`seekbench semantics convert`)");
-  }
-  const auto wall_start = std::chrono::steady_clock::now();
-  EpisodeTrace trace;
-  const Rng root(static_cast<std::uint64_t>(seed));
-  trace.spec = EpisodeScene(scenario, seed);
-  const scenes::SceneSpec& spec = trace.spec;
+namespace {
+
+// One episode, as its phases: build the home, settle and check it, the passive phase, then each
+// query (place the robot, run the agent, judge the outcome).
+class EpisodeRun {
+ public:
+  // Builds the home: the scene, the world, the queries, the policy and the agent.
+  EpisodeRun(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
+             const AgentModels& models, const EpisodeHooks& hooks);
+  EpisodeTrace Run();
+
+ private:
+  // Every object must rest where the scene put it, and the world settle; else the episode ends
+  // with the reason (false).
+  bool SettleAndCheck(std::string* reason);
+  // The PLSA's passive phase: the robot wanders and learns what stands where. False if the
+  // simulation diverged.
+  bool PassivePhase();
+  enum class QueryEnd { kNext, kStopped, kDiverged };
+  QueryEnd RunQuery(std::size_t qi);
+  // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
+  void Place(std::size_t qi);
+  // The query's outcome from the agent's state, with what the world holds at its end.
+  void Judge(QueryRecord* q, bool timed_out);
+  Observation Observe(bool want_rgbd);
+  // One control tick of the agent and the world; records the trajectory (under query `qi`, -1
+  // while learning passively) and counts contacts begun with anything but the floor and
+  // `target_body`. False if the simulation diverged.
+  bool Tick(int qi, int target_body, bool* touching, int* collisions,
+            std::vector<std::pair<double, std::string>>* collision_log);
+  void MarkRest(std::size_t from, const std::string& outcome);
+  EpisodeTrace Finish(const std::string& reason);
+  bool OutOfTime() const { return world_.time_s() - episode_start_ >= hooks_.max_sim_s - 1e-9; }
+
+  const scenarios::Scenario& scenario_;
+  const EpisodeHooks& hooks_;
+  const std::chrono::steady_clock::time_point wall_start_{std::chrono::steady_clock::now()};
+  const Rng root_;
+  EpisodeTrace trace_;
+  const scenes::SceneSpec& spec_{trace_.spec};
+  const robots::ShellyParams robot_;
+  sim::World world_;
+  Rng noise_rng_, odo_rng_, start_rng_;
+  GroundTruth oracle_;
+  std::unique_ptr<planning::Agent> agent_;
+  std::unique_ptr<sim::HeadCamera> camera_;  // created on the first frame the agent asks for
+  const sim::OdometryParams odometry_params_;
+  std::optional<sim::Odometry> odometry_;
+  sim::LaserParams laser_params_;
+  std::optional<sim::TiltingLaser> tilting_;
+  int steps_per_tick_{1};
+  double laser_period_{1e18}, next_laser_s_{0}, episode_start_{0};
+  std::uint64_t hash_{Fnv1a64("seekbench-trajectory", 20)};
+  std::vector<TiltScanLine> lines_;
+  Observation obs_;
+};
+
+scenes::SceneSpec CheckedScene(const scenarios::Scenario& scenario, long long seed,
+                               const perception::Recognizer& models) {
+  scenes::SceneSpec spec = EpisodeScene(scenario, seed);
   for (const auto& o : spec.objects) {
     const auto& labels = models.labels();
     if (std::find(labels.begin(), labels.end(), o.category) == labels.end()) {
@@ -263,17 +311,31 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
                                   "'; retrain it with `seekbench train recognizer`");
     }
   }
+  return spec;
+}
 
-  const robots::ShellyParams robot;
-  sim::World world(EpisodeMjcf(scenario, spec), robot);
-  world.SetBasePose(spec.robot_start);
-
-  Rng noise_rng = root.Child("sensor_noise");
-  Rng odo_rng = root.Child("odometry");
-  Rng query_rng = root.Child("queries");
-  trace.queries = PickQueries(spec, scenario.queries, &query_rng);
-
-  const GroundTruth oracle(spec, &world);
+EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
+                       const std::string& policy, const AgentModels& agent_models,
+                       const EpisodeHooks& hooks)
+    : scenario_(scenario),
+      hooks_(hooks),
+      root_(static_cast<std::uint64_t>(seed)),
+      trace_([&] {
+        EpisodeTrace t;
+        t.spec = CheckedScene(scenario, seed, agent_models.recognizer);
+        return t;
+      }()),
+      world_(EpisodeMjcf(scenario, trace_.spec), robot_),
+      noise_rng_(root_.Child("sensor_noise")),
+      odo_rng_(root_.Child("odometry")),
+      start_rng_(root_.Child("query_start")),
+      oracle_(trace_.spec, &world_),
+      odometry_params_{scenario.robot.odometry.translation_noise,
+                       scenario.robot.odometry.rotation_noise,
+                       scenario.robot.odometry.drift_yaw_per_m} {
+  world_.SetBasePose(spec_.robot_start);
+  Rng query_rng = root_.Child("queries");
+  trace_.queries = PickQueries(spec_, scenario.queries, &query_rng);
   planning::PolicyOptions policy_options;
   policy_options.fallback = scenario.semantics.fallback;
   policy_options.temperature = scenario.semantics.temperature;
@@ -281,268 +343,295 @@ EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
   policy_options.inspection_s = scenario.semantics.inspection_s;
   // Only a policy that declares a privilege is handed the oracle.
   auto search = planning::MakeSearchPolicy(
-      policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle, policy_options);
-  trace.privileges = search->privileges();
+      policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle_, policy_options);
+  trace_.privileges = search->privileges();
   const planning::PrivilegeSet swaps{scenario.privileges};
   for (const auto& [name, p] : planning::PrivilegeNames()) {
-    if (swaps.Has(p)) trace.privileges.push_back(name);
+    if (swaps.Has(p)) trace_.privileges.push_back(name);
   }
-  const planning::AgentParams agent_params = AgentParamsFor(scenario, robot);
-  planning::Agent agent(PriorMapFromScene(spec, scenario.prior_map), robot, models,
-                        std::move(search), agent_params, root.Child("policy"));
-  agent.SetWordVectors(agent_models.words);
-  agent.GrantPrivileges(swaps.on.empty() ? nullptr : &oracle, swaps);
+  const planning::AgentParams agent_params = AgentParamsFor(scenario, robot_);
+  agent_ = std::make_unique<planning::Agent>(PriorMapFromScene(spec_, scenario.prior_map), robot_,
+                                             agent_models.recognizer, std::move(search),
+                                             agent_params, root_.Child("policy"));
+  agent_->SetWordVectors(agent_models.words);
+  agent_->GrantPrivileges(swaps.on.empty() ? nullptr : &oracle_, swaps);
   if (scenario.prior_map == scenarios::PriorMapKind::kRoomsAndTables) {
-    for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
-      trace.approach_poses.push_back(agent.ApproachPose(i));
+    for (int i = 0; i < static_cast<int>(spec_.tables.size()); ++i) {
+      trace_.approach_poses.push_back(agent_->ApproachPose(i));
     }
   } else {
     // The agent finds the tables itself: the judge's approach poses come from the full map.
-    const planning::PriorMap full = PriorMapFromScene(spec);
+    const planning::PriorMap full = PriorMapFromScene(spec_);
     planning::GridParams gp = agent_params.grid;
-    gp.robot_radius_m = robot.base_radius_m;
+    gp.robot_radius_m = robot_.base_radius_m;
     const planning::OccupancyGrid grid(full, gp);
     for (const auto& t : full.tables) {
       const auto views = planning::TableViews(full, grid, t, agent_params.approach_distance_m);
-      trace.approach_poses.push_back(views.empty() ? t.pose : views.front());
+      trace_.approach_poses.push_back(views.empty() ? t.pose : views.front());
     }
   }
+}
 
-  std::uint64_t hash = Fnv1a64("seekbench-trajectory", 20);
-  auto finish = [&](const std::string& reason) {
-    trace.failure_reason = reason;
-    trace.events = agent.events();
-    // Event tables are the agent's; a table it found itself is the scene's table it lies on.
-    if (!agent.map().complete) {
-      for (auto& ev : trace.events) {
-        if (ev.table >= 0) ev.table = SceneTableAt(spec, agent.map().tables[ev.table].pose);
-      }
+EpisodeTrace EpisodeRun::Finish(const std::string& reason) {
+  const planning::Agent& agent = *agent_;
+  trace_.failure_reason = reason;
+  trace_.events = agent.events();
+  // Event tables are the agent's; a table it found itself is the scene's table it lies on.
+  if (!agent.map().complete) {
+    for (auto& ev : trace_.events) {
+      if (ev.table >= 0) ev.table = SceneTableAt(spec_, agent.map().tables[ev.table].pose);
     }
-    trace.world_model = agent.world();
-    trace.learned_images = agent.learned_images();
-    if (!agent.map().complete) {
-      for (auto& [table, image] : trace.learned_images)
-        table = SceneTableAt(spec, agent.map().tables[table].pose);
-    }
-    trace.trajectory_hash = hash;
-    trace.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return trace;
-  };
-  auto mark_rest = [&](std::size_t from, const std::string& outcome) {
-    for (std::size_t k = from; k < trace.queries.size(); ++k) {
-      trace.queries[k].outcome = outcome;
-      trace.queries[k].start_s = trace.queries[k].end_s = world.time_s();
-      trace.queries[k].first_event = trace.queries[k].end_event = agent.events().size();
-    }
-  };
+  }
+  trace_.world_model = agent.world();
+  trace_.learned_images = agent.learned_images();
+  if (!agent.map().complete) {
+    for (auto& [table, image] : trace_.learned_images)
+      table = SceneTableAt(spec_, agent.map().tables[table].pose);
+  }
+  trace_.trajectory_hash = hash_;
+  trace_.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  return trace_;
+}
 
-  // Every object must rest where the scene put it (scene validity under physics).
+void EpisodeRun::MarkRest(std::size_t from, const std::string& outcome) {
+  for (std::size_t k = from; k < trace_.queries.size(); ++k) {
+    trace_.queries[k].outcome = outcome;
+    trace_.queries[k].start_s = trace_.queries[k].end_s = world_.time_s();
+    trace_.queries[k].first_event = trace_.queries[k].end_event = agent_->events().size();
+  }
+}
+
+bool EpisodeRun::SettleAndCheck(std::string* reason) {
   std::string unstable;
   {
-    ScopeTimer timer(&trace.timings.stability_check_s);
-    unstable = UnstableObject(spec, 1.0, scenario.sim.timestep_s);
+    ScopeTimer timer(&trace_.timings.stability_check_s);
+    unstable = UnstableObject(spec_, 1.0, scenario_.sim.timestep_s);
   }
   if (!unstable.empty()) {
-    mark_rest(0, "unstable_scene");
-    return finish("unstable_scene: " + unstable);
+    MarkRest(0, "unstable_scene");
+    *reason = "unstable_scene: " + unstable;
+    return false;
   }
-  world.SetSleepRadius(scenario.sim.sleep_radius_m);
-  if (world.Settle(scenario.sim.settle_s) != sim::StepStatus::kOk) {
-    mark_rest(0, "sim_diverged");
-    return finish(world.diverged_reason());
+  world_.SetSleepRadius(scenario_.sim.sleep_radius_m);
+  if (world_.Settle(scenario_.sim.settle_s) != sim::StepStatus::kOk) {
+    MarkRest(0, "sim_diverged");
+    *reason = world_.diverged_reason();
+    return false;
   }
-  std::unique_ptr<sim::HeadCamera> camera;  // created on the first frame the agent asks for
-  const sim::OdometryParams odometry_params{scenario.robot.odometry.translation_noise,
-                                            scenario.robot.odometry.rotation_noise,
-                                            scenario.robot.odometry.drift_yaw_per_m};
-  sim::Odometry odometry(world.BasePose(), odometry_params);
-  sim::LaserParams laser_params;
-  sim::TiltingLaser tilting(robot, laser_params);
-  const int steps_per_tick = std::max(
-      1, static_cast<int>(std::lround(scenario.sim.control_period_s / scenario.sim.timestep_s)));
-  const double laser_period =
-      scenario.robot.base_laser_hz > 0 ? 1.0 / scenario.robot.base_laser_hz : 1e18;
-  double next_laser_s = world.time_s();
-  const double episode_start = world.time_s();
+  odometry_.emplace(world_.BasePose(), odometry_params_);
+  tilting_.emplace(robot_, laser_params_);
+  steps_per_tick_ = std::max(
+      1, static_cast<int>(std::lround(scenario_.sim.control_period_s / scenario_.sim.timestep_s)));
+  laser_period_ = scenario_.robot.base_laser_hz > 0 ? 1.0 / scenario_.robot.base_laser_hz : 1e18;
+  next_laser_s_ = world_.time_s();
+  episode_start_ = world_.time_s();
+  return true;
+}
 
-  auto observe = [&](bool want_rgbd, std::vector<TiltScanLine>* lines) {
-    Observation obs;
-    obs.stamp_s = world.time_s();
-    obs.odometry = odometry.estimate();
-    obs.joints = world.ReadJoints();
-    if (obs.stamp_s + 1e-9 >= next_laser_s) {
-      next_laser_s += laser_period;
-      const Eigen::Isometry3d X_WL = world.BasePose().ToIsometry() * robots::BaseLaserInBase(robot);
-      ScopeTimer timer(&trace.timings.laser_s);
-      obs.base_scan = sim::CastScan(world, X_WL, laser_params, obs.stamp_s, &noise_rng);
-    }
-    if (want_rgbd) {
-      ScopeTimer timer(&trace.timings.render_s);
-      if (!camera) {
-        camera = std::make_unique<sim::HeadCamera>(
-            world, robot, sim::ParseGlBackend(scenario.sim.render_backend),
-            scenario.robot.camera.width, scenario.robot.camera.height,
-            NoiseFor(scenario.robot.camera));
-      }
-      obs.rgbd = camera->Capture(world, &noise_rng);
-    }
-    obs.tilt_lines = std::move(*lines);
-    lines->clear();
-    if (hooks.on_observation) hooks.on_observation(obs);
-    return obs;
-  };
-
-  std::vector<TiltScanLine> lines;
+Observation EpisodeRun::Observe(bool want_rgbd) {
   Observation obs;
-  // One control tick of the agent and the world; records the trajectory (under query `qi`,
-  // -1 while learning passively) and counts contacts begun with anything but the floor and
-  // `target_body`. False if the simulation diverged.
-  auto tick = [&](int qi, int target_body, bool* touching, int* collisions,
-                  std::vector<std::pair<double, std::string>>* collision_log) {
-    Command cmd;
-    {
-      ScopeTimer timer(&trace.timings.agent_s);
-      cmd = agent.Step(obs);
-    }
-    const double localization_error_m =
-        (agent.pose_estimate().position() - world.BasePose().position()).norm();
-    world.ApplyCommand(cmd);
-    if (cmd.tilt_sweep_min_max_speed) {
-      const auto& sw = *cmd.tilt_sweep_min_max_speed;
-      tilting.MoveToAndSweepAtSpeed(sw.x(), sw.y(), sw.z());
-    }
-    for (int k = 0; k < steps_per_tick; ++k) {
-      if (tilting.sweeping()) {
-        ScopeTimer timer(&trace.timings.laser_s);
-        tilting.Update(&world, &noise_rng, &lines);
-      }
-      sim::StepStatus status;
-      {
-        ScopeTimer timer(&trace.timings.physics_s);
-        status = world.Step(1);
-      }
-      if (status != sim::StepStatus::kOk) return false;
-    }
-    const Pose2 truth = world.BasePose();
-    odometry.Update(truth, &odo_rng);
-    trace.trajectory.push_back({world.time_s(), qi, truth, odometry.estimate(),
-                                agent.pose_estimate(), localization_error_m});
-    HashPose(&hash, truth);
-    if (hooks.on_tick) hooks.on_tick(world, world.time_s());
-    trace.max_uncarried_objects = std::max(trace.max_uncarried_objects, world.uncarried());
-    if (qi >= 0 && world.uncarried() > 0) {
-      QueryRecord& q = trace.queries[qi];
-      q.uncarried_objects = std::max(q.uncarried_objects, world.uncarried());
-      q.uncarried_s += steps_per_tick * scenario.sim.timestep_s;
-    }
-    const std::vector<std::string> contacts = world.RobotContactNames(target_body);
-    const bool touches = !contacts.empty();
-    if (touches && !*touching) {
-      ++*collisions;
-      std::string what;
-      for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
-      if (collision_log) collision_log->emplace_back(world.time_s(), what);
-    }
-    *touching = touches;
-    obs = observe(cmd.request_rgbd, &lines);
-    return true;
-  };
-
-  if (scenario.passive_learning.wander_s > 0) {
-    // The PLSA's passive phase: the robot wanders and learns what stands where.
-    trace.passive_start_s = world.time_s();
-    bool touching = world.RobotContacts() > 0;
-    agent.StartPassiveLearning(scenario.passive_learning.wander_s, world.time_s());
-    obs = observe(false, &lines);
-    while (agent.state() == planning::QueryState::kLearning &&
-           world.time_s() - episode_start < hooks.max_sim_s - 1e-9) {
-      if (!tick(-1, -1, &touching, &trace.passive_collisions, nullptr)) {
-        mark_rest(0, "sim_diverged");
-        return finish(world.diverged_reason());
-      }
-    }
-    trace.passive_end_s = world.time_s();
+  obs.stamp_s = world_.time_s();
+  obs.odometry = odometry_->estimate();
+  obs.joints = world_.ReadJoints();
+  if (obs.stamp_s + 1e-9 >= next_laser_s_) {
+    next_laser_s_ += laser_period_;
+    const Eigen::Isometry3d X_WL = world_.BasePose().ToIsometry() * robots::BaseLaserInBase(robot_);
+    ScopeTimer timer(&trace_.timings.laser_s);
+    obs.base_scan = sim::CastScan(world_, X_WL, laser_params_, obs.stamp_s, &noise_rng_);
   }
+  if (want_rgbd) {
+    ScopeTimer timer(&trace_.timings.render_s);
+    if (!camera_) {
+      camera_ = std::make_unique<sim::HeadCamera>(
+          world_, robot_, sim::ParseGlBackend(scenario_.sim.render_backend),
+          scenario_.robot.camera.width, scenario_.robot.camera.height,
+          NoiseFor(scenario_.robot.camera));
+    }
+    obs.rgbd = camera_->Capture(world_, &noise_rng_);
+  }
+  obs.tilt_lines = std::move(lines_);
+  lines_.clear();
+  if (hooks_.on_observation) hooks_.on_observation(obs);
+  return obs;
+}
 
-  Rng start_rng = root.Child("query_start");
-  const bool passive = scenario.passive_learning.wander_s > 0;
-  for (std::size_t qi = 0; qi < trace.queries.size(); ++qi) {
-    QueryRecord& q = trace.queries[qi];
-    if ((qi > 0 || passive) && scenario.queries.start != scenarios::QueryStart::kContinue) {
-      // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
-      const Pose2 start = scenario.queries.start == scenarios::QueryStart::kHome
-                              ? spec.robot_start
-                              : scenes::SampleRobotStart(spec, scenario.scene.robot_clearance_m,
-                                                         robot.base_radius_m, &start_rng);
-      world.SetBasePose(start);
-      odometry = sim::Odometry(start, odometry_params);
-      agent.ResetLocalization();
+bool EpisodeRun::Tick(int qi, int target_body, bool* touching, int* collisions,
+                      std::vector<std::pair<double, std::string>>* collision_log) {
+  Command cmd;
+  {
+    ScopeTimer timer(&trace_.timings.agent_s);
+    cmd = agent_->Step(obs_);
+  }
+  const double localization_error_m =
+      (agent_->pose_estimate().position() - world_.BasePose().position()).norm();
+  world_.ApplyCommand(cmd);
+  if (cmd.tilt_sweep_min_max_speed) {
+    const auto& sw = *cmd.tilt_sweep_min_max_speed;
+    tilting_->MoveToAndSweepAtSpeed(sw.x(), sw.y(), sw.z());
+  }
+  for (int k = 0; k < steps_per_tick_; ++k) {
+    if (tilting_->sweeping()) {
+      ScopeTimer timer(&trace_.timings.laser_s);
+      tilting_->Update(&world_, &noise_rng_, &lines_);
     }
-    q.start_s = world.time_s();
-    q.start_pose = world.BasePose();
-    q.first_event = agent.events().size();
-    bool touching = world.RobotContacts() > 0;
-    agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s);
-    q.sought_label = agent.sought_label();
-    if (agent.map().complete) q.semantic_scores = agent.request_similarity();
-    obs = observe(false, &lines);
-    bool timed_out = false;
-    const int target_body = world.BodyId("obj_" + std::to_string(q.target_index));
-    while (agent.state() == planning::QueryState::kSearching) {
-      if (world.time_s() - q.start_s > scenario.queries.timeout_s) {
-        timed_out = true;
-        break;
-      }
-      if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) break;
-      if (!tick(static_cast<int>(qi), target_body, &touching, &q.collisions, &q.collision_log)) {
-        q.end_s = world.time_s();
-        q.end_event = agent.events().size();
-        q.outcome = "sim_diverged";
-        mark_rest(qi + 1, "sim_diverged");
-        return finish(world.diverged_reason());
-      }
+    sim::StepStatus status;
+    {
+      ScopeTimer timer(&trace_.timings.physics_s);
+      status = world_.Step(1);
     }
-    for (std::size_t e = q.first_event; e < agent.events().size(); ++e) {
-      if (agent.events()[e].type == planning::EventType::kFallback) {
-        q.fallback = agent.events()[e].detail;
-        break;
-      }
+    if (status != sim::StepStatus::kOk) return false;
+  }
+  const Pose2 truth = world_.BasePose();
+  odometry_->Update(truth, &odo_rng_);
+  trace_.trajectory.push_back({world_.time_s(), qi, truth, odometry_->estimate(),
+                               agent_->pose_estimate(), localization_error_m});
+  HashPose(&hash_, truth);
+  if (hooks_.on_tick) hooks_.on_tick(world_, world_.time_s());
+  trace_.max_uncarried_objects = std::max(trace_.max_uncarried_objects, world_.uncarried());
+  if (qi >= 0 && world_.uncarried() > 0) {
+    QueryRecord& q = trace_.queries[qi];
+    q.uncarried_objects = std::max(q.uncarried_objects, world_.uncarried());
+    q.uncarried_s += steps_per_tick_ * scenario_.sim.timestep_s;
+  }
+  const std::vector<std::string> contacts = world_.RobotContactNames(target_body);
+  const bool touches = !contacts.empty();
+  if (touches && !*touching) {
+    ++*collisions;
+    std::string what;
+    for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
+    if (collision_log) collision_log->emplace_back(world_.time_s(), what);
+  }
+  *touching = touches;
+  obs_ = Observe(cmd.request_rgbd);
+  return true;
+}
+
+bool EpisodeRun::PassivePhase() {
+  trace_.passive_start_s = world_.time_s();
+  bool touching = world_.RobotContacts() > 0;
+  agent_->StartPassiveLearning(scenario_.passive_learning.wander_s, world_.time_s());
+  obs_ = Observe(false);
+  while (agent_->state() == planning::QueryState::kLearning && !OutOfTime()) {
+    if (!Tick(-1, -1, &touching, &trace_.passive_collisions, nullptr)) {
+      MarkRest(0, "sim_diverged");
+      return false;
     }
-    q.end_s = world.time_s();
-    q.end_event = agent.events().size();
-    const int body = world.BodyId("obj_" + std::to_string(q.target_index));
-    if (body >= 0) q.target_position_W = world.Body(body).position_W;
-    for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-      // The body's origin is its bounding box's centre (scenes/mjcf_writer.cc).
-      const sim::BodyPose p = world.Body(world.BodyId("obj_" + std::to_string(i)));
-      q.objects_W.push_back({p.position_W, p.orientation_W, spec.objects[i].size_m});
-    }
-    if (world.time_s() - episode_start >= hooks.max_sim_s - 1e-9) {
-      q.outcome = "stopped";
-      mark_rest(qi + 1, "stopped");
+  }
+  trace_.passive_end_s = world_.time_s();
+  return true;
+}
+
+void EpisodeRun::Place(std::size_t qi) {
+  const bool passive = scenario_.passive_learning.wander_s > 0;
+  if ((qi == 0 && !passive) || scenario_.queries.start == scenarios::QueryStart::kContinue) return;
+  const Pose2 start = scenario_.queries.start == scenarios::QueryStart::kHome
+                          ? spec_.robot_start
+                          : scenes::SampleRobotStart(spec_, scenario_.scene.robot_clearance_m,
+                                                     robot_.base_radius_m, &start_rng_);
+  world_.SetBasePose(start);
+  odometry_.emplace(start, odometry_params_);
+  agent_->ResetLocalization();
+}
+
+EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
+  planning::Agent& agent = *agent_;
+  QueryRecord& q = trace_.queries[qi];
+  Place(qi);
+  q.start_s = world_.time_s();
+  q.start_pose = world_.BasePose();
+  q.first_event = agent.events().size();
+  bool touching = world_.RobotContacts() > 0;
+  agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s);
+  q.sought_label = agent.sought_label();
+  if (agent.map().complete) q.semantic_scores = agent.request_similarity();
+  obs_ = Observe(false);
+  bool timed_out = false;
+  const int target_body = world_.BodyId("obj_" + std::to_string(q.target_index));
+  while (agent.state() == planning::QueryState::kSearching) {
+    if (world_.time_s() - q.start_s > scenario_.queries.timeout_s) {
+      timed_out = true;
       break;
     }
-    switch (agent.state()) {
-      case planning::QueryState::kFound:
-        q.outcome = "found";
-        break;
-      case planning::QueryState::kRanked:
-        q.outcome = "ranked";
-        break;
-      case planning::QueryState::kDelivered:
-        q.outcome = DeliveredOutcome(&world, spec, &q);
-        break;
-      case planning::QueryState::kFailed:
-        q.outcome = agent.failure_reason().substr(0, agent.failure_reason().find(':'));
-        q.failure_detail = agent.failure_reason();
-        break;
-      default:
-        q.outcome = "not_found";
+    if (OutOfTime()) break;
+    if (!Tick(static_cast<int>(qi), target_body, &touching, &q.collisions, &q.collision_log)) {
+      q.end_s = world_.time_s();
+      q.end_event = agent.events().size();
+      q.outcome = "sim_diverged";
+      MarkRest(qi + 1, "sim_diverged");
+      return QueryEnd::kDiverged;
     }
-    if (timed_out) q.outcome = "timeout";
   }
-  return finish("");
+  for (std::size_t e = q.first_event; e < agent.events().size(); ++e) {
+    if (agent.events()[e].type == planning::EventType::kFallback) {
+      q.fallback = agent.events()[e].detail;
+      break;
+    }
+  }
+  q.end_s = world_.time_s();
+  q.end_event = agent.events().size();
+  const int body = world_.BodyId("obj_" + std::to_string(q.target_index));
+  if (body >= 0) q.target_position_W = world_.Body(body).position_W;
+  for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
+    // The body's origin is its bounding box's centre (scenes/mjcf_writer.cc).
+    const sim::BodyPose p = world_.Body(world_.BodyId("obj_" + std::to_string(i)));
+    q.objects_W.push_back({p.position_W, p.orientation_W, spec_.objects[i].size_m});
+  }
+  if (OutOfTime()) {
+    q.outcome = "stopped";
+    MarkRest(qi + 1, "stopped");
+    return QueryEnd::kStopped;
+  }
+  Judge(&q, timed_out);
+  return QueryEnd::kNext;
+}
+
+void EpisodeRun::Judge(QueryRecord* q, bool timed_out) {
+  const planning::Agent& agent = *agent_;
+  switch (agent.state()) {
+    case planning::QueryState::kFound:
+      q->outcome = "found";
+      break;
+    case planning::QueryState::kRanked:
+      q->outcome = "ranked";
+      break;
+    case planning::QueryState::kDelivered:
+      q->outcome = DeliveredOutcome(&world_, spec_, q);
+      break;
+    case planning::QueryState::kFailed:
+      q->outcome = agent.failure_reason().substr(0, agent.failure_reason().find(':'));
+      q->failure_detail = agent.failure_reason();
+      break;
+    default:
+      q->outcome = "not_found";
+  }
+  if (timed_out) q->outcome = "timeout";
+}
+
+EpisodeTrace EpisodeRun::Run() {
+  std::string reason;
+  if (!SettleAndCheck(&reason)) return Finish(reason);
+  if (scenario_.passive_learning.wander_s > 0 && !PassivePhase()) {
+    return Finish(world_.diverged_reason());
+  }
+  for (std::size_t qi = 0; qi < trace_.queries.size(); ++qi) {
+    const QueryEnd end = RunQuery(qi);
+    if (end == QueryEnd::kDiverged) return Finish(world_.diverged_reason());
+    if (end == QueryEnd::kStopped) break;
+  }
+  return Finish("");
+}
+
+}  // namespace
+
+EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
+                        const std::string& policy, const AgentModels& agent_models,
+                        const EpisodeHooks& hooks) {
+  if (const std::string why = NeedsWordVectors(scenario, {policy});
+      !why.empty() && !agent_models.words) {
+    throw std::invalid_argument(why + ", and the models have none (`seekbench semantics convert`)");
+  }
+  return EpisodeRun(scenario, seed, policy, agent_models, hooks).Run();
 }
 
 }  // namespace seekbench::eval
