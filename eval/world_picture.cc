@@ -1,5 +1,6 @@
 #include "eval/world_picture.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -22,7 +23,11 @@ void WriteWorldModelPicture(const planning::WorldModel& wm, const scenes::Rect& 
     return cv::Point(static_cast<int>(margin + (p.x() - footprint.x0_m) * ppm),
                      static_cast<int>(margin + (footprint.y1_m - p.y()) * ppm));
   };
+  // Text that would run past the picture's right edge is moved left to fit.
   const auto text = [&](const std::string& s, cv::Point p, const cv::Scalar& c, double scale) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+    p.x = std::max(0, std::min(p.x, img.cols - size.width - 2));
     cv::putText(img, s, p, cv::FONT_HERSHEY_SIMPLEX, scale, c, 1, cv::LINE_AA);
   };
   const cv::Scalar grey(150, 150, 150), dark(40, 40, 40), green(40, 150, 40), red(40, 40, 210),

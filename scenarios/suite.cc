@@ -40,6 +40,17 @@ std::string FolderSafe(const std::string& text) {
   return out;
 }
 
+// A swept value as a variant id writes it: a list without its brackets and spaces ("[a, b]" is
+// "a,b", "[]" is "none"), anything else as written; then folder-safe.
+std::string IdValue(const std::string& value) {
+  if (value.size() < 2 || value.front() != '[' || value.back() != ']') return FolderSafe(value);
+  std::string inner;
+  for (const char c : value.substr(1, value.size() - 2)) {
+    if (c != ' ') inner += c;
+  }
+  return inner.empty() ? "none" : FolderSafe(inner);
+}
+
 std::string LastPart(const std::string& key) {
   const auto dot = key.rfind('.');
   return dot == std::string::npos ? key : key.substr(dot + 1);
@@ -204,7 +215,9 @@ Suite LoadSuite(const std::string& path, const std::vector<std::string>& overrid
       }
       v.params = point;
       v.id = v.scenario.name;
-      for (const auto& [key, value] : point) v.id += "~" + FolderSafe(LastPart(key) + "=" + value);
+      for (const auto& [key, value] : point) {
+        v.id += "~" + FolderSafe(LastPart(key)) + "=" + IdValue(value);
+      }
       if (!ids.insert(v.id).second) {
         throw ConfigError(path + ":" + std::to_string(entry.line) + ": two variants are both '" +
                           v.id + "'; give one scenario another name (overrides: {name: ...})");

@@ -73,6 +73,22 @@ TEST(SuiteTest, ExpandsScenariosTimesTheSweepGrid) {
   EXPECT_EQ(one.variants[0].ParamsJson(), "");
 }
 
+TEST(SuiteTest, ASweptListNamesItsVariantsWithoutBrackets) {
+  const std::string d = Dir();
+  std::ofstream(d + "/ablation.yaml")
+      << "suite: ablation\nscenarios: [sub/b.yaml]\nsweep:\n"
+         "  privileges: [[], [target_table], [perception, localization]]\n";
+  const Suite s = LoadSuite(d + "/ablation.yaml", {}, Load);
+  ASSERT_EQ(s.variants.size(), 3u);
+  EXPECT_EQ(s.variants[0].id, "b~privileges=none");
+  EXPECT_EQ(s.variants[1].id, "b~privileges=target_table");
+  EXPECT_EQ(s.variants[2].id, "b~privileges=perception,localization");
+  EXPECT_TRUE(s.variants[0].scenario.privileges.empty());
+  EXPECT_EQ(s.variants[2].scenario.privileges,
+            (std::vector<planning::Privilege>{planning::Privilege::kPerception,
+                                              planning::Privilege::kLocalization}));
+}
+
 TEST(SuiteTest, BadSuitesNameFileLineAndKey) {
   const std::string d = Dir();
   const auto write = [&](const std::string& name, const std::string& text) {
