@@ -56,12 +56,17 @@ add_subdirectory(planning)
 add_subdirectory(scenarios)
 add_subdirectory(eval)
 
-# The agent boundary, structurally: perception/ and planning/ must not link the simulator.
-foreach(agent_lib seekbench_perception seekbench_planning)
-  get_target_property(_links ${agent_lib} LINK_LIBRARIES)
-  foreach(_l IN LISTS _links)
-    if(_l MATCHES "mujoco|seekbench::sim|seekbench_sim|seekbench::scenes|seekbench_scenes")
-      message(FATAL_ERROR "${agent_lib} links ${_l}: perception/ and planning/ never see the simulator")
-    endif()
-  endforeach()
-endforeach()
+# Each library's dependency allow-list (cmake/Dependencies.cmake), checked over transitive links
+# now and by a ctest that prints them; the agent boundary (perception/ and planning/ never see the
+# simulator) is part of it.
+include(Dependencies)
+seekbench_check_dependencies()
+add_test(NAME dependency_allow_lists
+         COMMAND ${CMAKE_COMMAND} -DDEPENDENCIES=${CMAKE_BINARY_DIR}/dependencies.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckDependencies.cmake)
+add_test(NAME dependency_allow_lists_catch_a_broken_link
+         COMMAND ${CMAKE_COMMAND} -DDEPENDENCIES=${CMAKE_BINARY_DIR}/dependencies_broken.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckDependencies.cmake)
+set_tests_properties(dependency_allow_lists PROPERTIES LABELS unit)
+set_tests_properties(dependency_allow_lists_catch_a_broken_link PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "seekbench_planning links seekbench_sim, which its allow-list.*seekbench_planning links mujoco::mujoco: it must not link mujoco")
