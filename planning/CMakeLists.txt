@@ -4,7 +4,7 @@ add_library(seekbench_planning occupancy_grid.cc path_planner.cc path_follower.c
             ompl_planner.cc frontier.cc table_views.cc privileged.cc
             # The agent: knowledge, updaters, behaviours, the executive, and their wiring.
             agent_event.cc knowledge.cc updaters.cc updater_tables.cc request.cc behaviour.cc
-            behaviour_navigate.cc behaviour_inspect.cc behaviour_grasp.cc behaviour_explore.cc
+            behaviour_navigate.cc behaviour_inspect.cc behaviour_grasp.cc behaviour_explore.cc behaviour_ask_policy.cc
             executive.cc agent.cc)
 add_library(seekbench::planning ALIAS seekbench_planning)
 target_link_libraries(seekbench_planning PUBLIC seekbench::core seekbench::robots seekbench::perception)

@@ -49,7 +49,7 @@ void Agent::StartPassiveLearning(double seconds, double stamp_s) {
 
 void Agent::StartQuery(const std::string& request, double stamp_s) {
   request_ss_ = ResolveRequest(ctx_, words_.get(), request, stamp_s);
-  executive_.StartQuery(stamp_s);
+  executive_.StartQuery();
   place_person_ = true;
   last_stamp_s_ = stamp_s;
 }

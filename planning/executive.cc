@@ -12,14 +12,6 @@ bool IsNavigation(ActionKind k) {
          k == ActionKind::kGoToPerson;
 }
 
-// The first action of the plan that is not a navigation: where the drive leads and what for.
-const TaskAction& Acting(const TaskPlan& plan) {
-  for (const TaskAction& a : plan.actions) {
-    if (!IsNavigation(a.kind)) return a;
-  }
-  return plan.actions.back();
-}
-
 std::unique_ptr<Behaviour> MakeAskPolicy(const BehaviourArgs& a) {
   return std::make_unique<AskPolicy>(a.policy, a.rng, a.words);
 }
@@ -43,7 +35,7 @@ std::unique_ptr<Behaviour> MakeHandOver(const BehaviourArgs&) {
 // path planner crosses the rooms the symbolic plan names. A grasp approaches its own base poses.
 std::unique_ptr<Behaviour> MakeNavigate(const BehaviourArgs& a) {
   const Knowledge& k = a.ctx.k;
-  const TaskAction& acting = Acting(a.plan);
+  const TaskAction& acting = ActingAction(a.plan);
   switch (acting.kind) {
     case ActionKind::kInspectContainer:
     case ActionKind::kVerifyObject: {
@@ -66,6 +58,13 @@ std::unique_ptr<Behaviour> MakeNavigate(const BehaviourArgs& a) {
 }
 
 }  // namespace
+
+const TaskAction& ActingAction(const TaskPlan& plan) {
+  for (const TaskAction& a : plan.actions) {
+    if (!IsNavigation(a.kind)) return a;
+  }
+  return plan.actions.back();
+}
 
 const std::vector<BehaviourRow>& BehaviourTable() {
   static const std::vector<BehaviourRow> table = {
@@ -100,7 +99,7 @@ void Executive::Stop() {
   ctx_->follower.Stop();
 }
 
-void Executive::StartQuery(double t) {
+void Executive::StartQuery() {
   Stop();
   Knowledge& k = ctx_->k;
   WorldModel& g = k.graph;
@@ -127,7 +126,6 @@ void Executive::StartQuery(double t) {
   ctx_->learning = false;
   state_ = QueryState::kSearching;
   revision_ = k.revision;
-  (void)t;
 }
 
 void Executive::StartPassiveLearning(double until_s, Rng wander_rng) {
@@ -168,7 +166,7 @@ TaskPlan Executive::Plan() const {
 }
 
 Executive::Serving Executive::Served(const TaskPlan& plan) {
-  const TaskAction& a = Acting(plan);
+  const TaskAction& a = ActingAction(plan);
   return Serving{a.kind, a.target};
 }
 
@@ -178,9 +176,10 @@ std::unique_ptr<Behaviour> Executive::Make(const TaskPlan& plan) {
     if (row.action != kind) continue;
     auto b = row.make(BehaviourArgs{*ctx_, plan, policy_, rng_, words_});
     // A navigation before a grasp is the grasp's own approach.
-    running_name_ = kind == ActionKind::kGoToContainer && Acting(plan).kind == ActionKind::kGrasp
-                        ? "grasp"
-                        : row.behaviour;
+    running_name_ =
+        kind == ActionKind::kGoToContainer && ActingAction(plan).kind == ActionKind::kGrasp
+            ? "grasp"
+            : row.behaviour;
     return b;
   }
   throw std::logic_error(std::string("no behaviour runs ") + ActionKindName(kind));

@@ -50,6 +50,10 @@ struct BehaviourRow {
   const char* how;  // what it does with the action
   std::function<std::unique_ptr<Behaviour>(const BehaviourArgs& args)> make;
 };
+/// The plan's first action that is not a navigation (go_to_room, go_to_container,
+/// go_to_person): what a drive at the plan's head leads to.
+/// @pre plan.actions is not empty.
+const TaskAction& ActingAction(const TaskPlan& plan);
 /// The table, one row per action kind.
 const std::vector<BehaviourRow>& BehaviourTable();
 
@@ -61,7 +65,7 @@ class Executive {
             std::vector<BehaviourRow> table = BehaviourTable());
   void SetWordVectors(const perception::WordVectors* words) { words_ = words; }
   /// A new query for the request already resolved into the knowledge.
-  void StartQuery(double t);
+  void StartQuery();
   /// The PLSA's passive phase: wander from table to table (chosen at random with `wander_rng`)
   /// until `until_s`, inspecting each.
   void StartPassiveLearning(double until_s, Rng wander_rng);

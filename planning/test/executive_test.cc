@@ -97,13 +97,7 @@ std::vector<BehaviourRow> FakeTable(Script* script) {
                  row_name = row.behaviour](const BehaviourArgs& a) -> std::unique_ptr<Behaviour> {
       const char* name = row_name;
       // A drive serves the first action after it that is not a drive.
-      const TaskAction* acting = &a.plan.actions.front();
-      for (const auto& x : a.plan.actions) {
-        acting = &x;
-        if (x.kind != ActionKind::kGoToRoom && x.kind != ActionKind::kGoToContainer &&
-            x.kind != ActionKind::kGoToPerson)
-          break;
-      }
+      const TaskAction* acting = &ActingAction(a.plan);
       ActionKind kind = a.plan.actions.front().kind;
       if (kind == ActionKind::kGoToRoom || kind == ActionKind::kGoToPerson) {
         kind = ActionKind::kGoToContainer;
@@ -157,7 +151,7 @@ struct Rig {
 TEST(ExecutiveTest, RunsThePlanInOrderUntilDelivered) {
   Rig r(/*deliver=*/true);
   r.script.answers = {0, 1};
-  r.exec.StartQuery(0);
+  r.exec.StartQuery();
   r.Run();
   EXPECT_EQ(r.exec.state(), QueryState::kDelivered);
   const std::vector<std::string> expected = {
@@ -170,7 +164,7 @@ TEST(ExecutiveTest, RunsThePlanInOrderUntilDelivered) {
 TEST(ExecutiveTest, AFindQueryEndsWhenTheObjectIsVerified) {
   Rig r(/*deliver=*/false);
   r.script.answers = {1};
-  r.exec.StartQuery(0);
+  r.exec.StartQuery();
   r.Run();
   EXPECT_EQ(r.exec.state(), QueryState::kFound);
   EXPECT_EQ(r.script.log.back(), "inspect(table_B)");
@@ -181,7 +175,7 @@ TEST(ExecutiveTest, AFailedDriveDropsTheTableAndAsksAgain) {
   r.script.answers = {1, 0};
   r.script.unreachable = {1};
   r.script.mug_table = 0;
-  r.exec.StartQuery(0);
+  r.exec.StartQuery();
   r.Run();
   EXPECT_EQ(r.exec.state(), QueryState::kFound);
   EXPECT_EQ(r.Count(EventType::kUnreachable, 1), 1);
@@ -195,7 +189,7 @@ TEST(ExecutiveTest, ASightingInPassingReplansTheDrive) {
   Rig r(/*deliver=*/false);
   r.script.answers = {0};
   r.script.navigate_forever = true;
-  r.exec.StartQuery(0);
+  r.exec.StartQuery();
   for (int i = 0; i < 5; ++i) r.exec.Tick(Observation{0.05 * i}, 0.05);
   ASSERT_EQ(r.script.log.back(), "navigate(table_A)");
   // An updater saw the mug on B: the belief moves and the knowledge's revision with it.
@@ -218,7 +212,7 @@ TEST(ExecutiveTest, AnUnreachableGoalIsGivenUpWithItsReason) {
   r.script.mug_table = 1;
   // The only door between the rooms is closed: B, in the other room, is out of reach.
   r.k.graph.mutable_node(r.k.door_nodes[0]).blocked = true;
-  r.exec.StartQuery(0);
+  r.exec.StartQuery();
   r.Run();
   EXPECT_EQ(r.exec.state(), QueryState::kNotFound);
   ASSERT_EQ(r.Count(EventType::kUnreachable, 1), 1);
@@ -235,14 +229,14 @@ TEST(ExecutiveTest, ABehaviourThatThrowsFailsTheQueryWithItsMessage) {
   Rig r(/*deliver=*/false);
   r.script.answers = {1, 1};
   r.script.inspect_throws = true;
-  r.exec.StartQuery(0);
+  r.exec.StartQuery();
   r.Run();
   EXPECT_EQ(r.exec.state(), QueryState::kFailed);
   EXPECT_EQ(r.exec.failure_reason(), "behaviour_error: inspect: boom");
   EXPECT_EQ(r.events.back().type, EventType::kFailed);
   // The next query starts afresh.
   r.script.inspect_throws = false;
-  r.exec.StartQuery(1.0);
+  r.exec.StartQuery();
   EXPECT_EQ(r.exec.state(), QueryState::kSearching);
   r.Run();
   EXPECT_EQ(r.exec.state(), QueryState::kFound);
