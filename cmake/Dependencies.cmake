@@ -4,7 +4,9 @@
 # what it found to dependencies.cmake for the ctest that prints and checks them again
 # (cmake/CheckDependencies.cmake).
 
-set(SEEKBENCH_LIBRARIES core code_version robots scenes sim perception planning scenarios eval)
+set(SEEKBENCH_LIBRARIES core code_version robots scenes sim perception planning scenarios
+    eval_store eval_stats eval_episode eval_offline eval_replay eval_report eval_run eval_bench
+    eval_cli)
 set(SEEKBENCH_ALLOWED_core "")
 set(SEEKBENCH_ALLOWED_code_version "")
 set(SEEKBENCH_ALLOWED_robots core)
@@ -13,10 +15,31 @@ set(SEEKBENCH_ALLOWED_sim core robots scenes)
 set(SEEKBENCH_ALLOWED_perception core robots)
 set(SEEKBENCH_ALLOWED_planning core robots perception)
 set(SEEKBENCH_ALLOWED_scenarios core robots scenes perception planning)
-set(SEEKBENCH_ALLOWED_eval core code_version robots scenes sim perception planning scenarios)
+# eval/'s rooms: the store knows rows, not the simulator; the statistics know rows and suites;
+# an episode runs the stack on the simulator; reports read rows and episode traces; only the
+# command line sees them all.
+set(SEEKBENCH_ALLOWED_eval_store core)
+set(SEEKBENCH_ALLOWED_eval_stats core code_version robots scenes perception planning scenarios
+    eval_store)
+set(SEEKBENCH_ALLOWED_eval_episode core robots scenes sim perception planning scenarios eval_store)
+set(SEEKBENCH_ALLOWED_eval_offline core code_version robots scenes sim perception planning
+    scenarios eval_store eval_episode)
+set(SEEKBENCH_ALLOWED_eval_replay core robots scenes sim perception planning scenarios eval_store
+    eval_episode)
+set(SEEKBENCH_ALLOWED_eval_report core code_version robots scenes sim perception planning
+    scenarios eval_store eval_stats eval_episode eval_replay)
+set(SEEKBENCH_ALLOWED_eval_run core code_version robots scenes sim perception planning scenarios
+    eval_store eval_stats eval_episode eval_replay eval_report)
+set(SEEKBENCH_ALLOWED_eval_bench core code_version robots scenes sim perception planning
+    scenarios eval_store eval_stats eval_episode eval_offline eval_replay eval_report eval_run)
+set(SEEKBENCH_ALLOWED_eval_cli core code_version robots scenes sim perception planning scenarios
+    eval_store eval_stats eval_episode eval_offline eval_replay eval_report eval_run eval_bench)
 # The agent boundary (DESIGN.md): perception/ and planning/ never see the simulator.
 set(SEEKBENCH_FORBIDDEN_perception mujoco)
 set(SEEKBENCH_FORBIDDEN_planning mujoco)
+# Rows and their statistics need neither the simulator nor its renderer.
+set(SEEKBENCH_FORBIDDEN_eval_store mujoco OSMesa)
+set(SEEKBENCH_FORBIDDEN_eval_stats mujoco OSMesa)
 
 # The short names of the project libraries `target` links and everything linked by its links'
 # interfaces, into `out_project`; other libraries' names into `out_external`.
@@ -75,6 +98,7 @@ function(seekbench_check_dependencies)
   file(WRITE "${CMAKE_BINARY_DIR}/dependencies_broken.cmake"
        "${text}list(APPEND SEEKBENCH_LINKS_planning sim)\n"
        "list(APPEND SEEKBENCH_EXTERNAL_planning mujoco::mujoco)\n")
+  include(${file})  # the links just found, checked now as the ctest checks them again
   include(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/CheckDependencies.cmake)
   seekbench_verify_dependencies(FALSE)
 endfunction()

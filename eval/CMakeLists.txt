@@ -1,27 +1,21 @@
-add_library(seekbench_eval result_store.cc stats.cc summary_format.cc row_io.cc scene_to_map.cc
-            ground_truth.cc episode_files.cc
-            episode.cc judge.cc train_recognizer.cc perception_eval.cc staged_view.cc topdown.cc world_picture.cc suite_runner.cc report.cc load.cc timeline.cc fit_temperature.cc buffer_curve.cc paired.cc export.cc regress.cc plots.cc
-            report_html.cc replay_log.cc replay_scene.cc)
-add_library(seekbench::eval ALIAS seekbench_eval)
-target_link_libraries(seekbench_eval
-  PUBLIC seekbench::core seekbench::code_version seekbench::scenarios seekbench::scenes seekbench::planning seekbench::perception
-  PRIVATE seekbench::sim SQLite::SQLite3 nlohmann_json::nlohmann_json opencv::core opencv::imgproc opencv::imgcodecs)
-# cmark-gfm renders report.md into the self-contained report.html (Debian: libcmark-gfm-dev,
-# libcmark-gfm-extensions-dev; no CMake package, so the files are found directly).
-find_path(CMARK_GFM_INCLUDE_DIR cmark-gfm.h REQUIRED)
-find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
-find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
-target_include_directories(seekbench_eval PRIVATE ${CMARK_GFM_INCLUDE_DIR})
-target_link_libraries(seekbench_eval PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
-
-add_executable(seekbench main.cc verb_run.cc verb_render.cc verb_train.cc verb_bench_sim.cc
-               verb_bench_scenes.cc verb_bench_planner.cc verb_scene.cc verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc verb_bench_suite.cc verb_video.cc)
-target_link_libraries(seekbench PRIVATE seekbench::eval seekbench::sim seekbench::perception CLI11::CLI11 mujoco::mujoco
-                      opencv::core opencv::imgproc opencv::imgcodecs)
+# eval/ in rooms, each its own library with its dependency allow-list (cmake/Dependencies.cmake):
+# store <- stats, episode <- offline, replay <- report <- run <- bench <- cli.
+# The programs are written to build/eval/ (seekbench, seekbench-view).
+set(SEEKBENCH_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR})
+add_subdirectory(store)
+add_subdirectory(stats)
+add_subdirectory(episode)
+add_subdirectory(offline)
+add_subdirectory(replay)
+add_subdirectory(report)
+add_subdirectory(run)
+add_subdirectory(bench)
+add_subdirectory(cli)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc
                test/paired_test.cc test/regress_test.cc)
-target_link_libraries(eval_test PRIVATE seekbench::eval SQLite::SQLite3 GTest::gtest_main)
+target_link_libraries(eval_test PRIVATE seekbench::eval_stats seekbench::eval_report
+                      seekbench::eval_store SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(eval_test PRIVATE
   SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_UNIT_WORD_VECTORS}")
 gtest_discover_tests(eval_test PROPERTIES LABELS unit)
@@ -44,7 +38,9 @@ add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/c
                test/perception_cli_test.cc
                test/stability_test.cc
                test/boundary_test.cc test/suite_run_test.cc)
-target_link_libraries(eval_scenario_test PRIVATE seekbench::eval seekbench::sim GTest::gtest_main
+target_link_libraries(eval_scenario_test PRIVATE seekbench::eval_cli seekbench::eval_run
+                      seekbench::eval_episode seekbench::eval_offline seekbench::eval_replay
+                      seekbench::eval_report seekbench::eval_stats seekbench::sim GTest::gtest_main
                       opencv::core opencv::imgcodecs opencv::videoio)
 target_compile_definitions(eval_scenario_test PRIVATE
   SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}"
@@ -77,9 +73,3 @@ add_test(NAME smoke_suite_leaves_no_object_uncarried
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(smoke_suite_leaves_no_object_uncarried PROPERTIES
                      FIXTURES_REQUIRED smoke_results LABELS gate)
-
-# The interactive viewer: its own program (GLFW window), linked by nothing else.
-find_package(glfw3 3.3 REQUIRED)
-add_executable(seekbench-view view/main.cc)
-target_link_libraries(seekbench-view PRIVATE seekbench::eval seekbench::sim mujoco::mujoco glfw
-                      CLI11::CLI11)

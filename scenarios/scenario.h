@@ -65,8 +65,8 @@ struct RobotConfig {
   }
 };
 
-/// What the robot is told of the home a priori (eval/scene_to_map.h): walls, doors, rooms and
-/// tables; without the tables; or nothing but the footprint.
+/// What the robot is told of the home a priori (eval/episode/scene_to_map.h): walls, doors, rooms
+/// and tables; without the tables; or nothing but the footprint.
 enum class PriorMapKind { kRoomsAndTables, kRooms, kNone };
 const EnumNames<PriorMapKind>& PriorMapKindNames();
 

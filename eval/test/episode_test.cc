@@ -1,12 +1,12 @@
-#include "eval/episode.h"
+#include "eval/episode/episode.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <set>
 
-#include "eval/judge.h"
-#include "eval/load.h"
+#include "eval/episode/judge.h"
+#include "eval/episode/load.h"
 #include "eval/test/test_paths.h"
 #include "scenes/scene_spec.h"
 

@@ -1,4 +1,4 @@
-#include "eval/judge.h"
+#include "eval/episode/judge.h"
 
 #include <gtest/gtest.h>
 

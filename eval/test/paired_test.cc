@@ -1,4 +1,4 @@
-#include "eval/paired.h"
+#include "eval/stats/paired.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "eval/regress.h"
+#include "eval/stats/regress.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "core/error.h"
-#include "eval/report_html.h"
+#include "eval/report/report_html.h"
 #include "eval/test/rows.h"
 
 namespace seekbench::eval {

@@ -1,4 +1,4 @@
-#include "eval/result_store.h"
+#include "eval/store/result_store.h"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "eval/result.h"
+#include "eval/store/result.h"
 
 namespace seekbench::eval::testing {
 

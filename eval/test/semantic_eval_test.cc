@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "eval/buffer_curve.h"
-#include "eval/fit_temperature.h"
+#include "eval/report/buffer_curve.h"
+#include "eval/stats/fit_temperature.h"
 
 namespace seekbench::eval {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/episode.h"
-#include "eval/load.h"
+#include "eval/episode/episode.h"
+#include "eval/episode/load.h"
 #include "eval/test/test_paths.h"
 
 namespace seekbench::eval {

@@ -1,4 +1,4 @@
-#include "eval/stats.h"
+#include "eval/stats/stats.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "eval/summary_format.h"
+#include "eval/report/summary_format.h"
 #include "eval/test/rows.h"
 
 namespace seekbench::eval {

@@ -19,10 +19,10 @@
 #include <sstream>
 #include <thread>
 
-#include "eval/episode.h"
-#include "eval/load.h"
-#include "eval/replay_log.h"
-#include "eval/result_store.h"
+#include "eval/episode/episode.h"
+#include "eval/episode/load.h"
+#include "eval/replay/replay_log.h"
+#include "eval/store/result_store.h"
 #include "eval/test/cli_run.h"
 #include "robots/shelly.h"
 #include "sim/world.h"

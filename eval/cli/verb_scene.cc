@@ -1,0 +1,126 @@
+// `seekbench scene preview|stats`.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "eval/cli/verbs.h"
+#include "eval/episode/episode.h"
+#include "eval/episode/load.h"
+#include "eval/report/topdown.h"
+#include "robots/shelly.h"
+#include "scenes/catalog.h"
+#include "scenes/generate.h"
+#include "scenes/mjcf_writer.h"
+#include "scenes/scene_json.h"
+#include "sim/renderer.h"
+#include "sim/video.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace fs = std::filesystem;
+namespace {
+
+void WriteFile(const std::string& path, const std::string& text) {
+  {
+    std::ofstream os(path + ".tmp");
+    os << text;
+    if (!os) throw std::runtime_error("cannot write " + path);
+  }
+  fs::rename(path + ".tmp", path);
+}
+
+std::string JsonStr(const std::string& s) { return "\"" + s + "\""; }
+
+// A settled world of `spec` with the robot at its start, rendered from camera `name`.
+RgbImage RenderSettled(const scenes::SceneSpec& spec, const MjcfModel& mjcf,
+                       const std::string& camera, sim::GlBackend backend, int w, int h) {
+  const robots::ShellyParams robot;
+  sim::World world(mjcf, robot);
+  world.SetBasePose(spec.robot_start);
+  if (world.Settle(0.5) != sim::StepStatus::kOk) throw std::runtime_error(world.diverged_reason());
+  sim::Renderer renderer(world.model(), backend, w, h);
+  sim::RenderedFrame frame;
+  renderer.Render(world.data(), world.CameraId(camera), sim::RenderRequest{true, false, false},
+                  &frame);
+  return frame.rgb;
+}
+
+}  // namespace
+
+int ScenePreviewVerb(const SceneArgs& a) {
+  scenarios::Scenario scenario = LoadScenarioFile(a.scenario, a.overrides);
+  scenario.robot.camera.width = std::max(scenario.robot.camera.width, 1024);
+  scenario.robot.camera.height = std::max(scenario.robot.camera.height, 768);
+  const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
+  // Every object a free body, so MuJoCo's own viewer shows the home as it is (episodes rest
+  // far objects kinematically; see sim/resting_objects.h).
+  scenario.sim.sleep_radius_m = 0;
+  const MjcfModel mjcf = EpisodeMjcf(scenario, spec);
+  fs::create_directories(a.out);
+  WriteFile(a.out + "/scene.json", scenes::SceneToJson(spec));
+  scenes::WriteMjcfFiles(mjcf, a.out, "scene.xml");
+  EpisodeTrace trace;
+  trace.spec = spec;
+  WriteTopDown(trace, scenario.name + " / seed " + std::to_string(a.seed) + " (" + spec.name + ")",
+               a.out + "/topdown.png", /*label_objects=*/true);
+  sim::WritePng(a.out + "/view.png",
+                RenderSettled(spec, mjcf, "three_quarter",
+                              sim::ParseGlBackend(scenario.sim.render_backend), 1024, 768));
+  std::cerr << "seekbench: wrote " << a.out
+            << "/{topdown.png, view.png, scene.json, scene.xml} and " << mjcf.assets.size()
+            << " mesh and texture files\n";
+  return 0;
+}
+
+int SceneStatsVerb(const SceneArgs& a) {
+  const scenarios::Scenario scenario = LoadScenarioFile(a.scenario, a.overrides);
+  const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
+  std::map<std::string, int> rooms, categories, containers, groups;
+  int misplaced = 0;
+  for (const auto& r : spec.rooms) ++rooms[r.type];
+  for (const auto& t : spec.tables) ++containers[t.kind];
+  for (const auto& o : spec.objects) {
+    ++categories[o.category];
+    ++groups[scenes::FindCategory(o.category).group];
+    misplaced += o.misplaced;
+  }
+  auto json_map = [](const std::map<std::string, int>& m) {
+    std::string out = "{";
+    for (const auto& [k, v] : m)
+      out += (out.size() > 1 ? ", " : "") + JsonStr(k) + ": " + std::to_string(v);
+    return out + "}";
+  };
+  if (a.json) {
+    std::cout << "{\"scene\": " << JsonStr(spec.name) << ", \"seed\": " << a.seed
+              << ", \"rooms\": " << spec.rooms.size() << ", \"doors\": " << spec.doors.size()
+              << ", \"tables\": " << spec.tables.size()
+              << ", \"furniture\": " << spec.furniture.size()
+              << ", \"objects\": " << spec.objects.size() << ", \"misplaced\": " << misplaced
+              << ", \"area_m2\": " << spec.footprint.width() * spec.footprint.depth()
+              << ", \"by_room_type\": " << json_map(rooms)
+              << ", \"by_container\": " << json_map(containers)
+              << ", \"by_group\": " << json_map(groups)
+              << ", \"by_category\": " << json_map(categories) << "}" << std::endl;
+    return 0;
+  }
+  std::cout << spec.name << " (seed " << a.seed << "): " << spec.rooms.size() << " rooms, "
+            << spec.doors.size() << " doors, " << spec.tables.size() << " tables, "
+            << spec.furniture.size() << " other furniture, " << spec.objects.size() << " objects ("
+            << misplaced << " misplaced), " << spec.footprint.width() * spec.footprint.depth()
+            << " m2\n";
+  for (const auto& [title, m] : {std::pair{"room types", &rooms},
+                                 {"containers", &containers},
+                                 {"object groups", &groups},
+                                 {"categories", &categories}}) {
+    std::cout << "  " << title << ":";
+    for (const auto& [k, v] : *m) std::cout << " " << k << " " << v << ";";
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,77 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "eval/cli/verbs.h"
+#include "eval/episode/models.h"
+#include "eval/offline/train_recognizer.h"
+
+namespace seekbench::eval {
+
+int TrainRecognizerVerb(const TrainArgs& a) {
+  TrainParams p;
+  p.instances_per_category = a.instances;
+  p.views_per_instance = a.views;
+  p.seed = a.seed;
+  p.camera_width = a.width;
+  p.camera_height = a.height;
+  p.render_backend = a.backend;
+  std::stringstream cats(a.categories);
+  for (std::string c; std::getline(cats, c, ',');)
+    if (!c.empty()) p.categories.push_back(c);
+  const std::string out = RecognizerPath(a.out);
+  const std::string provenance = TrainProvenance(p);
+  auto report = [&](const perception::Recognizer& r, bool cached) {
+    if (a.json) {
+      std::cout << "{\"out\": \"" << out << "\", \"labels\": " << r.labels().size()
+                << ", \"views\": " << r.views() << ", \"cached\": " << (cached ? "true" : "false")
+                << "}" << std::endl;
+    } else {
+      std::cout << (cached ? "up to date: " : "wrote ") << out << ": " << r.labels().size()
+                << " labels from " << r.views() << " segmented views\n";
+    }
+  };
+  // Up to date: trained with the same parameters and code, after this binary was built.
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const bool newer_than_binary =
+      std::filesystem::exists(out) && !ec &&
+      std::filesystem::last_write_time(out) > std::filesystem::last_write_time(exe);
+  if (!a.force && newer_than_binary) {
+    try {
+      const perception::Recognizer old = perception::Recognizer::Load(out);
+      if (old.provenance() == provenance) {
+        report(old, true);
+        return 0;
+      }
+    } catch (const std::exception&) {
+      // Unreadable or older format: train again.
+    }
+  }
+  const bool tty = isatty(fileno(stderr));
+  const auto start = std::chrono::steady_clock::now();
+  const perception::Recognizer r =
+      TrainRecognizer(p, [&](int done, int total, const std::string& label) {
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double eta = done > 0 ? el * (total - done) / done : 0;
+        if (tty) {
+          std::cerr << "\r\033[Ktraining recognizer: " << done << "/" << total << " (" << label
+                    << "), ETA " << static_cast<int>(eta) << " s" << (done == total ? "\n" : "")
+                    << std::flush;
+        } else {
+          std::cerr << "training recognizer: " << done << "/" << total << " " << label << "\n";
+        }
+      });
+  const auto parent = std::filesystem::path(out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  r.Save(out);
+  report(r, false);
+  return 0;
+}
+
+}  // namespace seekbench::eval

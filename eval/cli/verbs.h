@@ -1,0 +1,142 @@
+#pragma once
+/// The `seekbench` verbs. Each returns the process exit code: 0 success, 1 runtime failure,
+/// 2 bad input (the message names file, line and key).
+
+#include <string>
+#include <vector>
+
+#include "eval/bench/bench.h"
+#include "eval/store/result.h"
+#include "scenarios/suite.h"
+
+namespace seekbench::eval {
+
+struct RunArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string seeds, policies, out_dir, models{"models/"};
+  int workers{0};     // 0: the number of cores
+  std::string shard;  // "i/N"
+  bool rerun_failed{false};
+  long long store_max_pages{0};
+  bool json{false};
+  bool no_pictures{false};
+  bool log_sensors{false};  // RGB-D frames and laser scans in the replay logs
+};
+/// The summary on stdout: one table (or JSON object) per suite; per variant for a sweep.
+void PrintSuiteSummary(const scenarios::Suite& suite, const std::vector<ResultRow>& rows,
+                       bool json);
+
+/// `run` and `suite run`: a scenario file (a one-scenario suite) or a suite file.
+int RunVerb(const RunArgs& a);
+
+/// A results folder (what `run --out` wrote).
+struct ResultsArgs {
+  std::string dir;
+  std::string code_version;   // report: which code version's rows (default: this build's)
+  std::string format{"csv"};  // export: csv | jsonl
+  std::string out;            // export: file (default stdout)
+  int videos{0};              // report: render the first N episodes' videos and embed them
+  bool json{false};
+};
+/// `report DIR`: report.md (and the summary) again from the store.
+int ReportVerb(const ResultsArgs& a);
+/// `export DIR`: every stored row as CSV or JSON Lines.
+int ExportVerb(const ResultsArgs& a);
+
+struct RegressArgs {
+  std::string dir;
+  std::string baseline;
+  std::string code_version;
+  bool update{false};  // write the baseline from DIR (showing what changed)
+  bool exact{false};   // any row difference fails (automatic when the code versions match)
+  bool json{false};
+};
+/// `regress`: DIR against a baseline; exit 1 when a metric left its tolerance band.
+int RegressVerb(const RegressArgs& a);
+
+struct SlurmArgs {
+  std::string suite;
+  std::vector<std::string> overrides;
+  std::string seeds, policies, out, models{"models/"};
+  int array{1};
+  int cpus_per_task{2};
+  std::string partition, time;
+  long long mem_mb{0};
+  bool no_pictures{false};
+  bool log_sensors{false};
+};
+/// `slurm`: writes <out>/slurm/array.sbatch (task i runs shard i/N) and merge.sbatch.
+int SlurmVerb(const SlurmArgs& a);
+
+struct MergeArgs {
+  std::vector<std::string> inputs;  // results folders of one suite's shards
+  std::string out;
+  bool allow_mixed_versions{false};
+  bool json{false};
+};
+/// `merge`: the shards' stores and episode files into one folder, then its report.
+int MergeVerb(const MergeArgs& a);
+
+struct VideoArgs {
+  std::string dir, episode, out;
+  double fps{10.0};
+  double speed{1.0};  // sim seconds per video second
+  int width{960}, height{540};
+  std::string backend;  // default: the scenario's
+};
+/// `video`: an episode replayed from its log, off-screen, to MP4.
+int VideoVerb(const VideoArgs& a);
+
+struct RenderArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  long long seed{0};
+  std::string camera{"overview"};
+  std::string out, video, policy{"tsp"}, models{"models/"};
+  double seconds{10.0};
+  double fps{10.0};
+  int width{640}, height{480};
+  std::string backend;  // default: the scenario's
+};
+int RenderVerb(const RenderArgs& a);
+
+struct TrainArgs {
+  std::string out{"models/"};
+  int instances{10}, views{5};
+  std::string categories;
+  bool force{false};
+  unsigned long long seed{12345};
+  int width{640}, height{480};
+  std::string backend{"osmesa"};
+  bool json{false};
+};
+int TrainRecognizerVerb(const TrainArgs& a);
+
+/// `eval perception`: the pipeline against ground truth (perception_eval.h).
+int EvalPerceptionVerb(const PerceptionArgs& a);
+
+struct SceneArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  long long seed{0};
+  std::string out;  // preview: output folder
+  bool json{false};
+};
+/// `scene preview`: top-down map with labels, a rendered three-quarter view, scene.json, scene.xml.
+int ScenePreviewVerb(const SceneArgs& a);
+/// `scene stats`: counts by room type, category, container kind; misplaced objects.
+int SceneStatsVerb(const SceneArgs& a);
+
+struct CatalogArgs {
+  std::string name;  // render: the category
+  std::string out;
+  int views{3};
+  int instances{1};
+  bool json{false};
+};
+int CatalogListVerb(const CatalogArgs& a);
+int CatalogRenderVerb(const CatalogArgs& a);
+int CatalogSheetVerb(const CatalogArgs& a);
+
+}  // namespace seekbench::eval

@@ -1,0 +1,637 @@
+#include "eval/episode/episode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "core/geometry2d.h"
+#include "eval/episode/ground_truth.h"
+#include "eval/episode/models.h"
+#include "eval/episode/scene_to_map.h"
+#include "planning/table_views.h"
+#include "robots/shelly.h"
+#include "scenes/catalog.h"
+#include "scenes/generate.h"
+#include "scenes/mjcf_writer.h"
+#include "sim/sensors.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace {
+
+// The scene table whose top contains `p` (grown by 0.3 m; the nearest of several), or -1.
+int SceneTableAt(const scenes::SceneSpec& spec, const Pose2& p) {
+  int best = -1;
+  double best_d = 1e18;
+  for (int i = 0; i < static_cast<int>(spec.tables.size()); ++i) {
+    const auto& t = spec.tables[i];
+    if (!InRect(t.pose, t.length_m, t.width_m, p.position(), 0.3)) continue;
+    const double d = (p.position() - t.pose.position()).norm();
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+// Adds the wall time of its scope to *sum.
+class ScopeTimer {
+ public:
+  explicit ScopeTimer(double* sum) : sum_(sum), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() {
+    *sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double* sum_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+void HashPose(std::uint64_t* h, const Pose2& p) {
+  // Quantized to 1 um / 1 urad so the hash is stable across printing and tiny FP noise
+  // cannot matter, while any real difference in motion does.
+  const long long q[3] = {std::llround(p.x_m * 1e6), std::llround(p.y_m * 1e6),
+                          std::llround(p.yaw_rad * 1e6)};
+  *h = Fnv1a64(q, sizeof(q), *h);
+}
+
+// The hand-over: the object nearest the gripper, if one is between the fingers, goes to the
+// person (out of the home). "delivered" if it was the target.
+std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, QueryRecord* q) {
+  const Eigen::Vector3d g = world->GripperPositionW();
+  int held = -1;
+  double best = 0.12;  // m from the finger tips to the object's centre
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const double d = (world->Body(world->BodyId("obj_" + std::to_string(i))).position_W - g).norm();
+    if (d < best) best = d, held = static_cast<int>(i);
+  }
+  if (held < 0) {
+    const Eigen::Vector3d t =
+        world->Body(world->BodyId("obj_" + std::to_string(q->target_index))).position_W;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  "nothing between the fingers at (%.2f, %.2f, %.2f); the target at (%.2f, %.2f, "
+                  "%.2f)",
+                  g.x(), g.y(), g.z(), t.x(), t.y(), t.z());
+    q->failure_detail = buf;
+    return "nothing_delivered";
+  }
+  world->RemoveObject(held);
+  return held == q->target_index ? "delivered" : "wrong_object_delivered";
+}
+
+}  // namespace
+
+planning::AgentParams AgentParamsFor(const scenarios::Scenario& scenario,
+                                     const robots::ShellyParams& robot) {
+  planning::AgentParams p = scenario.agent;
+  p.follower.max_speed_mps = robot.max_speed_mps;
+  p.follower.max_accel_mps2 = robot.max_accel_mps2;
+  p.follower.max_yaw_rate_radps = robot.max_yaw_rate_radps;
+  p.follower.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2;
+  p.remember_sightings = scenario.queries.remember_sightings;
+  p.deliver = scenario.queries.task == scenarios::Task::kDeliver;
+  p.rank_only = scenario.queries.task == scenarios::Task::kRank;
+  p.semantic_buffer_images = scenario.passive_learning.buffer_images;
+  p.keep_learning = scenario.passive_learning.keep_learning;
+  return p;
+}
+
+sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
+  sim::DepthNoiseParams n;
+  n.enabled = c.depth_noise == scenarios::DepthNoise::kKinect;
+  return n;
+}
+
+scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed) {
+  Rng scene_rng = Rng(static_cast<std::uint64_t>(seed)).Child("scene");
+  return scenes::Generate(scenario.scene, &scene_rng);
+}
+
+std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double timestep_s) {
+  scenes::MjcfOptions opt;
+  opt.timestep_s = timestep_s;
+  opt.offscreen_width = opt.offscreen_height = 64;
+  const robots::ShellyParams robot;
+  sim::World world(scenes::ToMjcf(spec, robot, opt), robot);  // every object a free body
+  world.SetBasePose(spec.robot_start);
+  std::vector<Eigen::Vector3d> placed;
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    placed.push_back(world.Body(world.BodyId("obj_" + std::to_string(i))).position_W);
+  }
+  if (world.Settle(seconds) != sim::StepStatus::kOk) return world.diverged_reason();
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const sim::BodyPose p = world.Body(world.BodyId("obj_" + std::to_string(i)));
+    const double moved = (p.position_W - placed[i]).norm();
+    const double tilt =
+        std::acos(std::clamp((p.orientation_W * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+    if (moved > 0.02 || tilt > 0.25) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "%s moved %.3f m and tilted %.2f rad in %.1f s of physics",
+                    spec.objects[i].name.c_str(), moved, tilt, seconds);
+      return buf;
+    }
+  }
+  return "";
+}
+
+MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec) {
+  scenes::MjcfOptions mjcf;
+  mjcf.timestep_s = scenario.sim.timestep_s;
+  mjcf.offscreen_width = scenario.robot.camera.width;
+  mjcf.offscreen_height = scenario.robot.camera.height;
+  if (scenario.sim.sleep_radius_m > 0) mjcf.object_carriers = scenario.sim.max_simulated_objects;
+  return scenes::ToMjcf(spec, robots::ShellyParams{}, mjcf);
+}
+
+AgentModels LoadAgentModels(const std::string& folder_or_file) {
+  AgentModels m(LoadRecognizer(folder_or_file));
+  const std::string words = WordVectorsPath(folder_or_file);
+  if (std::filesystem::exists(words))
+    m.words = std::make_shared<const perception::WordVectors>(perception::WordVectors::Open(words));
+  return m;
+}
+
+std::string NeedsWordVectors(const scenarios::Scenario& scenario,
+                             const std::vector<std::string>& policies) {
+  for (const auto& p : policies) {
+    if (p == "plsa" || p == "expected_time") return "policy '" + p + "' ranks by word vectors";
+  }
+  if (scenario.queries.wording != scenarios::Wording::kLabel)
+    return "queries.wording: " +
+           std::string(EnumName(scenario.queries.wording, scenarios::WordingNames())) +
+           " asks in words the robot must understand";
+  return "";
+}
+
+namespace {
+
+// How the query names its object (queries.wording): the label in words, or a synonym.
+std::string Wording(const std::string& category, scenarios::Wording wording, Rng* rng) {
+  std::string label = category;
+  std::replace(label.begin(), label.end(), '_', ' ');
+  if (wording == scenarios::Wording::kLabel) return label;
+  const auto& synonyms = scenes::FindCategory(category).synonyms;
+  if (synonyms.empty() || (wording == scenarios::Wording::kMixed && rng->Uniform(0.0, 1.0) < 0.5))
+    return label;
+  return synonyms[rng->UniformInt(0, static_cast<int>(synonyms.size()) - 1)];
+}
+
+}  // namespace
+
+std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
+                                     const scenarios::QueriesConfig& q, Rng* rng) {
+  Rng wording_rng = rng->Child("wording");
+  // Tables that hold at least one object, in a seeded order.
+  std::vector<int> tables;
+  for (int t = 0; t < static_cast<int>(spec.tables.size()); ++t) {
+    for (const auto& o : spec.objects) {
+      if (o.table == t) {
+        tables.push_back(t);
+        break;
+      }
+    }
+  }
+  for (int i = static_cast<int>(tables.size()) - 1; i > 0; --i)
+    std::swap(tables[i], tables[rng->UniformInt(0, i)]);
+  std::vector<QueryRecord> out;
+  // distinct_objects: every object on a table, once each, in a seeded order.
+  std::vector<int> objects;
+  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+    if (spec.objects[i].table >= 0) objects.push_back(i);
+  }
+  if (q.distinct_objects) {
+    for (int i = static_cast<int>(objects.size()) - 1; i > 0; --i)
+      std::swap(objects[i], objects[rng->UniformInt(0, i)]);
+  }
+  for (int k = 0; k < q.count; ++k) {
+    int obj;
+    if (q.distinct_objects) {
+      if (k >= static_cast<int>(objects.size())) break;
+      obj = objects[k];
+    } else {
+      int table;
+      if (q.distinct_containers) {
+        if (k >= static_cast<int>(tables.size())) break;
+        table = tables[k];
+      } else {
+        table = tables[rng->UniformInt(0, static_cast<int>(tables.size()) - 1)];
+      }
+      std::vector<int> on;
+      for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+        if (spec.objects[i].table == table) on.push_back(i);
+      }
+      obj = on[rng->UniformInt(0, static_cast<int>(on.size()) - 1)];
+    }
+    QueryRecord r;
+    r.index = k;
+    r.category = spec.objects[obj].category;
+    r.request = Wording(r.category, q.wording, &wording_rng);
+    r.target_object = spec.objects[obj].name;
+    r.target_index = obj;
+    r.target_table = spec.objects[obj].table;
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed) {
+  const Rng root(static_cast<std::uint64_t>(seed));
+  const scenes::SceneSpec spec = EpisodeScene(scenario, seed);
+  Rng query_rng = root.Child("queries");
+  return PickQueries(spec, scenario.queries, &query_rng);
+}
+
+namespace {
+
+// One episode, as its phases: build the home, settle and check it, the passive phase, then each
+// query (place the robot, run the agent, judge the outcome).
+class EpisodeRun {
+ public:
+  // Builds the home: the scene, the world, the queries, the policy and the agent.
+  EpisodeRun(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
+             const AgentModels& models, const EpisodeHooks& hooks);
+  EpisodeTrace Run();
+
+ private:
+  // Every object must rest where the scene put it, and the world settle; else the episode ends
+  // with the reason (false).
+  bool SettleAndCheck(std::string* reason);
+  // The PLSA's passive phase: the robot wanders and learns what stands where. False if the
+  // simulation diverged.
+  bool PassivePhase();
+  enum class QueryEnd { kNext, kStopped, kDiverged };
+  QueryEnd RunQuery(std::size_t qi);
+  // The experimenter places the robot and tells it where (an initial pose, as in the thesis).
+  void Place(std::size_t qi);
+  // The query's outcome from the agent's state, with what the world holds at its end.
+  void Judge(QueryRecord* q, bool timed_out);
+  Observation Observe(bool want_rgbd);
+  // One control tick of the agent and the world; records the trajectory (under query `qi`, -1
+  // while learning passively) and counts contacts begun with anything but the floor and
+  // `target_body`. False if the simulation diverged.
+  bool Tick(int qi, int target_body, bool* touching, int* collisions,
+            std::vector<std::pair<double, std::string>>* collision_log);
+  void MarkRest(std::size_t from, const std::string& outcome);
+  EpisodeTrace Finish(const std::string& reason);
+  bool OutOfTime() const { return world_.time_s() - episode_start_ >= hooks_.max_sim_s - 1e-9; }
+
+  const scenarios::Scenario& scenario_;
+  const EpisodeHooks& hooks_;
+  const std::chrono::steady_clock::time_point wall_start_{std::chrono::steady_clock::now()};
+  const Rng root_;
+  EpisodeTrace trace_;
+  const scenes::SceneSpec& spec_{trace_.spec};
+  const robots::ShellyParams robot_;
+  sim::World world_;
+  Rng noise_rng_, odo_rng_, start_rng_;
+  GroundTruth oracle_;
+  std::unique_ptr<planning::Agent> agent_;
+  std::unique_ptr<sim::HeadCamera> camera_;  // created on the first frame the agent asks for
+  const sim::OdometryParams odometry_params_;
+  std::optional<sim::Odometry> odometry_;
+  sim::LaserParams laser_params_;
+  std::optional<sim::TiltingLaser> tilting_;
+  int steps_per_tick_{1};
+  double laser_period_{1e18}, next_laser_s_{0}, episode_start_{0};
+  std::uint64_t hash_{Fnv1a64("seekbench-trajectory", 20)};
+  std::vector<TiltScanLine> lines_;
+  Observation obs_;
+};
+
+scenes::SceneSpec CheckedScene(const scenarios::Scenario& scenario, long long seed,
+                               const perception::Recognizer& models) {
+  scenes::SceneSpec spec = EpisodeScene(scenario, seed);
+  for (const auto& o : spec.objects) {
+    const auto& labels = models.labels();
+    if (std::find(labels.begin(), labels.end(), o.category) == labels.end()) {
+      throw std::invalid_argument("the recognizer has no label '" + o.category +
+                                  "'; retrain it with `seekbench train recognizer`");
+    }
+  }
+  return spec;
+}
+
+EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
+                       const std::string& policy, const AgentModels& agent_models,
+                       const EpisodeHooks& hooks)
+    : scenario_(scenario),
+      hooks_(hooks),
+      root_(static_cast<std::uint64_t>(seed)),
+      trace_([&] {
+        EpisodeTrace t;
+        t.spec = CheckedScene(scenario, seed, agent_models.recognizer);
+        return t;
+      }()),
+      world_(EpisodeMjcf(scenario, trace_.spec), robot_),
+      noise_rng_(root_.Child("sensor_noise")),
+      odo_rng_(root_.Child("odometry")),
+      start_rng_(root_.Child("query_start")),
+      oracle_(trace_.spec, &world_),
+      odometry_params_{scenario.robot.odometry.translation_noise,
+                       scenario.robot.odometry.rotation_noise,
+                       scenario.robot.odometry.drift_yaw_per_m} {
+  world_.SetBasePose(spec_.robot_start);
+  Rng query_rng = root_.Child("queries");
+  trace_.queries = PickQueries(spec_, scenario.queries, &query_rng);
+  planning::PolicyOptions policy_options;
+  policy_options.fallback = scenario.semantics.fallback;
+  policy_options.temperature = scenario.semantics.temperature;
+  policy_options.travel_speed_mps = scenario.semantics.travel_speed_mps;
+  policy_options.inspection_s = scenario.semantics.inspection_s;
+  // Only a policy that declares a privilege is handed the oracle.
+  auto search = planning::MakeSearchPolicy(
+      policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle_, policy_options);
+  trace_.privileges = search->privileges();
+  const planning::PrivilegeSet swaps{scenario.privileges};
+  for (const auto& [name, p] : planning::PrivilegeNames()) {
+    if (swaps.Has(p)) trace_.privileges.push_back(name);
+  }
+  const planning::AgentParams agent_params = AgentParamsFor(scenario, robot_);
+  agent_ = std::make_unique<planning::Agent>(PriorMapFromScene(spec_, scenario.prior_map), robot_,
+                                             agent_models.recognizer, std::move(search),
+                                             agent_params, root_.Child("policy"));
+  agent_->SetWordVectors(agent_models.words);
+  agent_->GrantPrivileges(swaps.on.empty() ? nullptr : &oracle_, swaps);
+  if (scenario.prior_map == scenarios::PriorMapKind::kRoomsAndTables) {
+    for (int i = 0; i < static_cast<int>(spec_.tables.size()); ++i) {
+      trace_.approach_poses.push_back(agent_->ApproachPose(i));
+    }
+  } else {
+    // The agent finds the tables itself: the judge's approach poses come from the full map.
+    const planning::PriorMap full = PriorMapFromScene(spec_);
+    planning::GridParams gp = agent_params.grid;
+    gp.robot_radius_m = robot_.base_radius_m;
+    const planning::OccupancyGrid grid(full, gp);
+    for (const auto& t : full.tables) {
+      const auto views = planning::TableViews(full, grid, t, agent_params.approach_distance_m);
+      trace_.approach_poses.push_back(views.empty() ? t.pose : views.front());
+    }
+  }
+}
+
+EpisodeTrace EpisodeRun::Finish(const std::string& reason) {
+  const planning::Agent& agent = *agent_;
+  trace_.failure_reason = reason;
+  trace_.events = agent.events();
+  // Event tables are the agent's; a table it found itself is the scene's table it lies on.
+  if (!agent.map().complete) {
+    for (auto& ev : trace_.events) {
+      if (ev.table >= 0) ev.table = SceneTableAt(spec_, agent.map().tables[ev.table].pose);
+    }
+  }
+  trace_.world_model = agent.world();
+  trace_.learned_images = agent.learned_images();
+  if (!agent.map().complete) {
+    for (auto& [table, image] : trace_.learned_images)
+      table = SceneTableAt(spec_, agent.map().tables[table].pose);
+  }
+  trace_.trajectory_hash = hash_;
+  trace_.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  return trace_;
+}
+
+void EpisodeRun::MarkRest(std::size_t from, const std::string& outcome) {
+  for (std::size_t k = from; k < trace_.queries.size(); ++k) {
+    trace_.queries[k].outcome = outcome;
+    trace_.queries[k].start_s = trace_.queries[k].end_s = world_.time_s();
+    trace_.queries[k].first_event = trace_.queries[k].end_event = agent_->events().size();
+  }
+}
+
+bool EpisodeRun::SettleAndCheck(std::string* reason) {
+  std::string unstable;
+  {
+    ScopeTimer timer(&trace_.timings.stability_check_s);
+    unstable = UnstableObject(spec_, 1.0, scenario_.sim.timestep_s);
+  }
+  if (!unstable.empty()) {
+    MarkRest(0, "unstable_scene");
+    *reason = "unstable_scene: " + unstable;
+    return false;
+  }
+  world_.SetSleepRadius(scenario_.sim.sleep_radius_m);
+  if (world_.Settle(scenario_.sim.settle_s) != sim::StepStatus::kOk) {
+    MarkRest(0, "sim_diverged");
+    *reason = world_.diverged_reason();
+    return false;
+  }
+  odometry_.emplace(world_.BasePose(), odometry_params_);
+  tilting_.emplace(robot_, laser_params_);
+  steps_per_tick_ = std::max(
+      1, static_cast<int>(std::lround(scenario_.sim.control_period_s / scenario_.sim.timestep_s)));
+  laser_period_ = scenario_.robot.base_laser_hz > 0 ? 1.0 / scenario_.robot.base_laser_hz : 1e18;
+  next_laser_s_ = world_.time_s();
+  episode_start_ = world_.time_s();
+  return true;
+}
+
+Observation EpisodeRun::Observe(bool want_rgbd) {
+  Observation obs;
+  obs.stamp_s = world_.time_s();
+  obs.odometry = odometry_->estimate();
+  obs.joints = world_.ReadJoints();
+  if (obs.stamp_s + 1e-9 >= next_laser_s_) {
+    next_laser_s_ += laser_period_;
+    const Eigen::Isometry3d X_WL = world_.BasePose().ToIsometry() * robots::BaseLaserInBase(robot_);
+    ScopeTimer timer(&trace_.timings.laser_s);
+    obs.base_scan = sim::CastScan(world_, X_WL, laser_params_, obs.stamp_s, &noise_rng_);
+  }
+  if (want_rgbd) {
+    ScopeTimer timer(&trace_.timings.render_s);
+    if (!camera_) {
+      camera_ = std::make_unique<sim::HeadCamera>(
+          world_, robot_, sim::ParseGlBackend(scenario_.sim.render_backend),
+          scenario_.robot.camera.width, scenario_.robot.camera.height,
+          NoiseFor(scenario_.robot.camera));
+    }
+    obs.rgbd = camera_->Capture(world_, &noise_rng_);
+  }
+  obs.tilt_lines = std::move(lines_);
+  lines_.clear();
+  if (hooks_.on_observation) hooks_.on_observation(obs);
+  return obs;
+}
+
+bool EpisodeRun::Tick(int qi, int target_body, bool* touching, int* collisions,
+                      std::vector<std::pair<double, std::string>>* collision_log) {
+  Command cmd;
+  {
+    ScopeTimer timer(&trace_.timings.agent_s);
+    cmd = agent_->Step(obs_);
+  }
+  const double localization_error_m =
+      (agent_->pose_estimate().position() - world_.BasePose().position()).norm();
+  world_.ApplyCommand(cmd);
+  if (cmd.tilt_sweep_min_max_speed) {
+    const auto& sw = *cmd.tilt_sweep_min_max_speed;
+    tilting_->MoveToAndSweepAtSpeed(sw.x(), sw.y(), sw.z());
+  }
+  for (int k = 0; k < steps_per_tick_; ++k) {
+    if (tilting_->sweeping()) {
+      ScopeTimer timer(&trace_.timings.laser_s);
+      tilting_->Update(&world_, &noise_rng_, &lines_);
+    }
+    sim::StepStatus status;
+    {
+      ScopeTimer timer(&trace_.timings.physics_s);
+      status = world_.Step(1);
+    }
+    if (status != sim::StepStatus::kOk) return false;
+  }
+  const Pose2 truth = world_.BasePose();
+  odometry_->Update(truth, &odo_rng_);
+  trace_.trajectory.push_back({world_.time_s(), qi, truth, odometry_->estimate(),
+                               agent_->pose_estimate(), localization_error_m});
+  HashPose(&hash_, truth);
+  if (hooks_.on_tick) hooks_.on_tick(world_, world_.time_s());
+  trace_.max_uncarried_objects = std::max(trace_.max_uncarried_objects, world_.uncarried());
+  if (qi >= 0 && world_.uncarried() > 0) {
+    QueryRecord& q = trace_.queries[qi];
+    q.uncarried_objects = std::max(q.uncarried_objects, world_.uncarried());
+    q.uncarried_s += steps_per_tick_ * scenario_.sim.timestep_s;
+  }
+  const std::vector<std::string> contacts = world_.RobotContactNames(target_body);
+  const bool touches = !contacts.empty();
+  if (touches && !*touching) {
+    ++*collisions;
+    std::string what;
+    for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
+    if (collision_log) collision_log->emplace_back(world_.time_s(), what);
+  }
+  *touching = touches;
+  obs_ = Observe(cmd.request_rgbd);
+  return true;
+}
+
+bool EpisodeRun::PassivePhase() {
+  trace_.passive_start_s = world_.time_s();
+  bool touching = world_.RobotContacts() > 0;
+  agent_->StartPassiveLearning(scenario_.passive_learning.wander_s, world_.time_s());
+  obs_ = Observe(false);
+  while (agent_->state() == planning::QueryState::kLearning && !OutOfTime()) {
+    if (!Tick(-1, -1, &touching, &trace_.passive_collisions, nullptr)) {
+      MarkRest(0, "sim_diverged");
+      return false;
+    }
+  }
+  trace_.passive_end_s = world_.time_s();
+  return true;
+}
+
+void EpisodeRun::Place(std::size_t qi) {
+  const bool passive = scenario_.passive_learning.wander_s > 0;
+  if ((qi == 0 && !passive) || scenario_.queries.start == scenarios::QueryStart::kContinue) return;
+  const Pose2 start = scenario_.queries.start == scenarios::QueryStart::kHome
+                          ? spec_.robot_start
+                          : scenes::SampleRobotStart(spec_, scenario_.scene.robot_clearance_m,
+                                                     robot_.base_radius_m, &start_rng_);
+  world_.SetBasePose(start);
+  odometry_.emplace(start, odometry_params_);
+  agent_->ResetLocalization();
+}
+
+EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
+  planning::Agent& agent = *agent_;
+  QueryRecord& q = trace_.queries[qi];
+  Place(qi);
+  q.start_s = world_.time_s();
+  q.start_pose = world_.BasePose();
+  q.first_event = agent.events().size();
+  bool touching = world_.RobotContacts() > 0;
+  agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s);
+  q.sought_label = agent.sought_label();
+  if (agent.map().complete) q.semantic_scores = agent.request_similarity();
+  obs_ = Observe(false);
+  bool timed_out = false;
+  const int target_body = world_.BodyId("obj_" + std::to_string(q.target_index));
+  while (agent.state() == planning::QueryState::kSearching) {
+    if (world_.time_s() - q.start_s > scenario_.queries.timeout_s) {
+      timed_out = true;
+      break;
+    }
+    if (OutOfTime()) break;
+    if (!Tick(static_cast<int>(qi), target_body, &touching, &q.collisions, &q.collision_log)) {
+      q.end_s = world_.time_s();
+      q.end_event = agent.events().size();
+      q.outcome = "sim_diverged";
+      MarkRest(qi + 1, "sim_diverged");
+      return QueryEnd::kDiverged;
+    }
+  }
+  for (std::size_t e = q.first_event; e < agent.events().size(); ++e) {
+    if (agent.events()[e].type == planning::EventType::kFallback) {
+      q.fallback = agent.events()[e].detail;
+      break;
+    }
+  }
+  q.end_s = world_.time_s();
+  q.end_event = agent.events().size();
+  const int body = world_.BodyId("obj_" + std::to_string(q.target_index));
+  if (body >= 0) q.target_position_W = world_.Body(body).position_W;
+  for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
+    // The body's origin is its bounding box's centre (scenes/mjcf_writer.cc).
+    const sim::BodyPose p = world_.Body(world_.BodyId("obj_" + std::to_string(i)));
+    q.objects_W.push_back({p.position_W, p.orientation_W, spec_.objects[i].size_m});
+  }
+  if (OutOfTime()) {
+    q.outcome = "stopped";
+    MarkRest(qi + 1, "stopped");
+    return QueryEnd::kStopped;
+  }
+  Judge(&q, timed_out);
+  return QueryEnd::kNext;
+}
+
+void EpisodeRun::Judge(QueryRecord* q, bool timed_out) {
+  const planning::Agent& agent = *agent_;
+  switch (agent.state()) {
+    case planning::QueryState::kFound:
+      q->outcome = "found";
+      break;
+    case planning::QueryState::kRanked:
+      q->outcome = "ranked";
+      break;
+    case planning::QueryState::kDelivered:
+      q->outcome = DeliveredOutcome(&world_, spec_, q);
+      break;
+    case planning::QueryState::kFailed:
+      q->outcome = agent.failure_reason().substr(0, agent.failure_reason().find(':'));
+      q->failure_detail = agent.failure_reason();
+      break;
+    default:
+      q->outcome = "not_found";
+  }
+  if (timed_out) q->outcome = "timeout";
+}
+
+EpisodeTrace EpisodeRun::Run() {
+  std::string reason;
+  if (!SettleAndCheck(&reason)) return Finish(reason);
+  if (scenario_.passive_learning.wander_s > 0 && !PassivePhase()) {
+    return Finish(world_.diverged_reason());
+  }
+  for (std::size_t qi = 0; qi < trace_.queries.size(); ++qi) {
+    const QueryEnd end = RunQuery(qi);
+    if (end == QueryEnd::kDiverged) return Finish(world_.diverged_reason());
+    if (end == QueryEnd::kStopped) break;
+  }
+  return Finish("");
+}
+
+}  // namespace
+
+EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
+                        const std::string& policy, const AgentModels& agent_models,
+                        const EpisodeHooks& hooks) {
+  if (const std::string why = NeedsWordVectors(scenario, {policy});
+      !why.empty() && !agent_models.words) {
+    throw std::invalid_argument(why + ", and the models have none (`seekbench semantics convert`)");
+  }
+  return EpisodeRun(scenario, seed, policy, agent_models, hooks).Run();
+}
+
+}  // namespace seekbench::eval

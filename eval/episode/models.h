@@ -1,0 +1,21 @@
+#pragma once
+/// Where a models folder keeps the agent's learned models, and loading them.
+
+#include <string>
+
+#include "perception/recognizer.h"
+
+namespace seekbench::eval {
+
+/// A recognizer path as users give it: a folder (existing, or ending in /) means
+/// <folder>/recognizer.yml.gz.
+std::string RecognizerPath(const std::string& folder_or_file);
+
+/// The word-vector file of a models folder (folder/word_vectors.sbwv), of a recognizer file
+/// (its folder's), or the .sbwv file itself.
+std::string WordVectorsPath(const std::string& folder_or_file);
+
+/// Loads the recognizer at RecognizerPath(folder_or_file). @throws std::runtime_error.
+perception::Recognizer LoadRecognizer(const std::string& folder_or_file);
+
+}  // namespace seekbench::eval

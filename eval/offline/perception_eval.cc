@@ -1,0 +1,306 @@
+#include "eval/offline/perception_eval.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "eval/episode/episode.h"
+#include "eval/episode/scene_to_map.h"
+#include "eval/offline/staged_view.h"
+#include "perception/cloud.h"
+#include "planning/occupancy_grid.h"
+#include "robots/shelly.h"
+#include "sim/sensors.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace {
+
+// Distance from a rectangle's centre to its edge along direction `dir` (unit, world frame).
+double EdgeDistance(const scenes::Table& t, const Eigen::Vector2d& dir) {
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const double u = std::abs(c * dir.x() + s * dir.y()), v = std::abs(-s * dir.x() + c * dir.y());
+  const double hl = 0.5 * t.length_m, hw = 0.5 * t.width_m;
+  return std::min(u > 1e-9 ? hl / u : 1e9, v > 1e-9 ? hw / v : 1e9);
+}
+
+double Ratio(int a, int b) { return b > 0 ? static_cast<double>(a) / b : std::nan(""); }
+
+}  // namespace
+
+double PerceptionFigures::table_recall() const { return Ratio(tables_detected, tables_in_view); }
+double PerceptionFigures::table_precision() const { return Ratio(detections_true, detections); }
+double PerceptionFigures::segmentation_recall() const {
+  return Ratio(objects_segmented, objects_visible);
+}
+double PerceptionFigures::segmentation_precision() const {
+  return Ratio(clusters_matched, clusters);
+}
+double PerceptionFigures::mean_iou() const {
+  return objects_visible ? iou_sum / objects_visible : std::nan("");
+}
+double PerceptionFigures::top1_accuracy() const { return Ratio(top1, recognized); }
+double PerceptionFigures::top3_accuracy() const { return Ratio(top3, recognized); }
+
+double Quantile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double x = p * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(x));
+  const std::size_t j = std::min(v.size() - 1, i + 1);
+  return v[i] + (x - i) * (v[j] - v[i]);
+}
+
+std::vector<PerceptionView> RenderPerceptionViews(const scenarios::Scenario& scenario,
+                                                  const std::vector<long long>& seeds,
+                                                  const PerceptionEvalParams& params,
+                                                  const std::function<void(int, int)>& progress) {
+  const robots::ShellyParams robot;
+  std::vector<PerceptionView> views;
+  int done = 0;
+  for (long long seed : seeds) {
+    const scenes::SceneSpec spec = EpisodeScene(scenario, seed);
+    sim::World world(EpisodeMjcf(scenario, spec), robot);
+    if (world.Settle(scenario.sim.settle_s) != sim::StepStatus::kOk) {
+      throw std::runtime_error("seed " + std::to_string(seed) +
+                               ": the scene diverged while settling: " + world.diverged_reason());
+    }
+    sim::HeadCamera camera(world, robot, sim::ParseGlBackend(scenario.sim.render_backend),
+                           scenario.robot.camera.width, scenario.robot.camera.height,
+                           NoiseFor(scenario.robot.camera));
+    planning::GridParams gp;
+    gp.robot_radius_m = robot.base_radius_m;
+    const planning::OccupancyGrid grid(PriorMapFromScene(spec), gp);
+    // Geom id -> object index, through the geom's body ("obj_<index>", scenes/mjcf_writer).
+    const mjModel* m = world.model();
+    std::unordered_map<std::string, int> object_of_body;
+    for (int k = 0; k < static_cast<int>(spec.objects.size()); ++k)
+      object_of_body["obj_" + std::to_string(k)] = k;
+    std::vector<int> object_of_geom(m->ngeom, -1);
+    for (int g = 0; g < m->ngeom; ++g) {
+      const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+      if (!body) continue;
+      const auto it = object_of_body.find(body);
+      if (it != object_of_body.end()) object_of_geom[g] = it->second;
+    }
+    std::vector<PerceptionView::Object> objects;
+    for (const auto& o : spec.objects) {
+      objects.push_back({o.category, o.position_W + Eigen::Vector3d(0, 0, 0.5 * o.size_m.z()),
+                         o.size_m, o.table});
+    }
+    std::vector<perception::TableRegion> all_tables;
+    for (const auto& t : spec.tables) all_tables.push_back(RegionOf(t));
+    Rng rng = Rng(static_cast<std::uint64_t>(seed)).Child("perception_eval");
+    for (int ti = 0; ti < static_cast<int>(spec.tables.size()); ++ti) {
+      const scenes::Table& t = spec.tables[ti];
+      for (int v = 0; v < params.views_per_table; ++v) {
+        // A free pose that sees the table: on a random bearing, at a random distance.
+        std::optional<Pose2> pose;
+        double distance = 0;
+        for (int tries = 0; tries < 200 && !pose; ++tries) {
+          const double bearing = rng.Uniform(-M_PI, M_PI);
+          const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
+          distance = rng.Uniform(params.min_distance_m, params.max_distance_m);
+          const double edge = EdgeDistance(t, dir);
+          const Eigen::Vector2d p = t.pose.position() + (edge + distance) * dir;
+          if (!grid.InBounds(grid.ToCell(p)) || !grid.Comfortable(grid.ToCell(p))) continue;
+          const Eigen::Vector2d near = t.pose.position() + (edge + robot.base_radius_m + 0.1) * dir;
+          if (!grid.SegmentFree(p, near)) continue;
+          pose = Pose2{p.x(), p.y(), std::atan2(-dir.y(), -dir.x())};
+        }
+        if (!pose) continue;
+        PlaceAndAim(&world, robot, *pose, Eigen::Vector3d(t.pose.x_m, t.pose.y_m, t.height_m),
+                    "seed " + std::to_string(seed));
+        PerceptionView view;
+        view.seed = seed;
+        view.table = ti;
+        view.distance_m = distance;
+        Rng noise = rng.Child("noise" + std::to_string(ti) + "_" + std::to_string(v));
+        view.frame = camera.Capture(world, &noise);
+        view.X_WC = pose->ToIsometry() * view.frame.X_BC;
+        view.region = all_tables[ti];
+        view.all_tables = all_tables;
+        const std::vector<std::int32_t> ids = camera.CaptureGeomIds(world);
+        view.pixel_object.resize(ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i)
+          view.pixel_object[i] = ids[i] >= 0 ? object_of_geom[ids[i]] : -1;
+        view.objects = objects;
+        views.push_back(std::move(view));
+      }
+    }
+    if (progress) progress(++done, static_cast<int>(seeds.size()));
+  }
+  return views;
+}
+
+PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views,
+                                        const perception::Recognizer& recognizer,
+                                        const PerceptionEvalParams& params) {
+  using Clock = std::chrono::steady_clock;
+  PerceptionEvaluation out;
+  for (const PerceptionView& view : views) {
+    PerceptionFigures* figs[2] = {&out.all,
+                                  view.distance_m <= params.near_distance_m ? &out.near : nullptr};
+    auto each = [&](auto&& f) {
+      for (PerceptionFigures* g : figs)
+        if (g) f(*g);
+    };
+    each([](PerceptionFigures& g) { ++g.views; });
+    // The pipeline the agent runs, timed.
+    const auto t0 = Clock::now();
+    const perception::SegmentedView sv =
+        perception::SegmentView(view.frame, view.X_WC, view.region, params.inspect);
+    std::vector<perception::Recognition> rec;
+    for (const auto& o : sv.segmentation.objects) {
+      rec.push_back(recognizer.Recognize(
+          perception::ComputeFeatures(sv.cloud, o, view.X_WC.translation(), view.frame.rgb,
+                                      recognizer.feature_params()),
+          params.inspect.recognizer));
+    }
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    each([&](PerceptionFigures& g) { g.pipeline_ms.push_back(ms); });
+
+    // Tables over the full frame.
+    const PointCloud full = perception::DepthToCloud(view.frame, view.X_WC, 2);
+    const auto detected = perception::DetectTables(full, params.tables);
+    std::optional<double> height_error;
+    int truly = 0;
+    for (const auto& d : detected) {
+      const int k = perception::AssociateTable(d, view.all_tables, 0.2, 0.05);
+      truly += k >= 0;
+      if (k == view.table) {
+        const double e = std::abs(d.height_m - view.region.height_m);
+        height_error = std::min(height_error.value_or(e), e);
+      }
+    }
+    const bool in_view = sv.attention.contour_fraction >= 0.5;
+    each([&](PerceptionFigures& g) {
+      g.detections += static_cast<int>(detected.size());
+      g.detections_true += truly;
+      if (in_view) {
+        ++g.tables_in_view;
+        if (height_error) {
+          ++g.tables_detected;
+          g.table_height_error_m.push_back(*height_error);
+        }
+      }
+    });
+
+    // Segmentation against the true points of each object on the viewed table.
+    const auto& cloud = sv.cloud;
+    std::unordered_map<int, int> true_points;  // object -> points in the cloud
+    std::vector<int> point_object(cloud.points.size(), -1);
+    for (std::size_t i = 0; i < cloud.pixels.size(); ++i) {
+      const int k = view.pixel_object[cloud.pixels[i]];
+      if (k >= 0 && view.objects[k].table == view.table) {
+        point_object[i] = k;
+        ++true_points[k];
+      }
+    }
+    const auto& clusters = sv.segmentation.objects;
+    // IoU of each (cluster, object) pair that overlaps.
+    std::vector<std::unordered_map<int, int>> overlap(clusters.size());
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      for (int i : clusters[c].point_indices)
+        if (point_object[i] >= 0) ++overlap[c][point_object[i]];
+    auto iou = [&](std::size_t c, int k) {
+      const auto it = overlap[c].find(k);
+      if (it == overlap[c].end()) return 0.0;
+      const int uni = clusters[c].num_points + true_points[k] - it->second;
+      return static_cast<double>(it->second) / uni;
+    };
+    int matched_clusters = 0;
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      double best = 0;
+      for (const auto& [k, n] : overlap[c]) best = std::max(best, iou(c, k));
+      matched_clusters += best >= params.match_iou;
+    }
+    each([&](PerceptionFigures& g) {
+      g.clusters += static_cast<int>(clusters.size());
+      g.clusters_matched += matched_clusters;
+    });
+    for (const auto& [k, n] : true_points) {
+      if (n < params.min_visible_points) continue;
+      double best = 0;
+      int best_c = -1;
+      for (std::size_t c = 0; c < clusters.size(); ++c) {
+        const double x = iou(c, k);
+        if (x > best) best = x, best_c = static_cast<int>(c);
+      }
+      const bool segmented = best >= params.match_iou;
+      const auto& obj = view.objects[k];
+      each([&](PerceptionFigures& g) {
+        ++g.objects_visible;
+        g.iou_sum += best;
+        if (!segmented) return;
+        ++g.objects_segmented;
+        const perception::Recognition& r = rec[best_c];
+        ++g.recognized;
+        g.top1 += r.label == obj.category;
+        bool in3 = false;
+        for (const auto& [label, p] : r.top_k) in3 = in3 || label == obj.category;
+        g.top3 += in3;
+        ++g.confusion[{obj.category, r.label}];
+        g.position_error_m.push_back((clusters[best_c].centroid_W - obj.centre_W).norm());
+      });
+    }
+  }
+  return out;
+}
+
+void WriteConfusionPng(const PerceptionFigures& f, const std::vector<std::string>& labels_in,
+                       const std::string& path) {
+  std::vector<std::string> labels = labels_in;
+  for (const auto& [key, n] : f.confusion) {
+    for (const std::string& l : {key.first, key.second})
+      if (std::find(labels.begin(), labels.end(), l) == labels.end()) labels.push_back(l);
+  }
+  const int n = static_cast<int>(labels.size());
+  if (n == 0) throw std::invalid_argument("confusion matrix: no labels");
+  std::unordered_map<std::string, int> index;
+  for (int i = 0; i < n; ++i) index[labels[i]] = i;
+  cv::Mat counts = cv::Mat::zeros(n, n, CV_32F);
+  for (const auto& [key, c] : f.confusion)
+    counts.at<float>(index[key.first], index[key.second]) += static_cast<float>(c);
+  // Row-normalized: each true label's distribution over predictions.
+  cv::Mat norm = cv::Mat::zeros(n, n, CV_8U);
+  for (int i = 0; i < n; ++i) {
+    const double sum = cv::sum(counts.row(i))[0];
+    if (sum <= 0) continue;
+    for (int j = 0; j < n; ++j)
+      norm.at<std::uint8_t>(i, j) = static_cast<std::uint8_t>(255 * counts.at<float>(i, j) / sum);
+  }
+  const int cell = 12, margin = 130;
+  cv::Mat big;
+  cv::resize(norm, big, cv::Size(n * cell, n * cell), 0, 0, cv::INTER_NEAREST);
+  cv::Mat colored;
+  cv::applyColorMap(big, colored, cv::COLORMAP_VIRIDIS);
+  cv::Mat canvas(margin + n * cell + 10, margin + n * cell + 10, CV_8UC3,
+                 cv::Scalar(255, 255, 255));
+  colored.copyTo(canvas(cv::Rect(margin, margin, n * cell, n * cell)));
+  for (int i = 0; i < n; ++i) {
+    cv::putText(canvas, labels[i], cv::Point(4, margin + i * cell + cell - 3),
+                cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(0, 0, 0));
+  }
+  // Column labels, written on a rotated strip.
+  cv::Mat strip(cell * n, margin, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int j = 0; j < n; ++j) {
+    cv::putText(strip, labels[j], cv::Point(4, j * cell + cell - 3), cv::FONT_HERSHEY_PLAIN, 0.7,
+                cv::Scalar(0, 0, 0));
+  }
+  cv::Mat rotated;
+  cv::rotate(strip, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
+  rotated.copyTo(canvas(cv::Rect(margin, 0, n * cell, margin)));
+  cv::putText(canvas, "true (rows) x predicted (columns)", cv::Point(4, 14), cv::FONT_HERSHEY_PLAIN,
+              0.9, cv::Scalar(0, 0, 0));
+  if (!cv::imwrite(path, canvas)) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,123 @@
+#include "eval/offline/train_recognizer.h"
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/code_version.h"
+#include "eval/offline/staged_view.h"
+#include "perception/cloud.h"
+#include "robots/shelly.h"
+#include "scenes/catalog.h"
+#include "scenes/generate.h"
+#include "scenes/mjcf_writer.h"
+#include "sim/sensors.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+
+std::string TrainProvenance(const TrainParams& p) {
+  std::string cats;
+  for (const auto& c : p.categories) cats += (cats.empty() ? "" : ",") + c;
+  return "seekbench train recognizer: seed " + std::to_string(p.seed) + ", " +
+         std::to_string(p.instances_per_category) + " instances x " +
+         std::to_string(p.views_per_instance) + " views, " + std::to_string(p.camera_width) + "x" +
+         std::to_string(p.camera_height) + ", categories " + (cats.empty() ? "all" : cats) +
+         ", code " + std::string(CodeVersion());
+}
+
+perception::Recognizer TrainRecognizer(
+    const TrainParams& params, const std::function<void(int, int, const std::string&)>& progress) {
+  const robots::ShellyParams robot;
+  const Rng root(params.seed);
+  const sim::GlBackend backend = sim::ParseGlBackend(params.render_backend);
+  std::vector<const scenes::CategoryModel*> models;
+  if (params.categories.empty()) {
+    for (const auto& m : scenes::Catalog()) models.push_back(&m);
+  } else {
+    for (const auto& c : params.categories) models.push_back(&scenes::FindCategory(c));
+  }
+  std::vector<perception::LabelledView> views;
+  int done = 0;
+  for (const auto* model : models) {
+    Rng rng = root.Child(model->name);
+    int segmented_total = 0;
+    for (int inst = 0; inst < params.instances_per_category; ++inst) {
+      const scenes::SceneSpec spec = scenes::SingleObjectScene(*model, 0.1, 0.05, &rng);
+      const scenes::Table& t = spec.tables[0];
+      const scenes::ObjectInstance& obj = spec.objects[0];
+      // Lighting varies per instance; every third instance at 640x480 or more is seen at half
+      // resolution (the crop's HOG then sees fewer pixels, as from farther away).
+      scenes::MjcfOptions opt;
+      opt.light_scale = rng.Uniform(0.6, 1.3);
+      opt.light_dir = Eigen::Vector3d(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), -1.0);
+      const bool half = inst % 3 == 2 && params.camera_width >= 640;
+      const int width = half ? params.camera_width / 2 : params.camera_width;
+      const int height = half ? params.camera_height / 2 : params.camera_height;
+      opt.offscreen_width = width;
+      opt.offscreen_height = height;
+      sim::World world(scenes::ToMjcf(spec, robot, opt), robot);
+      sim::HeadCamera camera(world, robot, backend, width, height, {});
+      const perception::TableRegion region = RegionOf(t);
+      // Views until views_per_instance of them segment the object, at most three times as many.
+      int segmented = 0;
+      for (int v = 0; v < 3 * params.views_per_instance && segmented < params.views_per_instance;
+           ++v) {
+        // A base pose on a random bearing from the object, outside the table with margin.
+        Pose2 base;
+        const Eigen::Vector2d o2 = obj.position_W.head<2>();
+        for (int tries = 0; tries < 50; ++tries) {
+          const double bearing = rng.Uniform(-M_PI, M_PI);
+          // Views after the first round come closer (small or flat objects at low resolution).
+          const double dist =
+              v < params.views_per_instance
+                  ? rng.Uniform(params.min_distance_m, params.max_distance_m)
+                  : rng.Uniform(params.min_distance_m,
+                                0.5 * (params.min_distance_m + params.max_distance_m));
+          const Eigen::Vector2d p =
+              o2 + dist * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+          const Eigen::Vector2d rel = p - t.pose.position();
+          const double clear = robot.base_radius_m + 0.05;
+          if (std::abs(rel.x()) < 0.5 * t.length_m + clear &&
+              std::abs(rel.y()) < 0.5 * t.width_m + clear)
+            continue;
+          const Eigen::Vector2d to = o2 - p;
+          base = Pose2{p.x(), p.y(), std::atan2(to.y(), to.x())};
+          break;
+        }
+        PlaceAndAim(&world, robot, base,
+                    obj.position_W + Eigen::Vector3d(0, 0, 0.5 * obj.size_m.z()),
+                    "training scene for " + model->name);
+        Rng noise = rng.Child("noise" + std::to_string(v));
+        const RgbdFrame frame = camera.Capture(world, &noise);
+        const Eigen::Isometry3d X_WC = base.ToIsometry() * frame.X_BC;
+        const perception::SegmentedView view =
+            perception::SegmentView(frame, X_WC, region, params.inspect);
+        const auto& seg = view.segmentation;
+        const PointCloud& cloud = view.cloud;
+        // The cluster of the object: the one nearest its true centre (training may know it).
+        const Eigen::Vector3d centre = obj.position_W + Eigen::Vector3d(0, 0, 0.5 * obj.size_m.z());
+        const perception::ObjectCandidate* best = nullptr;
+        for (const auto& c : seg.objects) {
+          if ((c.centroid_W - centre).head<2>().norm() > 0.5 * obj.size_m.head<2>().norm() + 0.05)
+            continue;
+          if (!best || c.num_points > best->num_points) best = &c;
+        }
+        if (!best || best->merged) continue;
+        perception::ObjectFeatures f = perception::ComputeFeatures(cloud, *best, X_WC.translation(),
+                                                                   frame.rgb, params.features);
+        if (f.vfh.empty() || f.appearance.empty()) continue;
+        views.push_back({model->name, std::move(f)});
+        ++segmented;
+      }
+      segmented_total += segmented;
+    }
+    if (segmented_total == 0)
+      throw std::runtime_error("training: no view of " + model->name + " segmented");
+    if (progress) progress(++done, static_cast<int>(models.size()), model->name);
+  }
+  return perception::Recognizer::Train(views, params.features, params.forest,
+                                       TrainProvenance(params));
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,414 @@
+#include "eval/run/suite_runner.h"
+
+#include <sched.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "core/code_version.h"
+#include "eval/episode/episode.h"
+#include "eval/episode/judge.h"
+#include "eval/episode/models.h"
+#include "eval/replay/replay_log.h"
+#include "eval/report/episode_files.h"
+#include "eval/store/result_store.h"
+#include "eval/store/row_io.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Job {
+  int variant;  // index into suite.variants
+  long long seed;
+  std::string policy;
+};
+
+struct Running {
+  Job job;
+  pid_t pid;
+  std::chrono::steady_clock::time_point start;
+  std::string result_path;
+  double peak_rss_mb{0.0};
+};
+
+std::string FormatDuration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
+  else if (s >= 60)
+    std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
+  else
+    std::snprintf(buf, sizeof(buf), "%.0fs", s);
+  return buf;
+}
+
+// Resident memory of a process in MiB (0 if it is gone).
+double ResidentMb(pid_t pid) {
+  std::ifstream is("/proc/" + std::to_string(pid) + "/statm");
+  long long size = 0, resident = 0;
+  if (!(is >> size >> resident)) return 0.0;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+
+// The child: run, score, draw, hand the rows over in a file; never returns.
+[[noreturn]] void RunChild(const scenarios::SuiteVariant& variant, const Job& job,
+                           const AgentModels& models, const SuiteOptions& opt,
+                           const std::string& out_dir, const std::string& result_path) {
+  int code = 0;
+  std::string text;
+  const scenarios::Scenario& scenario = variant.scenario;
+  const std::string base = out_dir + "/episodes/" + EpisodeId(variant.id, job.policy, job.seed);
+  EpisodeTiming timing;
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    ReplayRecorder replay(opt.replay_hz);
+    EpisodeHooks hooks;
+    if (opt.replay_hz > 0) {
+      hooks.on_tick = [&replay](const sim::World& world, double t) {
+        replay.Record(world.model(), world.data(), t);
+      };
+      if (opt.replay_sensors) {
+        hooks.on_observation = [&replay](const Observation& obs) { replay.RecordObservation(obs); };
+      }
+    }
+    const EpisodeTrace trace = RunEpisode(scenario, job.seed, job.policy, models, hooks);
+    JudgeParams jp;
+    jp.exclude_inspection_time = scenario.metrics_exclude_inspection_time;
+    const std::vector<ResultRow> rows = Score(trace, jp);
+    const auto t1 = std::chrono::steady_clock::now();
+    timing.episode_s = std::chrono::duration<double>(t1 - t0).count();
+    WriteEpisodeFiles(trace, variant, job.policy, job.seed, models,
+                      opt.replay_hz > 0 ? &replay : nullptr, opt.pictures, base);
+    timing.outputs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    text = RowsToYaml(rows, trace.failure_reason, timing);
+  } catch (const std::exception& e) {
+    text = RowsToYaml({}, std::string("error: ") + e.what());
+    code = 3;
+  }
+  {
+    std::ofstream os(result_path + ".tmp");
+    os << text;
+  }
+  std::rename((result_path + ".tmp").c_str(), result_path.c_str());
+  std::fflush(nullptr);
+  _exit(code);
+}
+
+std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job& job,
+                                  const std::string& reason) {
+  std::vector<ResultRow> rows;
+  for (const auto& q : PlannedQueries(scenario, job.seed)) {
+    ResultRow r;
+    r.query_index = q.index;
+    r.query = q.category;
+    r.request = q.request;
+    r.target_table = q.target_table;
+    r.status = RowStatus::kFailure;
+    r.failure_reason = reason;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+Shard ParseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard shard;
+  try {
+    std::size_t used_i = 0, used_n = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    shard.index = std::stoi(text.substr(0, slash), &used_i);
+    shard.count = std::stoi(text.substr(slash + 1), &used_n);
+    if (used_i != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard '" + text + "': expected i/N, e.g. 0/4");
+  }
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("--shard '" + text +
+                                "': expected i/N with N >= 1 and 0 <= i < N (shards are "
+                                "numbered from 0, like Slurm array tasks)");
+  }
+  return shard;
+}
+
+double SuiteTiming::OverheadFraction() const {
+  if (wall_s <= 0.0 || workers < 1) return 0.0;
+  return (child_wall_s - episode_s + store_s) / (workers * wall_s);
+}
+
+int DefaultWorkers() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options) {
+  // Everything that can fail on bad input is checked before the output folder is touched.
+  const AgentModels models = LoadAgentModels(options.models_path);
+  for (const auto& v : suite.variants) {
+    if (const std::string why = NeedsWordVectors(v.scenario, v.scenario.policies);
+        !why.empty() && !models.words) {
+      throw std::runtime_error(why + ", and there are no word vectors at " +
+                               WordVectorsPath(options.models_path) +
+                               " (convert them: seekbench semantics convert --out " +
+                               WordVectorsPath(options.models_path) + ")");
+    }
+  }
+  SuiteOutcome outcome;
+  outcome.out_dir = options.out_dir.empty() ? "out/" + suite.name : options.out_dir;
+  const std::string out_dir = outcome.out_dir;
+  // Episodes hand their rows over in .work/<pid of the run>/; a killed run's folder is stale.
+  const std::string work_dir = out_dir + "/.work/" + std::to_string(getpid());
+  if (fs::is_directory(out_dir + "/.work")) {
+    for (const auto& entry : fs::directory_iterator(out_dir + "/.work")) {
+      const std::string name = entry.path().filename().string();
+      const pid_t pid = static_cast<pid_t>(std::atoll(name.c_str()));
+      if (pid > 0 && kill(pid, 0) != 0 && errno == ESRCH) fs::remove_all(entry.path());
+    }
+  }
+  fs::create_directories(work_dir);
+  const auto remove_work_dir = [&]() {
+    fs::remove_all(work_dir);
+    std::error_code ignored;
+    fs::remove(out_dir + "/.work", ignored);  // only if no other run uses it
+  };
+  fs::create_directories(out_dir + "/resolved");
+  auto write_atomic = [](const std::string& path, const std::string& text) {
+    {
+      std::ofstream os(path + ".tmp");
+      os << text;
+      if (!os) throw std::runtime_error("cannot write " + path);
+    }
+    fs::rename(path + ".tmp", path);
+  };
+  write_atomic(out_dir + "/suite.resolved.yaml", scenarios::ResolvedSuiteYaml(suite));
+  std::vector<std::string> hashes, configs;
+  for (const auto& v : suite.variants) {
+    fs::create_directories(out_dir + "/episodes/" + v.id);
+    configs.push_back(scenarios::ResolvedYaml(v.scenario));
+    hashes.push_back(scenarios::ScenarioHash(v.scenario));
+    write_atomic(out_dir + "/resolved/" + v.id + ".yaml", configs.back());
+  }
+  ResultStore store = ResultStore::Open(out_dir + "/results.sqlite");
+  if (options.store_max_pages > 0) store.SetMaxPageCount(options.store_max_pages);
+  {
+    std::map<std::string, int> other_versions = store.EpisodesPerCodeVersion(suite.name);
+    other_versions.erase(CodeVersion());
+    for (const auto& [version, n] : other_versions) {
+      std::cerr << "seekbench: " << store.path() << " holds " << n << " episodes of suite '"
+                << suite.name << "' from code version '" << version << "'; this is '"
+                << CodeVersion()
+                << "': they are kept apart (rows are keyed by code version) and not reused\n";
+    }
+  }
+
+  std::vector<Job> jobs;
+  int index = 0;
+  for (int vi = 0; vi < static_cast<int>(suite.variants.size()); ++vi) {
+    const scenarios::Scenario& sc = suite.variants[vi].scenario;
+    for (const auto& policy : sc.policies) {
+      for (long long seed = sc.seeds.first; seed <= sc.seeds.last; ++seed, ++index) {
+        if (index % options.shard.count != options.shard.index) continue;
+        const auto status =
+            store.EpisodeStatus(suite.name, hashes[vi], seed, policy, CodeVersion());
+        if (status && !(options.rerun_failed && *status == "failed")) {
+          ++outcome.episodes_skipped;
+        } else {
+          jobs.push_back({vi, seed, policy});
+        }
+      }
+    }
+  }
+  const bool tty = isatty(STDERR_FILENO);
+  const int total = static_cast<int>(jobs.size());
+  if (outcome.episodes_skipped > 0) {
+    std::cerr << "seekbench: " << outcome.episodes_skipped << " episodes already in "
+              << store.path() << ", skipping them"
+              << (options.rerun_failed ? " (failed ones are run again)" : "") << "\n";
+  }
+  const auto suite_start = std::chrono::steady_clock::now();
+  std::vector<Running> running;
+  std::size_t next = 0;
+  int done = 0;
+  auto report = [&](const Job& job, const std::string& status, double wall) {
+    ++done;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
+    const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
+    const std::string id = EpisodeId(suite.variants[job.variant].id, job.policy, job.seed);
+    std::ostringstream line;
+    line << "[" << done << "/" << total << "] " << id << ": " << status << " ("
+         << FormatDuration(wall) << ")";
+    if (tty) {
+      char rate[64];
+      std::snprintf(rate, sizeof(rate), "%.1f", elapsed > 0 ? done / elapsed * 60.0 : 0.0);
+      std::cerr << "\r\033[K" << line.str() << "  | " << outcome.episodes_failed << " failed, "
+                << rate << " episodes/min, ETA " << FormatDuration(eta)
+                << (done == total ? "\n" : "") << std::flush;
+    } else {
+      std::cerr << line.str() << "\n";
+    }
+  };
+  auto stop_all = [&]() {
+    for (auto& r : running) {
+      kill(r.pid, SIGKILL);
+      waitpid(r.pid, nullptr, 0);
+    }
+    running.clear();
+    remove_work_dir();
+  };
+  const int workers = options.workers > 0 ? options.workers : DefaultWorkers();
+  const double timeout_s = suite.limits.timeout_s;
+  const double memory_mb = suite.limits.memory_mb;
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < workers) {
+      const Job job = jobs[next++];
+      const std::string result_path = work_dir + "/" + std::to_string(next) + ".yaml";
+      fs::remove(result_path);
+      std::fflush(nullptr);
+      const pid_t pid = fork();
+      if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+      if (pid == 0)
+        RunChild(suite.variants[job.variant], job, models, options, out_dir, result_path);
+      running.push_back({job, pid, std::chrono::steady_clock::now(), result_path});
+    }
+    // Reap one finished child (or kill one past its limits).
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end() && !reaped;) {
+      int status = 0;
+      const pid_t r = waitpid(it->pid, &status, WNOHANG);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
+      std::string killed;
+      if (r == 0) {
+        const double rss = ResidentMb(it->pid);
+        it->peak_rss_mb = std::max(it->peak_rss_mb, rss);
+        char buf[160];
+        if (wall > timeout_s) {
+          killed = "wall_timeout: killed after " + FormatDuration(wall);
+        } else if (memory_mb > 0 && rss > memory_mb) {
+          std::snprintf(buf, sizeof(buf),
+                        "memory_limit: killed at %.0f MiB resident (limit %.0f MiB)", rss,
+                        memory_mb);
+          killed = buf;
+        } else {
+          ++it;
+          continue;
+        }
+        kill(it->pid, SIGKILL);
+        waitpid(it->pid, &status, 0);
+      }
+      const Job job = it->job;
+      const scenarios::SuiteVariant& variant = suite.variants[job.variant];
+      std::vector<ResultRow> rows;
+      std::string episode_failure = killed;
+      if (killed.empty() && WIFSIGNALED(status)) {
+        episode_failure = std::string("crash: signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                          strsignal(WTERMSIG(status)) + ")";
+        if (WTERMSIG(status) == SIGKILL) episode_failure += ", perhaps the kernel's OOM killer";
+      } else if (killed.empty()) {
+        std::ifstream is(it->result_path);
+        std::stringstream ss;
+        ss << is.rdbuf();
+        if (!is) {
+          episode_failure =
+              "crash: exit " + std::to_string(WEXITSTATUS(status)) + " without a result";
+        } else {
+          EpisodeTiming timing;
+          rows = RowsFromYaml(ss.str(), &episode_failure, &timing);
+          outcome.timing.episode_s += timing.episode_s;
+          outcome.timing.outputs_s += timing.outputs_s;
+        }
+      }
+      if (rows.empty()) rows = FailedRows(variant.scenario, job, episode_failure);
+      EpisodeRecord ep;
+      ep.suite = suite.name;
+      ep.scenario_hash = hashes[job.variant];
+      ep.seed = job.seed;
+      ep.policy = job.policy;
+      ep.code_version = CodeVersion();
+      ep.config_yaml = configs[job.variant];
+      ep.failure_reason = episode_failure;
+      ep.variant = variant.id;
+      int successes = 0;
+      for (auto& row : rows) {
+        row.suite = suite.name;
+        row.scenario = variant.scenario.name;
+        row.scenario_hash = ep.scenario_hash;
+        row.variant = variant.id;
+        row.params = variant.ParamsJson();
+        row.seed = job.seed;
+        row.policy = job.policy;
+        row.code_version = CodeVersion();
+        successes += row.status == RowStatus::kSuccess;
+      }
+      ep.status = episode_failure.empty() ? "completed" : "failed";
+      ep.wall_time_s =
+          rows.empty() || rows.front().wall_time_s == 0 ? wall : rows.front().wall_time_s;
+      fs::remove(it->result_path);
+      it = running.erase(it);
+      reaped = true;
+      outcome.timing.child_wall_s += wall;
+      try {
+        const auto s0 = std::chrono::steady_clock::now();
+        store.WriteEpisode(ep, rows);
+        outcome.timing.store_s +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      } catch (const std::runtime_error& e) {
+        stop_all();
+        throw std::runtime_error(
+            "cannot store episode " + EpisodeId(variant.id, job.policy, job.seed) + ": " +
+            e.what() + ". The store keeps the " + std::to_string(outcome.episodes_run) +
+            " episodes this run finished before (one transaction each) and everything stored "
+            "earlier; free space and run the same command again to resume.");
+      }
+      ++outcome.episodes_run;
+      if (!episode_failure.empty()) ++outcome.episodes_failed;
+      std::ostringstream st;
+      st << successes << "/" << rows.size()
+         << (variant.scenario.queries.task == scenarios::Task::kRank ? " ranked right" : " found");
+      if (!episode_failure.empty()) st << ", " << episode_failure;
+      report(job, st.str(), wall);
+    }
+    if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  remove_work_dir();
+  outcome.timing.workers = workers;
+  outcome.timing.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
+  // This run's rows: the suite's variants, seeds and policies, this code version.
+  for (const auto& r : store.Rows(suite.name)) {
+    if (r.code_version != CodeVersion()) continue;
+    for (std::size_t vi = 0; vi < suite.variants.size(); ++vi) {
+      const scenarios::Scenario& sc = suite.variants[vi].scenario;
+      if (r.scenario_hash != hashes[vi] || r.seed < sc.seeds.first || r.seed > sc.seeds.last)
+        continue;
+      if (std::find(sc.policies.begin(), sc.policies.end(), r.policy) == sc.policies.end())
+        continue;
+      outcome.rows.push_back(r);
+      break;
+    }
+  }
+  return outcome;
+}
+
+}  // namespace seekbench::eval
