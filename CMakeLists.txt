@@ -32,7 +32,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus segmen
 find_package(OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(ompl 1.5 REQUIRED)  # the SE(2) planner `bench planner` measures A* against
-find_package(nlohmann_json 3 REQUIRED)  # streams the word vectors' JSON once, to convert it
+find_package(nlohmann_json 3 REQUIRED)  # writes every JSON output (core/json.h); streams the word vectors
 
 # The word vectors' source (scripts/setup.sh installs it with npm).
 set(SEEKBENCH_WORD_VECTORS_JSON

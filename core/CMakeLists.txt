@@ -1,7 +1,7 @@
 add_library(seekbench_core types.cc rng.cc yaml_util.cc json.cc geometry2d.cc)
 add_library(seekbench::core ALIAS seekbench_core)
 target_include_directories(seekbench_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(seekbench_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(seekbench_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 
 add_executable(core_test test/rng_test.cc test/types_test.cc test/yaml_util_test.cc
                          test/geometry2d_test.cc)

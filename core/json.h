@@ -1,16 +1,21 @@
 #pragma once
-/// The few JSON pieces the project writes by hand (its outputs are flat objects and arrays).
+/// JSON as the project writes it, with nlohmann_json: objects keep their keys in the order they
+/// were set (ordered_json) and are dumped on one line. Only nlohmann's forward declarations are
+/// included here; a .cc that builds values includes <nlohmann/json.hpp>.
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 
 namespace seekbench {
 
-/// `text` as a JSON string literal (quotes, backslashes and control characters escaped).
-std::string JsonString(const std::string& text);
-/// The shortest round-trip form of `value`; "null" when it is not finite.
-std::string JsonNumber(double value);
-/// "null" for no value.
-std::string JsonNumber(const std::optional<double>& value);
+using Json = nlohmann::ordered_json;
+
+/// `value` on one line (`{"a":1,"b":[0.5,null]}`). Numbers that are not finite are written
+/// null; bytes that are not UTF-8 become U+FFFD instead of throwing.
+std::string DumpJson(const Json& value);
+
+/// The number, or null for none.
+Json JsonOrNull(const std::optional<double>& value);
 
 }  // namespace seekbench

@@ -69,7 +69,7 @@ set_tests_properties(smoke_gate_fails_on_one_changed_row PROPERTIES
 # Physics honesty: no row of the shipped smoke suite had an object near the robot left without
 # a physics carrier (objects that would not have collided).
 add_test(NAME smoke_suite_leaves_no_object_uncarried
-         COMMAND sh -c "'$<TARGET_FILE:seekbench>' export smoke --format jsonl > smoke.jsonl && test -s smoke.jsonl && ! grep -v '\"uncarried_objects\": 0,' smoke.jsonl"
+         COMMAND sh -c "'$<TARGET_FILE:seekbench>' export smoke --format jsonl > smoke.jsonl && test -s smoke.jsonl && ! grep -v '\"uncarried_objects\":0,' smoke.jsonl"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(smoke_suite_leaves_no_object_uncarried PROPERTIES
                      FIXTURES_REQUIRED smoke_results LABELS gate)

@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/json.h"
+
 namespace seekbench::planning {
 namespace {
-
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string Num(double x) {
   char buf[32];
@@ -184,32 +178,38 @@ NodeId WorldModel::Observe(const std::string& label, const Eigen::Vector3d& posi
 }
 
 std::string WorldModel::ToJson() const {
-  std::ostringstream os;
-  os << "{\"nodes\": [";
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const Node& n = nodes_[i];
-    os << (i ? ", " : "") << "{\"name\": " << Quote(n.name)
-       << ", \"kind\": " << Quote(NodeKindName(n.kind)) << ", \"label\": " << Quote(n.label)
-       << ", \"position_W\": [" << Num(n.position_W.x()) << ", " << Num(n.position_W.y()) << ", "
-       << Num(n.position_W.z()) << "], \"yaw_rad\": " << Num(n.yaw_rad) << ", \"extent_m\": ["
-       << Num(n.extent_m.x()) << ", " << Num(n.extent_m.y()) << ", " << Num(n.extent_m.z())
-       << "], \"confidence\": " << Num(n.confidence)
-       << ", \"searched\": " << (n.searched ? "true" : "false")
-       << ", \"blocked\": " << (n.blocked ? "true" : "false")
-       << ", \"unreachable\": " << (n.unreachable ? "true" : "false")
-       << ", \"verified\": " << (n.verified ? "true" : "false")
-       << ", \"semantic_dims\": " << n.semantic.size() << ", \"stamp_s\": " << Num(n.stamp_s)
-       << "}";
+  Json nodes = Json::array();
+  for (const Node& n : nodes_) {
+    Json j;
+    j["name"] = n.name;
+    j["kind"] = NodeKindName(n.kind);
+    j["label"] = n.label;
+    j["position_W"] = {n.position_W.x(), n.position_W.y(), n.position_W.z()};
+    j["yaw_rad"] = n.yaw_rad;
+    j["extent_m"] = {n.extent_m.x(), n.extent_m.y(), n.extent_m.z()};
+    j["confidence"] = n.confidence;
+    j["searched"] = n.searched;
+    j["blocked"] = n.blocked;
+    j["unreachable"] = n.unreachable;
+    j["verified"] = n.verified;
+    j["semantic_dims"] = n.semantic.size();
+    j["stamp_s"] = n.stamp_s;
+    nodes.push_back(std::move(j));
   }
-  os << "], \"edges\": [";
-  for (std::size_t i = 0; i < edges_.size(); ++i) {
-    const Edge& e = edges_[i];
-    os << (i ? ", " : "") << "{\"kind\": " << Quote(EdgeKindName(e.kind))
-       << ", \"from\": " << Quote(node(e.from).name) << ", \"to\": " << Quote(node(e.to).name)
-       << ", \"confidence\": " << Num(e.confidence) << ", \"stamp_s\": " << Num(e.stamp_s) << "}";
+  Json edges = Json::array();
+  for (const Edge& e : edges_) {
+    Json j;
+    j["kind"] = EdgeKindName(e.kind);
+    j["from"] = node(e.from).name;
+    j["to"] = node(e.to).name;
+    j["confidence"] = e.confidence;
+    j["stamp_s"] = e.stamp_s;
+    edges.push_back(std::move(j));
   }
-  os << "]}";
-  return os.str();
+  Json j;
+  j["nodes"] = std::move(nodes);
+  j["edges"] = std::move(edges);
+  return DumpJson(j);
 }
 
 std::string WorldModel::ToText() const {

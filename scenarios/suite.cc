@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 
@@ -21,12 +22,12 @@ std::string FlowYaml(const YAML::Node& node) {
 }
 
 // A sweep value as JSON: numbers and booleans bare, anything else a string.
-std::string JsonValue(const std::string& yaml_text) {
+Json JsonValue(const std::string& yaml_text) {
   static const std::regex kNumber(R"(^-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][-+]?[0-9]+)?$)");
   if (std::regex_match(yaml_text, kNumber) || yaml_text == "true" || yaml_text == "false") {
-    return yaml_text;
+    return Json::parse(yaml_text);
   }
-  return JsonString(yaml_text);
+  return yaml_text;
 }
 
 // Characters safe in a folder name.
@@ -71,11 +72,9 @@ std::string Where(const std::string& path, const YAML::Node& node, const std::st
 
 std::string SuiteVariant::ParamsJson() const {
   if (params.empty()) return "";
-  std::string out = "{";
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    out += (i ? ", " : "") + JsonString(params[i].first) + ": " + JsonValue(params[i].second);
-  }
-  return out + "}";
+  Json out = Json::object();
+  for (const auto& [key, value] : params) out[key] = JsonValue(value);
+  return DumpJson(out);
 }
 
 bool IsSuiteFile(const std::string& path) {

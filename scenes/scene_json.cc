@@ -1,97 +1,118 @@
 #include "scenes/scene_json.h"
 
-#include <cstdio>
-#include <sstream>
+#include <charconv>
+#include <nlohmann/json.hpp>
+
+#include "core/json.h"
 
 namespace seekbench::scenes {
 namespace {
 
-std::string Num(double v) {
+Json PoseJson(const Pose2& p) { return {p.x_m, p.y_m, p.yaw_rad}; }
+
+Json SizeJson(double length_m, double width_m, double height_m) {
+  return {length_m, width_m, height_m};
+}
+
+Json Vec3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// The double written like `f` shortest (0.1f as 0.1, not 0.10000000149011612).
+double FloatValue(float f) {
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof(buf), f).ptr;
+  double d = f;
+  std::from_chars(buf, end, d);
+  return d;
 }
-std::string Str(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+
+Json RgbJson(const Eigen::Vector3f& c) {
+  return {FloatValue(c.x()), FloatValue(c.y()), FloatValue(c.z())};
 }
-std::string Vec(std::initializer_list<double> v) {
-  std::string out = "[";
-  for (double x : v) out += (out.size() > 1 ? ", " : "") + Num(x);
-  return out + "]";
-}
-std::string PoseJson(const Pose2& p) { return Vec({p.x_m, p.y_m, p.yaw_rad}); }
 
 }  // namespace
 
 std::string SceneToJson(const SceneSpec& s) {
-  std::ostringstream os;
-  os << "{\n  \"name\": " << Str(s.name) << ",\n  \"footprint\": "
-     << Vec({s.footprint.x0_m, s.footprint.y0_m, s.footprint.x1_m, s.footprint.y1_m})
-     << ",\n  \"robot_start\": " << PoseJson(s.robot_start) << ",\n  \"rooms\": [";
-  for (std::size_t i = 0; i < s.rooms.size(); ++i) {
-    const auto& r = s.rooms[i];
-    os << (i ? "," : "") << "\n    {\"name\": " << Str(r.name) << ", \"type\": " << Str(r.type)
-       << ", \"rect\": " << Vec({r.rect.x0_m, r.rect.y0_m, r.rect.x1_m, r.rect.y1_m}) << "}";
+  Json j;
+  j["name"] = s.name;
+  j["footprint"] = {s.footprint.x0_m, s.footprint.y0_m, s.footprint.x1_m, s.footprint.y1_m};
+  j["robot_start"] = PoseJson(s.robot_start);
+  Json& rooms = j["rooms"] = Json::array();
+  for (const auto& r : s.rooms) {
+    Json room;
+    room["name"] = r.name;
+    room["type"] = r.type;
+    room["rect"] = {r.rect.x0_m, r.rect.y0_m, r.rect.x1_m, r.rect.y1_m};
+    rooms.push_back(std::move(room));
   }
-  os << "\n  ],\n  \"doors\": [";
-  for (std::size_t i = 0; i < s.doors.size(); ++i) {
-    const auto& d = s.doors[i];
-    os << (i ? "," : "") << "\n    {\"name\": " << Str(d.name) << ", \"rooms\": [" << d.room_a
-       << ", " << d.room_b << "], \"center\": " << Vec({d.center.x(), d.center.y()})
-       << ", \"width_m\": " << Num(d.width_m) << "}";
+  Json& doors = j["doors"] = Json::array();
+  for (const auto& d : s.doors) {
+    Json door;
+    door["name"] = d.name;
+    door["rooms"] = {d.room_a, d.room_b};
+    door["center"] = {d.center.x(), d.center.y()};
+    door["width_m"] = d.width_m;
+    doors.push_back(std::move(door));
   }
-  os << "\n  ],\n  \"walls\": [";
-  for (std::size_t i = 0; i < s.walls.size(); ++i) {
-    const auto& w = s.walls[i];
-    os << (i ? "," : "") << "\n    {\"a\": " << Vec({w.a.x(), w.a.y()})
-       << ", \"b\": " << Vec({w.b.x(), w.b.y()}) << ", \"thickness_m\": " << Num(w.thickness_m)
-       << "}";
+  Json& walls = j["walls"] = Json::array();
+  for (const auto& w : s.walls) {
+    Json wall;
+    wall["a"] = {w.a.x(), w.a.y()};
+    wall["b"] = {w.b.x(), w.b.y()};
+    wall["thickness_m"] = w.thickness_m;
+    walls.push_back(std::move(wall));
   }
-  os << "\n  ],\n  \"tables\": [";
-  for (std::size_t i = 0; i < s.tables.size(); ++i) {
-    const auto& t = s.tables[i];
-    os << (i ? "," : "") << "\n    {\"name\": " << Str(t.name) << ", \"kind\": " << Str(t.kind)
-       << ", \"shape\": " << Str(t.round ? "round" : "rectangular") << ", \"room\": " << t.room
-       << ", \"pose\": " << PoseJson(t.pose)
-       << ", \"size_m\": " << Vec({t.length_m, t.width_m, t.height_m}) << "}";
+  Json& tables = j["tables"] = Json::array();
+  for (const auto& t : s.tables) {
+    Json table;
+    table["name"] = t.name;
+    table["kind"] = t.kind;
+    table["shape"] = t.round ? "round" : "rectangular";
+    table["room"] = t.room;
+    table["pose"] = PoseJson(t.pose);
+    table["size_m"] = SizeJson(t.length_m, t.width_m, t.height_m);
+    tables.push_back(std::move(table));
   }
-  os << "\n  ],\n  \"furniture\": [";
-  for (std::size_t i = 0; i < s.furniture.size(); ++i) {
-    const auto& f = s.furniture[i];
-    os << (i ? "," : "") << "\n    {\"name\": " << Str(f.name) << ", \"kind\": " << Str(f.kind)
-       << ", \"room\": " << f.room << ", \"pose\": " << PoseJson(f.pose)
-       << ", \"size_m\": " << Vec({f.length_m, f.width_m, f.height_m}) << "}";
+  Json& furniture = j["furniture"] = Json::array();
+  for (const auto& f : s.furniture) {
+    Json piece;
+    piece["name"] = f.name;
+    piece["kind"] = f.kind;
+    piece["room"] = f.room;
+    piece["pose"] = PoseJson(f.pose);
+    piece["size_m"] = SizeJson(f.length_m, f.width_m, f.height_m);
+    furniture.push_back(std::move(piece));
   }
-  os << "\n  ],\n  \"hazards\": [";
-  for (std::size_t i = 0; i < s.hazards.size(); ++i) {
-    const auto& h = s.hazards[i];
-    os << (i ? "," : "") << "\n    {\"name\": " << Str(h.name)
-       << ", \"kind\": " << Str(HazardKindName(h.kind)) << ", \"door\": " << h.door
-       << ", \"pose\": " << PoseJson(h.pose)
-       << ", \"size_m\": " << Vec({h.length_m, h.width_m, h.height_m}) << "}";
+  Json& hazards = j["hazards"] = Json::array();
+  for (const auto& h : s.hazards) {
+    Json hazard;
+    hazard["name"] = h.name;
+    hazard["kind"] = HazardKindName(h.kind);
+    hazard["door"] = h.door;
+    hazard["pose"] = PoseJson(h.pose);
+    hazard["size_m"] = SizeJson(h.length_m, h.width_m, h.height_m);
+    hazards.push_back(std::move(hazard));
   }
-  os << "\n  ],\n  \"objects\": [";
-  for (std::size_t i = 0; i < s.objects.size(); ++i) {
-    const auto& o = s.objects[i];
-    os << (i ? "," : "") << "\n    {\"name\": " << Str(o.name)
-       << ", \"category\": " << Str(o.category) << ", \"shape\": " << Str(ShapeName(o.shape))
-       << ", \"table\": " << o.table << ", \"misplaced\": " << (o.misplaced ? "true" : "false")
-       << ", \"position_W\": " << Vec({o.position_W.x(), o.position_W.y(), o.position_W.z()})
-       << ", \"yaw_rad\": " << Num(o.yaw_rad)
-       << ", \"size_m\": " << Vec({o.size_m.x(), o.size_m.y(), o.size_m.z()})
-       << ", \"rgb\": " << Vec({o.rgb.x(), o.rgb.y(), o.rgb.z()})
-       << ", \"accent_rgb\": " << Vec({o.accent_rgb.x(), o.accent_rgb.y(), o.accent_rgb.z()})
-       << ", \"pattern\": " << Str(o.pattern)
-       << ", \"texture_seed\": " << Str(std::to_string(o.texture_seed))  // > 2^53: a string
-       << ", \"mass_kg\": " << Num(o.mass_kg) << ", \"friction\": " << Num(o.friction) << "}";
+  Json& objects = j["objects"] = Json::array();
+  for (const auto& o : s.objects) {
+    Json object;
+    object["name"] = o.name;
+    object["category"] = o.category;
+    object["shape"] = ShapeName(o.shape);
+    object["table"] = o.table;
+    object["misplaced"] = o.misplaced;
+    object["position_W"] = Vec3Json(o.position_W);
+    object["yaw_rad"] = o.yaw_rad;
+    object["size_m"] = Vec3Json(o.size_m);
+    object["rgb"] = RgbJson(o.rgb);
+    object["accent_rgb"] = RgbJson(o.accent_rgb);
+    object["pattern"] = o.pattern;
+    object["texture_seed"] = std::to_string(o.texture_seed);  // > 2^53: a string
+    object["mass_kg"] = o.mass_kg;
+    object["friction"] = o.friction;
+    objects.push_back(std::move(object));
   }
-  os << "\n  ]\n}\n";
-  return os.str();
+  // Indented for people reading the preview's scene.json.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace seekbench::scenes

@@ -108,7 +108,7 @@ for _ in $(seq 600); do
 done
 [ -f "$work/cluster/merged/results.sqlite" ] || { echo "slurm_test: no merged store"; cat "$work"/cluster/slurm/*.log; exit 1; }
 "$seekbench" suite run suite.yaml --models "$models" --out "$work/local" --no-pictures >/dev/null 2>&1
-rows() { "$seekbench" export "$1" --format jsonl | sed -E 's/"wall_time_s": [^,]+, //' | sort; }
+rows() { "$seekbench" export "$1" --format jsonl | sed -E 's/"wall_time_s":[^,]+,//' | sort; }
 if diff <(rows "$work/local") <(rows "$work/cluster/merged") >"$work/diff.txt"; then
   echo "slurm_test: PASS: $(rows "$work/local" | wc -l) rows from a 3-task array equal the local run"
   passed=1

@@ -81,7 +81,7 @@ std::vector<long long> SeedList(const std::string& text, const std::string& key 
 /// A progress callback (done, total): on a terminal one line rewritten with the ETA, else one
 /// line per call.
 std::function<void(int, int)> Progress(const std::string& what);
-/// `v` fixed to `digits` decimals; "null" when not finite (as JSON wants it).
+/// `v` fixed to `digits` decimals for text output; "null" when not finite.
 std::string Num(double v, int digits = 3);
 
 }  // namespace seekbench::eval

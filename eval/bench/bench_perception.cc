@@ -9,9 +9,10 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
-#include <sstream>
 
+#include "core/json.h"
 #include "eval/bench/bench.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/load.h"
@@ -72,19 +73,23 @@ int BenchPerceptionVerb(const PerceptionArgs& a) {
   const double a_ms = n ? 1e3 * plain_s / n : NAN, b_ms = n ? 1e3 * ours_s / n : NAN;
   const double ra = visible ? static_cast<double>(plain_found) / visible : NAN;
   const double rb = visible ? static_cast<double>(ours_found) / visible : NAN;
-  std::ostringstream json;
-  json << "{\"scenario\": \"" << scenario.name << "\", \"frames\": " << n
-       << ", \"width\": " << scenario.robot.camera.width
-       << ", \"height\": " << scenario.robot.camera.height
-       << ", \"plain_pcl_ms_mean\": " << Num(a_ms, 2)
-       << ", \"plain_pcl_ms_median\": " << Num(Quantile(plain_ms, 0.5), 2)
-       << ", \"pipeline_ms_mean\": " << Num(b_ms, 2)
-       << ", \"pipeline_ms_median\": " << Num(Quantile(ours_ms, 0.5), 2)
-       << ", \"speedup\": " << Num(a_ms / b_ms, 2) << ", \"objects\": " << visible
-       << ", \"plain_pcl_recall\": " << Num(ra) << ", \"pipeline_recall\": " << Num(rb) << "}";
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json.str() << "\n";
+  Json j;
+  j["scenario"] = scenario.name;
+  j["frames"] = n;
+  j["width"] = scenario.robot.camera.width;
+  j["height"] = scenario.robot.camera.height;
+  j["plain_pcl_ms_mean"] = a_ms;
+  j["plain_pcl_ms_median"] = Quantile(plain_ms, 0.5);
+  j["pipeline_ms_mean"] = b_ms;
+  j["pipeline_ms_median"] = Quantile(ours_ms, 0.5);
+  j["speedup"] = a_ms / b_ms;
+  j["objects"] = visible;
+  j["plain_pcl_recall"] = ra;
+  j["pipeline_recall"] = rb;
+  const std::string json = DumpJson(j);
+  if (!a.json_out.empty()) std::ofstream(a.json_out) << json << "\n";
   if (a.json) {
-    std::cout << json.str() << std::endl;
+    std::cout << json << std::endl;
     return 0;
   }
   std::cout << "bench perception on " << scenario.name << ": " << n << " frames "

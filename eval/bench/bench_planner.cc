@@ -9,9 +9,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/json.h"
 #include "core/rng.h"
 #include "eval/bench/bench.h"
 #include "eval/episode/episode.h"
@@ -121,17 +122,21 @@ int BenchPlannerVerb(const BenchPlannerArgs& a) {
                 pairs, mo, ompl.length_m, both ? ompl.clearance_m / both : 0.0, a.ompl_time_s,
                 ma > 0 ? mo / ma : 0.0, astar.length_m > 0 ? ompl.length_m / astar.length_m : 0.0,
                 robot.base_radius_m);
-  std::ostringstream json;
-  json << "{\"bench\": \"planner\", \"scenario\": \"" << scenario.name << "\", \"pairs\": " << pairs
-       << ", \"astar_solved\": " << astar.solved << ", \"ompl_solved\": " << ompl.solved
-       << ", \"astar_median_ms\": " << ma << ", \"ompl_median_ms\": " << mo
-       << ", \"astar_length_m\": " << astar.length_m << ", \"ompl_length_m\": " << ompl.length_m
-       << ", \"astar_least_clearance_m\": " << (both ? astar.clearance_m / both : 0.0)
-       << ", \"ompl_least_clearance_m\": " << (both ? ompl.clearance_m / both : 0.0)
-       << ", \"speed_ratio\": " << (ma > 0 ? mo / ma : 0.0)
-       << ", \"length_ratio\": " << (astar.length_m > 0 ? ompl.length_m / astar.length_m : 0.0)
-       << "}";
-  PrintFigures(buf, json.str(), a.json, a.json_out);
+  Json j;
+  j["bench"] = "planner";
+  j["scenario"] = scenario.name;
+  j["pairs"] = pairs;
+  j["astar_solved"] = astar.solved;
+  j["ompl_solved"] = ompl.solved;
+  j["astar_median_ms"] = ma;
+  j["ompl_median_ms"] = mo;
+  j["astar_length_m"] = astar.length_m;
+  j["ompl_length_m"] = ompl.length_m;
+  j["astar_least_clearance_m"] = both ? astar.clearance_m / both : 0.0;
+  j["ompl_least_clearance_m"] = both ? ompl.clearance_m / both : 0.0;
+  j["speed_ratio"] = ma > 0 ? mo / ma : 0.0;
+  j["length_ratio"] = astar.length_m > 0 ? ompl.length_m / astar.length_m : 0.0;
+  PrintFigures(buf, DumpJson(j), a.json, a.json_out);
   return 0;
 }
 

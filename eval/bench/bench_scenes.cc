@@ -6,8 +6,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <nlohmann/json.hpp>
 
+#include "core/json.h"
 #include "eval/bench/bench.h"
 #include "eval/report/summary_format.h"
 #include "robots/shelly.h"
@@ -98,16 +99,21 @@ int BenchScenesVerb(const BenchScenesArgs& a) {
                 generate_s, compile_s, generate_s + compile_s, a.steps, without, with,
                 with / without, sleeping, sleeping / without, asleep, spec.objects.size(),
                 a.sleep_radius_m);
-  std::ostringstream json;
-  json << "{\"bench\": \"scenes\", \"rooms\": " << a.rooms << ", \"tables\": " << spec.tables.size()
-       << ", \"objects\": " << spec.objects.size() << ", \"generate_s\": " << generate_s
-       << ", \"compile_s\": " << compile_s << ", \"total_s\": " << generate_s + compile_s
-       << ", \"steps_per_s_without_objects\": " << without
-       << ", \"steps_per_s_free_objects\": " << with
-       << ", \"steps_per_s_resting_objects\": " << sleeping
-       << ", \"ratio_free\": " << with / without << ", \"ratio\": " << sleeping / without
-       << ", \"resting\": " << asleep << "}";
-  PrintFigures(buf, json.str(), a.json, a.json_out);
+  Json j;
+  j["bench"] = "scenes";
+  j["rooms"] = a.rooms;
+  j["tables"] = spec.tables.size();
+  j["objects"] = spec.objects.size();
+  j["generate_s"] = generate_s;
+  j["compile_s"] = compile_s;
+  j["total_s"] = generate_s + compile_s;
+  j["steps_per_s_without_objects"] = without;
+  j["steps_per_s_free_objects"] = with;
+  j["steps_per_s_resting_objects"] = sleeping;
+  j["ratio_free"] = with / without;
+  j["ratio"] = sleeping / without;
+  j["resting"] = asleep;
+  PrintFigures(buf, DumpJson(j), a.json, a.json_out);
   return 0;
 }
 

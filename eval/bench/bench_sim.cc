@@ -15,9 +15,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <utility>
 
+#include "core/json.h"
 #include "eval/bench/bench.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/load.h"
@@ -191,7 +194,7 @@ int BenchSimVerb(const BenchSimArgs& a) {
     episode_rt = *episode_sim / *episode_wall;
     split = trace.timings;
   }
-  std::ostringstream text, json;
+  std::ostringstream text;
   char buf[512];
   std::snprintf(buf, sizeof(buf),
                 "physics (%s, %zu objects, %d steps):\n  bare mj_step        %10.0f steps/s\n"
@@ -227,29 +230,39 @@ int BenchSimVerb(const BenchSimArgs& a) {
                   split.stability_check_s, other, *episode_sim / (*episode_wall - split.render_s));
     text << buf;
   }
-  json << "{\"bench\": \"sim\", \"scene\": \"" << spec.name
-       << "\", \"objects\": " << spec.objects.size()
-       << ", \"physics\": {\"bare_steps_per_s\": " << bare
-       << ", \"harness_steps_per_s\": " << harness << ", \"ratio\": " << harness / bare
-       << ", \"testspeed_steps_per_s\": " << (testspeed ? std::to_string(*testspeed) : "null")
-       << "}, \"render\": {\"backend\": \"" << sim::GlBackendName(backend)
-       << "\", \"width\": " << scenario.robot.camera.width
-       << ", \"height\": " << scenario.robot.camera.height << ", \"bare_fps\": " << render.bare_fps
-       << ", \"harness_fps\": " << render.harness_fps
-       << ", \"ratio\": " << render.harness_fps / render.bare_fps << "}, \"episode\": ";
+  Json j;
+  j["bench"] = "sim";
+  j["scene"] = spec.name;
+  j["objects"] = spec.objects.size();
+  j["physics"] = {{"bare_steps_per_s", bare},
+                  {"harness_steps_per_s", harness},
+                  {"ratio", harness / bare},
+                  {"testspeed_steps_per_s", JsonOrNull(testspeed)}};
+  Json r;
+  r["backend"] = sim::GlBackendName(backend);
+  r["width"] = scenario.robot.camera.width;
+  r["height"] = scenario.robot.camera.height;
+  r["bare_fps"] = render.bare_fps;
+  r["harness_fps"] = render.harness_fps;
+  r["ratio"] = render.harness_fps / render.bare_fps;
+  j["render"] = std::move(r);
   if (episode_rt) {
-    json << "{\"policy\": \"tsp\", \"sim_s\": " << *episode_sim << ", \"wall_s\": " << *episode_wall
-         << ", \"real_time_factor\": " << *episode_rt
-         << ", \"real_time_factor_without_rendering\": "
-         << *episode_sim / (*episode_wall - split.render_s)
-         << ", \"split_s\": {\"physics\": " << split.physics_s << ", \"lasers\": " << split.laser_s
-         << ", \"rendering\": " << split.render_s << ", \"agent\": " << split.agent_s
-         << ", \"stability_check\": " << split.stability_check_s << "}}";
+    j["episode"] = {
+        {"policy", "tsp"},
+        {"sim_s", *episode_sim},
+        {"wall_s", *episode_wall},
+        {"real_time_factor", *episode_rt},
+        {"real_time_factor_without_rendering", *episode_sim / (*episode_wall - split.render_s)},
+        {"split_s",
+         {{"physics", split.physics_s},
+          {"lasers", split.laser_s},
+          {"rendering", split.render_s},
+          {"agent", split.agent_s},
+          {"stability_check", split.stability_check_s}}}};
   } else {
-    json << "null";
+    j["episode"] = nullptr;
   }
-  json << "}";
-  PrintFigures(text.str(), json.str(), a.json, a.json_out);
+  PrintFigures(text.str(), DumpJson(j), a.json, a.json_out);
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/json.h"
@@ -132,33 +133,34 @@ int BenchSuiteVerb(const BenchSuiteArgs& a) {
          << Fixed(t.outputs_s, 1) << " s, store " << Fixed(t.store_s, 2) << " s, of "
          << Fixed(t.workers * t.wall_s, 0) << " worker-s\n";
   }
-  std::ostringstream json;
-  json << "{\"bench\": \"suite\", \"scenario\": " << JsonString(a.scenario)
-       << ", \"policies\": " << JsonString(a.policies) << ", \"workers\": " << workers
-       << ", \"cores\": " << DefaultWorkers() << ", \"scaling_episodes\": " << bare_episodes
-       << ", \"bare_s\": " << JsonNumber(bare_s)
-       << ", \"one_worker_s\": " << JsonNumber(one.timing.wall_s)
-       << ", \"n_workers_s\": " << JsonNumber(many.timing.wall_s)
-       << ", \"episodes_per_min_1\": " << JsonNumber(rate_1)
-       << ", \"episodes_per_min_n\": " << JsonNumber(rate_n)
-       << ", \"scaling_efficiency\": " << JsonNumber(scaling)
-       << ", \"harness_vs_bare\": " << JsonNumber(vs_bare)
-       << ", \"one_worker_overhead\": " << JsonNumber(one.timing.OverheadFraction());
+  Json j;
+  j["bench"] = "suite";
+  j["scenario"] = a.scenario;
+  j["policies"] = a.policies;
+  j["workers"] = workers;
+  j["cores"] = DefaultWorkers();
+  j["scaling_episodes"] = bare_episodes;
+  j["bare_s"] = bare_s;
+  j["one_worker_s"] = one.timing.wall_s;
+  j["n_workers_s"] = many.timing.wall_s;
+  j["episodes_per_min_1"] = rate_1;
+  j["episodes_per_min_n"] = rate_n;
+  j["scaling_efficiency"] = scaling;
+  j["harness_vs_bare"] = vs_bare;
+  j["one_worker_overhead"] = one.timing.OverheadFraction();
   if (all) {
     const SuiteTiming& t = all->timing;
-    json << ", \"full_episodes\": " << all->episodes_run
-         << ", \"full_failed\": " << all->episodes_failed
-         << ", \"full_wall_s\": " << JsonNumber(t.wall_s)
-         << ", \"full_overhead\": " << JsonNumber(t.OverheadFraction())
-         << ", \"full_scaling_efficiency\": "
-         << JsonNumber(all->episodes_run / t.wall_s * 60.0 / (workers * rate_1))
-         << ", \"full_child_wall_s\": " << JsonNumber(t.child_wall_s)
-         << ", \"full_episode_s\": " << JsonNumber(t.episode_s)
-         << ", \"full_outputs_s\": " << JsonNumber(t.outputs_s)
-         << ", \"full_store_s\": " << JsonNumber(t.store_s);
+    j["full_episodes"] = all->episodes_run;
+    j["full_failed"] = all->episodes_failed;
+    j["full_wall_s"] = t.wall_s;
+    j["full_overhead"] = t.OverheadFraction();
+    j["full_scaling_efficiency"] = all->episodes_run / t.wall_s * 60.0 / (workers * rate_1);
+    j["full_child_wall_s"] = t.child_wall_s;
+    j["full_episode_s"] = t.episode_s;
+    j["full_outputs_s"] = t.outputs_s;
+    j["full_store_s"] = t.store_s;
   }
-  json << "}";
-  PrintFigures(text.str(), json.str(), a.json, a.json_out);
+  PrintFigures(text.str(), DumpJson(j), a.json, a.json_out);
   return 0;
 }
 

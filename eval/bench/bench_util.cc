@@ -1,4 +1,4 @@
-// What the bench and evaluation verbs share: seed lists, progress lines, JSON numbers.
+// What the bench and evaluation verbs share: seed lists, progress lines, fixed-point figures.
 
 #include <unistd.h>
 

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "robots/shelly.h"
 #include "scenes/catalog.h"
@@ -19,8 +21,6 @@
 namespace seekbench::eval {
 namespace fs = std::filesystem;
 namespace {
-
-std::string JsonStr(const std::string& s) { return "\"" + s + "\""; }
 
 std::string Range(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int i) {
   char buf[64];
@@ -59,38 +59,39 @@ std::vector<RgbImage> RenderInstance(const scenes::CategoryModel& model, std::ui
 
 int CatalogListVerb(const CatalogArgs& a) {
   const auto& catalog = scenes::Catalog();
-  std::ostringstream os;
-  if (a.json) os << "{\"categories\": " << scenes::CatalogGroups().size() << ", \"models\": [";
-  for (std::size_t i = 0; i < catalog.size(); ++i) {
-    const auto& c = catalog[i];
-    if (a.json) {
-      os << (i ? ", " : "") << "{\"name\": " << JsonStr(c.name)
-         << ", \"category\": " << JsonStr(c.group) << ", \"size_min_m\": [" << c.size_min_m.x()
-         << ", " << c.size_min_m.y() << ", " << c.size_min_m.z() << "], \"size_max_m\": ["
-         << c.size_max_m.x() << ", " << c.size_max_m.y() << ", " << c.size_max_m.z()
-         << "], \"mass_kg\": [" << c.mass_min_kg << ", " << c.mass_max_kg
-         << "], \"friction\": " << c.friction << ", \"parts\": " << c.parts.size()
-         << ", \"synonyms\": [";
-      for (std::size_t k = 0; k < c.synonyms.size(); ++k)
-        os << (k ? ", " : "") << JsonStr(c.synonyms[k]);
-      os << "]}";
-    } else {
-      char buf[256];
-      std::snprintf(buf, sizeof(buf), "%-16s %-9s %s x %s x %s m  %4.2f-%4.2f kg  ", c.name.c_str(),
-                    c.group.c_str(), Range(c.size_min_m, c.size_max_m, 0).c_str(),
-                    Range(c.size_min_m, c.size_max_m, 1).c_str(),
-                    Range(c.size_min_m, c.size_max_m, 2).c_str(), c.mass_min_kg, c.mass_max_kg);
-      os << buf;
-      for (std::size_t k = 0; k < c.synonyms.size(); ++k) os << (k ? ", " : "") << c.synonyms[k];
-      os << "\n";
+  if (a.json) {
+    Json models = Json::array();
+    for (const auto& c : catalog) {
+      Json m;
+      m["name"] = c.name;
+      m["category"] = c.group;
+      m["size_min_m"] = {c.size_min_m.x(), c.size_min_m.y(), c.size_min_m.z()};
+      m["size_max_m"] = {c.size_max_m.x(), c.size_max_m.y(), c.size_max_m.z()};
+      m["mass_kg"] = {c.mass_min_kg, c.mass_max_kg};
+      m["friction"] = c.friction;
+      m["parts"] = c.parts.size();
+      m["synonyms"] = c.synonyms;
+      models.push_back(std::move(m));
     }
+    Json j;
+    j["categories"] = scenes::CatalogGroups().size();
+    j["models"] = std::move(models);
+    std::cout << DumpJson(j) << "\n";
+    return 0;
   }
-  if (a.json) os << "]}\n";
+  std::ostringstream os;
+  for (const auto& c : catalog) {
+    char buf[256];
+    std::snprintf(buf, sizeof(buf), "%-16s %-9s %s x %s x %s m  %4.2f-%4.2f kg  ", c.name.c_str(),
+                  c.group.c_str(), Range(c.size_min_m, c.size_max_m, 0).c_str(),
+                  Range(c.size_min_m, c.size_max_m, 1).c_str(),
+                  Range(c.size_min_m, c.size_max_m, 2).c_str(), c.mass_min_kg, c.mass_max_kg);
+    os << buf;
+    for (std::size_t k = 0; k < c.synonyms.size(); ++k) os << (k ? ", " : "") << c.synonyms[k];
+    os << "\n";
+  }
   std::cout << os.str();
-  if (!a.json) {
-    std::cerr << catalog.size() << " models in " << scenes::CatalogGroups().size()
-              << " categories\n";
-  }
+  std::cerr << catalog.size() << " models in " << scenes::CatalogGroups().size() << " categories\n";
   return 0;
 }
 

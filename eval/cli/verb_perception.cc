@@ -9,9 +9,10 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
-#include <sstream>
 
+#include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/load.h"
@@ -23,22 +24,25 @@
 namespace seekbench::eval {
 namespace {
 
-std::string FiguresJson(const PerceptionFigures& f) {
-  std::ostringstream os;
-  os << "{\"views\": " << f.views << ", \"table_recall\": " << Num(f.table_recall())
-     << ", \"tables_in_view\": " << f.tables_in_view
-     << ", \"table_precision\": " << Num(f.table_precision())
-     << ", \"detections\": " << f.detections
-     << ", \"table_height_error_median_m\": " << Num(Quantile(f.table_height_error_m, 0.5), 4)
-     << ", \"segmentation_recall\": " << Num(f.segmentation_recall())
-     << ", \"objects_visible\": " << f.objects_visible
-     << ", \"segmentation_precision\": " << Num(f.segmentation_precision())
-     << ", \"mean_iou\": " << Num(f.mean_iou()) << ", \"top1\": " << Num(f.top1_accuracy())
-     << ", \"top3\": " << Num(f.top3_accuracy()) << ", \"recognized\": " << f.recognized
-     << ", \"position_error_median_m\": " << Num(Quantile(f.position_error_m, 0.5), 4)
-     << ", \"position_error_p95_m\": " << Num(Quantile(f.position_error_m, 0.95), 4)
-     << ", \"pipeline_ms_median\": " << Num(Quantile(f.pipeline_ms, 0.5), 1) << "}";
-  return os.str();
+Json FiguresJson(const PerceptionFigures& f) {
+  Json j;
+  j["views"] = f.views;
+  j["table_recall"] = f.table_recall();
+  j["tables_in_view"] = f.tables_in_view;
+  j["table_precision"] = f.table_precision();
+  j["detections"] = f.detections;
+  j["table_height_error_median_m"] = Quantile(f.table_height_error_m, 0.5);
+  j["segmentation_recall"] = f.segmentation_recall();
+  j["objects_visible"] = f.objects_visible;
+  j["segmentation_precision"] = f.segmentation_precision();
+  j["mean_iou"] = f.mean_iou();
+  j["top1"] = f.top1_accuracy();
+  j["top3"] = f.top3_accuracy();
+  j["recognized"] = f.recognized;
+  j["position_error_median_m"] = Quantile(f.position_error_m, 0.5);
+  j["position_error_p95_m"] = Quantile(f.position_error_m, 0.95);
+  j["pipeline_ms_median"] = Quantile(f.pipeline_ms, 0.5);
+  return j;
 }
 
 }  // namespace
@@ -59,15 +63,18 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   std::filesystem::create_directories(out);
   const std::string confusion = out + "/confusion.png";
   WriteConfusionPng(e.near, recognizer.labels(), confusion);
-  std::ostringstream json;
-  json << "{\"scenario\": \"" << scenario.name << "\", \"seeds\": \"" << a.seeds
-       << "\", \"near_m\": " << a.near_m
-       << ", \"attention\": " << (p.inspect.use_attention ? "true" : "false")
-       << ", \"near\": " << FiguresJson(e.near) << ", \"all\": " << FiguresJson(e.all)
-       << ", \"confusion_png\": \"" << confusion << "\"}";
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json.str() << "\n";
+  Json j;
+  j["scenario"] = scenario.name;
+  j["seeds"] = a.seeds;
+  j["near_m"] = a.near_m;
+  j["attention"] = p.inspect.use_attention;
+  j["near"] = FiguresJson(e.near);
+  j["all"] = FiguresJson(e.all);
+  j["confusion_png"] = confusion;
+  const std::string json = DumpJson(j);
+  if (!a.json_out.empty()) std::ofstream(a.json_out) << json << "\n";
   if (a.json) {
-    std::cout << json.str() << std::endl;
+    std::cout << json << std::endl;
     return 0;
   }
   auto row = [&](const std::string& name, double near, double all, const std::string& target,

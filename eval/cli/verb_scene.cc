@@ -5,8 +5,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/load.h"
@@ -32,8 +34,6 @@ void WriteFile(const std::string& path, const std::string& text) {
   }
   fs::rename(path + ".tmp", path);
 }
-
-std::string JsonStr(const std::string& s) { return "\"" + s + "\""; }
 
 // A settled world of `spec` with the robot at its start, rendered from camera `name`.
 RgbImage RenderSettled(const scenes::SceneSpec& spec, const MjcfModel& mjcf,
@@ -88,23 +88,27 @@ int SceneStatsVerb(const SceneArgs& a) {
     ++groups[scenes::FindCategory(o.category).group];
     misplaced += o.misplaced;
   }
-  auto json_map = [](const std::map<std::string, int>& m) {
-    std::string out = "{";
-    for (const auto& [k, v] : m)
-      out += (out.size() > 1 ? ", " : "") + JsonStr(k) + ": " + std::to_string(v);
-    return out + "}";
-  };
   if (a.json) {
-    std::cout << "{\"scene\": " << JsonStr(spec.name) << ", \"seed\": " << a.seed
-              << ", \"rooms\": " << spec.rooms.size() << ", \"doors\": " << spec.doors.size()
-              << ", \"tables\": " << spec.tables.size()
-              << ", \"furniture\": " << spec.furniture.size()
-              << ", \"objects\": " << spec.objects.size() << ", \"misplaced\": " << misplaced
-              << ", \"area_m2\": " << spec.footprint.width() * spec.footprint.depth()
-              << ", \"by_room_type\": " << json_map(rooms)
-              << ", \"by_container\": " << json_map(containers)
-              << ", \"by_group\": " << json_map(groups)
-              << ", \"by_category\": " << json_map(categories) << "}" << std::endl;
+    const auto json_map = [](const std::map<std::string, int>& m) {
+      Json out = Json::object();
+      for (const auto& [k, v] : m) out[k] = v;
+      return out;
+    };
+    Json j;
+    j["scene"] = spec.name;
+    j["seed"] = a.seed;
+    j["rooms"] = spec.rooms.size();
+    j["doors"] = spec.doors.size();
+    j["tables"] = spec.tables.size();
+    j["furniture"] = spec.furniture.size();
+    j["objects"] = spec.objects.size();
+    j["misplaced"] = misplaced;
+    j["area_m2"] = spec.footprint.width() * spec.footprint.depth();
+    j["by_room_type"] = json_map(rooms);
+    j["by_container"] = json_map(containers);
+    j["by_group"] = json_map(groups);
+    j["by_category"] = json_map(categories);
+    std::cout << DumpJson(j) << std::endl;
     return 0;
   }
   std::cout << spec.name << " (seed " << a.seed << "): " << spec.rooms.size() << " rooms, "

@@ -10,10 +10,12 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json.h"
 #include "core/rng.h"
 #include "eval/episode/models.h"
 #include "eval/report/summary_format.h"
@@ -27,8 +29,6 @@
 namespace seekbench::eval {
 namespace fs = std::filesystem;
 namespace {
-
-std::string Quoted(std::string_view s) { return JsonString(std::string(s)); }
 
 std::string Fixed(double v, int digits = 4) {
   std::ostringstream os;
@@ -45,9 +45,10 @@ std::string Hex(const std::string& text) {
   return buf;
 }
 
+// `words` quoted and bracketed, for the text output: ["a", "b"].
 std::string List(const std::vector<std::string>& words) {
   std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ", ") + Quoted(w);
+  for (const auto& w : words) s += (s.empty() ? "" : ", ") + DumpJson(w);
   return "[" + s + "]";
 }
 
@@ -117,8 +118,7 @@ int Convert(const SemanticsArgs& a) {
 }
 
 int Nearest(const SemanticsArgs& a, const perception::WordVectors& v) {
-  std::ostringstream json;
-  json << "{\"words\": [";
+  Json words = Json::array();
   for (std::size_t i = 0; i < a.words.size(); ++i) {
     const perception::Embedding e = v.Phrase(a.words[i]);
     std::vector<perception::Neighbour> near;
@@ -130,16 +130,22 @@ int Nearest(const SemanticsArgs& a, const perception::WordVectors& v) {
       for (const auto& n : near) std::cout << " " << n.word << " " << Fixed(n.similarity, 3);
       std::cout << "\n";
     }
-    json << (i ? ", " : "") << "{\"phrase\": " << Quoted(a.words[i])
-         << ", \"unknown\": " << List(e.unknown) << ", \"nearest\": [";
-    for (std::size_t j = 0; j < near.size(); ++j) {
-      json << (j ? ", " : "") << "{\"word\": " << Quoted(near[j].word)
-           << ", \"similarity\": " << Fixed(near[j].similarity) << "}";
+    Json nearest = Json::array();
+    for (const auto& n : near) {
+      Json entry;
+      entry["word"] = n.word;
+      entry["similarity"] = n.similarity;
+      nearest.push_back(std::move(entry));
     }
-    json << "]}";
+    Json phrase;
+    phrase["phrase"] = a.words[i];
+    phrase["unknown"] = e.unknown;
+    phrase["nearest"] = std::move(nearest);
+    words.push_back(std::move(phrase));
   }
-  json << "]}";
-  if (a.json) std::cout << json.str() << "\n";
+  Json j;
+  j["words"] = std::move(words);
+  if (a.json) std::cout << DumpJson(j) << "\n";
   return 0;
 }
 
@@ -150,9 +156,12 @@ int SimilarityVerb(const SemanticsArgs& a, const perception::WordVectors& v) {
   std::vector<std::string> unknown = x.unknown;
   unknown.insert(unknown.end(), y.unknown.begin(), y.unknown.end());
   if (a.json) {
-    std::cout << "{\"a\": " << Quoted(a.words[0]) << ", \"b\": " << Quoted(a.words[1])
-              << ", \"similarity\": " << (s ? Fixed(*s) : "null")
-              << ", \"unknown\": " << List(unknown) << "}\n";
+    Json j;
+    j["a"] = a.words[0];
+    j["b"] = a.words[1];
+    j["similarity"] = JsonOrNull(s);
+    j["unknown"] = unknown;
+    std::cout << DumpJson(j) << "\n";
   } else {
     std::cout << (s ? Fixed(*s) : "undefined (no known word on one side)");
     if (!unknown.empty()) std::cout << "  out of vocabulary: " << List(unknown);
@@ -179,14 +188,20 @@ int Parse(const SemanticsArgs& a, const perception::WordVectors* v) {
     if (static_cast<int>(labels.size()) > a.k) labels.resize(a.k);
   }
   if (a.json) {
-    std::cout << "{\"request\": " << Quoted(text) << ", \"positive\": " << List(q.positive)
-              << ", \"negative\": " << List(q.negative) << ", \"dropped\": " << List(q.dropped)
-              << ", \"unknown\": " << List(qv.unknown) << ", \"labels\": [";
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      std::cout << (i ? ", " : "") << "{\"label\": " << Quoted(labels[i].second)
-                << ", \"similarity\": " << Fixed(labels[i].first) << "}";
+    Json j;
+    j["request"] = text;
+    j["positive"] = q.positive;
+    j["negative"] = q.negative;
+    j["dropped"] = q.dropped;
+    j["unknown"] = qv.unknown;
+    j["labels"] = Json::array();
+    for (const auto& [similarity, label] : labels) {
+      Json entry;
+      entry["label"] = label;
+      entry["similarity"] = similarity;
+      j["labels"].push_back(std::move(entry));
     }
-    std::cout << "]}\n";
+    std::cout << DumpJson(j) << "\n";
     return 0;
   }
   std::cout << "positive: " << List(q.positive) << "\nnegative: " << List(q.negative)
@@ -226,11 +241,15 @@ int Temperature(const SemanticsArgs& a) {
   }
   const TemperatureFit f = FitTemperature(rows);
   if (a.json) {
-    std::cout << "{\"suite\": " << Quoted(suite) << ", \"temperature\": " << Fixed(f.temperature, 5)
-              << ", \"mean_log_likelihood\": " << Fixed(f.mean_log_likelihood)
-              << ", \"uniform_log_likelihood\": " << Fixed(f.uniform_log_likelihood)
-              << ", \"top1\": " << Fixed(f.top1) << ", \"queries\": " << f.queries
-              << ", \"skipped\": " << f.skipped << "}\n";
+    Json j;
+    j["suite"] = suite;
+    j["temperature"] = f.temperature;
+    j["mean_log_likelihood"] = f.mean_log_likelihood;
+    j["uniform_log_likelihood"] = f.uniform_log_likelihood;
+    j["top1"] = f.top1;
+    j["queries"] = f.queries;
+    j["skipped"] = f.skipped;
+    std::cout << DumpJson(j) << "\n";
   } else {
     std::cout << suite << ": temperature " << Fixed(f.temperature, 5) << " from " << f.queries
               << " queries (" << f.skipped << " without scores or with the target unseen)\n"

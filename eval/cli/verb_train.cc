@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/models.h"
 #include "eval/offline/train_recognizer.h"
@@ -27,9 +29,12 @@ int TrainRecognizerVerb(const TrainArgs& a) {
   const std::string provenance = TrainProvenance(p);
   auto report = [&](const perception::Recognizer& r, bool cached) {
     if (a.json) {
-      std::cout << "{\"out\": \"" << out << "\", \"labels\": " << r.labels().size()
-                << ", \"views\": " << r.views() << ", \"cached\": " << (cached ? "true" : "false")
-                << "}" << std::endl;
+      Json j;
+      j["out"] = out;
+      j["labels"] = r.labels().size();
+      j["views"] = r.views();
+      j["cached"] = cached;
+      std::cout << DumpJson(j) << std::endl;
     } else {
       std::cout << (cached ? "up to date: " : "wrote ") << out << ": " << r.labels().size()
                 << " labels from " << r.views() << " segmented views\n";

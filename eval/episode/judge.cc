@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "core/geometry2d.h"
+#include "core/json.h"
 #include "eval/episode/scene_to_map.h"
 #include "planning/path_planner.h"
 #include "robots/shelly.h"
@@ -80,16 +82,12 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     r.target_table = q.target_table;
     r.fallback = q.fallback;
     if (!q.semantic_scores.empty()) {
-      r.semantic_scores = "[";
-      for (std::size_t k = 0; k < q.semantic_scores.size(); ++k) {
-        char buf[32];
-        if (q.semantic_scores[k])
-          std::snprintf(buf, sizeof(buf), "%.6f", *q.semantic_scores[k]);
-        else
-          std::snprintf(buf, sizeof(buf), "null");
-        r.semantic_scores += (k ? "," : "") + std::string(buf);
+      // Six decimals are all the temperature fit and the report use.
+      Json scores = Json::array();
+      for (const auto& v : q.semantic_scores) {
+        scores.push_back(v ? Json(std::round(*v * 1e6) / 1e6) : Json(nullptr));
       }
-      r.semantic_scores += "]";
+      r.semantic_scores = DumpJson(scores);
     }
     r.privileges = privileges;
     r.uncarried_objects = q.uncarried_objects;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,40 +60,45 @@ std::array<std::string, kColumns> Cells(const PolicySummary& s) {
                    s.replans_per_query_ci95, 2)};
 }
 
-std::string JsonInterval(const Interval& interval) {
-  return "[" + JsonNumber(interval.lo) + ", " + JsonNumber(interval.hi) + "]";
+Json JsonInterval(const Interval& interval) { return Json::array({interval.lo, interval.hi}); }
+
+Json JsonInterval(const std::optional<Interval>& interval) {
+  return interval ? JsonInterval(*interval) : Json(nullptr);
 }
 
-std::string JsonPolicy(const PolicySummary& s) {
-  const bool has_rows = s.episodes > 0;
-  std::string out = "{";
-  out += "\"policy\": " + JsonString(s.policy);
-  out += ", \"episodes\": " + std::to_string(s.episodes);
-  out += ", \"successes\": " + std::to_string(s.successes);
-  out += ", \"success_rate\": " + (has_rows ? JsonNumber(s.success_rate) : "null");
-  out += ", \"success_rate_ci95\": " + JsonInterval(s.success_rate_ci95);
-  out += ", \"p_first_correct\": " + (has_rows ? JsonNumber(s.p_first_correct) : "null");
-  out += ", \"p_first_correct_ci95\": " + JsonInterval(s.p_first_correct_ci95);
-  out += ", \"mean_time_to_container_s\": " + JsonNumber(s.mean_time_to_container_s);
-  const auto ci = [](const std::optional<Interval>& i) {
-    return i ? JsonInterval(*i) : std::string("null");
-  };
-  out += ", \"mean_time_to_container_ci95\": " + ci(s.mean_time_to_container_ci95);
-  out += ", \"median_time_to_container_s\": " + JsonNumber(s.median_time_to_container_s);
-  out += ", \"median_time_to_container_ci95\": " + ci(s.median_time_to_container_ci95);
-  out += ", \"time_samples\": " + std::to_string(s.time_samples);
-  out += ", \"mean_path_length_m\": " + JsonNumber(s.mean_path_length_m);
-  out += ", \"mean_path_length_ci95\": " + ci(s.mean_path_length_ci95);
-  out += ", \"mean_spl\": " + JsonNumber(s.mean_spl);
-  out += ", \"mean_spl_ci95\": " + ci(s.mean_spl_ci95);
-  out += ", \"collisions_per_query\": " + (has_rows ? JsonNumber(s.collisions_per_query) : "null");
-  out += ", \"collisions_per_query_ci95\": " + ci(s.collisions_per_query_ci95);
-  out += ", \"mean_localization_error_m\": " + JsonNumber(s.mean_localization_error_m);
-  out += ", \"mean_localization_error_ci95\": " + ci(s.mean_localization_error_ci95);
-  out += ", \"replans_per_query\": " + (has_rows ? JsonNumber(s.replans_per_query) : "null");
-  out += ", \"replans_per_query_ci95\": " + ci(s.replans_per_query_ci95);
-  out += "}";
-  return out;
+Json JsonPolicy(const PolicySummary& s) {
+  // A rate of no rows is no figure.
+  const auto rate = [&s](double v) { return s.episodes > 0 ? Json(v) : Json(nullptr); };
+  Json j = Json::object();
+  j["policy"] = s.policy;
+  j["episodes"] = s.episodes;
+  j["successes"] = s.successes;
+  j["success_rate"] = rate(s.success_rate);
+  j["success_rate_ci95"] = JsonInterval(s.success_rate_ci95);
+  j["p_first_correct"] = rate(s.p_first_correct);
+  j["p_first_correct_ci95"] = JsonInterval(s.p_first_correct_ci95);
+  j["mean_time_to_container_s"] = JsonOrNull(s.mean_time_to_container_s);
+  j["mean_time_to_container_ci95"] = JsonInterval(s.mean_time_to_container_ci95);
+  j["median_time_to_container_s"] = JsonOrNull(s.median_time_to_container_s);
+  j["median_time_to_container_ci95"] = JsonInterval(s.median_time_to_container_ci95);
+  j["time_samples"] = s.time_samples;
+  j["mean_path_length_m"] = JsonOrNull(s.mean_path_length_m);
+  j["mean_path_length_ci95"] = JsonInterval(s.mean_path_length_ci95);
+  j["mean_spl"] = JsonOrNull(s.mean_spl);
+  j["mean_spl_ci95"] = JsonInterval(s.mean_spl_ci95);
+  j["collisions_per_query"] = rate(s.collisions_per_query);
+  j["collisions_per_query_ci95"] = JsonInterval(s.collisions_per_query_ci95);
+  j["mean_localization_error_m"] = JsonOrNull(s.mean_localization_error_m);
+  j["mean_localization_error_ci95"] = JsonInterval(s.mean_localization_error_ci95);
+  j["replans_per_query"] = rate(s.replans_per_query);
+  j["replans_per_query_ci95"] = JsonInterval(s.replans_per_query_ci95);
+  return j;
+}
+
+Json SummaryObject(const std::string& suite, const std::vector<PolicySummary>& summaries) {
+  Json policies = Json::array();
+  for (const PolicySummary& s : summaries) policies.push_back(JsonPolicy(s));
+  return {{"suite", suite}, {"policies", std::move(policies)}};
 }
 
 // Escapes what would break a Markdown table cell.
@@ -154,30 +160,22 @@ std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries) {
 }
 
 std::string SummaryJson(const std::string& suite, const std::vector<PolicySummary>& summaries) {
-  std::string out = "{\"suite\": " + JsonString(suite) + ", \"policies\": [";
-  for (size_t i = 0; i < summaries.size(); ++i) {
-    if (i > 0) out += ", ";
-    out += JsonPolicy(summaries[i]);
-  }
-  out += "]}";
-  return out;
+  return DumpJson(SummaryObject(suite, summaries));
 }
 
 std::string SuiteSummaryJson(const std::string& suite, const std::vector<PolicySummary>& pooled,
                              const std::vector<VariantSummaries>& variants) {
-  std::string out = SummaryJson(suite, pooled);
-  out.pop_back();  // the closing brace
-  out += ", \"variants\": [";
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    out += (v ? ", " : "") + std::string("{\"id\": ") + JsonString(variants[v].id) +
-           ", \"params\": " + (variants[v].params_json.empty() ? "{}" : variants[v].params_json) +
-           ", \"policies\": [";
-    for (std::size_t i = 0; i < variants[v].summaries.size(); ++i) {
-      out += (i ? ", " : "") + JsonPolicy(variants[v].summaries[i]);
-    }
-    out += "]}";
+  Json j = SummaryObject(suite, pooled);
+  Json list = Json::array();
+  for (const VariantSummaries& v : variants) {
+    Json policies = Json::array();
+    for (const PolicySummary& s : v.summaries) policies.push_back(JsonPolicy(s));
+    list.push_back({{"id", v.id},
+                    {"params", v.params_json.empty() ? Json::object() : Json::parse(v.params_json)},
+                    {"policies", std::move(policies)}});
   }
-  return out + "]}";
+  j["variants"] = std::move(list);
+  return DumpJson(j);
 }
 
 std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {

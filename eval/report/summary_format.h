@@ -11,24 +11,20 @@
 #include <string>
 #include <vector>
 
-#include "core/json.h"
 #include "eval/stats/stats.h"
 
 namespace seekbench::eval {
-
-using seekbench::JsonNumber;
-using seekbench::JsonString;
 
 /// An aligned plain-text table, one line per summary after a header and a rule, each line
 /// ending in '\n'.
 
 std::string FormatSummaryTable(const std::vector<PolicySummary>& summaries);
 
-/// Exactly one JSON object on one line (no trailing newline):
+/// Exactly one JSON object on one line (no trailing newline, core/json.h's DumpJson):
 /// {"suite": ..., "policies": [{"policy", "episodes", "successes", "success_rate",
 /// "success_rate_ci95": [lo, hi], "p_first_correct", "p_first_correct_ci95": [lo, hi],
 /// "mean_time_to_container_s", "time_samples", "mean_path_length_m"}, ...]}.
-/// Numbers are printed in their shortest round-trip form; rates of a policy with no rows, absent
+/// Numbers are written in their shortest round-trip form; rates of a policy with no rows, absent
 /// means and non-finite numbers are null.
 std::string SummaryJson(const std::string& suite, const std::vector<PolicySummary>& summaries);
 

@@ -2,31 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace seekbench::eval {
 
 std::vector<std::optional<double>> ParseScores(const std::string& json) {
-  std::vector<std::optional<double>> out;
-  std::size_t i = 0;
   auto fail = [&] { throw std::invalid_argument("malformed semantic_scores '" + json + "'"); };
-  while (i < json.size() && json[i] == ' ') ++i;
-  if (i >= json.size() || json[i++] != '[') fail();
-  while (i < json.size() && json[i] != ']') {
-    if (json.compare(i, 4, "null") == 0) {
+  const nlohmann::json scores = nlohmann::json::parse(json, nullptr, false);
+  if (!scores.is_array()) fail();
+  std::vector<std::optional<double>> out;
+  for (const auto& v : scores) {
+    if (v.is_null()) {
       out.push_back(std::nullopt);
-      i += 4;
+    } else if (v.is_number()) {
+      out.push_back(v.get<double>());
     } else {
-      char* end = nullptr;
-      const double v = std::strtod(json.c_str() + i, &end);
-      if (end == json.c_str() + i) fail();
-      out.push_back(v);
-      i = static_cast<std::size_t>(end - json.c_str());
+      fail();
     }
-    if (i < json.size() && json[i] == ',') ++i;
   }
-  if (i >= json.size()) fail();
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "eval/store/export.h"
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <utility>
 
@@ -8,16 +9,13 @@
 namespace seekbench::eval {
 namespace {
 
-// One cell: text, a number, or nothing (SQL NULL).
-struct Cell {
-  enum Kind { kText, kNumber, kNull } kind;
-  std::string value;
-};
+// One cell: a text, a number, or null (SQL NULL, an empty CSV field).
+using Cell = Json;
 
-Cell Text(const std::string& s) { return {Cell::kText, s}; }
-Cell Number(double v) { return {Cell::kNumber, JsonNumber(v)}; }
-Cell Number(long long v) { return {Cell::kNumber, std::to_string(v)}; }
-Cell Number(const std::optional<double>& v) { return v ? Number(*v) : Cell{Cell::kNull, ""}; }
+Cell Text(const std::string& s) { return s; }
+Cell Number(double v) { return v; }
+Cell Number(long long v) { return v; }
+Cell Number(const std::optional<double>& v) { return JsonOrNull(v); }
 
 std::vector<std::pair<const char*, Cell>> Cells(const ResultRow& r) {
   return {{"suite", Text(r.suite)},
@@ -56,6 +54,12 @@ std::vector<std::pair<const char*, Cell>> Cells(const ResultRow& r) {
           {"uncarried_s", Number(r.uncarried_s)}};
 }
 
+// A cell as CSV writes it: a text as it is, a number in JSON's form, null as nothing.
+std::string CsvText(const Cell& cell) {
+  if (cell.is_string()) return cell.get<std::string>();
+  return cell.is_null() ? "" : DumpJson(cell);
+}
+
 std::string CsvField(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
@@ -76,7 +80,7 @@ std::string RowsCsv(const std::vector<ResultRow>& rows) {
   for (const auto& r : rows) {
     first = true;
     for (const auto& [name, cell] : Cells(r)) {
-      out += (first ? "" : ",") + CsvField(cell.value);
+      out += (first ? "" : ",") + CsvField(CsvText(cell));
       first = false;
     }
     out += "\n";
@@ -87,16 +91,9 @@ std::string RowsCsv(const std::vector<ResultRow>& rows) {
 std::string RowsJsonl(const std::vector<ResultRow>& rows) {
   std::string out;
   for (const auto& r : rows) {
-    out += "{";
-    bool first = true;
-    for (const auto& [name, cell] : Cells(r)) {
-      out += (first ? "" : ", ") + JsonString(name) + ": " +
-             (cell.kind == Cell::kText     ? JsonString(cell.value)
-              : cell.kind == Cell::kNumber ? cell.value
-                                           : std::string("null"));
-      first = false;
-    }
-    out += "}\n";
+    Json line = Json::object();
+    for (auto& [name, cell] : Cells(r)) line[name] = std::move(cell);
+    out += DumpJson(line) + "\n";
   }
   return out;
 }

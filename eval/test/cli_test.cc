@@ -106,12 +106,12 @@ TEST(CliSemanticsTest, ParseNearestSimilarityAndMissingVectors) {
   const Result parse =
       RunCli("semantics parse \"get me a toy that is not a ball\" --json" + vectors);
   EXPECT_EQ(parse.code, 0) << parse.err;
-  EXPECT_NE(parse.out.find("\"positive\": [\"toy\"]"), std::string::npos) << parse.out;
-  EXPECT_NE(parse.out.find("\"negative\": [\"ball\"]"), std::string::npos) << parse.out;
-  EXPECT_NE(parse.out.find("\"label\": \"toy_"), std::string::npos) << parse.out;
+  EXPECT_NE(parse.out.find("\"positive\":[\"toy\"]"), std::string::npos) << parse.out;
+  EXPECT_NE(parse.out.find("\"negative\":[\"ball\"]"), std::string::npos) << parse.out;
+  EXPECT_NE(parse.out.find("\"label\":\"toy_"), std::string::npos) << parse.out;
   const Result near = RunCli("semantics nearest hammer zxqv -k 3 --json" + vectors);
   EXPECT_EQ(near.code, 0) << near.err;
-  EXPECT_NE(near.out.find("\"unknown\": [\"zxqv\"]"), std::string::npos) << near.out;
+  EXPECT_NE(near.out.find("\"unknown\":[\"zxqv\"]"), std::string::npos) << near.out;
   const Result sim = RunCli("semantics similarity mug zxqv" + vectors);
   EXPECT_EQ(sim.code, 1);  // undefined, said so
   EXPECT_NE(sim.out.find("undefined"), std::string::npos) << sim.out;
@@ -140,9 +140,9 @@ TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
   const Result r = RunCli(args);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* key :
-       {"\"suite\": \"cli_small\"", "\"policy\": \"tsp\"", "\"policy\": \"ground_truth\"",
-        "\"success_rate_ci95\": [", "\"p_first_correct\":", "\"mean_time_to_container_s\":",
-        "\"mean_path_length_m\":", "\"episodes\": 2"}) {
+       {R"("suite":"cli_small")", R"("policy":"tsp")", R"("policy":"ground_truth")",
+        R"("success_rate_ci95":[)", R"("p_first_correct":)", R"("mean_time_to_container_s":)",
+        R"("mean_path_length_m":)", R"("episodes":2)"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
   EXPECT_EQ(r.out.find("seekbench:"), std::string::npos) << "logs must go to stderr";
@@ -212,13 +212,13 @@ TEST(CliSceneTest, StatsAndCatalog) {
   const Result stats = RunCli("scene stats " + std::string(testing::kSourceDir) +
                               "/scenarios/thesis/ch8_apartment.yaml --seed 1 --json");
   ASSERT_EQ(stats.code, 0) << stats.err;
-  for (const char* key : {"\"rooms\": 7", "\"by_room_type\": {", "\"entrance\": 1",
-                          "\"by_container\": {", "\"misplaced\": "}) {
+  for (const char* key : {"\"rooms\":7", "\"by_room_type\":{", "\"entrance\":1",
+                          "\"by_container\":{", "\"misplaced\":"}) {
     EXPECT_NE(stats.out.find(key), std::string::npos) << key << " in " << stats.out;
   }
   const Result list = RunCli("catalog list --json");
   ASSERT_EQ(list.code, 0);
-  EXPECT_NE(list.out.find("{\"name\": \"mug\", \"category\": \"tableware\""), std::string::npos);
+  EXPECT_NE(list.out.find("{\"name\":\"mug\",\"category\":\"tableware\""), std::string::npos);
   EXPECT_NE(list.out.find("\"cup\""), std::string::npos);
   const std::string out = ::testing::TempDir() + "/catalog_mug";
   ASSERT_EQ(RunCli("catalog render mug --views 2 --out " + out).code, 0);

@@ -189,9 +189,9 @@ TEST(EpisodeTest, HonestPoliciesCarryNoPrivilegesAndSearchUntilFound) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   const EpisodeTrace trace = RunEpisode(Small(), 2, "tsp", models);
   // The agent's world model holds what it recognized, on which table.
-  EXPECT_NE(trace.world_model.ToJson().find("{\"kind\": \"on\", \"from\": "), std::string::npos)
+  EXPECT_NE(trace.world_model.ToJson().find("{\"kind\":\"on\",\"from\":"), std::string::npos)
       << trace.world_model.ToJson();
-  EXPECT_NE(trace.world_model.ToJson().find("\"name\": \"sought\""), std::string::npos);
+  EXPECT_NE(trace.world_model.ToJson().find("\"name\":\"sought\""), std::string::npos);
   const auto rows = Score(trace, {});
   for (const auto& r : rows) {
     EXPECT_TRUE(r.privileges.empty());

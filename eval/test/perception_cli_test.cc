@@ -32,7 +32,7 @@ TEST(PerceptionCliTest, TrainingIsReproducibleAndCached) {
   // The same parameters again: up to date, nothing trained.
   const Result c = RunCli(args + "--out " + dir + "/a/ --json");
   ASSERT_EQ(c.code, 0) << c.err;
-  EXPECT_NE(c.out.find("\"cached\": true"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("\"cached\":true"), std::string::npos) << c.out;
   const Result bad = RunCli(common + "--categories nosuch --out " + dir + "/x/");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.err.find("nosuch"), std::string::npos) << bad.err;
@@ -53,7 +53,7 @@ TEST(PerceptionCliTest, EvalPerceptionReportsEveryFigure) {
   }
   EXPECT_TRUE(fs::exists(out + "/confusion.png"));
   // Views were scored: at least one table in view and detected.
-  EXPECT_EQ(r.out.find("\"tables_in_view\": 0"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("\"tables_in_view\":0,"), std::string::npos) << r.out;
   const Result bad = RunCli("eval perception " + scenario + " --seeds 0..x --models " +
                             testing::kModels + " --out " + out);
   EXPECT_EQ(bad.code, 2) << bad.err;

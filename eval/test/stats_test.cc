@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/json.h"
 #include "eval/report/summary_format.h"
 #include "eval/test/rows.h"
 
@@ -150,58 +152,85 @@ TEST(SummarizeTest, RejectsBadInput) {
   }
 }
 
+// The policy named `name` in a summary's "policies", or null.
+Json Policy(const Json& summary, const std::string& name) {
+  for (const Json& p : summary.at("policies"))
+    if (p.at("policy") == name) return p;
+  return nullptr;
+}
+
+// Each of `expected`'s keys has its value in `actual` (numbers compared by value).
+void ExpectFields(const Json& actual, const std::string& expected) {
+  const Json want = Json::parse(expected);
+  for (const auto& [key, value] : want.items()) {
+    ASSERT_TRUE(actual.contains(key)) << key << " missing from " << actual;
+    EXPECT_EQ(actual.at(key), value) << key << " in " << actual;
+  }
+}
+
 TEST(SummaryJsonTest, IsOneObjectWithNullsForMissingValues) {
-  const std::string json = SummaryJson("smoke", Summarize(SampleRows(), kOrder));
-  EXPECT_EQ(json.rfind("{\"suite\": \"smoke\", \"policies\": [{\"policy\": \"tsp\"", 0), 0u)
-      << json;
-  EXPECT_EQ(json.substr(json.size() - 2), "]}");
-  EXPECT_FALSE(Contains(json, "\n"));
-  EXPECT_TRUE(Contains(json,
-                       "{\"policy\": \"random\", \"episodes\": 3, \"successes\": 2, "
-                       "\"success_rate\": 0.6666666666666666, \"success_rate_ci95\": ["))
-      << json;
-  EXPECT_TRUE(
-      Contains(json,
-               "\"mean_time_to_container_s\": 15, \"mean_time_to_container_ci95\": [10, 20], "
-               "\"median_time_to_container_s\": 15, "
-               "\"median_time_to_container_ci95\": [10, 20], \"time_samples\": 2, "
-               "\"mean_path_length_m\": 3, \"mean_path_length_ci95\": [1, 6], "
-               "\"mean_spl\": 0.25, \"mean_spl_ci95\": [0, 0.5], "
-               "\"collisions_per_query\": 1, \"collisions_per_query_ci95\": [0, 2], "
-               "\"mean_localization_error_m\": 0.02, "
-               "\"mean_localization_error_ci95\": [0.01, 0.03], "
-               "\"replans_per_query\": 1, \"replans_per_query_ci95\": [0, 3]}"))
-      << json;
+  const std::string text = SummaryJson("smoke", Summarize(SampleRows(), kOrder));
+  EXPECT_FALSE(Contains(text, "\n"));
+  const Json json = Json::parse(text);
+  EXPECT_EQ(json.at("suite"), "smoke");
+  EXPECT_EQ(json.at("policies").at(0).at("policy"), "tsp");
+  // Every policy's keys, in this order.
+  std::vector<std::string> keys;
+  const Json random = Policy(json, "random");
+  for (const auto& [key, value] : random.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "policy",
+                      "episodes",
+                      "successes",
+                      "success_rate",
+                      "success_rate_ci95",
+                      "p_first_correct",
+                      "p_first_correct_ci95",
+                      "mean_time_to_container_s",
+                      "mean_time_to_container_ci95",
+                      "median_time_to_container_s",
+                      "median_time_to_container_ci95",
+                      "time_samples",
+                      "mean_path_length_m",
+                      "mean_path_length_ci95",
+                      "mean_spl",
+                      "mean_spl_ci95",
+                      "collisions_per_query",
+                      "collisions_per_query_ci95",
+                      "mean_localization_error_m",
+                      "mean_localization_error_ci95",
+                      "replans_per_query",
+                      "replans_per_query_ci95",
+                  }));
+  ExpectFields(Policy(json, "random"), R"({"episodes": 3, "successes": 2,
+      "success_rate": 0.6666666666666666,
+      "mean_time_to_container_s": 15, "mean_time_to_container_ci95": [10, 20],
+      "median_time_to_container_s": 15, "median_time_to_container_ci95": [10, 20],
+      "time_samples": 2, "mean_path_length_m": 3, "mean_path_length_ci95": [1, 6],
+      "mean_spl": 0.25, "mean_spl_ci95": [0, 0.5],
+      "collisions_per_query": 1, "collisions_per_query_ci95": [0, 2],
+      "mean_localization_error_m": 0.02, "mean_localization_error_ci95": [0.01, 0.03],
+      "replans_per_query": 1, "replans_per_query_ci95": [0, 3]})");
   // tsp has rows but no times; oracle has no rows at all.
-  EXPECT_TRUE(Contains(json,
-                       "\"policy\": \"tsp\", \"episodes\": 2, \"successes\": 0, "
-                       "\"success_rate\": 0, \"success_rate_ci95\": [0, "))
-      << json;
-  EXPECT_TRUE(Contains(json,
-                       "\"mean_time_to_container_s\": null, \"mean_time_to_container_ci95\": null, "
-                       "\"median_time_to_container_s\": null, "
-                       "\"median_time_to_container_ci95\": null, \"time_samples\": 0, "
-                       "\"mean_path_length_m\": 4.5, \"mean_path_length_ci95\": [4, 5], "
-                       "\"mean_spl\": null, \"mean_spl_ci95\": null, "
-                       "\"collisions_per_query\": 0, \"collisions_per_query_ci95\": [0, 0], "
-                       "\"mean_localization_error_m\": null, "
-                       "\"mean_localization_error_ci95\": null, "
-                       "\"replans_per_query\": 0, \"replans_per_query_ci95\": [0, 0]}"))
-      << json;
-  EXPECT_TRUE(Contains(json,
-                       "{\"policy\": \"oracle\", \"episodes\": 0, \"successes\": 0, "
-                       "\"success_rate\": null, \"success_rate_ci95\": [0, 1], "
-                       "\"p_first_correct\": null, \"p_first_correct_ci95\": [0, 1], "
-                       "\"mean_time_to_container_s\": null, \"mean_time_to_container_ci95\": null, "
-                       "\"median_time_to_container_s\": null, "
-                       "\"median_time_to_container_ci95\": null, \"time_samples\": 0, "
-                       "\"mean_path_length_m\": null, \"mean_path_length_ci95\": null, "
-                       "\"mean_spl\": null, \"mean_spl_ci95\": null, "
-                       "\"collisions_per_query\": null, \"collisions_per_query_ci95\": null, "
-                       "\"mean_localization_error_m\": null, "
-                       "\"mean_localization_error_ci95\": null, "
-                       "\"replans_per_query\": null, \"replans_per_query_ci95\": null}"))
-      << json;
+  ExpectFields(Policy(json, "tsp"), R"({"episodes": 2, "successes": 0, "success_rate": 0,
+      "mean_time_to_container_s": null, "mean_time_to_container_ci95": null,
+      "median_time_to_container_s": null, "median_time_to_container_ci95": null,
+      "time_samples": 0, "mean_path_length_m": 4.5, "mean_path_length_ci95": [4, 5],
+      "mean_spl": null, "mean_spl_ci95": null,
+      "collisions_per_query": 0, "collisions_per_query_ci95": [0, 0],
+      "mean_localization_error_m": null, "mean_localization_error_ci95": null,
+      "replans_per_query": 0, "replans_per_query_ci95": [0, 0]})");
+  EXPECT_EQ(Policy(json, "tsp").at("success_rate_ci95").at(0), 0);
+  ExpectFields(Policy(json, "oracle"), R"({"episodes": 0, "successes": 0,
+      "success_rate": null, "success_rate_ci95": [0, 1],
+      "p_first_correct": null, "p_first_correct_ci95": [0, 1],
+      "mean_time_to_container_s": null, "mean_time_to_container_ci95": null,
+      "median_time_to_container_s": null, "median_time_to_container_ci95": null,
+      "time_samples": 0, "mean_path_length_m": null, "mean_path_length_ci95": null,
+      "mean_spl": null, "mean_spl_ci95": null,
+      "collisions_per_query": null, "collisions_per_query_ci95": null,
+      "mean_localization_error_m": null, "mean_localization_error_ci95": null,
+      "replans_per_query": null, "replans_per_query_ci95": null})");
 }
 
 TEST(SummaryJsonTest, NumbersRoundTrip) {
@@ -210,23 +239,18 @@ TEST(SummaryJsonTest, NumbersRoundTrip) {
   s.episodes = 3;
   s.success_rate = 0.1 + 0.2;  // 0.30000000000000004
   s.mean_path_length_m = 1.0 / 3.0;
-  const std::string json = SummaryJson("x", {s});
-  const std::string key = "\"success_rate\": ";
-  const size_t at = json.find(key);
-  ASSERT_NE(at, std::string::npos);
-  EXPECT_EQ(std::strtod(json.c_str() + at + key.size(), nullptr), 0.1 + 0.2);
-  const std::string path_key = "\"mean_path_length_m\": ";
-  const size_t path_at = json.find(path_key);
-  ASSERT_NE(path_at, std::string::npos);
-  EXPECT_EQ(std::strtod(json.c_str() + path_at + path_key.size(), nullptr), 1.0 / 3.0);
+  const Json json = Json::parse(SummaryJson("x", {s}));
+  EXPECT_EQ(Policy(json, "p").at("success_rate").get<double>(), 0.1 + 0.2);
+  EXPECT_EQ(Policy(json, "p").at("mean_path_length_m").get<double>(), 1.0 / 3.0);
 }
 
 TEST(SummaryJsonTest, EscapesStrings) {
   PolicySummary s;
   s.policy = "tab\there";
-  const std::string json = SummaryJson("a\"b\\c\nd\x01", {s});
-  EXPECT_TRUE(Contains(json, "{\"suite\": \"a\\\"b\\\\c\\nd\\u0001\"")) << json;
-  EXPECT_TRUE(Contains(json, "\"policy\": \"tab\\there\"")) << json;
+  const std::string text = SummaryJson("a\"b\\c\nd\x01", {s});
+  EXPECT_TRUE(Contains(text, R"({"suite":"a\"b\\c\nd\u0001")")) << text;
+  EXPECT_TRUE(Contains(text, R"("policy":"tab\there")")) << text;
+  EXPECT_EQ(Json::parse(text).at("suite"), "a\"b\\c\nd\x01");
 }
 
 TEST(SummaryTableTest, IsAlignedAndShowsEveryPolicy) {

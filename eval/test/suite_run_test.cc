@@ -61,7 +61,7 @@ std::string Rows(const std::string& out) {
   EXPECT_EQ(r.code, 0) << r.err;
   std::vector<std::string> lines;
   std::stringstream ss(r.out);
-  static const std::regex kWall(R"("wall_time_s": [^,]+, )");
+  static const std::regex kWall(R"("wall_time_s":[^,]+,)");
   for (std::string line; std::getline(ss, line);)
     lines.push_back(std::regex_replace(line, kWall, ""));
   std::sort(lines.begin(), lines.end());
@@ -83,9 +83,8 @@ TEST(SuiteRunTest, WorkersShardsAndMergeGiveTheSameRows) {
             2 * fs::file_size(dir + "/w1/episodes/small~objects_per_table=1/tsp_seed0.replay"));
   const std::string reference = Rows(dir + "/w1");
   EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 8);
-  EXPECT_NE(reference.find("\"variant\": \"small~objects_per_table=2\""), std::string::npos);
-  EXPECT_NE(reference.find("\"params\": \"{\\\"scene.objects_per_table\\\": 2}\""),
-            std::string::npos)
+  EXPECT_NE(reference.find(R"("variant":"small~objects_per_table=2")"), std::string::npos);
+  EXPECT_NE(reference.find(R"("params":"{\"scene.objects_per_table\":2}")"), std::string::npos)
       << reference;
   EXPECT_EQ(Rows(dir + "/w2"), reference);
   for (int i = 0; i < 3; ++i) {
@@ -153,7 +152,7 @@ TEST(SuiteRunTest, LimitsBecomeRecordedFailuresAndRerunFailedRetriesThem) {
   EXPECT_NE(r.err.find("8 failed to run"), std::string::npos) << r.err;
   std::string rows = Rows(dir + "/out");
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 8);
-  EXPECT_NE(rows.find("\"failure_reason\": \"memory_limit: killed at"), std::string::npos) << rows;
+  EXPECT_NE(rows.find(R"("failure_reason":"memory_limit: killed at)"), std::string::npos) << rows;
   // A plain rerun keeps the failures; --rerun-failed with a looser limit runs them again.
   WriteSuite(dir, "{timeout_s: 300, memory_mb: 8000}");
   const auto again = RunCli("suite run " + suite + Models() + " --out " + dir + "/out");
@@ -176,7 +175,7 @@ TEST(SuiteRunTest, LimitsBecomeRecordedFailuresAndRerunFailedRetriesThem) {
   ASSERT_EQ(slow.code, 0) << slow.err;
   rows = Rows(dir + "/slow");
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3);  // every planned query, failed
-  EXPECT_NE(rows.find("\"failure_reason\": \"wall_timeout: killed after"), std::string::npos)
+  EXPECT_NE(rows.find(R"("failure_reason":"wall_timeout: killed after)"), std::string::npos)
       << rows;
 }
 

@@ -67,7 +67,7 @@ TEST(WorldModelTest, ObserveCreatesThenUpdatesAndSerializes) {
   EXPECT_TRUE(f.wm.HasEdge(EdgeKind::kSees, *f.wm.Find("robot"), a));
   const std::string json = f.wm.ToJson();
   EXPECT_EQ(json, f.wm.ToJson());
-  EXPECT_NE(json.find("{\"kind\": \"on\", \"from\": \"mug@table_B\", \"to\": \"table_B\""),
+  EXPECT_NE(json.find("{\"kind\":\"on\",\"from\":\"mug@table_B\",\"to\":\"table_B\""),
             std::string::npos)
       << json;
   EXPECT_NE(f.wm.ToText().find("mug@table_B -on-> table_B"), std::string::npos);

@@ -48,7 +48,7 @@ TEST(SuiteTest, ExpandsScenariosTimesTheSweepGrid) {
   EXPECT_EQ(s.variants[3].id, "a~misplaced_rate=0.25~start=home");
   EXPECT_EQ(s.variants[4].id, "b~misplaced_rate=0~start=random");
   EXPECT_EQ(s.variants[3].ParamsJson(),
-            "{\"scene.misplaced_rate\": 0.25, \"queries.start\": \"home\"}");
+            R"({"scene.misplaced_rate":0.25,"queries.start":"home"})");
   EXPECT_DOUBLE_EQ(s.variants[3].scenario.scene.misplaced_rate, 0.25);
   EXPECT_EQ(s.variants[3].scenario.queries.start, QueryStart::kHome);
   EXPECT_EQ(s.variants[0].scenario.queries.count, 2);
