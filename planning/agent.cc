@@ -20,7 +20,7 @@ Agent::Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer re
       ctx_{p_, robot_, recognizer_, k_, events_, follower_, robots::BaseLaserInBase(robot_)},
       executive_(&ctx_, policy_.get(), &rng_) {}
 
-void Agent::GrantPrivileges(const Privileged* privileged, PrivilegeSet which) {
+void Agent::GrantPrivileges(Privileged* privileged, PrivilegeSet which) {
   if (!which.on.empty() && !privileged) {
     throw std::invalid_argument("privileges " + which.Text() + " without ground truth to grant");
   }

@@ -42,7 +42,7 @@ class Agent {
   void ResetLocalization() { localizer_.Reset(); }
   /// Swaps modules for ground truth (the scenario's `privileges`, for ablations).
   /// @throws std::invalid_argument if `which` is not empty and `privileged` is null.
-  void GrantPrivileges(const Privileged* privileged, PrivilegeSet which);
+  void GrantPrivileges(Privileged* privileged, PrivilegeSet which);
   /// The semantic model (word vectors) of the PLSA and of query understanding; without one,
   /// requests must name a label and only direct matching ranks tables.
   void SetWordVectors(std::shared_ptr<const perception::WordVectors> words);

@@ -62,6 +62,8 @@ const char* EventTypeName(EventType type) {
       return "grasp_approach";
     case EventType::kGraspLook:
       return "grasp_look";
+    case EventType::kMagicGrasp:
+      return "magic_grasp";
     case EventType::kGrasped:
       return "grasped";
     case EventType::kGraspFailed:
@@ -79,24 +81,19 @@ const char* EventTypeName(EventType type) {
 }
 
 const std::vector<EventType>& AllEventTypes() {
-  static const std::vector<EventType> all{EventType::kQuery,       EventType::kSemantics,
-                                          EventType::kPlan,        EventType::kAskOracle,
-                                          EventType::kFallback,    EventType::kGaveUp,
-                                          EventType::kFailed,      EventType::kChoose,
-                                          EventType::kSecondView,  EventType::kWander,
-                                          EventType::kReplan,      EventType::kRecovery,
-                                          EventType::kUnreachable, EventType::kDoorBlocked,
-                                          EventType::kDoorOpen,    EventType::kArrived,
-                                          EventType::kInspected,   EventType::kVerify,
-                                          EventType::kGlimpse,     EventType::kDivert,
-                                          EventType::kFound,       EventType::kMiss,
-                                          EventType::kExplore,     EventType::kTableFound,
-                                          EventType::kTableGrown,  EventType::kFrontierDone,
-                                          EventType::kGraspPlan,   EventType::kGraspApproach,
-                                          EventType::kGraspLook,   EventType::kGrasped,
-                                          EventType::kGraspFailed, EventType::kGoToPerson,
-                                          EventType::kHandOver,    EventType::kPassiveLearning,
-                                          EventType::kPassiveDone};
+  static const std::vector<EventType> all{
+      EventType::kQuery,         EventType::kSemantics,       EventType::kPlan,
+      EventType::kAskOracle,     EventType::kFallback,        EventType::kGaveUp,
+      EventType::kFailed,        EventType::kChoose,          EventType::kSecondView,
+      EventType::kWander,        EventType::kReplan,          EventType::kRecovery,
+      EventType::kUnreachable,   EventType::kDoorBlocked,     EventType::kDoorOpen,
+      EventType::kArrived,       EventType::kInspected,       EventType::kVerify,
+      EventType::kGlimpse,       EventType::kDivert,          EventType::kFound,
+      EventType::kMiss,          EventType::kExplore,         EventType::kTableFound,
+      EventType::kTableGrown,    EventType::kFrontierDone,    EventType::kGraspPlan,
+      EventType::kGraspApproach, EventType::kGraspLook,       EventType::kMagicGrasp,
+      EventType::kGrasped,       EventType::kGraspFailed,     EventType::kGoToPerson,
+      EventType::kHandOver,      EventType::kPassiveLearning, EventType::kPassiveDone};
   return all;
 }
 

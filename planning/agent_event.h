@@ -46,6 +46,7 @@ enum class EventType {
   kGraspPlan,
   kGraspApproach,
   kGraspLook,
+  kMagicGrasp,  // the `grasp` privilege's attach
   kGrasped,
   kGraspFailed,
   kGoToPerson,

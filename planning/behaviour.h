@@ -52,8 +52,8 @@ struct AgentContext {
   Eigen::Isometry3d X_BL;  // the base laser in the base frame
   bool learning{false};    // the PLSA's passive phase
   /// Ground truth the scenario's `privileges` swap in for modules (null and empty: none).
-  const Privileged* privileged{nullptr};
-  PrivilegeSet privileges;
+  Privileged* privileged{nullptr};
+  PrivilegeSet privileges{};
 
   void Log(double t, EventType type, int table, const std::string& detail = "",
            const Eigen::Vector3d& p = Eigen::Vector3d::Zero()) const {

@@ -8,6 +8,13 @@
 #include "planning/behaviours.h"
 
 namespace seekbench::planning {
+namespace {
+
+// The arm's moves in a grasp (Grasp::StartArm): to the ready pose, the pregrasp, the grasp,
+// then the fingers close, the arm lifts and folds back to ready.
+constexpr std::size_t kCloseMove = 3;
+
+}  // namespace
 
 void ArmMotion::Start(std::vector<Move> moves, const std::array<double, 4>& from,
                       double gripper_from_m, double t) {
@@ -111,8 +118,17 @@ BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt
     case Step::kArm:
       cmd->head_pan_rad = ctx.k.head_pan_rad;
       cmd->head_tilt_rad = ctx.k.head_tilt_rad;
-      if (!arm_.Tick(t, ctx.params.arm_settle_s, cmd)) return BehaviourResult::Running();
-      return ArmDone(ctx, obs, t);
+      {
+        const bool done = arm_.Tick(t, ctx.params.arm_settle_s, cmd);
+        if (ctx.privileges.Has(Privilege::kGrasp) && !attach_asked_ && arm_.move() >= kCloseMove) {
+          // The open gripper is at the object: the magic grasp in place of the fingers' hold.
+          attach_asked_ = true;
+          attached_ = ctx.privileged->AttachToGripper();
+          ctx.Log(t, EventType::kMagicGrasp, table_,
+                  attached_ ? "attached (privileged)" : "nothing within reach (privileged)");
+        }
+        return done ? ArmDone(ctx, obs, t) : BehaviourResult::Running();
+      }
   }
   return BehaviourResult::Running();
 }
@@ -202,7 +218,8 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
   const GraspWaypoints w = GraspArmWaypoints(*k.found, pose, ctx.robot, p.grasp);
   const double width = WidthAcross(*k.found, Eigen::Vector2d(-to.y(), to.x()));
   const double opening = GripperOpening(ctx.robot, p.grasp);
-  if (!w.ok || width > opening) {
+  const bool magic = ctx.privileges.Has(Privilege::kGrasp);
+  if (!w.ok || (width > opening && !magic)) {
     ctx.Log(t, EventType::kGraspFailed, table_,
             !w.ok ? "out of the arm's reach from here" : "too wide from this side");
     ++index_;
@@ -220,6 +237,7 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
               {w.lift, 0.0, p.arm_move_s},
               {ready, 0.0, 2 * p.arm_move_s}},
              from, obs.joints.gripper_m, t);
+  attach_asked_ = attached_ = false;
   step_ = Step::kArm;
   return BehaviourResult::Running();
 }
@@ -230,7 +248,8 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
   std::ostringstream detail;
   detail.precision(3);
   detail << "fingers " << obs.joints.gripper_m << " m from the middle";
-  if (obs.joints.gripper_m >= p.min_grip_opening_m) {
+  if (ctx.privileges.Has(Privilege::kGrasp) ? attached_
+                                            : obs.joints.gripper_m >= p.min_grip_opening_m) {
     k.graph.RemoveEdgesFrom(EdgeKind::kOn, k.found_node);
     k.graph.SetEdge(EdgeKind::kHolds, k.robot, k.found_node, 1.0, t);
     ctx.Log(t, EventType::kGrasped, table_, detail.str());

@@ -107,6 +107,8 @@ class ArmMotion {
              double t);
   /// Writes this tick's arm command; true when the last move has settled.
   bool Tick(double t, double settle_s, Command* cmd);
+  /// The move under way (0 first), moves().size() once all have settled.
+  std::size_t move() const { return index_; }
 
  private:
   std::vector<Move> moves_;
@@ -121,7 +123,8 @@ class ArmMotion {
 /// better there), drives in, runs the arm and checks that the fingers hold something. Tries the
 /// next base pose on any failure (a look without a frame within look_timeout_s included), up to
 /// max_grasp_attempts arm grasps from at most three times as many base poses. Fails with no_grasp
-/// or grasp_failed.
+/// or grasp_failed. With the `grasp` privilege the object is attached when the open gripper
+/// reaches it (planning/privileged.h), in place of the fingers' hold and the width check.
 class Grasp : public Behaviour {
  public:
   const char* name() const override { return "grasp"; }
@@ -147,6 +150,8 @@ class Grasp : public Behaviour {
   double step_start_s_{0};
   std::unique_ptr<Navigate> drive_;
   ArmMotion arm_;
+  // The `grasp` privilege: whether this arm motion asked for the magic grasp, and got it.
+  bool attach_asked_{false}, attached_{false};
 };
 
 /// Holds the object out in front and lets go once the person has it.

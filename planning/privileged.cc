@@ -8,7 +8,8 @@ namespace seekbench::planning {
 const EnumNames<Privilege>& PrivilegeNames() {
   static const EnumNames<Privilege> names{{"target_table", Privilege::kTargetTable},
                                           {"perception", Privilege::kPerception},
-                                          {"localization", Privilege::kLocalization}};
+                                          {"localization", Privilege::kLocalization},
+                                          {"grasp", Privilege::kGrasp}};
   return names;
 }
 
@@ -29,6 +30,10 @@ Pose2 Privileged::TruePose() const {
 std::vector<TrueObject> Privileged::ObjectsInView(const RgbdFrame&,
                                                   const perception::TableRegion&) const {
   throw std::logic_error("true perception was not granted (privileges: [perception])");
+}
+
+bool Privileged::AttachToGripper() {
+  throw std::logic_error("the magic grasp was not granted (privileges: [grasp])");
 }
 
 }  // namespace seekbench::planning

@@ -21,8 +21,11 @@ namespace seekbench::planning {
 ///                 candidate);
 ///   perception    what is on the table in view: true segmentation and labels, for the
 ///                 inspections, the glimpses and the grasp's look;
-///   localization  the true base pose instead of odometry corrected by scan matching.
-enum class Privilege { kTargetTable, kPerception, kLocalization };
+///   localization  the true base pose instead of odometry corrected by scan matching;
+///   grasp         the magic grasp (as Habitat's): once the arm has brought the open gripper to
+///                 the object, the object nearest the gripper is attached to it if it lies
+///                 within reach, whatever its width or the fingers' hold.
+enum class Privilege { kTargetTable, kPerception, kLocalization, kGrasp };
 const EnumNames<Privilege>& PrivilegeNames();
 
 /// Which swaps are on.
@@ -52,6 +55,10 @@ class Privileged {
   /// hidden behind something nearer). @throws std::logic_error if not granted.
   virtual std::vector<TrueObject> ObjectsInView(const RgbdFrame& frame,
                                                 const perception::TableRegion& table) const;
+  /// `grasp`: attaches the object nearest the gripper to it if its centre is within reach;
+  /// returns whether one was. It stays attached until the person takes it. @throws
+  /// std::logic_error if not granted.
+  virtual bool AttachToGripper();
 };
 
 }  // namespace seekbench::planning

@@ -151,9 +151,10 @@ void RestingObjects::Update(const Robot& robot, double clearance_m) {
       to_arm = std::min(to_arm, DistanceToSegment(x, a, b));
     }
     to_gripper[i] = robot.arm.empty() ? 0.0 : (x - robot.arm.back().second).norm();
-    near[i] = clearance_m <= 0 ||
-              (x.head<2>() - robot.base_xy).norm() < robot.base_radius_m + clearance_m ||
-              to_arm < clearance_m;
+    near[i] =
+        !o.held && (o.wake || clearance_m <= 0 ||
+                    (x.head<2>() - robot.base_xy).norm() < robot.base_radius_m + clearance_m ||
+                    to_arm < clearance_m);
   }
   // Rest first, so carriers freed here can take objects the robot now approaches.
   for (int i = 0; i < n; ++i) {
@@ -180,6 +181,7 @@ void RestingObjects::Update(const Robot& robot, double clearance_m) {
       continue;
     }
     Take(i, static_cast<int>(free - carriers_.begin()));
+    objects_[i].wake = false;
   }
 }
 
@@ -221,16 +223,37 @@ int RestingObjects::CarriedObjectBody(int body) const {
   return -1;
 }
 
-void RestingObjects::Remove(int object_body, const Eigen::Vector3d& position_W) {
+RestingObjects::Object* RestingObjects::Find(int object_body) {
   for (auto& o : objects_) {
-    if (o.body != object_body) continue;
-    if (o.carrier >= 0) {
-      Park(&carriers_[o.carrier]);
-      o.carrier = -1;
-    }
-    for (int k = 0; k < 3; ++k) d_->mocap_pos[3 * o.mocap + k] = position_W[k];
-    return;
+    if (o.body == object_body) return &o;
   }
+  return nullptr;
+}
+
+void RestingObjects::Remove(int object_body, const Eigen::Vector3d& position_W) {
+  Object* o = Find(object_body);
+  if (!o) return;
+  if (o->carrier >= 0) {
+    Park(&carriers_[o->carrier]);
+    o->carrier = -1;
+  }
+  o->held = false;
+  for (int k = 0; k < 3; ++k) d_->mocap_pos[3 * o->mocap + k] = position_W[k];
+}
+
+void RestingObjects::Hold(int object_body, bool held) {
+  Object* o = Find(object_body);
+  if (!o) return;
+  if (held && o->carrier >= 0) Release(static_cast<int>(o - objects_.data()));
+  o->wake = o->held && !held;
+  o->held = held;
+}
+
+void RestingObjects::Place(int object_body, const mjtNum pos[3], const mjtNum quat[4]) {
+  Object* o = Find(object_body);
+  if (!o || o->carrier >= 0) return;
+  std::copy(pos, pos + 3, d_->mocap_pos + 3 * o->mocap);
+  std::copy(quat, quat + 4, d_->mocap_quat + 4 * o->mocap);
 }
 
 int RestingObjects::resting() const {

@@ -38,6 +38,14 @@ class RestingObjects {
 
   /// The body of the object carrier body `body` carries now, or -1 (not a busy carrier).
   int CarriedObjectBody(int body) const;
+  /// The magic grasp (World::AttachToGripper): object body `object_body` is held, or let go.
+  /// A held object loses its carrier, rests kinematically wherever Place puts it and is never
+  /// woken; let go, a carrier takes it at the next Update wherever it is (it falls), and from
+  /// then on it is an object like any other.
+  void Hold(int object_body, bool held);
+  /// Puts resting object body `object_body` at `pos` (W) with orientation `quat`.
+  void Place(int object_body, const mjtNum pos[3], const mjtNum quat[4]);
+
   /// Takes object body `object_body` out of the scene: its carrier (if any) is parked and the
   /// object rests at `position_W` (far outside the home: a person took it).
   void Remove(int object_body, const Eigen::Vector3d& position_W);
@@ -57,6 +65,8 @@ class RestingObjects {
     std::vector<Primitive> primitives;
     std::vector<int> visuals;
     int carrier{-1};
+    bool held{false};
+    bool wake{false};  // let go: simulated from the next Update on, however far from the robot
   };
   struct Carrier {
     int body{-1}, qpos{-1}, dof{-1};
@@ -67,6 +77,7 @@ class RestingObjects {
   void Release(int object);
   void Park(Carrier* c);
   void Follow(const Object& o, const Carrier& c);
+  Object* Find(int object_body);
 
   mjModel* m_;
   mjData* d_;

@@ -154,6 +154,7 @@ StepStatus World::Step(int n) {
     if (steps_++ % 10 == 0) UpdateSleep();
     mj_step(m_, d_);
     resting_->Sync();
+    FollowGripper();
     for (int k = 0; k < 6; ++k) {
       if (d_->warning[kFatal[k]].number > 0) {
         diverged_reason_ =
@@ -275,6 +276,7 @@ Eigen::Vector3d World::GripperPositionW() const {
 void World::RemoveObject(int index) {
   const int body = BodyId("obj_" + std::to_string(index));
   if (body < 0) throw std::invalid_argument("RemoveObject: no object obj_" + std::to_string(index));
+  if (index == attached_index_) DetachFromGripper();
   const Eigen::Vector3d far(-50.0 - 0.5 * index, -50.0, 0.3);
   if (m_->body_mocapid[body] >= 0) {
     resting_->Remove(body, far);
@@ -285,6 +287,69 @@ void World::RemoveObject(int index) {
     for (int k = 0; k < 6; ++k) d_->qvel[v + k] = 0.0;
   }
   mj_forward(m_, d_);
+}
+
+namespace {
+
+Eigen::Isometry3d Frame(const mjtNum* x, const mjtNum* mat) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(mat);
+  X.translation() = Eigen::Vector3d(x[0], x[1], x[2]);
+  return X;
+}
+
+}  // namespace
+
+void World::AttachToGripper(int index) {
+  const int body = BodyId("obj_" + std::to_string(index));
+  if (body < 0) {
+    throw std::invalid_argument("AttachToGripper: no object obj_" + std::to_string(index));
+  }
+  if (attached_index_ >= 0) DetachFromGripper();
+  const Eigen::Isometry3d X_WG =
+      Frame(d_->site_xpos + 3 * gripper_site_, d_->site_xmat + 9 * gripper_site_);
+  const Eigen::Isometry3d X_WO = Frame(d_->xpos + 3 * body, d_->xmat + 9 * body);
+  X_GO_ = X_WG.inverse() * X_WO;
+  attached_index_ = index;
+  attached_body_ = body;
+  resting_->Hold(body, true);
+  if (m_->body_mocapid[body] < 0) {
+    // A free body: it collides with nothing while held (a resting one has no collision geoms).
+    for (int g = 0; g < m_->ngeom; ++g) {
+      if (m_->geom_bodyid[g] != body) continue;
+      attached_collision_.push_back({g, {m_->geom_contype[g], m_->geom_conaffinity[g]}});
+      m_->geom_contype[g] = m_->geom_conaffinity[g] = 0;
+    }
+  }
+}
+
+void World::DetachFromGripper() {
+  if (attached_body_ < 0) return;
+  resting_->Hold(attached_body_, false);
+  for (const auto& [g, bits] : attached_collision_) {
+    m_->geom_contype[g] = bits.first;
+    m_->geom_conaffinity[g] = bits.second;
+  }
+  attached_collision_.clear();
+  attached_index_ = attached_body_ = -1;
+}
+
+void World::FollowGripper() {
+  if (attached_body_ < 0) return;
+  const Eigen::Isometry3d X_WO =
+      Frame(d_->site_xpos + 3 * gripper_site_, d_->site_xmat + 9 * gripper_site_) * X_GO_;
+  const Eigen::Quaterniond q(X_WO.linear());
+  const mjtNum pos[3] = {X_WO.translation().x(), X_WO.translation().y(), X_WO.translation().z()};
+  const mjtNum quat[4] = {q.w(), q.x(), q.y(), q.z()};
+  if (m_->body_mocapid[attached_body_] >= 0) {
+    resting_->Place(attached_body_, pos, quat);
+  } else {
+    const int j = m_->body_jntadr[attached_body_];
+    const int qa = m_->jnt_qposadr[j], va = m_->jnt_dofadr[j];
+    std::copy(pos, pos + 3, d_->qpos + qa);
+    std::copy(quat, quat + 4, d_->qpos + qa + 3);
+    std::fill(d_->qvel + va, d_->qvel + va + 6, 0.0);
+  }
 }
 
 int World::RobotContacts() const {

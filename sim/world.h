@@ -86,6 +86,16 @@ class World {
   /// Takes object "obj_<index>" out of the home (a person took it from the robot): it rests
   /// on the floor far outside, where no sensor sees it.
   void RemoveObject(int index);
+  /// The magic grasp (a privilege, planning/privileged.h; Habitat's "magic grasp"): object
+  /// "obj_<index>" follows the gripper frame from now on, kinematically, at the pose it has in
+  /// that frame now, and collides with nothing, until DetachFromGripper or RemoveObject. One
+  /// object at a time: attaching another lets the first go. @throws std::invalid_argument for
+  /// an index without an object.
+  void AttachToGripper(int index);
+  /// Lets the attached object go where it is (it falls, as physics has it).
+  void DetachFromGripper();
+  /// The object attached to the gripper, or -1.
+  int attached_object() const { return attached_index_; }
   /// Objects resting kinematically now; simulated by a carrier; near but without a carrier.
   int sleeping() const;
   int carried() const;
@@ -93,6 +103,8 @@ class World {
 
  private:
   void UpdateSleep();
+  /// Puts the attached object at its grasp pose in the gripper frame.
+  void FollowGripper();
   int JointQpos(const char* name) const;
   int JointDof(const char* name) const;
   int Actuator(const char* name) const;
@@ -107,6 +119,11 @@ class World {
   int gripper_site_{-1}, robot_body_{-1}, arm_bodies_[3]{-1, -1, -1};
   int hand_body_{-1}, finger_bodies_[2]{-1, -1};
   long long steps_{0};
+  // The magic grasp: the attached object, its body, its pose in the gripper frame and, for a
+  // free body, its geoms' collision bits while it is attached.
+  int attached_index_{-1}, attached_body_{-1};
+  Eigen::Isometry3d X_GO_{Eigen::Isometry3d::Identity()};
+  std::vector<std::pair<int, std::pair<int, int>>> attached_collision_;
   // Cached indices.
   int qx_{-1}, qy_{-1}, qyaw_{-1}, vx_{-1}, vy_{-1}, vyaw_{-1};
   int a_vx_{-1}, a_vy_{-1}, a_wz_{-1}, a_pan_{-1}, a_tilt_{-1}, a_laser_{-1};

@@ -57,16 +57,14 @@ void HashPose(std::uint64_t* h, const Pose2& p) {
   *h = Fnv1a64(q, sizeof(q), *h);
 }
 
-// The hand-over: the object nearest the gripper, if one is between the fingers, goes to the
-// person (out of the home). "delivered" if it was the target.
+// The hand-over: the object attached to the gripper (the magic grasp) or else the one nearest
+// it, if one is between the fingers, goes to the person (out of the home). "delivered" if it
+// was the target.
 std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, QueryRecord* q) {
+  constexpr double kBetweenFingersM = 0.12;  // from the finger tips to the object's centre
   const Eigen::Vector3d g = world->GripperPositionW();
-  int held = -1;
-  double best = 0.12;  // m from the finger tips to the object's centre
-  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    const double d = (world->Body(world->BodyId("obj_" + std::to_string(i))).position_W - g).norm();
-    if (d < best) best = d, held = static_cast<int>(i);
-  }
+  const int held = world->attached_object() >= 0 ? world->attached_object()
+                                                 : NearestToGripper(*world, spec, kBetweenFingersM);
   if (held < 0) {
     const Eigen::Vector3d t =
         world->Body(world->BodyId("obj_" + std::to_string(q->target_index))).position_W;

@@ -13,7 +13,7 @@ std::optional<int> GroundTruth::TargetTable(const std::string& query) const {
   return std::nullopt;
 }
 
-const sim::World& GroundTruth::World() const {
+sim::World& GroundTruth::World() const {
   if (!world_) throw std::logic_error("GroundTruth: no simulator to read the truth from");
   return *world_;
 }
@@ -58,6 +58,25 @@ std::vector<planning::TrueObject> GroundTruth::ObjectsInView(
     out.push_back(t);
   }
   return out;
+}
+
+bool GroundTruth::AttachToGripper() {
+  sim::World& world = World();
+  const int nearest = NearestToGripper(world, spec_, kMagicGraspReachM);
+  if (nearest < 0) return false;
+  world.AttachToGripper(nearest);
+  return true;
+}
+
+int NearestToGripper(const sim::World& world, const scenes::SceneSpec& spec, double within_m) {
+  const Eigen::Vector3d g = world.GripperPositionW();
+  int nearest = -1;
+  double best = within_m;
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const double d = (world.Body(world.BodyId("obj_" + std::to_string(i))).position_W - g).norm();
+    if (d < best) best = d, nearest = static_cast<int>(i);
+  }
+  return nearest;
 }
 
 }  // namespace seekbench::eval

@@ -88,6 +88,34 @@ TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
   EXPECT_GT(looked, 0);
 }
 
+TEST(EpisodeTest, TheMagicGraspAttachesInPlaceOfTheFingersHoldAndIsRecorded) {
+  const auto models = perception::Recognizer::Load(testing::kModels);
+  scenarios::Scenario s = Small();
+  s.queries.task = scenarios::Task::kDeliver;
+  s.privileges = {planning::Privilege::kGrasp};
+  int attached = 0, delivered = 0;
+  for (long long seed : {0, 1}) {
+    const EpisodeTrace t = RunEpisode(s, seed, "ground_truth", models);
+    for (const auto& r : Score(t, {})) EXPECT_EQ(r.privileges, "ground_truth_container,grasp");
+    for (const auto& q : t.queries) {
+      bool held = false;
+      for (std::size_t e = q.first_event; e < q.end_event; ++e) {
+        const auto& ev = t.events[e];
+        if (ev.type == planning::EventType::kMagicGrasp) {
+          held = ev.detail == "attached (privileged)";
+          attached += held;
+        }
+        // Held means attached: no grasp succeeds on the fingers alone.
+        if (ev.type == planning::EventType::kGrasped) EXPECT_TRUE(held);
+      }
+      delivered += q.outcome == "delivered";
+      if (q.outcome == "delivered") EXPECT_TRUE(held);
+    }
+  }
+  EXPECT_GT(attached, 0);
+  EXPECT_GT(delivered, 0);
+}
+
 TEST(EpisodeTest, WithoutTablesOnTheMapTheRobotExploresFindsThemAndSearchesThem) {
   // prior_map: rooms: walls, doors and rooms only. The frontier policy explores the nearest
   // frontier, adds the tables its camera finds, inspects them; the same seed does the same.

@@ -294,7 +294,7 @@ TEST(ScenarioParamsTest, EveryTunableIsStrictAndRangeChecked) {
   for (const char* bad : {"privileges=[magic]", "privileges=[perception, perception]"}) {
     EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", bad})
                   .find("key 'privileges': expected a list of distinct values from "
-                        "{target_table, perception, localization}"),
+                        "{target_table, perception, localization, grasp}"),
               std::string::npos)
         << bad << ": " << ErrorOf(p, {"scene.robot_clearance_m=0.5", bad});
   }

@@ -93,5 +93,37 @@ TEST(RestingObjectsTest, SameInputsSameState) {
   EXPECT_EQ(run(), run());
 }
 
+// The magic grasp (World::AttachToGripper): the object keeps its place in the hand as the arm
+// moves, collides with nothing and needs no carrier, and falls once let go; with carriers and
+// with free bodies alike.
+TEST(RestingObjectsTest, AnAttachedObjectFollowsTheGripperAndFallsWhenLetGo) {
+  for (const int carriers : {8, -1}) {
+    SCOPED_TRACE(carriers);
+    testing::SceneFixture f(0, 160, 120, carriers);
+    const auto& t = f.spec.tables[0];
+    f.world->SetBasePose(Pose2{t.pose.x_m, t.pose.y_m - 0.9, M_PI / 2});
+    ASSERT_EQ(f.world->Settle(0.5), StepStatus::kOk);
+    f.world->AttachToGripper(0);
+    EXPECT_EQ(f.world->attached_object(), 0);
+    const Eigen::Vector3d start = ObjectPosition(*f.world, 0);
+    const double offset = (start - f.world->GripperPositionW()).norm();
+    Command lift;
+    const auto up = robots::ArmInverseKinematics(f.robot, Eigen::Vector3d(0.5, 0.0, 1.1), M_PI / 2);
+    ASSERT_TRUE(up.has_value());
+    lift.arm_rad.assign(up->begin(), up->end());
+    f.world->ApplyCommand(lift);
+    ASSERT_EQ(f.world->Step(1500), StepStatus::kOk);
+    const Eigen::Vector3d held = ObjectPosition(*f.world, 0);
+    EXPECT_GT((held - start).norm(), 0.1);  // it went with the hand
+    EXPECT_NEAR((held - f.world->GripperPositionW()).norm(), offset, 0.005);
+    EXPECT_EQ(f.world->uncarried(), 0);
+
+    f.world->DetachFromGripper();
+    EXPECT_EQ(f.world->attached_object(), -1);
+    ASSERT_EQ(f.world->Step(1500), StepStatus::kOk);
+    EXPECT_LT(ObjectPosition(*f.world, 0).z(), held.z() - 0.1);  // let go, it fell
+  }
+}
+
 }  // namespace
 }  // namespace seekbench::sim
