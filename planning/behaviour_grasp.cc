@@ -45,7 +45,8 @@ BehaviourResult Grasp::Start(AgentContext& ctx, double t) {
   table_ = k.TableOf(k.graph.Targets(EdgeKind::kOn, k.found_node).empty()
                          ? NodeId{}
                          : k.graph.Targets(EdgeKind::kOn, k.found_node).front());
-  grasps_ = PlanGrasps(*k.found, k.grid, ctx.robot, k.estimate.position(), ctx.params.grasp);
+  grasps_ = PlanGrasps(*k.found, k.grid, ctx.robot, k.estimate.position(), ctx.params.grasp,
+                       ctx.privileges.Has(Privilege::kGrasp));
   index_ = 0;
   attempts_ = 0;
   poses_tried_ = 0;

@@ -48,7 +48,7 @@ std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double for
 
 GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
-                     const GraspParams& params) {
+                     const GraspParams& params, bool any_width) {
   GraspPlan plan;
   const double opening = GripperOpening(robot, params);
   int blocked = 0, unreachable = 0, too_wide = 0;
@@ -57,7 +57,7 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
     const double a = 2 * M_PI * k / params.directions;
     const Eigen::Vector2d toward(std::cos(a), std::sin(a));  // from the base to the object
     const double width = WidthAcross(target, Eigen::Vector2d(-toward.y(), toward.x()));
-    if (width > opening) {
+    if (width > opening && !any_width) {
       ++too_wide;
       continue;
     }

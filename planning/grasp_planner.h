@@ -81,9 +81,11 @@ struct GraspPlan {
   std::string reason;                      // why there are none
 };
 
+/// @param any_width the magic grasp (planning/privileged.h): directions the object is too wide
+/// for are kept.
 GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
-                     const GraspParams& params);
+                     const GraspParams& params, bool any_width = false);
 
 /// The widest object the open fingers take, with finger_clearance_m each side.
 double GripperOpening(const robots::ShellyParams& robot, const GraspParams& params);

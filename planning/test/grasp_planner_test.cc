@@ -75,6 +75,10 @@ TEST_F(GraspPlannerTest, TooWideOrOutOfReachGivesNoCandidateAndSaysWhy) {
       PlanGrasps(Object(2.0, 3.05, 0.14, 0.12, 0.1), grid, robot, Eigen::Vector2d(2, 1), params);
   EXPECT_TRUE(wide.candidates.empty());
   EXPECT_NE(wide.reason.find("24 of 24 directions too wide"), std::string::npos) << wide.reason;
+  // The magic grasp (the `grasp` privilege) takes any width.
+  const GraspPlan magic = PlanGrasps(Object(2.0, 3.05, 0.14, 0.12, 0.1), grid, robot,
+                                     Eigen::Vector2d(2, 1), params, /*any_width=*/true);
+  EXPECT_FALSE(magic.candidates.empty()) << magic.reason;
   // The middle of a table whose far side is against a wall: beyond the arm's reach.
   map.tables[0].width_m = 1.4;
   map.tables[0].pose.y_m = 3.0;
