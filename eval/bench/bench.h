@@ -76,6 +76,19 @@ struct BenchPlannerArgs {
 /// `bench planner`: the grid A* against OMPL on the same grids and pairs.
 int BenchPlannerVerb(const BenchPlannerArgs& a);
 
+struct BenchCompletionArgs {
+  int instances{2};
+  int views{3};
+  std::string categories;  // comma-separated; empty: the whole catalog
+  unsigned long long seed{2024};
+  int width{640}, height{480};
+  bool json{false};
+  std::string json_out;
+};
+/// `bench completion`: shape completion against the catalog's true surfaces: error (mm),
+/// coverage and ms per object, per category and for round objects 10-20 cm across.
+int BenchCompletionVerb(const BenchCompletionArgs& a);
+
 /// The seeds of a range "A..B" given as option `key`. @throws ConfigError.
 std::vector<long long> SeedList(const std::string& text, const std::string& key = "--seeds");
 /// A progress callback (done, total): on a terminal one line rewritten with the ETA, else one

@@ -320,6 +320,31 @@ int main(int argc, char** argv) {
   bench_perception->add_option("--json-out", bench_perc.json_out,
                                "Also write the JSON to this file");
 
+  BenchCompletionArgs bench_co;
+  auto* bench_completion = bench_cmd->add_subcommand(
+      "completion",
+      "Shape completion against the catalog's true surfaces: seeded single-object views of "
+      "every model, error (mm), coverage and ms per object, per category");
+  bench_completion->add_option("--instances", bench_co.instances, "Instances per category")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  bench_completion->add_option("--views", bench_co.views, "Views per instance")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  bench_completion->add_option("--categories", bench_co.categories,
+                               "Comma-separated catalog models (default: all)");
+  bench_completion->add_option("--seed", bench_co.seed, "Seed")->capture_default_str();
+  bench_completion->add_option("--width", bench_co.width, "Camera width")
+      ->capture_default_str()
+      ->check(CLI::Range(32, 4096));
+  bench_completion->add_option("--height", bench_co.height, "Camera height")
+      ->capture_default_str()
+      ->check(CLI::Range(32, 4096));
+  bench_completion->add_flag("--json", bench_co.json,
+                             "Print the figures as one JSON object on stdout");
+  bench_completion->add_option("--json-out", bench_co.json_out,
+                               "Also write the JSON figures to this file");
+
   auto* bench_scenes =
       bench_cmd->add_subcommand("scenes",
                                 "Generate + compile time of a procedural home, and physics steps/s "
@@ -444,6 +469,7 @@ int main(int argc, char** argv) {
     if (slurm_cmd->parsed()) return SlurmVerb(slurm);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
+    if (bench_completion->parsed()) return BenchCompletionVerb(bench_co);
     if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);
     if (bench_suite->parsed()) return BenchSuiteVerb(bench_su);
     if (eval_perception->parsed()) return EvalPerceptionVerb(perc);

@@ -1,5 +1,6 @@
 # Offline learning and measurement: the recognizer's training and the perception evaluation.
-add_library(seekbench_eval_offline train_recognizer.cc perception_eval.cc staged_view.cc)
+add_library(seekbench_eval_offline train_recognizer.cc perception_eval.cc staged_view.cc
+            completion_eval.cc)
 add_library(seekbench::eval_offline ALIAS seekbench_eval_offline)
 target_link_libraries(seekbench_eval_offline
   PUBLIC seekbench::eval_episode

@@ -1,11 +1,31 @@
 #include "eval/offline/staged_view.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace seekbench::eval {
 
 perception::TableRegion RegionOf(const scenes::Table& t) {
   return perception::TableRegion::Of(t.pose, t.length_m, t.width_m, t.height_m);
+}
+
+Pose2 ViewPoseAround(const scenes::Table& t, const Eigen::Vector2d& object_xy, double min_m,
+                     double max_m, const robots::ShellyParams& robot, Rng* rng) {
+  Pose2 base;
+  for (int tries = 0; tries < 50; ++tries) {
+    const double bearing = rng->Uniform(-M_PI, M_PI);
+    const double dist = rng->Uniform(min_m, max_m);
+    const Eigen::Vector2d p =
+        object_xy + dist * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    const Eigen::Vector2d rel = p - t.pose.position();
+    const double clear = robot.base_radius_m + 0.05;
+    if (std::abs(rel.x()) < 0.5 * t.length_m + clear && std::abs(rel.y()) < 0.5 * t.width_m + clear)
+      continue;
+    const Eigen::Vector2d to = object_xy - p;
+    base = Pose2{p.x(), p.y(), std::atan2(to.y(), to.x())};
+    break;
+  }
+  return base;
 }
 
 void PlaceAndAim(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,

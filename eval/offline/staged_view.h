@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/rng.h"
 #include "perception/tabletop.h"
 #include "robots/shelly.h"
 #include "scenes/scene_spec.h"
@@ -13,6 +14,11 @@ namespace seekbench::eval {
 
 /// The table as the prior map gives it to perception.
 perception::TableRegion RegionOf(const scenes::Table& t);
+
+/// A base pose `min_m`..`max_m` from the object at `object_xy` on a random bearing, outside
+/// table `t` with 5 cm to spare, facing the object (50 draws at most; the last one stands).
+Pose2 ViewPoseAround(const scenes::Table& t, const Eigen::Vector2d& object_xy, double min_m,
+                     double max_m, const robots::ShellyParams& robot, Rng* rng);
 
 /// Places the base at `pose`, aims the head at `target_W` with the arm folded, lets the head
 /// settle, and holds the pose exactly. @throws std::runtime_error naming `what` on divergence.

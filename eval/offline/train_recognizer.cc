@@ -63,28 +63,13 @@ perception::Recognizer TrainRecognizer(
       int segmented = 0;
       for (int v = 0; v < 3 * params.views_per_instance && segmented < params.views_per_instance;
            ++v) {
-        // A base pose on a random bearing from the object, outside the table with margin.
-        Pose2 base;
-        const Eigen::Vector2d o2 = obj.position_W.head<2>();
-        for (int tries = 0; tries < 50; ++tries) {
-          const double bearing = rng.Uniform(-M_PI, M_PI);
-          // Views after the first round come closer (small or flat objects at low resolution).
-          const double dist =
-              v < params.views_per_instance
-                  ? rng.Uniform(params.min_distance_m, params.max_distance_m)
-                  : rng.Uniform(params.min_distance_m,
-                                0.5 * (params.min_distance_m + params.max_distance_m));
-          const Eigen::Vector2d p =
-              o2 + dist * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-          const Eigen::Vector2d rel = p - t.pose.position();
-          const double clear = robot.base_radius_m + 0.05;
-          if (std::abs(rel.x()) < 0.5 * t.length_m + clear &&
-              std::abs(rel.y()) < 0.5 * t.width_m + clear)
-            continue;
-          const Eigen::Vector2d to = o2 - p;
-          base = Pose2{p.x(), p.y(), std::atan2(to.y(), to.x())};
-          break;
-        }
+        // A base pose on a random bearing from the object; views after the first round come
+        // closer (small or flat objects at low resolution).
+        const double max_m = v < params.views_per_instance
+                                 ? params.max_distance_m
+                                 : 0.5 * (params.min_distance_m + params.max_distance_m);
+        const Pose2 base =
+            ViewPoseAround(t, obj.position_W.head<2>(), params.min_distance_m, max_m, robot, &rng);
         PlaceAndAim(&world, robot, base,
                     obj.position_W + Eigen::Vector3d(0, 0, 0.5 * obj.size_m.z()),
                     "training scene for " + model->name);

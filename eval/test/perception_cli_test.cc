@@ -1,4 +1,5 @@
-// `seekbench train recognizer`, `eval perception` and `bench perception` as a user runs them.
+// `seekbench train recognizer`, `eval perception`, `bench perception` and `bench completion` as
+// a user runs them.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -6,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "eval/test/cli_run.h"
@@ -70,6 +72,27 @@ TEST(PerceptionCliTest, BenchPerceptionPrintsBothChains) {
                           "\"plain_pcl_recall\"", "\"pipeline_recall\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
+}
+
+TEST(PerceptionCliTest, BenchCompletionMeasuresARoundAndABoxyObject) {
+  const Result r = RunCli(
+      "bench completion --categories soup_can,cereal_box --instances 1 --views 1 --width 320 "
+      "--height 240 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("views"), 2);
+  ASSERT_EQ(j.at("categories").size(), 2u - j.at("unsegmented").get<int>());
+  for (const auto& c : j.at("categories")) {
+    EXPECT_EQ(c.at("objects"), 1);
+    // A completed surface near the true one, measured in millimetres and milliseconds.
+    EXPECT_GT(c.at("error_mm_median").get<double>(), 0.0);
+    EXPECT_LT(c.at("error_mm_median").get<double>(), 200.0);
+    EXPECT_GT(c.at("coverage_median").get<double>(), 0.0);
+    EXPECT_GT(c.at("ms_median").get<double>(), 0.0);
+  }
+  const Result bad = RunCli("bench completion --categories nosuch --instances 1 --views 1");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("nosuch"), std::string::npos) << bad.err;
 }
 
 }  // namespace
