@@ -6,4 +6,5 @@ add_library(seekbench::eval_bench ALIAS seekbench_eval_bench)
 target_link_libraries(seekbench_eval_bench
   PUBLIC seekbench::scenarios
   PRIVATE seekbench::eval_episode seekbench::eval_offline seekbench::eval_report
-          seekbench::eval_run mujoco::mujoco opencv::core)
+          seekbench::eval_run mujoco::mujoco opencv::core opencv::imgproc
+          opencv::imgcodecs)

@@ -82,6 +82,7 @@ struct BenchCompletionArgs {
   std::string categories;  // comma-separated; empty: the whole catalog
   unsigned long long seed{2024};
   int width{640}, height{480};
+  std::string sheet;  // a PNG of each category's first completion, if named
   bool json{false};
   std::string json_out;
 };

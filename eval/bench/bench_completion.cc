@@ -6,6 +6,8 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/json.h"
@@ -50,6 +52,66 @@ Json GroupJson(const Group& g) {
           {"methods", methods}};
 }
 
+// One tile of the sheet: the object from above and from the side, in the camera's frame turned
+// level (right: across the view; up: away from the camera, then height), 1 px a millimetre and a
+// half: the true mesh grey, the completion blue, what the camera saw red.
+cv::Mat Tile(const CompletionSample& s) {
+  constexpr int kSide = 180, kTitle = 30;
+  cv::Mat tile(kTitle + kSide, 2 * kSide, CV_8UC3, cv::Scalar(255, 255, 255));
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : s.truth) centre += p;
+  centre /= std::max<std::size_t>(1, s.truth.size());
+  Eigen::Vector3d depth = centre - s.camera_W;
+  depth.z() = 0;
+  depth.normalize();
+  const Eigen::Vector3d across(depth.y(), -depth.x(), 0);
+  const double px_per_m = kSide / 0.27;
+  const auto draw = [&](const std::vector<Eigen::Vector3d>& points, const cv::Scalar& colour) {
+    for (const auto& p : points) {
+      const Eigen::Vector3d d = p - centre;
+      const int u = static_cast<int>(kSide / 2 + px_per_m * d.dot(across));
+      const int v_top = static_cast<int>(kTitle + kSide / 2 - px_per_m * d.dot(depth));
+      const int v_side = static_cast<int>(kTitle + kSide / 2 - px_per_m * d.z());
+      if (u >= 0 && u < kSide && v_top >= kTitle && v_top < kTitle + kSide) {
+        tile.at<cv::Vec3b>(v_top, u) = cv::Vec3b(colour[0], colour[1], colour[2]);
+      }
+      if (u >= 0 && u < kSide && v_side >= kTitle && v_side < kTitle + kSide) {
+        tile.at<cv::Vec3b>(v_side, kSide + u) = cv::Vec3b(colour[0], colour[1], colour[2]);
+      }
+    }
+  };
+  draw(s.truth, cv::Scalar(170, 170, 170));
+  draw(s.completed, cv::Scalar(200, 90, 20));
+  draw(s.observed, cv::Scalar(30, 30, 220));
+  cv::line(tile, {kSide, kTitle}, {kSide, kTitle + kSide}, cv::Scalar(220, 220, 220));
+  char title[128];
+  std::snprintf(title, sizeof(title), "%s  %s  %.1f mm", s.category.c_str(), s.method.c_str(),
+                1e3 * s.error_m);
+  cv::putText(tile, title, {4, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  return tile;
+}
+
+void WriteSheet(const std::vector<CompletionSample>& samples, const std::string& path) {
+  std::vector<cv::Mat> tiles;
+  for (const auto& s : samples) {
+    if (!s.truth.empty()) tiles.push_back(Tile(s));
+  }
+  if (tiles.empty()) return;
+  constexpr int kColumns = 5;
+  const int rows = (static_cast<int>(tiles.size()) + kColumns - 1) / kColumns;
+  cv::Mat sheet(rows * tiles[0].rows, kColumns * tiles[0].cols, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const int r = static_cast<int>(i) / kColumns, c = static_cast<int>(i) % kColumns;
+    tiles[i].copyTo(
+        sheet(cv::Rect(c * tiles[0].cols, r * tiles[0].rows, tiles[0].cols, tiles[0].rows)));
+    cv::rectangle(sheet,
+                  cv::Rect(c * tiles[0].cols, r * tiles[0].rows, tiles[0].cols, tiles[0].rows),
+                  cv::Scalar(200, 200, 200));
+  }
+  if (!cv::imwrite(path, sheet)) throw std::runtime_error("cannot write " + path);
+}
+
 }  // namespace
 
 int BenchCompletionVerb(const BenchCompletionArgs& a) {
@@ -59,6 +121,7 @@ int BenchCompletionVerb(const BenchCompletionArgs& a) {
   p.seed = a.seed;
   p.camera_width = a.width;
   p.camera_height = a.height;
+  p.keep_points = !a.sheet.empty();
   std::stringstream list(a.categories);
   for (std::string c; std::getline(list, c, ',');) {
     if (!c.empty()) p.categories.push_back(c);
@@ -106,6 +169,12 @@ int BenchCompletionVerb(const BenchCompletionArgs& a) {
             {"round_10_20cm", GroupJson(round)},
             {"worst_category_error_mm_median", worst_mm},
             {"categories", categories}};
+  if (!a.sheet.empty()) {
+    WriteSheet(e.samples, a.sheet);
+    text << "sheet: " << a.sheet << " (per category, from above and from the side: the true "
+         << "surface grey, the completion blue, the view red)\n";
+    j["sheet"] = a.sheet;
+  }
   PrintFigures(text.str(), DumpJson(j), a.json, a.json_out);
   return 0;
 }

@@ -340,6 +340,9 @@ int main(int argc, char** argv) {
   bench_completion->add_option("--height", bench_co.height, "Camera height")
       ->capture_default_str()
       ->check(CLI::Range(32, 4096));
+  bench_completion->add_option("--sheet", bench_co.sheet,
+                               "Write a PNG of each category's first completion, from above and "
+                               "from the side");
   bench_completion->add_flag("--json", bench_co.json,
                              "Print the figures as one JSON object on stdout");
   bench_completion->add_option("--json-out", bench_co.json_out,

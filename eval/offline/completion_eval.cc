@@ -156,7 +156,14 @@ CompletionEvaluation EvaluateCompletion(
         }
         s.coverage =
             truth.vertices.empty() ? 0.0 : static_cast<double>(covered) / truth.vertices.size();
-        out.samples.push_back(s);
+        if (params.keep_points &&
+            (out.samples.empty() || out.samples.back().category != model->name)) {
+          s.camera_W = X_WC.translation();
+          s.observed = points;
+          s.completed = best.points_W;
+          s.truth = truth.vertices;
+        }
+        out.samples.push_back(std::move(s));
       }
     }
     if (progress) progress(++done, static_cast<int>(models.size()), model->name);

@@ -24,6 +24,7 @@ struct CompletionEvalParams {
   /// A true surface vertex this near the completed surface is covered.
   double coverage_within_m{0.005};
   std::vector<std::string> categories;  // empty: the whole catalog
+  bool keep_points{false};              // CompletionSample's points, for a picture
   perception::InspectParams inspect;
   perception::ShapeCompletionParams completion;
 };
@@ -38,6 +39,10 @@ struct CompletionSample {
   double coverage{0};      // share of the true surface's vertices near the completed surface
   double ms{0};            // CompleteShape's wall time
   int points{0};           // in the object's cluster
+  /// For the first view of each category when CompletionEvalParams::keep_points: the camera,
+  /// the cluster, the chosen completion's points and the true mesh's vertices, in W.
+  Eigen::Vector3d camera_W{0, 0, 0};
+  std::vector<Eigen::Vector3d> observed, completed, truth;
 };
 
 struct CompletionEvaluation {

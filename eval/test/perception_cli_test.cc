@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "eval/test/cli_run.h"
@@ -75,10 +76,17 @@ TEST(PerceptionCliTest, BenchPerceptionPrintsBothChains) {
 }
 
 TEST(PerceptionCliTest, BenchCompletionMeasuresARoundAndABoxyObject) {
+  const std::string sheet = ::testing::TempDir() + "/completion_sheet.png";
+  fs::remove(sheet);
   const Result r = RunCli(
       "bench completion --categories soup_can,cereal_box --instances 1 --views 1 --width 320 "
-      "--height 240 --json");
+      "--height 240 --json --sheet " +
+      sheet);
   ASSERT_EQ(r.code, 0) << r.err;
+  // One tile per category completed, from above and from the side.
+  const cv::Mat picture = cv::imread(sheet);
+  ASSERT_FALSE(picture.empty()) << sheet;
+  EXPECT_GT(picture.cols, picture.rows);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("views"), 2);
   ASSERT_EQ(j.at("categories").size(), 2u - j.at("unsegmented").get<int>());
