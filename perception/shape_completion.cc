@@ -160,8 +160,12 @@ std::vector<Eigen::Vector3d> Mirrored(const std::vector<Eigen::Vector3d>& points
     hi = std::max(hi, p.dot(v));
   }
   const double plane = front + 0.5 * (hi - lo);
-  std::vector<Eigen::Vector3d> out = points_W;
-  for (const auto& p : points_W) out.push_back(p - 2.0 * (p.dot(u) - plane) * u);
+  // Each point and its mirror image, every other point of the cloud: as many as the plain fit.
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < points_W.size(); i += 2) {
+    out.push_back(points_W[i]);
+    out.push_back(points_W[i] - 2.0 * (points_W[i].dot(u) - plane) * u);
+  }
   return out;
 }
 
