@@ -1,4 +1,5 @@
-# Offline learning and measurement: the recognizer's training and the perception evaluation.
+# Offline learning and measurement: the recognizer's training, the perception evaluation and
+# the shape-completion evaluation.
 add_library(seekbench_eval_offline train_recognizer.cc perception_eval.cc staged_view.cc
             completion_eval.cc)
 add_library(seekbench::eval_offline ALIAS seekbench_eval_offline)
