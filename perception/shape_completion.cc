@@ -113,10 +113,12 @@ struct SuperquadricCost {
 
   const std::vector<Eigen::Vector3d>* points;
   double table_height_m;
-  double max_scale_m;  // no half-extent beyond the points' footprint diagonal
+  double max_scale_m;         // no half-extent beyond the points' footprint diagonal
+  Eigen::Vector2d footprint;  // the points' half-extents across the table, as seen
+  double compact;             // how strongly the footprint stays as seen (0: free)
 
   int inputs() const { return 11; }
-  int values() const { return static_cast<int>(points->size()) + 1; }
+  int values() const { return static_cast<int>(points->size()) + 3; }
 
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
     Superquadric q = FromParameters(x);
@@ -127,7 +129,10 @@ struct SuperquadricCost {
     }
     const Eigen::Matrix3d R = q.X_WS.linear();
     const double bottom = q.X_WS.translation().z() - R.row(2).cwiseAbs().dot(q.scale_m);
-    r[points->size()] = std::sqrt(static_cast<double>(points->size())) * (bottom - table_height_m);
+    const double n = std::sqrt(static_cast<double>(points->size()));
+    r[points->size()] = n * (bottom - table_height_m);
+    for (int k = 0; k < 2; ++k)
+      r[points->size() + 1 + k] = n * compact * (q.scale_m[k] - footprint[k]);
     return 0;
   }
 };
@@ -411,6 +416,8 @@ const char* CompletionMethodName(CompletionMethod method) {
       return "symmetry_superquadric";
     case CompletionMethod::kSuperquadric:
       return "superquadric";
+    case CompletionMethod::kCompactSuperquadric:
+      return "compact_superquadric";
     case CompletionMethod::kRotational:
       return "rotational";
   }
@@ -467,7 +474,7 @@ std::vector<Eigen::Vector3d> RotationalExtrusion::SurfacePoints(int per_turn) co
 }
 
 Superquadric FitSuperquadric(const std::vector<Eigen::Vector3d>& points_W, double table_height_m,
-                             int iterations) {
+                             int iterations, double compact) {
   // The first guess: an upright ellipsoid filling the points' box, yawed along their spread.
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   double top = table_height_m;
@@ -491,7 +498,7 @@ Superquadric FitSuperquadric(const std::vector<Eigen::Vector3d>& points_W, doubl
   x << std::max(0.5 * (hi_a - lo_a), 0.005), std::max(0.5 * (hi_b - lo_b), 0.005), half_height, 1.0,
       1.0, centre.x(), centre.y(), table_height_m + half_height, 0.0, 0.0, yaw;
   const double max_scale = std::max(std::hypot(hi_a - lo_a, hi_b - lo_b), top - table_height_m);
-  SuperquadricCost cost{&points_W, table_height_m, max_scale};
+  SuperquadricCost cost{&points_W, table_height_m, max_scale, x.head<2>(), compact};
   Eigen::NumericalDiff<SuperquadricCost> diff(cost);
   Eigen::LevenbergMarquardt<Eigen::NumericalDiff<SuperquadricCost>> lm(diff);
   lm.parameters.maxfev = iterations * 12;
@@ -514,10 +521,14 @@ std::vector<CompletedShape> CompleteShape(const std::vector<Eigen::Vector3d>& al
   std::vector<CompletedShape> shapes;
   shapes.push_back(FromSuperquadric(
       CompletionMethod::kSymmetrySuperquadric,
-      FitSuperquadric(Mirrored(points_W, camera_W), table_height_m, p.superquadric_iterations), p));
-  shapes.push_back(
-      FromSuperquadric(CompletionMethod::kSuperquadric,
-                       FitSuperquadric(points_W, table_height_m, p.superquadric_iterations), p));
+      FitSuperquadric(Mirrored(points_W, camera_W), table_height_m, p.superquadric_iterations, 0.0),
+      p));
+  shapes.push_back(FromSuperquadric(
+      CompletionMethod::kSuperquadric,
+      FitSuperquadric(points_W, table_height_m, p.superquadric_iterations, 0.0), p));
+  shapes.push_back(FromSuperquadric(
+      CompletionMethod::kCompactSuperquadric,
+      FitSuperquadric(points_W, table_height_m, p.superquadric_iterations, 1.0), p));
   // The energy of eq. 3 needs the density of every point (on a few hundred it drifts); it is
   // linear in them.
   shapes.push_back(Rotational(all_points_W, all_normals, table_height_m, p, rng));

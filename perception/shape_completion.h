@@ -4,7 +4,9 @@
 /// that explains the view best is chosen:
 ///   superquadric   an 11-parameter superquadric (eq. 1) fitted by Levenberg-Marquardt on the
 ///                  radial cost of eq. 2, to the cloud mirrored about its symmetry plane (the
-///                  thesis' preprocessing, after Bohg et al.) and to the plain cloud;
+///                  thesis' preprocessing, after Bohg et al.), to the plain cloud, and to
+///                  the plain cloud with its footprint held near the one seen (compact: the
+///                  least depth the camera did not see);
 ///   rotational     an axis of rotational extrusion from pairs of normals, refined on the
 ///                  density energy of eq. 3, and the profile it reveals revolved around it.
 /// "Best" is the fit residual: the mean distance from the observed points to the completed
@@ -23,8 +25,13 @@
 
 namespace seekbench::perception {
 
-enum class CompletionMethod { kSymmetrySuperquadric, kSuperquadric, kRotational };
-/// "symmetry_superquadric", "superquadric", "rotational".
+enum class CompletionMethod {
+  kSymmetrySuperquadric,
+  kSuperquadric,
+  kCompactSuperquadric,
+  kRotational
+};
+/// "symmetry_superquadric", "superquadric", "compact_superquadric", "rotational".
 const char* CompletionMethodName(CompletionMethod method);
 
 /// A superquadric in its frame S (eq. 1): half-extents a, b, c along x, y, z; e1 shapes the
@@ -66,7 +73,7 @@ struct ShapeCompletionParams {
   /// for all of them.
   double violation_weight_m{0.05};
   int superquadric_iterations{100};
-  int max_fit_points{300};      // the fits use every k-th point, at most this many
+  int max_fit_points{200};      // the fits use every k-th point, at most this many
   int axis_pairs{400};          // normal pairs sampled for the rotational axis
   int axis_refine_steps{40};    // pattern-search steps on the energy of eq. 3
   double profile_bin_m{0.005};  // the rotational profile's height bins
@@ -110,8 +117,9 @@ std::vector<CompletedShape> CompleteShape(const std::vector<Eigen::Vector3d>& po
 double SurfaceDistance(const CompletedShape& shape, const Eigen::Vector3d& p_W);
 
 /// The superquadric of least radial cost (eq. 2) for `points_W`, from an upright box guess on
-/// the table; exposed for tests and the bench.
+/// the table. `compact` > 0 holds its footprint near the points' (a residual of that weight per
+/// metre, times the root of the point count); exposed for tests and the bench.
 Superquadric FitSuperquadric(const std::vector<Eigen::Vector3d>& points_W, double table_height_m,
-                             int iterations);
+                             int iterations, double compact = 0.0);
 
 }  // namespace seekbench::perception

@@ -124,7 +124,7 @@ TEST(ShapeCompletionTest, ACylinderIsCompletedByEveryMethodAndItsAxisFound) {
   const auto view = View(Frustum(x, y, r, r, h), &noise);
   Rng rng(7);
   const auto shapes = CompleteShape(view, kTable, kCamera, ShapeCompletionParams{}, &rng);
-  ASSERT_EQ(shapes.size(), 3u);
+  ASSERT_EQ(shapes.size(), 4u);
   const auto truth = [&](const Eigen::Vector3d& p) { return FrustumDistance(p, x, y, r, r, h); };
   // A cylinder is a superquadric and a rotational extrusion alike: each method gets it right.
   for (const auto& s : shapes) {
@@ -179,6 +179,21 @@ TEST(ShapeCompletionTest, ABoxIsASuperquadricOfItsExtents) {
   EXPECT_NEAR(scale.z(), half.z(), 0.01);
   EXPECT_LT(MedianError(best, [&](const auto& p) { return BoxDistance(p, x, y, yaw, half); }),
             0.005);
+}
+
+TEST(ShapeCompletionTest, AThinBoardSeenFaceOnStaysThin) {
+  // Its front and its narrow top are all the camera sees of it.
+  Rng noise(5);
+  const double x = 0.15, y = 0.1;
+  const Eigen::Vector3d half(0.01, 0.10, 0.08);  // thin along the view
+  const auto view = View(Box(x, y, 0.0, half), &noise);
+  Rng rng(7);
+  const auto shapes = CompleteShape(view, kTable, kCamera, ShapeCompletionParams{}, &rng);
+  ASSERT_FALSE(shapes.empty());
+  const CompletedShape& best = shapes.front();
+  EXPECT_LT(MedianError(best, [&](const auto& p) { return BoxDistance(p, x, y, 0.0, half); }),
+            0.005)
+      << CompletionMethodName(best.method);
 }
 
 TEST(ShapeCompletionTest, SameViewSameShapeAndTooFewPointsGiveNone) {
