@@ -19,6 +19,14 @@ namespace {
 
 double SignedPow(double v, double e) { return std::copysign(std::pow(std::abs(v), e), v); }
 
+// F of eq. 1 at `s`, a point in the superquadric's own frame.
+double InsideOutsideInFrame(const Superquadric& q, const Eigen::Vector3d& s) {
+  const double x = std::pow(std::abs(s.x() / q.scale_m.x()), 2.0 / q.e2);
+  const double y = std::pow(std::abs(s.y() / q.scale_m.y()), 2.0 / q.e2);
+  const double z = std::pow(std::abs(s.z() / q.scale_m.z()), 2.0 / q.e1);
+  return std::pow(x + y, q.e2 / q.e1) + z;
+}
+
 // ---- Visibility: what the camera saw along each ray ------------------------------------------
 
 // The nearest observed range per angular cell of the camera's view.
@@ -124,8 +132,9 @@ struct SuperquadricCost {
     Superquadric q = FromParameters(x);
     q.scale_m = q.scale_m.cwiseMin(max_scale_m);
     const double scale = std::sqrt(q.scale_m.prod());
+    const Eigen::Isometry3d X_SW = q.X_WS.inverse();
     for (std::size_t i = 0; i < points->size(); ++i) {
-      r[i] = scale * (std::pow(q.InsideOutside((*points)[i]), q.e1) - 1.0);
+      r[i] = scale * (std::pow(InsideOutsideInFrame(q, X_SW * (*points)[i]), q.e1) - 1.0);
     }
     const Eigen::Matrix3d R = q.X_WS.linear();
     const double bottom = q.X_WS.translation().z() - R.row(2).cwiseAbs().dot(q.scale_m);
@@ -139,8 +148,9 @@ struct SuperquadricCost {
 
 // The radial distance from `p` to the superquadric's surface (Jaklic et al.).
 double RadialDistance(const Superquadric& q, const Eigen::Vector3d& p_W) {
-  const double f = q.InsideOutside(p_W);
-  const double r = (q.X_WS.inverse() * p_W).norm();
+  const Eigen::Vector3d p_S = q.X_WS.inverse() * p_W;
+  const double f = InsideOutsideInFrame(q, p_S);
+  const double r = p_S.norm();
   return r * std::abs(1.0 - std::pow(std::max(f, 1e-12), -q.e1 / 2.0));
 }
 
@@ -288,19 +298,19 @@ RotationalExtrusion ProfileOf(const Axis& axis, const std::vector<Eigen::Vector3
   e.axis_point_W = Eigen::Vector3d(axis.xy.x(), axis.xy.y(), table_height_m);
   e.axis_W = axis.Direction();
   e.bin_m = bin_m;
-  std::vector<std::vector<double>> radii;
+  std::vector<Eigen::Vector2d> hr(points_W.size());
   double top = 0;
   for (std::size_t i = 0; i < points_W.size(); ++i) {
-    const Eigen::Vector2d hr = HeightRadius(axis, table_height_m, points_W[i]);
-    top = std::max(top, hr.x());
+    hr[i] = HeightRadius(axis, table_height_m, points_W[i]);
+    top = std::max(top, hr[i].x());
   }
   e.height_m = top;
-  radii.resize(std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(top / bin_m))));
+  std::vector<std::vector<double>> radii(
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(top / bin_m))));
   for (std::size_t i = 0; i < points_W.size(); ++i) {
-    const Eigen::Vector2d hr = HeightRadius(axis, table_height_m, points_W[i]);
-    if (hr.x() < 0 || std::abs(normals[i].dot(e.axis_W)) > 0.7) continue;
-    const auto bin = std::min(static_cast<std::size_t>(hr.x() / bin_m), radii.size() - 1);
-    radii[bin].push_back(hr.y());
+    if (hr[i].x() < 0 || std::abs(normals[i].dot(e.axis_W)) > 0.7) continue;
+    const auto bin = std::min(static_cast<std::size_t>(hr[i].x() / bin_m), radii.size() - 1);
+    radii[bin].push_back(hr[i].y());
   }
   e.radius_m.assign(radii.size(), -1.0);
   for (std::size_t b = 0; b < radii.size(); ++b) {
@@ -425,11 +435,7 @@ const char* CompletionMethodName(CompletionMethod method) {
 }
 
 double Superquadric::InsideOutside(const Eigen::Vector3d& p_W) const {
-  const Eigen::Vector3d s = X_WS.inverse() * p_W;
-  const double x = std::pow(std::abs(s.x() / scale_m.x()), 2.0 / e2);
-  const double y = std::pow(std::abs(s.y() / scale_m.y()), 2.0 / e2);
-  const double z = std::pow(std::abs(s.z() / scale_m.z()), 2.0 / e1);
-  return std::pow(x + y, e2 / e1) + z;
+  return InsideOutsideInFrame(*this, X_WS.inverse() * p_W);
 }
 
 std::vector<Eigen::Vector3d> Superquadric::SurfacePoints(int n) const {

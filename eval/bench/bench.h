@@ -92,6 +92,8 @@ int BenchCompletionVerb(const BenchCompletionArgs& a);
 
 /// The seeds of a range "A..B" given as option `key`. @throws ConfigError.
 std::vector<long long> SeedList(const std::string& text, const std::string& key = "--seeds");
+/// The non-empty items of a comma-separated option ("mug,,book": mug, book).
+std::vector<std::string> CommaList(const std::string& text);
 /// A progress callback (done, total): on a terminal one line rewritten with the ETA, else one
 /// line per call.
 std::function<void(int, int)> Progress(const std::string& what);

@@ -122,10 +122,7 @@ int BenchCompletionVerb(const BenchCompletionArgs& a) {
   p.camera_width = a.width;
   p.camera_height = a.height;
   p.keep_points = !a.sheet.empty();
-  std::stringstream list(a.categories);
-  for (std::string c; std::getline(list, c, ',');) {
-    if (!c.empty()) p.categories.push_back(c);
-  }
+  p.categories = CommaList(a.categories);
   const auto progress = Progress("completing");
   const CompletionEvaluation e = EvaluateCompletion(
       p, [&](int done, int total, const std::string&) { progress(done, total); });

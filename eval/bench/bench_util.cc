@@ -21,6 +21,15 @@ std::vector<long long> SeedList(const std::string& text, const std::string& key)
   return seeds;
 }
 
+std::vector<std::string> CommaList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
 std::function<void(int, int)> Progress(const std::string& what) {
   using Clock = std::chrono::steady_clock;
   const bool tty = isatty(fileno(stderr));

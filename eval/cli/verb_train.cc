@@ -22,9 +22,7 @@ int TrainRecognizerVerb(const TrainArgs& a) {
   p.camera_width = a.width;
   p.camera_height = a.height;
   p.render_backend = a.backend;
-  std::stringstream cats(a.categories);
-  for (std::string c; std::getline(cats, c, ',');)
-    if (!c.empty()) p.categories.push_back(c);
+  p.categories = CommaList(a.categories);
   const std::string out = RecognizerPath(a.out);
   const std::string provenance = TrainProvenance(p);
   auto report = [&](const perception::Recognizer& r, bool cached) {

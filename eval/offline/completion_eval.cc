@@ -114,14 +114,8 @@ CompletionEvaluation EvaluateCompletion(
         ++out.views;
         const perception::SegmentedView view =
             perception::SegmentView(frame, X_WC, RegionOf(t), params.inspect);
-        // The object's cluster: the largest near its true centre, as training picks it.
-        const perception::ObjectCandidate* cluster = nullptr;
-        for (const auto& c : view.segmentation.objects) {
-          if ((c.centroid_W - centre).head<2>().norm() > 0.5 * obj.size_m.head<2>().norm() + 0.05)
-            continue;
-          if (!cluster || c.num_points > cluster->num_points) cluster = &c;
-        }
-        if (!cluster || cluster->merged) {
+        const perception::ObjectCandidate* cluster = StagedObjectCluster(view.segmentation, obj);
+        if (!cluster) {
           ++out.unsegmented;
           continue;
         }

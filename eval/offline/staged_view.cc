@@ -28,6 +28,17 @@ Pose2 ViewPoseAround(const scenes::Table& t, const Eigen::Vector2d& object_xy, d
   return base;
 }
 
+const perception::ObjectCandidate* StagedObjectCluster(const perception::TabletopResult& seg,
+                                                       const scenes::ObjectInstance& o) {
+  const Eigen::Vector3d centre = o.position_W + Eigen::Vector3d(0, 0, 0.5 * o.size_m.z());
+  const perception::ObjectCandidate* best = nullptr;
+  for (const auto& c : seg.objects) {
+    if ((c.centroid_W - centre).head<2>().norm() > 0.5 * o.size_m.head<2>().norm() + 0.05) continue;
+    if (!best || c.num_points > best->num_points) best = &c;
+  }
+  return best && !best->merged ? best : nullptr;
+}
+
 void PlaceAndAim(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,
                  const Eigen::Vector3d& target_W, const std::string& what) {
   world->SetBasePose(pose);

@@ -20,6 +20,12 @@ perception::TableRegion RegionOf(const scenes::Table& t);
 Pose2 ViewPoseAround(const scenes::Table& t, const Eigen::Vector2d& object_xy, double min_m,
                      double max_m, const robots::ShellyParams& robot, Rng* rng);
 
+/// The cluster of staged object `o` in `seg`: the largest whose centroid lies within the
+/// object's half footprint diagonal (and 5 cm) of its true centre, or null (none, or it merged
+/// with another). Offline staging only: it knows where the object is.
+const perception::ObjectCandidate* StagedObjectCluster(const perception::TabletopResult& seg,
+                                                       const scenes::ObjectInstance& o);
+
 /// Places the base at `pose`, aims the head at `target_W` with the arm folded, lets the head
 /// settle, and holds the pose exactly. @throws std::runtime_error naming `what` on divergence.
 void PlaceAndAim(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,

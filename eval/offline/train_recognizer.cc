@@ -80,15 +80,9 @@ perception::Recognizer TrainRecognizer(
             perception::SegmentView(frame, X_WC, region, params.inspect);
         const auto& seg = view.segmentation;
         const PointCloud& cloud = view.cloud;
-        // The cluster of the object: the one nearest its true centre (training may know it).
-        const Eigen::Vector3d centre = obj.position_W + Eigen::Vector3d(0, 0, 0.5 * obj.size_m.z());
-        const perception::ObjectCandidate* best = nullptr;
-        for (const auto& c : seg.objects) {
-          if ((c.centroid_W - centre).head<2>().norm() > 0.5 * obj.size_m.head<2>().norm() + 0.05)
-            continue;
-          if (!best || c.num_points > best->num_points) best = &c;
-        }
-        if (!best || best->merged) continue;
+        // The cluster of the object (training may know where it is).
+        const perception::ObjectCandidate* best = StagedObjectCluster(seg, obj);
+        if (!best) continue;
         perception::ObjectFeatures f = perception::ComputeFeatures(cloud, *best, X_WC.translation(),
                                                                    frame.rgb, params.features);
         if (f.vfh.empty() || f.appearance.empty()) continue;
