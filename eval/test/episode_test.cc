@@ -106,10 +106,14 @@ TEST(EpisodeTest, TheMagicGraspAttachesInPlaceOfTheFingersHoldAndIsRecorded) {
           attached += held;
         }
         // Held means attached: no grasp succeeds on the fingers alone.
-        if (ev.type == planning::EventType::kGrasped) EXPECT_TRUE(held);
+        if (ev.type == planning::EventType::kGrasped) {
+          EXPECT_TRUE(held);
+        }
       }
       delivered += q.outcome == "delivered";
-      if (q.outcome == "delivered") EXPECT_TRUE(held);
+      if (q.outcome == "delivered") {
+        EXPECT_TRUE(held);
+      }
     }
   }
   EXPECT_GT(attached, 0);
