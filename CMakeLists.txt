@@ -31,7 +31,10 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus segmen
              search kdtree octree features surface)
 find_package(OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
-find_package(ompl 1.5 REQUIRED)  # the SE(2) planner `bench planner` measures A* against
+find_package(ompl 1.5 REQUIRED)  # the SE(2) planner `bench planner` measures A* against, and
+                                 # the arm's joint-space planner
+find_package(fcl 0.7 REQUIRED)   # the arm planner's collision checks
+find_package(octomap REQUIRED)   # the observed depth as FCL's octree
 find_package(nlohmann_json 3 REQUIRED)  # writes every JSON output (core/json.h); streams the word vectors
 
 # The word vectors' source (scripts/setup.sh installs it with npm).

@@ -64,6 +64,8 @@ const char* EventTypeName(EventType type) {
       return "grasp_look";
     case EventType::kMagicGrasp:
       return "magic_grasp";
+    case EventType::kArmPlan:
+      return "arm_plan";
     case EventType::kGrasped:
       return "grasped";
     case EventType::kGraspFailed:
@@ -82,18 +84,19 @@ const char* EventTypeName(EventType type) {
 
 const std::vector<EventType>& AllEventTypes() {
   static const std::vector<EventType> all{
-      EventType::kQuery,         EventType::kSemantics,       EventType::kPlan,
-      EventType::kAskOracle,     EventType::kFallback,        EventType::kGaveUp,
-      EventType::kFailed,        EventType::kChoose,          EventType::kSecondView,
-      EventType::kWander,        EventType::kReplan,          EventType::kRecovery,
-      EventType::kUnreachable,   EventType::kDoorBlocked,     EventType::kDoorOpen,
-      EventType::kArrived,       EventType::kInspected,       EventType::kVerify,
-      EventType::kGlimpse,       EventType::kDivert,          EventType::kFound,
-      EventType::kMiss,          EventType::kExplore,         EventType::kTableFound,
-      EventType::kTableGrown,    EventType::kFrontierDone,    EventType::kGraspPlan,
-      EventType::kGraspApproach, EventType::kGraspLook,       EventType::kMagicGrasp,
-      EventType::kGrasped,       EventType::kGraspFailed,     EventType::kGoToPerson,
-      EventType::kHandOver,      EventType::kPassiveLearning, EventType::kPassiveDone};
+      EventType::kQuery,         EventType::kSemantics,    EventType::kPlan,
+      EventType::kAskOracle,     EventType::kFallback,     EventType::kGaveUp,
+      EventType::kFailed,        EventType::kChoose,       EventType::kSecondView,
+      EventType::kWander,        EventType::kReplan,       EventType::kRecovery,
+      EventType::kUnreachable,   EventType::kDoorBlocked,  EventType::kDoorOpen,
+      EventType::kArrived,       EventType::kInspected,    EventType::kVerify,
+      EventType::kGlimpse,       EventType::kDivert,       EventType::kFound,
+      EventType::kMiss,          EventType::kExplore,      EventType::kTableFound,
+      EventType::kTableGrown,    EventType::kFrontierDone, EventType::kGraspPlan,
+      EventType::kGraspApproach, EventType::kGraspLook,    EventType::kMagicGrasp,
+      EventType::kArmPlan,       EventType::kGrasped,      EventType::kGraspFailed,
+      EventType::kGoToPerson,    EventType::kHandOver,     EventType::kPassiveLearning,
+      EventType::kPassiveDone};
   return all;
 }
 

@@ -47,6 +47,7 @@ enum class EventType {
   kGraspApproach,
   kGraspLook,
   kMagicGrasp,  // the `grasp` privilege's attach
+  kArmPlan,     // a collision-free arm path, or why there is none
   kGrasped,
   kGraspFailed,
   kGoToPerson,

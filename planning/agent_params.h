@@ -4,6 +4,7 @@
 
 #include "perception/inspect.h"
 #include "perception/table_detection.h"
+#include "planning/arm_planner.h"
 #include "planning/frontier.h"
 #include "planning/grasp_planner.h"
 #include "planning/occupancy_grid.h"
@@ -76,6 +77,13 @@ struct AgentParams {
   double arm_move_s{1.5};     // per arm waypoint
   double gripper_close_s{1.0};
   double arm_settle_s{0.3};  // after each arm move
+  /// The arm's way to a grasp's pre-grasp and from its lift back to the ready pose: planned
+  /// around the table, the neighbours and the rest of what the grasp's look saw
+  /// (planning/arm_planner.h); the descent and the lift are checked. Off: straight joint
+  /// interpolation through the ready pose, unchecked.
+  bool plan_arm{true};
+  ArmPlanParams arm_plan;
+  ArmSceneParams arm_scene;
   /// After lifting, fingers closer than this (each, m) hold nothing.
   double min_grip_opening_m{0.004};
   double grasp_look_match_m{0.12};  // the re-segmented object within this of the sighting
@@ -153,6 +161,9 @@ struct AgentParams {
     a->Visit("arm_move_s", &arm_move_s, 0.0, 15.0);
     a->Visit("gripper_close_s", &gripper_close_s, 0.0, 10.0);
     a->Visit("arm_settle_s", &arm_settle_s, 0.0, 3.0);
+    a->Visit("plan_arm", &plan_arm);
+    a->Section("arm_plan", &arm_plan);
+    a->Section("arm_scene", &arm_scene);
     a->Visit("min_grip_opening_m", &min_grip_opening_m, 0.0, 1.0);
     a->Visit("grasp_look_match_m", &grasp_look_match_m, 0.0, 1.2);
     a->Visit("grasp_look_back_m", &grasp_look_back_m, 0.0, 3.5);

@@ -8,14 +8,6 @@
 #include "planning/behaviours.h"
 
 namespace seekbench::planning {
-namespace {
-
-// The arm's moves in a grasp (Grasp::StartArm): to the ready pose, the pregrasp, the grasp,
-// then the fingers close, the arm lifts and folds back to ready.
-constexpr std::size_t kCloseMove = 3;
-
-}  // namespace
-
 void ArmMotion::Start(std::vector<Move> moves, const std::array<double, 4>& from,
                       double gripper_from_m, double t) {
   moves_ = std::move(moves);
@@ -31,7 +23,7 @@ bool ArmMotion::Tick(double t, double settle_s, Command* cmd) {
   cmd->arm_rad.resize(4);
   for (int i = 0; i < 4; ++i) cmd->arm_rad[i] = from_[i] + s * (m.q[i] - from_[i]);
   cmd->gripper_m = gripper_from_m_ + s * (m.gripper_m - gripper_from_m_);
-  if (t - start_s_ < m.duration_s + settle_s) return false;
+  if (t - start_s_ < m.duration_s + (m.settle ? settle_s : 0.0)) return false;
   // This move is done.
   from_ = m.q;
   gripper_from_m_ = m.gripper_m;
@@ -121,7 +113,7 @@ BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt
       cmd->head_tilt_rad = ctx.k.head_tilt_rad;
       {
         const bool done = arm_.Tick(t, ctx.params.arm_settle_s, cmd);
-        if (ctx.privileges.Has(Privilege::kGrasp) && !attach_asked_ && arm_.move() >= kCloseMove) {
+        if (ctx.privileges.Has(Privilege::kGrasp) && !attach_asked_ && arm_.move() >= close_move_) {
           // The open gripper is at the object: the magic grasp in place of the fingers' hold.
           attach_asked_ = true;
           attached_ = ctx.privileged->AttachToGripper();
@@ -177,6 +169,12 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
     const double d = (o.centroid_W - k.found->centroid_W).head<2>().norm();
     if (d < best_d) best_d = d, best = &o;
   }
+  if (best) {
+    const perception::TableRegion region = k.RegionOf(table_);
+    const Eigen::Vector3d camera_W = X_WC.translation();
+    obstacles_ = ObstaclesFromView(view, static_cast<int>(best - view.segmentation.objects.data()),
+                                   p.arm_scene, &region, &camera_W, &rng_);
+  }
   if (best_d > p.grasp_look_match_m) {
     std::ostringstream why;
     why.precision(3);
@@ -226,21 +224,91 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
     ++index_;
     return NextPose(ctx, t);
   }
-  ++attempts_;
   const auto ready = ArmReadyPose(ctx.robot);
   const double open = ctx.robot.gripper_max_m;
   std::array<double, 4> from;
   std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
-  arm_.Start({{ready, open, p.arm_move_s},
-              {w.pregrasp, open, p.arm_move_s},
-              {w.grasp, open, p.arm_move_s},
-              {w.grasp, 0.0, p.gripper_close_s},
-              {w.lift, 0.0, p.arm_move_s},
-              {ready, 0.0, 2 * p.arm_move_s}},
-             from, obs.joints.gripper_m, t);
+  std::vector<ArmMotion::Move> moves;
+  if (p.plan_arm) {
+    const std::string why = PlanArmMoves(ctx, pose, from, w, &moves, t);
+    if (!why.empty()) {
+      ctx.Log(t, EventType::kGraspFailed, table_, why);
+      ++index_;
+      return NextPose(ctx, t);
+    }
+  } else {
+    moves = {{ready, open, p.arm_move_s},   {w.pregrasp, open, p.arm_move_s},
+             {w.grasp, open, p.arm_move_s}, {w.grasp, 0.0, p.gripper_close_s},
+             {w.lift, 0.0, p.arm_move_s},   {ready, 0.0, 2 * p.arm_move_s}};
+    close_move_ = 3;
+  }
+  ++attempts_;
+  arm_.Start(std::move(moves), from, obs.joints.gripper_m, t);
   attach_asked_ = attached_ = false;
   step_ = Step::kArm;
   return BehaviourResult::Running();
+}
+
+std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
+                                const std::array<double, 4>& from, const GraspWaypoints& w,
+                                std::vector<ArmMotion::Move>* moves, double t) {
+  const AgentParams& p = ctx.params;
+  const GraspTarget& target = *ctx.k.found;
+  const double open = ctx.robot.gripper_max_m;
+  ArmCollisionChecker checker(ctx.robot, pose, obstacles_, p.arm_scene.padding_m);
+  checker.SetGripper(open);
+  // The descent with open fingers, exactly: the object itself is not an obstacle.
+  const double step = p.arm_plan.resolution_rad;
+  if (!checker.SegmentFree(w.pregrasp, w.grasp, step, false)) {
+    return "the open hand's way down collides (" +
+           checker.Contact(checker.Free(w.grasp, false) ? w.pregrasp : w.grasp, false) + ")";
+  }
+  const ArmPath to = PlanArmPath(checker, from, w.pregrasp, p.arm_plan);
+  std::ostringstream detail;
+  detail.precision(3);
+  detail << "to the pre-grasp: " << ArmPlanStatusName(to.status) << ", " << to.waypoints.size()
+         << " waypoints, " << to.plan_ms << " ms" << (to.direct ? ", direct" : "")
+         << (to.contact.empty() ? "" : ", " + to.contact);
+  if (!to.ok()) return "no collision-free arm path to the pre-grasp (" + detail.str() + ")";
+  // Holding the object: its box in the gripper frame, shrunk so it may leave the table.
+  const Eigen::Isometry3d X_WG =
+      pose.ToIsometry() * robots::ArmForwardKinematics(ctx.robot, w.grasp);
+  const Eigen::Isometry3d X_WO = Eigen::Translation3d(target.centroid_W.x(), target.centroid_W.y(),
+                                                      target.top_z_m - 0.5 * target.height_m) *
+                                 Eigen::AngleAxisd(target.yaw_rad, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d half =
+      (0.5 * Eigen::Vector3d(target.footprint_m.x(), target.footprint_m.y(), target.height_m) -
+       Eigen::Vector3d::Constant(0.005))
+          .cwiseMax(0.005);
+  checker.SetGripper(0.5 * target.footprint_m.minCoeff());
+  checker.AttachBox(X_WG.inverse() * X_WO, half);
+  if (!checker.SegmentFree(w.grasp, w.lift, step, false)) {
+    return "the lift collides (" + checker.Contact(w.lift, false) + ")";
+  }
+  const auto ready = ArmReadyPose(ctx.robot);
+  const ArmPath back = PlanArmPath(checker, w.lift, ready, p.arm_plan);
+  detail << "; back: " << ArmPlanStatusName(back.status) << ", " << back.waypoints.size()
+         << " waypoints, " << back.plan_ms << " ms" << (back.direct ? ", direct" : "")
+         << (back.contact.empty() ? "" : ", " + back.contact);
+  if (!back.ok()) return "no collision-free arm path back holding it (" + detail.str() + ")";
+  ctx.Log(t, EventType::kArmPlan, table_, detail.str());
+  // Each planned waypoint in its time; the descent and the lift no faster than arm_move_s.
+  for (std::size_t k = 1; k < to.waypoints.size(); ++k) {
+    moves->push_back({to.waypoints[k], open, to.durations_s[k - 1], k + 1 == to.waypoints.size()});
+  }
+  const double descent =
+      std::max(p.arm_move_s, TimeArmPath({w.pregrasp, w.grasp}, ctx.robot, p.arm_plan)[0]);
+  moves->push_back({w.grasp, open, descent});
+  close_move_ = moves->size();
+  moves->push_back({w.grasp, 0.0, p.gripper_close_s});
+  moves->push_back(
+      {w.lift, 0.0,
+       std::max(p.arm_move_s, TimeArmPath({w.grasp, w.lift}, ctx.robot, p.arm_plan)[0])});
+  for (std::size_t k = 1; k < back.waypoints.size(); ++k) {
+    moves->push_back(
+        {back.waypoints[k], 0.0, back.durations_s[k - 1], k + 1 == back.waypoints.size()});
+  }
+  return "";
 }
 
 BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double t) {

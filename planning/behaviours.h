@@ -102,6 +102,7 @@ class ArmMotion {
     std::array<double, 4> q;
     double gripper_m;
     double duration_s;
+    bool settle{true};  // wait arm_settle_s after it (not between a planned path's waypoints)
   };
   void Start(std::vector<Move> moves, const std::array<double, 4>& from, double gripper_from_m,
              double t);
@@ -127,6 +128,8 @@ class ArmMotion {
 /// reaches it (planning/privileged.h), in place of the fingers' hold and the width check.
 class Grasp : public Behaviour {
  public:
+  /// @param rng completes the neighbours of the object (planning/arm_collision.h).
+  explicit Grasp(Rng rng) : rng_(rng) {}
   const char* name() const override { return "grasp"; }
   BehaviourResult Start(AgentContext& ctx, double t) override;
   BehaviourResult Tick(AgentContext& ctx, const Observation& obs, double dt, Command* cmd) override;
@@ -139,6 +142,10 @@ class Grasp : public Behaviour {
   BehaviourResult Look(AgentContext& ctx, const Observation& obs, double t, Command* cmd);
   /// At the base pose: the arm's moves, or the next pose if out of reach.
   BehaviourResult StartArm(AgentContext& ctx, const Observation& obs, double t);
+  /// The moves of a grasp planned around what the look saw (AgentParams::plan_arm), or the
+  /// reason there are none.
+  std::string PlanArmMoves(AgentContext& ctx, const Pose2& pose, const std::array<double, 4>& from,
+                           const GraspWaypoints& w, std::vector<ArmMotion::Move>* moves, double t);
   BehaviourResult ArmDone(AgentContext& ctx, const Observation& obs, double t);
 
   Step step_{Step::kApproach};
@@ -150,6 +157,9 @@ class Grasp : public Behaviour {
   double step_start_s_{0};
   std::unique_ptr<Navigate> drive_;
   ArmMotion arm_;
+  std::size_t close_move_{0};  // the move that closes the fingers
+  ArmObstacles obstacles_;     // what the last look saw, but the object
+  Rng rng_;
   // The `grasp` privilege: whether this arm motion asked for the magic grasp, and got it.
   bool attach_asked_{false}, attached_{false};
 };

@@ -24,7 +24,9 @@ std::unique_ptr<Behaviour> MakeInspect(const BehaviourArgs& a) {
   return std::make_unique<Inspect>(table);
 }
 
-std::unique_ptr<Behaviour> MakeGrasp(const BehaviourArgs&) { return std::make_unique<Grasp>(); }
+std::unique_ptr<Behaviour> MakeGrasp(const BehaviourArgs& a) {
+  return std::make_unique<Grasp>(a.rng->Child("grasp"));
+}
 
 std::unique_ptr<Behaviour> MakeHandOver(const BehaviourArgs&) {
   return std::make_unique<HandOver>();
@@ -45,7 +47,7 @@ std::unique_ptr<Behaviour> MakeNavigate(const BehaviourArgs& a) {
           Navigate::Goal{k.ApproachPose(table), Navigate::Purpose::kView, table});
     }
     case ActionKind::kGrasp:
-      return std::make_unique<Grasp>();
+      return std::make_unique<Grasp>(a.rng->Child("grasp"));
     case ActionKind::kHandOver: {
       const Eigen::Vector2d p = k.graph.node(acting.target).position_W.head<2>();
       return std::make_unique<Navigate>(Navigate::Goal{Pose2{p.x(), p.y(), k.estimate.yaw_rad},

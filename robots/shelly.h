@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace seekbench::robots {
 
@@ -63,8 +64,22 @@ struct ShellyParams {
   /// Joint limits, in the order above (the MJCF's ranges).
   std::array<double, 4> arm_min_rad{{-1.6, -1.9, -3.1, -2.8}};
   std::array<double, 4> arm_max_rad{{1.6, 1.9, 3.1, 2.8}};
+  /// The joints' velocity and acceleration limits, in the order above (the arm planner's
+  /// timing).
+  std::array<double, 4> arm_max_velocity_radps{{0.8, 0.8, 1.0, 1.5}};
+  std::array<double, 4> arm_max_accel_radps2{{1.5, 1.5, 2.0, 3.0}};
   /// The fingers span the last finger_length_m of the hand, ending at the gripper frame.
   double finger_length_m{0.06};
+  // The arm's collision shapes (the MJCF's geoms, and the agent's arm planner):
+  // capsules along the upper arm and forearm, the hand's box starting at the wrist, and each
+  // finger's box, half extents.
+  double upper_arm_radius_m{0.035};
+  double forearm_radius_m{0.03};
+  Eigen::Vector3d hand_half_m{0.03, 0.075, 0.02};
+  Eigen::Vector3d finger_half_m{0.03, 0.005, 0.015};
+  /// The torso's box: half its depth and width; its centre this far ahead of the base's.
+  Eigen::Vector2d torso_half_m{0.1, 0.16};
+  double torso_forward_m{-0.05};
 };
 
 /// The robot as an MJCF <body> (with joints, camera and laser sites), placed at the origin;
@@ -102,6 +117,27 @@ Eigen::Matrix<double, 6, 4> ArmJacobian(const ShellyParams& p, const std::array<
 std::optional<std::array<double, 4>> ArmInverseKinematics(const ShellyParams& p,
                                                           const Eigen::Vector3d& target_B,
                                                           double pitch_rad);
+/// The arm's link frames in B after their joints: the upper arm (x along it from the
+/// shoulder), the forearm (from the elbow) and the hand (from the wrist; the gripper frame is
+/// hand_m along its x, the fingers slide along its y).
+std::array<Eigen::Isometry3d, 3> ArmLinkFrames(const ShellyParams& p,
+                                               const std::array<double, 4>& q);
+
+/// A collision primitive of the robot in the frame it moves with.
+struct RobotShape {
+  enum class Kind { kBox, kCapsule, kCylinder } kind{Kind::kBox};
+  Eigen::Isometry3d X{Eigen::Isometry3d::Identity()};  // in its frame; capsules and cylinders
+                                                       // along z
+  Eigen::Vector3d half{0, 0, 0};  // box: half extents; capsule and cylinder: radius, -, half length
+  const char* name{""};
+};
+/// What does not move with the arm, in B: the base's cylinder, the torso and the tilting
+/// laser's housing.
+std::vector<RobotShape> BodyShapes(const ShellyParams& p);
+/// Each arm link's shapes in its link frame (ArmLinkFrames order): the upper arm's capsule, the
+/// forearm's, then the hand's box and its fingers `gripper_m` from the middle.
+std::array<std::vector<RobotShape>, 3> ArmShapes(const ShellyParams& p, double gripper_m);
+
 /// Yoshikawa manipulability sqrt(det(J_v J_v^T)) of the positional Jacobian.
 double ArmManipulability(const ShellyParams& p, const std::array<double, 4>& q);
 

@@ -128,3 +128,60 @@ double ArmManipulability(const ShellyParams& p, const std::array<double, 4>& q) 
 }
 
 }  // namespace seekbench::robots
+
+namespace seekbench::robots {
+namespace {
+
+// A capsule or cylinder along x from 0 to `length_m` in its link frame (the MJCF's fromto).
+RobotShape AlongX(RobotShape::Kind kind, double radius_m, double length_m, const char* name) {
+  RobotShape s;
+  s.kind = kind;
+  s.X = Trans(0.5 * length_m, 0, 0) * Rot(Eigen::Vector3d::UnitY(), M_PI / 2);
+  s.half = Eigen::Vector3d(radius_m, radius_m, 0.5 * length_m);
+  s.name = name;
+  return s;
+}
+
+RobotShape Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const char* name) {
+  RobotShape s;
+  s.X = Trans(centre.x(), centre.y(), centre.z());
+  s.half = half;
+  s.name = name;
+  return s;
+}
+
+}  // namespace
+
+std::array<Eigen::Isometry3d, 3> ArmLinkFrames(const ShellyParams& p,
+                                               const std::array<double, 4>& q) {
+  const auto f = ArmFrames(p, q);
+  return {f[1] * Rot(Eigen::Vector3d::UnitY(), q[1]), f[2] * Rot(Eigen::Vector3d::UnitY(), q[2]),
+          f[3] * Rot(Eigen::Vector3d::UnitY(), q[3])};
+}
+
+std::vector<RobotShape> BodyShapes(const ShellyParams& p) {
+  RobotShape base;
+  base.kind = RobotShape::Kind::kCylinder;
+  base.X = Trans(0, 0, p.base_clearance_m + 0.5 * p.base_height_m);
+  base.half = Eigen::Vector3d(p.base_radius_m, p.base_radius_m, 0.5 * p.base_height_m);
+  base.name = "base";
+  const double torso_half_z = 0.5 * (p.torso_top_m - p.base_height_m);
+  return {
+      base,
+      Box({p.torso_forward_m, 0, 0.5 * (p.torso_top_m + p.base_height_m)},
+          {p.torso_half_m.x(), p.torso_half_m.y(), torso_half_z}, "torso"),
+      Box({p.tilt_laser_forward_m, 0, p.tilt_laser_height_m}, {0.03, 0.03, 0.03}, "tilt_laser")};
+}
+
+std::array<std::vector<RobotShape>, 3> ArmShapes(const ShellyParams& p, double gripper_m) {
+  const double finger_x = p.hand_m - p.finger_half_m.x();
+  return {std::vector<RobotShape>{
+              AlongX(RobotShape::Kind::kCapsule, p.upper_arm_radius_m, p.upper_arm_m, "upper_arm")},
+          std::vector<RobotShape>{
+              AlongX(RobotShape::Kind::kCapsule, p.forearm_radius_m, p.forearm_m, "forearm")},
+          std::vector<RobotShape>{Box({p.hand_half_m.x(), 0, 0}, p.hand_half_m, "hand"),
+                                  Box({finger_x, gripper_m, 0}, p.finger_half_m, "finger_left"),
+                                  Box({finger_x, -gripper_m, 0}, p.finger_half_m, "finger_right")}};
+}
+
+}  // namespace seekbench::robots

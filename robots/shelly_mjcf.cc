@@ -25,10 +25,10 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << "  <geom name=\"robot_base\" type=\"cylinder\" size=\"" << p.base_radius_m << " "
      << base_half << "\" pos=\"0 0 " << p.base_clearance_m + base_half << "\" mass=\""
      << p.base_mass_kg << "\" rgba=\"0.25 0.25 0.3 1\" " << g << "/>\n"
-     << "  <geom name=\"robot_torso\" type=\"box\" size=\"0.1 0.16 "
-     << 0.5 * (p.torso_top_m - p.base_height_m) << "\" pos=\"-0.05 0 "
-     << 0.5 * (p.torso_top_m + p.base_height_m) << "\" mass=\"8\" rgba=\"0.85 0.85 0.88 1\" " << g
-     << "/>\n"
+     << "  <geom name=\"robot_torso\" type=\"box\" size=\"" << p.torso_half_m.x() << " "
+     << p.torso_half_m.y() << " " << 0.5 * (p.torso_top_m - p.base_height_m) << "\" pos=\""
+     << p.torso_forward_m << " 0 " << 0.5 * (p.torso_top_m + p.base_height_m)
+     << "\" mass=\"8\" rgba=\"0.85 0.85 0.88 1\" " << g << "/>\n"
      << "  <geom name=\"robot_neck\" type=\"cylinder\" size=\"0.03 "
      << 0.5 * (p.head_pan_height_m - p.torso_top_m) << "\" pos=\"0 0 "
      << 0.5 * (p.head_pan_height_m + p.torso_top_m) << "\" mass=\"0.5\" rgba=\"0.3 0.3 0.3 1\" "
@@ -73,36 +73,41 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << "    <body name=\"upper_arm\">\n"
      << "      <joint name=\"shoulder_pitch\" type=\"hinge\" axis=\"0 1 0\" range=\""
      << p.arm_min_rad[1] << " " << p.arm_max_rad[1] << "\" damping=\"20\"/>\n"
-     << "      <geom type=\"capsule\" fromto=\"0 0 0 " << p.upper_arm_m
-     << " 0 0\" size=\"0.035\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << "      <geom type=\"capsule\" fromto=\"0 0 0 " << p.upper_arm_m << " 0 0\" size=\""
+     << p.upper_arm_radius_m << "\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
      << "      <body name=\"forearm\" pos=\"" << p.upper_arm_m << " 0 0\">\n"
      << "        <joint name=\"elbow\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.arm_min_rad[2]
      << " " << p.arm_max_rad[2] << "\" damping=\"6\"/>\n"
-     << "        <geom type=\"capsule\" fromto=\"0 0 0 " << p.forearm_m
-     << " 0 0\" size=\"0.03\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << "        <geom type=\"capsule\" fromto=\"0 0 0 " << p.forearm_m << " 0 0\" size=\""
+     << p.forearm_radius_m << "\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
      << "        <body name=\"hand\" pos=\"" << p.forearm_m << " 0 0\">\n"
      << "          <joint name=\"wrist\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.arm_min_rad[3]
      << " " << p.arm_max_rad[3] << "\" damping=\"0.5\"/>\n"
-     << "          <geom name=\"robot_hand\" type=\"box\" size=\"0.03 0.075 0.02\" pos=\"0.03 0 0\" "
-        "density=\"300\" "
+     << "          <geom name=\"robot_hand\" type=\"box\" size=\"" << p.hand_half_m.x() << " "
+     << p.hand_half_m.y() << " " << p.hand_half_m.z() << "\" pos=\"" << p.hand_half_m.x()
+     << " 0 0\" density=\"300\" "
         "rgba=\"0.3 0.3 0.3 1\" "
      << g << "/>\n"
      << "          <site name=\"" << ShellyNames::kGripperSite << "\" pos=\"" << p.hand_m
      << " 0 0\" size=\"0.01\" group=\"2\"/>\n"
-     << "          <body name=\"finger_left\" pos=\"0.09 0 0\">\n"
+     << "          <body name=\"finger_left\" pos=\"" << p.hand_m - p.finger_half_m.x()
+     << " 0 0\">\n"
      << "            <joint name=\"finger_left\" type=\"slide\" axis=\"0 1 0\" range=\"0 "
      << p.gripper_max_m << "\" damping=\"10\"/>\n"
-     << "            <geom name=\"robot_finger_left\" type=\"box\" size=\"0.03 0.005 0.015\" "
-        "density=\"8000\" "
+     << "            <geom name=\"robot_finger_left\" type=\"box\" size=\"" << p.finger_half_m.x()
+     << " " << p.finger_half_m.y() << " " << p.finger_half_m.z()
+     << "\" density=\"8000\" "
         "solref=\"0.004 1\" rgba=\"0.5 0.5 "
         "0.5 1\" "
      << g << "/>\n"
      << "          </body>\n"
-     << "          <body name=\"finger_right\" pos=\"0.09 0 0\">\n"
+     << "          <body name=\"finger_right\" pos=\"" << p.hand_m - p.finger_half_m.x()
+     << " 0 0\">\n"
      << "            <joint name=\"finger_right\" type=\"slide\" axis=\"0 -1 0\" range=\"0 "
      << p.gripper_max_m << "\" damping=\"10\"/>\n"
-     << "            <geom name=\"robot_finger_right\" type=\"box\" size=\"0.03 0.005 0.015\" "
-        "density=\"8000\" "
+     << "            <geom name=\"robot_finger_right\" type=\"box\" size=\"" << p.finger_half_m.x()
+     << " " << p.finger_half_m.y() << " " << p.finger_half_m.z()
+     << "\" density=\"8000\" "
         "solref=\"0.004 1\" rgba=\"0.5 0.5 "
         "0.5 1\" "
      << g << "/>\n"

@@ -11,7 +11,8 @@ packages=(
   libmujoco-dev libmujoco-samples libqhull-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-  libopencv-ml-dev libopencv-objdetect-dev libpcl-dev libompl-dev nlohmann-json3-dev
+  libopencv-ml-dev libopencv-objdetect-dev libpcl-dev libompl-dev libfcl-dev liboctomap-dev
+  nlohmann-json3-dev
   gnuplot-nox libcmark-gfm-dev libcmark-gfm-extensions-dev libglfw3-dev xvfb xauth
 )
 missing=()

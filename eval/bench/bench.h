@@ -90,6 +90,21 @@ struct BenchCompletionArgs {
 /// coverage and ms per object, per category and for round objects 10-20 cm across.
 int BenchCompletionVerb(const BenchCompletionArgs& a);
 
+struct BenchArmArgs {
+  int scenes{30};
+  unsigned long long seed{2024};
+  int clutter{6};
+  std::string planner{"RRTConnect"};
+  double time_limit_s{0.5};
+  int width{640}, height{480};
+  bool json{false};
+  std::string json_out;
+};
+/// `bench arm`: the planned approach to a grasp (OMPL + FCL on what the camera saw) against
+/// straight joint interpolation on staged cluttered tabletops: planning success, ms, path
+/// length and the simulator's arm contacts per approach.
+int BenchArmVerb(const BenchArmArgs& a);
+
 /// The seeds of a range "A..B" given as option `key`. @throws ConfigError.
 std::vector<long long> SeedList(const std::string& text, const std::string& key = "--seeds");
 /// The non-empty items of a comma-separated option ("mug,,book": mug, book).

@@ -8,6 +8,7 @@
 #include "eval/cli/verb_semantics.h"
 #include "eval/cli/verbs.h"
 #include "eval/run/suite_runner.h"
+#include "planning/arm_planner.h"
 
 int main(int argc, char** argv) {
   using namespace seekbench::eval;
@@ -348,6 +349,36 @@ int main(int argc, char** argv) {
   bench_completion->add_option("--json-out", bench_co.json_out,
                                "Also write the JSON figures to this file");
 
+  BenchArmArgs bench_arm_args;
+  auto* bench_arm = bench_cmd->add_subcommand(
+      "arm",
+      "The arm's approach to a grasp planned around what the camera saw (OMPL + FCL) against "
+      "straight joint interpolation, on staged cluttered tabletops: success, ms, path length, "
+      "the simulator's arm contacts");
+  bench_arm->add_option("--scenes", bench_arm_args.scenes, "Staged tabletops")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  bench_arm->add_option("--seed", bench_arm_args.seed, "Seed")->capture_default_str();
+  bench_arm->add_option("--clutter", bench_arm_args.clutter, "Objects besides the target")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 30));
+  bench_arm->add_option("--planner", bench_arm_args.planner, "OMPL planner")
+      ->capture_default_str()
+      ->check(CLI::IsMember(seekbench::planning::ArmPlannerNames()));
+  bench_arm->add_option("--time-limit", bench_arm_args.time_limit_s, "Planning time limit (s)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench_arm->add_option("--width", bench_arm_args.width, "Camera width")
+      ->capture_default_str()
+      ->check(CLI::Range(32, 4096));
+  bench_arm->add_option("--height", bench_arm_args.height, "Camera height")
+      ->capture_default_str()
+      ->check(CLI::Range(32, 4096));
+  bench_arm->add_flag("--json", bench_arm_args.json,
+                      "Print the figures as one JSON object on stdout");
+  bench_arm->add_option("--json-out", bench_arm_args.json_out,
+                        "Also write the JSON figures to this file");
+
   auto* bench_scenes =
       bench_cmd->add_subcommand("scenes",
                                 "Generate + compile time of a procedural home, and physics steps/s "
@@ -473,6 +504,7 @@ int main(int argc, char** argv) {
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
     if (bench_completion->parsed()) return BenchCompletionVerb(bench_co);
+    if (bench_arm->parsed()) return BenchArmVerb(bench_arm_args);
     if (bench_planner->parsed()) return BenchPlannerVerb(bench_pl);
     if (bench_suite->parsed()) return BenchSuiteVerb(bench_su);
     if (eval_perception->parsed()) return EvalPerceptionVerb(perc);

@@ -1,5 +1,5 @@
-// `seekbench train recognizer`, `eval perception`, `bench perception` and `bench completion` as
-// a user runs them.
+// `seekbench train recognizer`, `eval perception`, `bench perception`, `bench completion` and
+// `bench arm` as a user runs them.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -101,6 +101,39 @@ TEST(PerceptionCliTest, BenchCompletionMeasuresARoundAndABoxyObject) {
   const Result bad = RunCli("bench completion --categories nosuch --instances 1 --views 1");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.err.find("nosuch"), std::string::npos) << bad.err;
+}
+
+TEST(PerceptionCliTest, BenchArmPlansAroundWhatTheCameraSawAndCountsContacts) {
+  const Result r = RunCli("bench arm --scenes 3 --seed 2024 --width 320 --height 240 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("scenes"), 3);
+  ASSERT_EQ(j.at("samples").size(), 3u);
+  int feasible = 0;
+  for (const auto& s : j.at("samples")) {
+    if (!s.at("feasible").get<bool>()) {
+      EXPECT_FALSE(s.at("infeasible").get<std::string>().empty());
+      continue;
+    }
+    ++feasible;
+    // Planned on an octree of what the camera saw, then run in physics beside the straight line.
+    EXPECT_EQ(s.at("status"), "ok");
+    EXPECT_GT(s.at("octree_leaves").get<int>(), 0);
+    EXPECT_GE(s.at("waypoints").get<int>(), 2);
+  }
+  EXPECT_EQ(j.at("feasible"), feasible);
+  EXPECT_EQ(j.at("planned").at("runs"), feasible);
+  EXPECT_EQ(j.at("straight").at("runs"), feasible);
+  const Result same = RunCli("bench arm --scenes 3 --seed 2024 --width 320 --height 240 --json");
+  const auto k = nlohmann::json::parse(same.out);
+  EXPECT_EQ(k.at("samples").size(), j.at("samples").size());
+  for (std::size_t i = 0; i < k.at("samples").size(); ++i) {
+    EXPECT_EQ(k.at("samples")[i].at("planned_contacts"), j.at("samples")[i].at("planned_contacts"));
+    EXPECT_EQ(k.at("samples")[i].at("waypoints"), j.at("samples")[i].at("waypoints"));
+  }
+  const Result bad = RunCli("bench arm --planner NoSuch");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("NoSuch"), std::string::npos) << bad.err;
 }
 
 }  // namespace

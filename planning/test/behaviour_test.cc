@@ -121,7 +121,7 @@ std::vector<Case> Cases() {
                      FoundMug(*r);
                      return r;
                    },
-                   [](Rig&) { return std::make_unique<Grasp>(); }});
+                   [](Rig&) { return std::make_unique<Grasp>(Rng(7)); }});
   cases.push_back({"hand_over", 10.0,
                    [=] {
                      auto r = std::make_unique<Rig>(testing::TwoRoomMap(), start);

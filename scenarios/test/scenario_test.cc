@@ -234,11 +234,11 @@ TEST(ScenarioParamsTest, EveryFieldRoundTripsAndMovesTheHash) {
   const std::string prior =
       std::string(SEEKBENCH_SCENARIOS_DIR) + "/../scenes/data/home_prior.yaml";
   const std::vector<std::string> names = {
-      "procedural",  "none",    "rooms",    "home",
-      "continue",    "deliver", "rank",     "mixed",
-      "synonym",     "random",  "frontier", "egl",
-      prior,         "[1, 2]",  "[door_1]", "[kitchen, kitchen, kitchen, kitchen, kitchen]",
-      "[perception]"};
+      "procedural",   "none",    "rooms",    "home",
+      "continue",     "deliver", "rank",     "mixed",
+      "synonym",      "random",  "frontier", "egl",
+      prior,          "[1, 2]",  "[door_1]", "[kitchen, kitchen, kitchen, kitchen, kitchen]",
+      "[perception]", "BiTRRT"};
   std::vector<std::string> unmoved;
   for (const auto& [key, node] : leaves) {
     if (key == "name" || key == "policies" || key == "seeds" || key == "training_seeds")
@@ -291,6 +291,10 @@ TEST(ScenarioParamsTest, EveryTunableIsStrictAndRangeChecked) {
   EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "robot.camera.depth_noise=gaussian"})
                 .find("key 'robot.camera.depth_noise': expected one of {kinect, none}"),
             std::string::npos);
+  EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "agent.arm_plan.planner=Dijkstra"})
+                .find("key 'agent.arm_plan.planner': expected one of {RRTConnect, RRT,"),
+            std::string::npos)
+      << ErrorOf(p, {"scene.robot_clearance_m=0.5", "agent.arm_plan.planner=Dijkstra"});
   for (const char* bad : {"privileges=[magic]", "privileges=[perception, perception]"}) {
     EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", bad})
                   .find("key 'privileges': expected a list of distinct values from "

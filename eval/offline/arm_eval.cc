@@ -1,0 +1,260 @@
+#include "eval/offline/arm_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "eval/episode/scene_to_map.h"
+#include "eval/offline/staged_view.h"
+#include "planning/behaviours.h"
+#include "planning/occupancy_grid.h"
+#include "robots/shelly.h"
+#include "scenes/catalog.h"
+#include "scenes/generate.h"
+#include "scenes/mjcf_writer.h"
+#include "sim/sensors.h"
+#include "sim/world.h"
+
+namespace seekbench::eval {
+namespace {
+
+using planning::ArmMotion;
+
+// The folded arm swung aside, out of the camera's view (the agent's grasp look).
+std::array<double, 4> ArmAside(const robots::ShellyParams& robot) {
+  std::array<double, 4> q = robot.arm_fold_rad;
+  q[0] = robot.arm_min_rad[0] + 0.1;
+  return q;
+}
+
+// The base at `pose`, the head at `aim_W`, the arm aside; settled.
+void Stand(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,
+           const Eigen::Vector3d& aim_W) {
+  world->SetBasePose(pose);
+  const auto [pan, tilt] = robots::HeadLookAt(robot, pose.ToIsometry().inverse() * aim_W);
+  Command cmd;
+  cmd.head_pan_rad = pan;
+  cmd.head_tilt_rad = tilt;
+  const auto aside = ArmAside(robot);
+  cmd.arm_rad.assign(aside.begin(), aside.end());
+  cmd.gripper_m = robot.gripper_max_m;
+  world->ApplyCommand(cmd);
+  if (world->Step(600) != sim::StepStatus::kOk) {
+    throw std::runtime_error("arm bench: diverged while standing: " + world->diverged_reason());
+  }
+  world->SetBasePose(pose);
+}
+
+bool IsArmPart(const std::string& contact) {
+  for (const char* part : {"(upper_arm)", "(forearm)", "(robot_hand)", "(robot_finger_left)",
+                           "(robot_finger_right)", "(arm_base)", "(hand)"}) {
+    if (contact.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+struct Execution {
+  std::vector<std::string> contacts;
+  double error_m{0};
+  double seconds{0};
+};
+
+// Runs `moves` from the arm aside at `base` in a fresh world of `mjcf`, head aimed at `aim_W`.
+Execution Execute(const MjcfModel& mjcf, const robots::ShellyParams& robot, const Pose2& base,
+                  const Eigen::Vector3d& aim_W, const std::vector<ArmMotion::Move>& moves,
+                  const Eigen::Vector3d& grasp_W, int target_body_name_index, double settle_s) {
+  sim::World world(mjcf, robot);
+  Stand(&world, robot, base, aim_W);
+  const int target = world.BodyId("obj_" + std::to_string(target_body_name_index));
+  const auto [pan, tilt] = robots::HeadLookAt(robot, base.ToIsometry().inverse() * aim_W);
+  ArmMotion arm;
+  const double t0 = world.time_s();
+  arm.Start(moves, ArmAside(robot), robot.gripper_max_m, t0);
+  const int per_tick = std::max(1, static_cast<int>(std::lround(0.02 / world.timestep_s())));
+  std::set<std::string> contacts;
+  for (;;) {
+    Command cmd;
+    cmd.head_pan_rad = pan;
+    cmd.head_tilt_rad = tilt;
+    const bool done = arm.Tick(world.time_s(), settle_s, &cmd);
+    world.ApplyCommand(cmd);
+    if (world.Step(per_tick) != sim::StepStatus::kOk) {
+      throw std::runtime_error("arm bench: diverged: " + world.diverged_reason());
+    }
+    for (const auto& c : world.RobotContactNames(target)) {
+      if (IsArmPart(c)) contacts.insert(c);
+    }
+    if (done || world.time_s() - t0 > 120.0) break;
+  }
+  Execution e;
+  e.contacts.assign(contacts.begin(), contacts.end());
+  e.error_m = (world.GripperPositionW() - grasp_W).norm();
+  e.seconds = world.time_s() - t0;
+  return e;
+}
+
+// Graspable targets: their narrow side fits the open gripper, standing at least 4 cm tall.
+std::vector<const scenes::CategoryModel*> Targets(double opening_m) {
+  std::vector<const scenes::CategoryModel*> out;
+  for (const auto& m : scenes::Catalog()) {
+    const double narrow = std::min(m.nominal_size_m.x(), m.nominal_size_m.y());
+    if (narrow <= 0.85 * opening_m && m.nominal_size_m.z() >= 0.04 &&
+        m.nominal_size_m.head<2>().maxCoeff() <= 0.3) {
+      out.push_back(&m);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ArmEvaluation EvaluateArm(const ArmEvalParams& params,
+                          const std::function<void(int, int)>& progress) {
+  const robots::ShellyParams robot;
+  const double opening = planning::GripperOpening(robot, params.grasp);
+  const auto targets = Targets(opening);
+  const Rng root(params.seed);
+  ArmEvaluation out;
+  for (int i = 0; i < params.scenes; ++i) {
+    Rng rng = root.Child("scene" + std::to_string(i));
+    const scenes::CategoryModel& model = *targets[rng.UniformInt(0, targets.size() - 1)];
+    scenes::SceneSpec spec = scenes::SingleObjectScene(model, 0.1, 0.05, &rng);
+    // The target within reach of the table's near long side (the robot starts on that side).
+    spec.objects[0].position_W.head<2>() = Eigen::Vector2d(
+        3.0 + rng.Uniform(-0.3, 0.3), 3.0 - 0.5 * spec.tables[0].width_m + rng.Uniform(0.08, 0.2));
+    const auto& catalog = scenes::Catalog();
+    for (int k = 0; k < params.clutter; ++k) {
+      const scenes::CategoryModel& c = catalog[rng.UniformInt(0, catalog.size() - 1)];
+      if (c.nominal_size_m.head<2>().maxCoeff() > 0.3) continue;
+      scenes::ObjectInstance o = scenes::SampleInstance(c, 0.1, 0.05, &rng);
+      o.table = 0;
+      o.name = c.name + "_" + std::to_string(spec.objects.size());
+      if (scenes::TryPlaceOnTable(spec.tables[0], spec.objects, &o, &rng)) {
+        spec.objects.push_back(o);
+      }
+    }
+    ArmEvalSample s;
+    s.target = model.name;
+    const scenes::Table& table = spec.tables[0];
+    const scenes::ObjectInstance& obj = spec.objects[0];
+    scenes::MjcfOptions opt;
+    opt.offscreen_width = params.camera_width;
+    opt.offscreen_height = params.camera_height;
+    const MjcfModel xml = scenes::ToMjcf(spec, robot, opt);
+    sim::World world(xml, robot);
+    sim::HeadCamera camera(world, robot, sim::GlBackend::kOsmesa, params.camera_width,
+                           params.camera_height, sim::DepthNoiseParams{});
+    const planning::OccupancyGrid grid(PriorMapFromScene(spec), planning::GridParams{});
+    const Eigen::Vector3d aim = obj.position_W + Eigen::Vector3d(0, 0, 0.5 * obj.size_m.z());
+    // A look from a view pose, then base poses for the grasp from what it saw.
+    Eigen::Isometry3d near_camera = Eigen::Isometry3d::Identity();  // X_WC of the last look
+    auto look = [&](const Pose2& pose, perception::SegmentedView* view) {
+      Stand(&world, robot, pose, aim);
+      Rng noise = rng.Child("noise");
+      const RgbdFrame frame = camera.Capture(world, &noise);
+      near_camera = pose.ToIsometry() * frame.X_BC;
+      *view = perception::SegmentView(frame, near_camera, RegionOf(table), params.inspect);
+      return StagedObjectCluster(view->segmentation, obj);
+    };
+    perception::SegmentedView view;
+    const Pose2 first = ViewPoseAround(table, obj.position_W.head<2>(), 0.8, 1.1, robot, &rng);
+    const perception::ObjectCandidate* cluster = look(first, &view);
+    planning::GraspPlan plan;
+    if (!cluster) {
+      s.infeasible = "unsegmented";
+    } else {
+      plan = planning::PlanGrasps(
+          planning::GraspTarget::Of(*cluster, view.segmentation.plane_height_m), grid, robot,
+          first.position(), params.grasp);
+      if (plan.candidates.empty()) s.infeasible = "no base pose: " + plan.reason;
+    }
+    Pose2 base;
+    planning::GraspWaypoints w;
+    planning::ArmObstacles obstacles;
+    planning::GraspTarget target;
+    for (std::size_t c = 0; c < std::min<std::size_t>(3, plan.candidates.size()); ++c) {
+      base = plan.candidates[c].base;
+      const Eigen::Vector2d dir(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
+      const Eigen::Vector2d back = base.position() - params.look_back_m * dir;
+      perception::SegmentedView near;
+      const perception::ObjectCandidate* seen = look({back.x(), back.y(), base.yaw_rad}, &near);
+      if (!seen) {
+        s.infeasible = "unsegmented from behind the grasp pose";
+        continue;
+      }
+      target = planning::GraspTarget::Of(*seen, near.segmentation.plane_height_m);
+      const Eigen::Vector2d to = target.centroid_W.head<2>() - base.position();
+      base.yaw_rad = std::atan2(to.y(), to.x());
+      w = planning::GraspArmWaypoints(target, base, robot, params.grasp);
+      if (!w.ok) {
+        s.infeasible = "out of reach";
+        continue;
+      }
+      const perception::TableRegion region = RegionOf(table);
+      const Eigen::Vector3d camera_W = near_camera.translation();
+      Rng completion = rng.Child("completion");
+      obstacles = planning::ObstaclesFromView(
+          near, static_cast<int>(seen - near.segmentation.objects.data()), params.scene, &region,
+          &camera_W, &completion);
+      planning::ArmCollisionChecker checker(robot, base, obstacles, params.scene.padding_m);
+      checker.SetGripper(robot.gripper_max_m);
+      if (!checker.SegmentFree(w.pregrasp, w.grasp, params.plan.resolution_rad, false)) {
+        s.infeasible = "the grasp collides (" + checker.Contact(w.grasp, false) + ")";
+        continue;
+      }
+      s.feasible = true;
+      s.infeasible.clear();
+      break;
+    }
+    if (s.feasible) {
+      const planning::ArmCollisionChecker checker(robot, base, obstacles, params.scene.padding_m);
+      const auto from = ArmAside(robot);
+      const planning::ArmPath path = planning::PlanArmPath(checker, from, w.pregrasp, params.plan);
+      s.status = planning::ArmPlanStatusName(path.status);
+      s.direct = path.direct;
+      s.plan_ms = path.plan_ms;
+      s.path_rad = path.length_rad;
+      s.waypoints = static_cast<int>(path.waypoints.size());
+      s.checks = path.checks;
+      s.octree_leaves = checker.octree_leaves();
+      const auto ready = planning::ArmReadyPose(robot);
+      for (const auto& [a, b] : {std::pair{from, ready}, std::pair{ready, w.pregrasp}}) {
+        double d = 0;
+        for (int j = 0; j < 4; ++j) d += (b[j] - a[j]) * (b[j] - a[j]);
+        s.straight_rad += std::sqrt(d);
+      }
+      const Eigen::Vector3d grasp_W =
+          base.ToIsometry() * robots::ArmForwardKinematics(robot, w.grasp).translation();
+      const double open = robot.gripper_max_m;
+      const double descent =
+          std::max(params.straight_move_s,
+                   planning::TimeArmPath({w.pregrasp, w.grasp}, robot, params.plan)[0]);
+      const double settle = 0.3;
+      if (path.ok()) {
+        std::vector<ArmMotion::Move> moves;
+        for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+          moves.push_back(
+              {path.waypoints[k], open, path.durations_s[k - 1], k + 1 == path.waypoints.size()});
+        }
+        moves.push_back({w.grasp, open, descent});
+        const Execution e = Execute(xml, robot, base, aim, moves, grasp_W, 0, settle);
+        s.planned_contacts = e.contacts;
+        s.planned_error_m = e.error_m;
+        s.planned_s = e.seconds;
+      }
+      const std::vector<ArmMotion::Move> straight = {{ready, open, params.straight_move_s},
+                                                     {w.pregrasp, open, params.straight_move_s},
+                                                     {w.grasp, open, params.straight_move_s}};
+      const Execution e = Execute(xml, robot, base, aim, straight, grasp_W, 0, settle);
+      s.straight_contacts = e.contacts;
+      s.straight_error_m = e.error_m;
+      s.straight_s = e.seconds;
+    }
+    out.samples.push_back(std::move(s));
+    if (progress) progress(i + 1, params.scenes);
+  }
+  return out;
+}
+
+}  // namespace seekbench::eval
