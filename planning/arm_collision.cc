@@ -134,6 +134,9 @@ struct ArmCollisionChecker::Impl {
       if (!p.checks_body) continue;
       for (const Obstacle& o : body) {
         if (p.link == 0 && o.name != "base") continue;  // the shoulder sits on the torso
+        // The elbow-up arm's links sweep the tilting laser's housing, which the simulator never
+        // pairs with them; a held object it does.
+        if (p.link < 3 && o.name == "tilt_laser") continue;
         if (Collide(p.exact.get(), o.object.get())) {
           if (contact) *contact = p.name + " - robot " + o.name;
           return true;

@@ -50,7 +50,7 @@ struct ArmSceneParams {
   double target_margin_m{0.03};     // depth points this close to the target's box are its
   double min_point_z_m{0.05};       // the floor's points are left out
   double octree_resolution_m{0.02};
-  double padding_m{0.01};         // the arm's shapes grown in free motion (ArmCollisionChecker)
+  double padding_m{0.02};         // the arm's shapes grown in free motion (ArmCollisionChecker)
   double complete_within_m{0.3};  // neighbours this close to the target are completed
   template <class Archive>
   void Serialize(Archive* a) {

@@ -47,8 +47,7 @@ perception::Inspection AgentContext::See(const RgbdFrame& frame, const Eigen::Is
 
 void AgentContext::SetArm(Command* cmd) const {
   if (k.Holding()) {
-    const auto q = ArmReadyPose(robot);
-    cmd->arm_rad.assign(q.begin(), q.end());
+    cmd->arm_rad.assign(k.carry_arm_rad.begin(), k.carry_arm_rad.end());
     cmd->gripper_m = 0.0;
   } else {
     cmd->arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());

@@ -241,6 +241,7 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
              {w.grasp, open, p.arm_move_s}, {w.grasp, 0.0, p.gripper_close_s},
              {w.lift, 0.0, p.arm_move_s},   {ready, 0.0, 2 * p.arm_move_s}};
     close_move_ = 3;
+    carry_ = ready;
   }
   ++attempts_;
   arm_.Start(std::move(moves), from, obs.joints.gripper_m, t);
@@ -285,13 +286,24 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
   if (!checker.SegmentFree(w.grasp, w.lift, step, false)) {
     return "the lift collides (" + checker.Contact(w.lift, false) + ")";
   }
-  const auto ready = ArmReadyPose(ctx.robot);
-  const ArmPath back = PlanArmPath(checker, w.lift, ready, p.arm_plan);
+  // The carry pose: the ready pose, or farther out or higher if the object held there would
+  // touch the robot (a long one, the tilting laser's housing).
+  std::array<double, 4> carry = ArmReadyPose(ctx.robot);
+  for (const auto& [forward, height] : {std::pair{0.26, 1.22}, std::pair{0.34, 1.22},
+                                        std::pair{0.42, 1.20}, std::pair{0.34, 1.30}}) {
+    const auto q = ArmReadyPose(ctx.robot, forward, height);
+    if (checker.Free(q)) {
+      carry = q;
+      break;
+    }
+  }
+  const ArmPath back = PlanArmPath(checker, w.lift, carry, p.arm_plan);
   detail << "; back: " << ArmPlanStatusName(back.status) << ", " << back.waypoints.size()
          << " waypoints, " << back.plan_ms << " ms" << (back.direct ? ", direct" : "")
          << (back.contact.empty() ? "" : ", " + back.contact);
   if (!back.ok()) return "no collision-free arm path back holding it (" + detail.str() + ")";
   ctx.Log(t, EventType::kArmPlan, table_, detail.str());
+  carry_ = carry;
   // Each planned waypoint in its time; the descent and the lift no faster than arm_move_s.
   for (std::size_t k = 1; k < to.waypoints.size(); ++k) {
     moves->push_back({to.waypoints[k], open, to.durations_s[k - 1], k + 1 == to.waypoints.size()});
@@ -321,6 +333,7 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
                                             : obs.joints.gripper_m >= p.min_grip_opening_m) {
     k.graph.RemoveEdgesFrom(EdgeKind::kOn, k.found_node);
     k.graph.SetEdge(EdgeKind::kHolds, k.robot, k.found_node, 1.0, t);
+    k.carry_arm_rad = carry_;
     ctx.Log(t, EventType::kGrasped, table_, detail.str());
     return BehaviourResult::Succeeded("grasped");
   }
@@ -338,8 +351,8 @@ BehaviourResult HandOver::Start(AgentContext& ctx, double t) {
   // Hold the object out in front and open the hand once the person has it.
   const auto out =
       robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(0.5, 0.0, 1.0), M_PI / 2);
-  const auto ready = ArmReadyPose(ctx.robot);
-  arm_.Start({{out ? *out : ready, 0.0, ctx.params.arm_move_s}}, ready, 0.0, t);
+  const auto& carry = ctx.k.carry_arm_rad;
+  arm_.Start({{out ? *out : carry, 0.0, ctx.params.arm_move_s}}, carry, 0.0, t);
   return BehaviourResult::Running();
 }
 

@@ -160,6 +160,7 @@ class Grasp : public Behaviour {
   std::size_t close_move_{0};  // the move that closes the fingers
   ArmObstacles obstacles_;     // what the last look saw, but the object
   Rng rng_;
+  std::array<double, 4> carry_{};  // where the arm carries the object
   // The `grasp` privilege: whether this arm motion asked for the magic grasp, and got it.
   bool attach_asked_{false}, attached_{false};
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "planning/grasp_planner.h"
 #include "planning/path_planner.h"
 #include "planning/table_views.h"
 
@@ -16,7 +17,8 @@ Knowledge::Knowledge(PriorMap prior, const robots::ShellyParams& robot_params, c
              g.robot_radius_m = robot_params.base_radius_m;
              return g;
            }()),
-      graph(WorldModel::FromPriorMap(map, Pose2{})) {
+      graph(WorldModel::FromPriorMap(map, Pose2{})),
+      carry_arm_rad(ArmReadyPose(robot_params)) {
   for (const auto& t : map.tables) table_nodes.push_back(*graph.Find("table_" + t.name));
   for (const auto& d : map.doors) door_nodes.push_back(*graph.Find(d.name));
   robot = *graph.Find("robot");

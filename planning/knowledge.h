@@ -6,6 +6,7 @@
 /// task planner plans from its graph. Nothing in it comes from the simulator.
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -62,6 +63,8 @@ struct Knowledge {
   bool scanned{false};                          // a base scan was integrated into the grid
   std::optional<CameraIntrinsics> intrinsics;   // from the first frame
   double head_pan_rad{0}, head_tilt_rad{0.35};  // where the head is commanded
+  /// Where the arm carries what it holds: the first of the carry poses free with it (Grasp).
+  std::array<double, 4> carry_arm_rad{};
 
   // Frames asked for, and what the tables' search keeps.
   bool glimpse_pending{false};  // a frame for glimpses comes with the next tick

@@ -203,6 +203,10 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
         s.infeasible = "the grasp collides (" + checker.Contact(w.grasp, false) + ")";
         continue;
       }
+      if (!checker.Free(w.pregrasp)) {  // padded, as the planner's goal
+        s.infeasible = "the pre-grasp collides (" + checker.Contact(w.pregrasp) + ")";
+        continue;
+      }
       s.feasible = true;
       s.infeasible.clear();
       break;

@@ -33,7 +33,7 @@ struct ArmEvalParams {
 struct ArmEvalSample {
   std::string target;  // its category
   bool feasible{false};
-  std::string infeasible;  // why not: no base pose, unsegmented, the grasp itself collides
+  std::string infeasible;  // why not: no base pose, unsegmented, the grasp or pre-grasp collides
   // The planned approach.
   std::string status;  // planning::ArmPlanStatusName
   bool direct{false};

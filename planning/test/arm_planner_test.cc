@@ -137,6 +137,16 @@ TEST_F(ArmPlannerTest, AHeldObjectMustClearTheTableAndPaddingOnlyAppliesWhenAske
   EXPECT_TRUE(checker.Free(low, false));
 }
 
+TEST_F(ArmPlannerTest, AHeldObjectClearsTheLaserHousingFartherOut) {
+  // A 20 cm object held across the hand touches the tilting laser's housing at the ready pose;
+  // the arm's own links pass it (the simulator never pairs the robot with itself).
+  ArmCollisionChecker checker(robot, Pose2{}, ArmObstacles{}, 0.02);
+  checker.AttachBox(Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())),
+                    Eigen::Vector3d(0.01, 0.1, 0.01));
+  EXPECT_EQ(checker.Contact(ArmReadyPose(robot)), "held object - robot tilt_laser");
+  EXPECT_EQ(checker.Contact(ArmReadyPose(robot, 0.34, 1.22)), "");
+}
+
 TEST_F(ArmPlannerTest, TimingKeepsEveryJointWithinItsLimits) {
   const std::vector<std::array<double, 4>> w = {
       {0, 0, 0, 0}, {0.5, -0.2, 1.0, 0.1}, {0.5, -0.2, 1.0, 0.1001}};
