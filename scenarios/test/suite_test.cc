@@ -47,8 +47,7 @@ TEST(SuiteTest, ExpandsScenariosTimesTheSweepGrid) {
   EXPECT_EQ(s.variants[1].id, "a~misplaced_rate=0~start=home");
   EXPECT_EQ(s.variants[3].id, "a~misplaced_rate=0.25~start=home");
   EXPECT_EQ(s.variants[4].id, "b~misplaced_rate=0~start=random");
-  EXPECT_EQ(s.variants[3].ParamsJson(),
-            R"({"scene.misplaced_rate":0.25,"queries.start":"home"})");
+  EXPECT_EQ(s.variants[3].ParamsJson(), R"({"scene.misplaced_rate":0.25,"queries.start":"home"})");
   EXPECT_DOUBLE_EQ(s.variants[3].scenario.scene.misplaced_rate, 0.25);
   EXPECT_EQ(s.variants[3].scenario.queries.start, QueryStart::kHome);
   EXPECT_EQ(s.variants[0].scenario.queries.count, 2);
@@ -129,6 +128,29 @@ TEST(SuiteTest, BadSuitesNameFileLineAndKey) {
   EXPECT_NE(ErrorOf(write("n.yaml", "scenarios: [sub/a.yaml]\n")).find("key 'suite'"),
             std::string::npos)
       << ErrorOf(d + "/n.yaml");
+}
+
+TEST(SuiteTest, EveryShippedScenarioAndSuiteLoads) {
+  // What a user runs first must not fail on its own files.
+  const auto load_any = [](const std::string& path, const std::vector<std::string>& overrides) {
+    return LoadScenario(
+        path, overrides,
+        {{"random", "tsp", "frontier", "plsa", "plsa_direct", "expected_time", "ground_truth"}});
+  };
+  int scenarios = 0, suites = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(SEEKBENCH_SCENARIOS_DIR)) {
+    const std::string path = entry.path().string();
+    if (entry.path().extension() != ".yaml" || path.find("/test/") != std::string::npos) continue;
+    if (path.find("/suites/") != std::string::npos) {
+      EXPECT_NO_THROW(LoadSuite(path, {}, load_any)) << path;
+      ++suites;
+    } else {
+      EXPECT_NO_THROW(load_any(path, {})) << path;
+      ++scenarios;
+    }
+  }
+  EXPECT_GE(scenarios, 5);
+  EXPECT_GE(suites, 3);
 }
 
 }  // namespace
