@@ -119,9 +119,12 @@ struct ArmCollisionChecker::Impl {
     const Eigen::Isometry3d X_BG = robots::ArmForwardKinematics(robot, q);
     for (const Part& p : parts) {
       const Eigen::Isometry3d X_WP = X_WB * (p.link < 3 ? links[p.link] : X_BG) * p.X;
-      for (auto* o : {p.exact.get(), p.padded.get()}) {
-        o->setTransform(X_WP);
-        o->computeAABB();
+      // The exact shape always (the body's check), the padded one when asked.
+      p.exact->setTransform(X_WP);
+      p.exact->computeAABB();
+      if (padded) {
+        p.padded->setTransform(X_WP);
+        p.padded->computeAABB();
       }
       fcl::CollisionObjectd* mine = padded ? p.padded.get() : p.exact.get();
       for (const Obstacle& o : obstacles) {

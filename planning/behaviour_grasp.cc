@@ -8,6 +8,15 @@
 #include "planning/behaviours.h"
 
 namespace seekbench::planning {
+std::vector<ArmMotion::Move> ArmMotion::PathMoves(const ArmPath& path, double gripper_m) {
+  std::vector<Move> moves;
+  for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+    moves.push_back(
+        {path.waypoints[k], gripper_m, path.durations_s[k - 1], k + 1 == path.waypoints.size()});
+  }
+  return moves;
+}
+
 void ArmMotion::Start(std::vector<Move> moves, const std::array<double, 4>& from,
                       double gripper_from_m, double t) {
   moves_ = std::move(moves);
@@ -137,7 +146,7 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
   k.head_pan_rad = pan;
   k.head_tilt_rad = tilt;
   *cmd = ctx.Hold();
-  cmd->arm_rad[0] = ctx.robot.arm_min_rad[0] + 0.1;  // the folded arm swung aside, out of view
+  cmd->arm_rad[0] = ArmAsidePose(ctx.robot)[0];  // the folded arm swung aside, out of view
   const bool aside = std::abs(obs.joints.arm_rad[0] - cmd->arm_rad[0]) < 0.05;
   if (!obs.rgbd && t - step_start_s_ > p.look_timeout_s) {
     *cmd = ctx.Hold();
@@ -305,9 +314,7 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
   ctx.Log(t, EventType::kArmPlan, table_, detail.str());
   carry_ = carry;
   // Each planned waypoint in its time; the descent and the lift no faster than arm_move_s.
-  for (std::size_t k = 1; k < to.waypoints.size(); ++k) {
-    moves->push_back({to.waypoints[k], open, to.durations_s[k - 1], k + 1 == to.waypoints.size()});
-  }
+  *moves = ArmMotion::PathMoves(to, open);
   const double descent =
       std::max(p.arm_move_s, TimeArmPath({w.pregrasp, w.grasp}, ctx.robot, p.arm_plan)[0]);
   moves->push_back({w.grasp, open, descent});
@@ -316,10 +323,8 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
   moves->push_back(
       {w.lift, 0.0,
        std::max(p.arm_move_s, TimeArmPath({w.grasp, w.lift}, ctx.robot, p.arm_plan)[0])});
-  for (std::size_t k = 1; k < back.waypoints.size(); ++k) {
-    moves->push_back(
-        {back.waypoints[k], 0.0, back.durations_s[k - 1], k + 1 == back.waypoints.size()});
-  }
+  const auto carry_moves = ArmMotion::PathMoves(back, 0.0);
+  moves->insert(moves->end(), carry_moves.begin(), carry_moves.end());
   return "";
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "planning/arm_planner.h"
 #include "planning/behaviour.h"
 #include "planning/frontier.h"
 #include "planning/grasp_planner.h"
@@ -104,6 +105,8 @@ class ArmMotion {
     double duration_s;
     bool settle{true};  // wait arm_settle_s after it (not between a planned path's waypoints)
   };
+  /// A planned path's moves after its start, each in its time, settling only at the end.
+  static std::vector<Move> PathMoves(const ArmPath& path, double gripper_m);
   void Start(std::vector<Move> moves, const std::array<double, 4>& from, double gripper_from_m,
              double t);
   /// Writes this tick's arm command; true when the last move has settled.

@@ -46,6 +46,12 @@ std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double for
   return q ? *q : robot.arm_fold_rad;
 }
 
+std::array<double, 4> ArmAsidePose(const robots::ShellyParams& robot) {
+  std::array<double, 4> q = robot.arm_fold_rad;
+  q[0] = robot.arm_min_rad[0] + 0.1;
+  return q;
+}
+
 GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
                      const GraspParams& params, bool any_width) {

@@ -106,5 +106,8 @@ GraspWaypoints GraspArmWaypoints(const GraspTarget& target, const Pose2& base,
 /// and, holding an object, while driving (`forward_m` from the base centre, at `height_m`).
 std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double forward_m = 0.26,
                                    double height_m = 1.22);
+/// The folded arm swung aside to the shoulder's limit, out of the head camera's view (the look
+/// before a grasp, and where the arm's planned way to the grasp begins).
+std::array<double, 4> ArmAsidePose(const robots::ShellyParams& robot);
 
 }  // namespace seekbench::planning

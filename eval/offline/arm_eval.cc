@@ -21,13 +21,6 @@ namespace {
 
 using planning::ArmMotion;
 
-// The folded arm swung aside, out of the camera's view (the agent's grasp look).
-std::array<double, 4> ArmAside(const robots::ShellyParams& robot) {
-  std::array<double, 4> q = robot.arm_fold_rad;
-  q[0] = robot.arm_min_rad[0] + 0.1;
-  return q;
-}
-
 // The base at `pose`, the head at `aim_W`, the arm aside; settled.
 void Stand(sim::World* world, const robots::ShellyParams& robot, const Pose2& pose,
            const Eigen::Vector3d& aim_W) {
@@ -36,7 +29,7 @@ void Stand(sim::World* world, const robots::ShellyParams& robot, const Pose2& po
   Command cmd;
   cmd.head_pan_rad = pan;
   cmd.head_tilt_rad = tilt;
-  const auto aside = ArmAside(robot);
+  const auto aside = planning::ArmAsidePose(robot);
   cmd.arm_rad.assign(aside.begin(), aside.end());
   cmd.gripper_m = robot.gripper_max_m;
   world->ApplyCommand(cmd);
@@ -70,7 +63,7 @@ Execution Execute(const MjcfModel& mjcf, const robots::ShellyParams& robot, cons
   const auto [pan, tilt] = robots::HeadLookAt(robot, base.ToIsometry().inverse() * aim_W);
   ArmMotion arm;
   const double t0 = world.time_s();
-  arm.Start(moves, ArmAside(robot), robot.gripper_max_m, t0);
+  arm.Start(moves, planning::ArmAsidePose(robot), robot.gripper_max_m, t0);
   const int per_tick = std::max(1, static_cast<int>(std::lround(0.02 / world.timestep_s())));
   std::set<std::string> contacts;
   for (;;) {
@@ -213,7 +206,7 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
     }
     if (s.feasible) {
       const planning::ArmCollisionChecker checker(robot, base, obstacles, params.scene.padding_m);
-      const auto from = ArmAside(robot);
+      const auto from = planning::ArmAsidePose(robot);
       const planning::ArmPath path = planning::PlanArmPath(checker, from, w.pregrasp, params.plan);
       s.status = planning::ArmPlanStatusName(path.status);
       s.direct = path.direct;
@@ -236,11 +229,7 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
                    planning::TimeArmPath({w.pregrasp, w.grasp}, robot, params.plan)[0]);
       const double settle = 0.3;
       if (path.ok()) {
-        std::vector<ArmMotion::Move> moves;
-        for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
-          moves.push_back(
-              {path.waypoints[k], open, path.durations_s[k - 1], k + 1 == path.waypoints.size()});
-        }
+        std::vector<ArmMotion::Move> moves = ArmMotion::PathMoves(path, open);
         moves.push_back({w.grasp, open, descent});
         const Execution e = Execute(xml, robot, base, aim, moves, grasp_W, 0, settle);
         s.planned_contacts = e.contacts;

@@ -39,9 +39,7 @@ TEST_F(ArmPlannerTest, TheFoldedAndReadyArmAreFreeOfTheRobotsOwnBody) {
   const ArmCollisionChecker checker(robot, Pose2{}, ArmObstacles{});
   EXPECT_EQ(checker.Contact(robot.arm_fold_rad), "");
   EXPECT_EQ(checker.Contact(ArmReadyPose(robot)), "");
-  std::array<double, 4> aside = robot.arm_fold_rad;  // the grasp look's, out of the view
-  aside[0] = robot.arm_min_rad[0] + 0.1;
-  EXPECT_EQ(checker.Contact(aside), "");
+  EXPECT_EQ(checker.Contact(ArmAsidePose(robot)), "");
   // The forearm folded back into the torso is not.
   EXPECT_NE(checker.Contact({0.0, 1.0, 2.5, 0.0}).find("robot torso"), std::string::npos);
 }
