@@ -91,6 +91,8 @@ void Describe(const PointCloud& cloud, double h, const TabletopParams& params, s
   o->mean_rgb = (rgb / idx.size()).cast<float>();
   if (pixels) o->image_roi = {u0, v0, u1 + 1, v1 + 1};
   o->merged = o->extent_m.x() > params.max_object_extent_m;
+  o->points_W.reserve(idx.size());
+  for (int i : idx) o->points_W.push_back(cloud.points[i]);
   o->point_indices = std::move(idx);
 }
 

@@ -69,7 +69,8 @@ struct ObjectCandidate {
   double yaw_rad{0};                  // direction of the major axis in W
   Eigen::Vector3f mean_rgb{0, 0, 0};  // in [0, 1]
   int num_points{0};
-  std::vector<int> point_indices;  // into the input cloud
+  std::vector<int> point_indices;         // into the input cloud
+  std::vector<Eigen::Vector3f> points_W;  // the same points, in W
   /// The cluster's image region (when the cloud records pixels) and its pixels.
   PixelRect image_roi;
   std::vector<std::int32_t> pixels;

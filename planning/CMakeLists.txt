@@ -1,6 +1,6 @@
 # The agent's planning: maps, policies, navigation, the executive. Links no simulator.
 add_library(seekbench_planning occupancy_grid.cc path_planner.cc path_follower.cc
-            search_policy.cc world_model.cc task_planner.cc scan_matcher.cc grasp_planner.cc
+            search_policy.cc world_model.cc task_planner.cc scan_matcher.cc grasp_planner.cc grasp_synthesis.cc
             ompl_planner.cc arm_collision.cc arm_planner.cc frontier.cc table_views.cc privileged.cc
             # The agent: knowledge, updaters, behaviours, the executive, and their wiring.
             agent_event.cc knowledge.cc updaters.cc updater_tables.cc request.cc behaviour.cc
@@ -16,7 +16,7 @@ target_link_libraries(seekbench_planning PRIVATE fcl ${OCTOMAP_LIBRARIES})
 
 add_executable(planning_test test/path_planner_test.cc test/search_policy_test.cc
                test/path_follower_test.cc test/agent_test.cc test/task_planner_test.cc
-               test/scan_matcher_test.cc test/navigation_test.cc test/grasp_planner_test.cc
+               test/scan_matcher_test.cc test/navigation_test.cc test/grasp_planner_test.cc test/grasp_synthesis_test.cc
                test/ompl_planner_test.cc test/arm_planner_test.cc test/frontier_test.cc
                test/behaviour_test.cc test/executive_test.cc)
 target_link_libraries(planning_test PRIVATE seekbench::planning GTest::gtest_main)

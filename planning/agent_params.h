@@ -86,6 +86,10 @@ struct AgentParams {
   ArmSceneParams arm_scene;
   /// After lifting, fingers closer than this (each, m) hold nothing.
   double min_grip_opening_m{0.004};
+  /// While the arm moves, the base servos back to where it began: this gain, within these.
+  double station_gain_per_s{2.0};
+  double station_max_speed_mps{0.05};
+  double station_max_yaw_rate_radps{0.1};
   double grasp_look_match_m{0.12};  // the re-segmented object within this of the sighting
   /// The look before a grasp is taken this far behind the grasp pose: from closer, the
   /// tilting laser's housing hides the tabletop below the head.
@@ -165,6 +169,9 @@ struct AgentParams {
     a->Section("arm_plan", &arm_plan);
     a->Section("arm_scene", &arm_scene);
     a->Visit("min_grip_opening_m", &min_grip_opening_m, 0.0, 1.0);
+    a->Visit("station_gain_per_s", &station_gain_per_s, 0.0, 50.0);
+    a->Visit("station_max_speed_mps", &station_max_speed_mps, 0.0, 1.0);
+    a->Visit("station_max_yaw_rate_radps", &station_max_yaw_rate_radps, 0.0, 2.0);
     a->Visit("grasp_look_match_m", &grasp_look_match_m, 0.0, 1.2);
     a->Visit("grasp_look_back_m", &grasp_look_back_m, 0.0, 3.5);
     a->Section("frontier", &frontier);

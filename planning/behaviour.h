@@ -25,8 +25,9 @@ const char* BehaviourStatusName(BehaviourStatus s);
 
 struct BehaviourResult {
   BehaviourStatus status{BehaviourStatus::kRunning};
-  /// Failed: why, as "code: detail" where the query fails with it (no_grasp, grasp_failed,
-  /// person_unreachable), else plain text. Succeeded: an outcome word (e.g. "found", "miss").
+  /// Failed: why, as "code: detail" where the query fails with it (ungraspable, no_grasp,
+  /// grasp_failed, person_unreachable), else plain text. Succeeded: an outcome word (e.g. "found",
+  /// "miss").
   std::string reason;
   bool logged{false};  // the behaviour logged the failure itself
 

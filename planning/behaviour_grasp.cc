@@ -8,6 +8,51 @@
 #include "planning/behaviours.h"
 
 namespace seekbench::planning {
+namespace {
+
+// Whether every segment of `path` is free; else the first contact.
+bool PathFree(const ArmCollisionChecker& checker, const std::vector<std::array<double, 4>>& path,
+              double step_rad, std::string* contact) {
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    if (!checker.SegmentFree(path[k - 1], path[k], step_rad, false)) {
+      *contact = checker.Contact(checker.Free(path[k], false) ? path[k - 1] : path[k], false);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Moves along `path` after its first waypoint in `total_s`, each segment its share by joint
+// distance, settling only at the end.
+std::vector<ArmMotion::Move> AlongPath(const std::vector<std::array<double, 4>>& path,
+                                       double gripper_m, double total_s) {
+  std::vector<double> length(path.size(), 0.0);
+  double sum = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    for (int i = 0; i < 4; ++i)
+      length[k] = std::max(length[k], std::abs(path[k][i] - path[k - 1][i]));
+    sum += length[k];
+  }
+  std::vector<ArmMotion::Move> moves;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double share = sum > 0 ? length[k] / sum : 1.0 / (path.size() - 1);
+    moves.push_back({path[k], gripper_m, std::max(1e-3, share * total_s), k + 1 == path.size()});
+  }
+  return moves;
+}
+
+// The obstacles with the object to grasp, its seen and completed surface in the octree: the
+// arm's way to the pre-grasp must not sweep through it (only the way in goes between the
+// fingers).
+ArmObstacles WithTarget(const ArmObstacles& obstacles, const GraspTarget& target, double step_m) {
+  ArmObstacles out = obstacles;
+  const std::vector<Eigen::Vector3d> surface = target.SurfacePoints(step_m);
+  out.points_W.insert(out.points_W.end(), surface.begin(), surface.end());
+  return out;
+}
+
+}  // namespace
+
 std::vector<ArmMotion::Move> ArmMotion::PathMoves(const ArmPath& path, double gripper_m) {
   std::vector<Move> moves;
   for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
@@ -46,16 +91,24 @@ BehaviourResult Grasp::Start(AgentContext& ctx, double t) {
   table_ = k.TableOf(k.graph.Targets(EdgeKind::kOn, k.found_node).empty()
                          ? NodeId{}
                          : k.graph.Targets(EdgeKind::kOn, k.found_node).front());
-  grasps_ = PlanGrasps(*k.found, k.grid, ctx.robot, k.estimate.position(), ctx.params.grasp,
+  const GraspParams& gp = ctx.params.grasp;
+  const std::string completed = CompleteTarget(&*k.found, gp.completion_max_residual_m, &rng_);
+  grasps_ = PlanGrasps(*k.found, k.grid, ctx.robot, k.estimate.position(), gp,
                        ctx.privileges.Has(Privilege::kGrasp));
   index_ = 0;
   attempts_ = 0;
   poses_tried_ = 0;
-  if (grasps_.candidates.empty()) return BehaviourResult::Failed("no_grasp: " + grasps_.reason);
+  if (grasps_.candidates.empty()) {
+    return BehaviourResult::Failed((grasps_.ungraspable ? "ungraspable: " : "no_grasp: ") +
+                                   grasps_.reason);
+  }
   std::ostringstream detail;
   detail.precision(3);
-  detail << grasps_.candidates.size() << " base poses; best " << grasps_.candidates[0].width_m
-         << " m across the fingers";
+  const GraspCandidate& best = grasps_.candidates[0];
+  detail << grasps_.candidates.size() << " base poses; best " << best.width_m
+         << " m across the fingers, pitched " << best.site.pitch_rad << " rad, "
+         << best.site.offset_m << " m off centre"
+         << (completed.empty() ? "; seen points only" : "; completed: " + completed);
   ctx.Log(t, EventType::kGraspPlan, table_, detail.str());
   return NextPose(ctx, t);
 }
@@ -122,6 +175,7 @@ BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt
       cmd->head_tilt_rad = ctx.k.head_tilt_rad;
       {
         const bool done = arm_.Tick(t, ctx.params.arm_settle_s, cmd);
+        KeepStation(ctx, cmd);
         if (ctx.privileges.Has(Privilege::kGrasp) && !attach_asked_ && arm_.move() >= close_move_) {
           // The open gripper is at the object: the magic grasp in place of the fingers' hold.
           attach_asked_ = true;
@@ -131,6 +185,16 @@ BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt
         }
         return done ? ArmDone(ctx, obs, t) : BehaviourResult::Running();
       }
+    case Step::kRetract:
+      // Empty-handed: back to the folded pose the way planned, then the next base pose.
+      cmd->head_pan_rad = ctx.k.head_pan_rad;
+      cmd->head_tilt_rad = ctx.k.head_tilt_rad;
+      if (!arm_.Tick(t, ctx.params.arm_settle_s, cmd)) {
+        KeepStation(ctx, cmd);
+        return BehaviourResult::Running();
+      }
+      ++index_;
+      return NextPose(ctx, t);
   }
   return BehaviourResult::Running();
 }
@@ -199,14 +263,27 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
     ++index_;
     return NextPose(ctx, t);
   }
-  k.found = GraspTarget::Of(*best, view.segmentation.plane_height_m);
+  const Eigen::Vector3d shift_W = best->centroid_W - k.found->centroid_W;
+  k.found =
+      GraspTarget::Of(*best, view.segmentation.plane_height_m, X_WC.translation(), p.grasp.voxel_m);
+  const std::string completed = CompleteTarget(&*k.found, p.grasp.completion_max_residual_m, &rng_);
+  std::string no_site;
+  const auto site = ChooseSite(ctx, grasps_.candidates[index_], shift_W, &no_site);
   std::ostringstream detail;
   detail.precision(3);
-  detail << "object " << best_d << " m from the sighting";
+  detail << "object " << best_d << " m from the sighting"
+         << (completed.empty() ? "" : "; completed: " + completed);
+  if (!site) {
+    ctx.Log(t, EventType::kGraspFailed, table_, detail.str() + "; " + no_site);
+    ++index_;
+    return NextPose(ctx, t);
+  }
+  site_ = *site;
+  detail << "; grasp " << site_.width_m << " m across, pitched " << site_.pitch_rad << " rad";
   ctx.Log(t, EventType::kGraspLook, table_, detail.str());
-  // The grasp pose, facing the object where it is now.
+  // The grasp pose, facing the grasp where it is now.
   Pose2 base = grasps_.candidates[index_].base;
-  const Eigen::Vector2d to = k.found->centroid_W.head<2>() - base.position();
+  const Eigen::Vector2d to = site_.tip_W.head<2>() - base.position();
   base.yaw_rad = std::atan2(to.y(), to.x());
   drive_ =
       std::make_unique<Navigate>(Navigate::Goal{base, Navigate::Purpose::kGraspApproach, table_});
@@ -218,18 +295,105 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
   return NextPose(ctx, t);
 }
 
+void Grasp::KeepStation(const AgentContext& ctx, Command* cmd) const {
+  const AgentParams& p = ctx.params;
+  const Pose2& at = ctx.k.estimate;
+  const Eigen::Vector2d error_W = station_.position() - at.position();
+  const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
+  Eigen::Vector2d v_B(c * error_W.x() + s * error_W.y(), -s * error_W.x() + c * error_W.y());
+  v_B *= p.station_gain_per_s;
+  if (v_B.norm() > p.station_max_speed_mps) v_B *= p.station_max_speed_mps / v_B.norm();
+  cmd->vx_mps = v_B.x();
+  cmd->vy_mps = v_B.y();
+  cmd->wz_radps = std::clamp(p.station_gain_per_s * WrapAngle(station_.yaw_rad - at.yaw_rad),
+                             -p.station_max_yaw_rate_radps, p.station_max_yaw_rate_radps);
+}
+
+std::optional<GraspSite> Grasp::ChooseSite(AgentContext& ctx, const GraspCandidate& candidate,
+                                           const Eigen::Vector3d& shift_W, std::string* why) {
+  const GraspParams& gp = ctx.params.grasp;
+  const GraspTarget& target = *ctx.k.found;
+  const bool magic = ctx.privileges.Has(Privilege::kGrasp);
+  GraspRejections rejected;
+  const std::vector<Eigen::Vector3d> points = target.SurfacePoints(gp.voxel_m);
+  std::vector<GraspSite> sites = SynthesizeGrasps(
+      points, target.centroid_W, target.plane_height_m(), ctx.robot, gp, magic, &rejected);
+  // The same approach: a heading within one step of it (the base stands for it), any pitch;
+  // nearest the old tip moved with the object first.
+  const Eigen::Vector3d tip = candidate.site.tip_W + shift_W;
+  const double step = 2 * M_PI / gp.directions + 1e-9;
+  std::vector<std::pair<double, GraspSite>> same;
+  for (const GraspSite& s : sites) {
+    if (std::abs(WrapAngle(s.azimuth_rad - candidate.site.azimuth_rad)) > step) {
+      continue;
+    }
+    same.emplace_back((s.tip_W - tip).norm() + s.cost, s);
+  }
+  // The old grasp moved with the object, re-evaluated on what is seen now.
+  if (auto again =
+          ReevaluateGrasp(candidate.site, points, target.centroid_W, target.plane_height_m(),
+                          candidate.site.azimuth_rad, ctx.robot, gp, magic, &rejected)) {
+    same.emplace_back(again->cost, *again);
+  }
+  std::stable_sort(same.begin(), same.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (same.empty()) {
+    *why = "no grasp of this approach fits what is seen now (" + rejected.Describe() + ")";
+    return std::nullopt;
+  }
+  // The first whose approach and grasp are free of what the look saw, with open fingers.
+  std::string contact;
+  for (const auto& [cost, s] : same) {
+    Pose2 base = candidate.base;
+    const Eigen::Vector2d to = s.tip_W.head<2>() - base.position();
+    base.yaw_rad = std::atan2(to.y(), to.x());
+    const GraspWaypoints w = GraspArmWaypoints(s, base, ctx.robot, gp);
+    const Eigen::Vector2d back =
+        base.position() -
+        gp.reach_margin_m * Eigen::Vector2d(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
+    if (!w.ok || !GraspArmWaypoints(s, Pose2{back.x(), back.y(), base.yaw_rad}, ctx.robot, gp).ok) {
+      contact = "out of the arm's reach";
+      continue;
+    }
+    if (!ctx.params.plan_arm) return s;
+    ArmCollisionChecker at(ctx.robot, base, obstacles_, ctx.params.arm_scene.padding_m);
+    at.SetGripper(ctx.robot.gripper_max_m);
+    if (!PathFree(at, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) continue;
+    // The pre-grasp is the planner's goal: free with padding, of the object too.
+    ArmCollisionChecker goal(ctx.robot, base, WithTarget(obstacles_, target, gp.voxel_m),
+                             ctx.params.arm_scene.padding_m);
+    goal.SetGripper(ctx.robot.gripper_max_m);
+    if (goal.Free(w.pregrasp)) return s;
+    contact = "the pre-grasp: " + goal.Contact(w.pregrasp);
+  }
+  *why = std::to_string(same.size()) + " grasps of this approach, none free (" + contact + ")";
+  return std::nullopt;
+}
+
 BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, double t) {
   Knowledge& k = ctx.k;
   const AgentParams& p = ctx.params;
   const Pose2 pose = k.estimate;
-  const Eigen::Vector2d to = k.found->centroid_W.head<2>() - pose.position();
-  const GraspWaypoints w = GraspArmWaypoints(*k.found, pose, ctx.robot, p.grasp);
-  const double width = WidthAcross(*k.found, Eigen::Vector2d(-to.y(), to.x()));
-  const double opening = GripperOpening(ctx.robot, p.grasp);
-  const bool magic = ctx.privileges.Has(Privilege::kGrasp);
-  if (!w.ok || (width > opening && !magic)) {
+  // The grasp from where the base stopped: the shoulder's heading to it sets the fingers'.
+  // Failing that, the slabs half a step either side.
+  GraspRejections rejected;
+  const double heading = ShoulderHeading(ctx.robot, pose, site_.tip_W);
+  const Eigen::Vector3d z_W = GripperRotation(heading, site_.pitch_rad).col(2);
+  const std::vector<Eigen::Vector3d> points = k.found->SurfacePoints(p.grasp.voxel_m);
+  std::optional<GraspSite> site;
+  for (double dv : {0.0, 0.5, -0.5}) {
+    GraspSite moved = site_;
+    moved.tip_W += dv * p.grasp.slab_step_m * z_W;
+    site = ReevaluateGrasp(moved, points, k.found->centroid_W, k.found->plane_height_m(), heading,
+                           ctx.robot, p.grasp, ctx.privileges.Has(Privilege::kGrasp), &rejected);
+    if (site) break;
+  }
+  const GraspWaypoints w =
+      site ? GraspArmWaypoints(*site, pose, ctx.robot, p.grasp) : GraspWaypoints{};
+  if (!w.ok) {
     ctx.Log(t, EventType::kGraspFailed, table_,
-            !w.ok ? "out of the arm's reach from here" : "too wide from this side");
+            !site ? "the grasp does not fit from here (" + rejected.Describe() + ")"
+                  : "out of the arm's reach from here");
     ++index_;
     return NextPose(ctx, t);
   }
@@ -239,20 +403,23 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
   std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
   std::vector<ArmMotion::Move> moves;
   if (p.plan_arm) {
-    const std::string why = PlanArmMoves(ctx, pose, from, w, &moves, t);
+    const std::string why = PlanArmMoves(ctx, pose, from, *site, w, &moves, t);
     if (!why.empty()) {
       ctx.Log(t, EventType::kGraspFailed, table_, why);
       ++index_;
       return NextPose(ctx, t);
     }
   } else {
-    moves = {{ready, open, p.arm_move_s},   {w.pregrasp, open, p.arm_move_s},
-             {w.grasp, open, p.arm_move_s}, {w.grasp, 0.0, p.gripper_close_s},
-             {w.lift, 0.0, p.arm_move_s},   {ready, 0.0, 2 * p.arm_move_s}};
-    close_move_ = 3;
+    moves = {{ready, open, p.arm_move_s}, {w.pregrasp, open, p.arm_move_s}};
+    for (const auto& m : AlongPath(w.way_in, open, p.arm_move_s)) moves.push_back(m);
+    close_move_ = moves.size();
+    moves.push_back({w.grasp, 0.0, p.gripper_close_s});
+    for (const auto& m : AlongPath(w.way_up, 0.0, p.arm_move_s)) moves.push_back(m);
+    moves.push_back({ready, 0.0, 2 * p.arm_move_s});
     carry_ = ready;
   }
   ++attempts_;
+  station_ = pose;
   arm_.Start(std::move(moves), from, obs.joints.gripper_m, t);
   attach_asked_ = attached_ = false;
   step_ = Step::kArm;
@@ -260,20 +427,24 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
 }
 
 std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
-                                const std::array<double, 4>& from, const GraspWaypoints& w,
-                                std::vector<ArmMotion::Move>* moves, double t) {
+                                const std::array<double, 4>& from, const GraspSite& site,
+                                const GraspWaypoints& w, std::vector<ArmMotion::Move>* moves,
+                                double t) {
   const AgentParams& p = ctx.params;
   const GraspTarget& target = *ctx.k.found;
   const double open = ctx.robot.gripper_max_m;
   ArmCollisionChecker checker(ctx.robot, pose, obstacles_, p.arm_scene.padding_m);
   checker.SetGripper(open);
-  // The descent with open fingers, exactly: the object itself is not an obstacle.
+  // The way in with open fingers, exactly: the object itself is not an obstacle.
   const double step = p.arm_plan.resolution_rad;
-  if (!checker.SegmentFree(w.pregrasp, w.grasp, step, false)) {
-    return "the open hand's way down collides (" +
-           checker.Contact(checker.Free(w.grasp, false) ? w.pregrasp : w.grasp, false) + ")";
+  std::string contact;
+  if (!PathFree(checker, w.way_in, step, &contact)) {
+    return "the open hand's way in collides (" + contact + ")";
   }
-  const ArmPath to = PlanArmPath(checker, from, w.pregrasp, p.arm_plan);
+  ArmCollisionChecker around(ctx.robot, pose, WithTarget(obstacles_, target, p.grasp.voxel_m),
+                             p.arm_scene.padding_m);
+  around.SetGripper(open);
+  const ArmPath to = PlanArmPath(around, from, w.pregrasp, p.arm_plan);
   std::ostringstream detail;
   detail.precision(3);
   detail << "to the pre-grasp: " << ArmPlanStatusName(to.status) << ", " << to.waypoints.size()
@@ -290,11 +461,9 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
       (0.5 * Eigen::Vector3d(target.footprint_m.x(), target.footprint_m.y(), target.height_m) -
        Eigen::Vector3d::Constant(0.005))
           .cwiseMax(0.005);
-  checker.SetGripper(0.5 * target.footprint_m.minCoeff());
+  checker.SetGripper(0.5 * site.width_m);
   checker.AttachBox(X_WG.inverse() * X_WO, half);
-  if (!checker.SegmentFree(w.grasp, w.lift, step, false)) {
-    return "the lift collides (" + checker.Contact(w.lift, false) + ")";
-  }
+  if (!PathFree(checker, w.way_up, step, &contact)) return "the lift collides (" + contact + ")";
   // The carry pose: the ready pose, or farther out or higher if the object held there would
   // touch the robot (a long one, the tilting laser's housing).
   std::array<double, 4> carry = ArmReadyPose(ctx.robot);
@@ -313,16 +482,16 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
   if (!back.ok()) return "no collision-free arm path back holding it (" + detail.str() + ")";
   ctx.Log(t, EventType::kArmPlan, table_, detail.str());
   carry_ = carry;
-  // Each planned waypoint in its time; the descent and the lift no faster than arm_move_s.
+  // Each planned waypoint in its time; the way in and the lift no faster than arm_move_s.
   *moves = ArmMotion::PathMoves(to, open);
-  const double descent =
+  const double way_in =
       std::max(p.arm_move_s, TimeArmPath({w.pregrasp, w.grasp}, ctx.robot, p.arm_plan)[0]);
-  moves->push_back({w.grasp, open, descent});
+  for (const auto& m : AlongPath(w.way_in, open, way_in)) moves->push_back(m);
   close_move_ = moves->size();
   moves->push_back({w.grasp, 0.0, p.gripper_close_s});
-  moves->push_back(
-      {w.lift, 0.0,
-       std::max(p.arm_move_s, TimeArmPath({w.grasp, w.lift}, ctx.robot, p.arm_plan)[0])});
+  const double way_up =
+      std::max(p.arm_move_s, TimeArmPath({w.grasp, w.lift}, ctx.robot, p.arm_plan)[0]);
+  for (const auto& m : AlongPath(w.way_up, 0.0, way_up)) moves->push_back(m);
   const auto carry_moves = ArmMotion::PathMoves(back, 0.0);
   moves->insert(moves->end(), carry_moves.begin(), carry_moves.end());
   return "";
@@ -347,9 +516,23 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
     return BehaviourResult::Failed("grasp_failed: " + std::to_string(attempts_) +
                                    " grasps held nothing");
   }
-  // Try again from the next pose: the look there finds the object where it is now.
-  ++index_;
-  return NextPose(ctx, t);
+  // Try again from the next pose (the look there finds the object where it is now), the arm
+  // folded first along a planned path: a jump of the position servos from the carry pose to the
+  // folded one would sweep the hand through the tabletop.
+  std::array<double, 4> from;
+  std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
+  std::vector<ArmMotion::Move> moves = {{ArmAsidePose(ctx.robot), 0.0, 2 * p.arm_move_s}};
+  if (p.plan_arm) {
+    ArmCollisionChecker checker(ctx.robot, k.estimate, obstacles_, p.arm_scene.padding_m);
+    checker.SetGripper(0.0);
+    const ArmPath path = PlanArmPath(checker, from, ArmAsidePose(ctx.robot), p.arm_plan);
+    if (path.ok()) moves = ArmMotion::PathMoves(path, 0.0);
+  }
+  moves.push_back({ctx.robot.arm_fold_rad, 0.0, p.arm_move_s});
+  station_ = k.estimate;
+  arm_.Start(std::move(moves), from, obs.joints.gripper_m, t);
+  step_ = Step::kRetract;
+  return BehaviourResult::Running();
 }
 
 BehaviourResult HandOver::Start(AgentContext& ctx, double t) {

@@ -96,7 +96,8 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
     if (r.label != perception::kUnknownLabel && r.confidence >= p.min_likely_confidence) {
       k.graph.Observe(r.label, o.centroid_W, r.confidence, container, t);
     }
-    const GraspTarget target = GraspTarget::Of(o, seg.plane_height_m);
+    const GraspTarget target =
+        GraspTarget::Of(o, seg.plane_height_m, X_WC.translation(), p.grasp.voxel_m);
     if (r.label == query && r.confidence >= p.min_confidence &&
         (!hit || r.confidence > hit->first)) {
       hit = std::make_pair(r.confidence, target);

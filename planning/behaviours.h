@@ -122,16 +122,19 @@ class ArmMotion {
   double start_s_{0};
 };
 
-/// Grasps the object accepted for the request (thesis ch. 6): plans base poses around it on the
-/// grid, drives behind one and looks again (the object may have moved, the pose estimate is
-/// better there), drives in, runs the arm and checks that the fingers hold something. Tries the
-/// next base pose on any failure (a look without a frame within look_timeout_s included), up to
-/// max_grasp_attempts arm grasps from at most three times as many base poses. Fails with no_grasp
-/// or grasp_failed. With the `grasp` privilege the object is attached when the open gripper
-/// reaches it (planning/privileged.h), in place of the fingers' hold and the width check.
+/// Grasps the object accepted for the request (thesis ch. 6): completes its shape, synthesizes
+/// grasps on it and plans base poses for them on the grid, drives behind one and looks again
+/// (the object may have moved, the pose estimate is better there), picks the grasp of the same
+/// approach on what it sees now whose way in is free (FCL), drives in, runs the arm and checks
+/// that the fingers hold something. Tries the next base pose on any failure (a look without a
+/// frame within look_timeout_s included), up to max_grasp_attempts arm grasps from at most three
+/// times as many base poses. Fails with ungraspable (no grasp fits the object), no_grasp (no
+/// base pose for any) or grasp_failed. With the `grasp` privilege the object is attached when the
+/// open gripper reaches it (planning/privileged.h), in place of the fingers' hold and the width
+/// check.
 class Grasp : public Behaviour {
  public:
-  /// @param rng completes the neighbours of the object (planning/arm_collision.h).
+  /// @param rng completes the object and its neighbours (planning/arm_collision.h).
   explicit Grasp(Rng rng) : rng_(rng) {}
   const char* name() const override { return "grasp"; }
   BehaviourResult Start(AgentContext& ctx, double t) override;
@@ -139,21 +142,31 @@ class Grasp : public Behaviour {
   void Abandon(AgentContext& ctx) override;
 
  private:
-  enum class Step { kApproach, kLook, kDriveIn, kArm };
+  enum class Step { kApproach, kLook, kDriveIn, kArm, kRetract };
   /// Drives toward the next base pose that has a path; Failed if none is left.
   BehaviourResult NextPose(AgentContext& ctx, double t);
   BehaviourResult Look(AgentContext& ctx, const Observation& obs, double t, Command* cmd);
+  /// The grasp of the candidate's approach on what the look saw, its way in free of the
+  /// obstacles; none if no such grasp.
+  std::optional<GraspSite> ChooseSite(AgentContext& ctx, const GraspCandidate& candidate,
+                                      const Eigen::Vector3d& shift_W, std::string* why);
   /// At the base pose: the arm's moves, or the next pose if out of reach.
   BehaviourResult StartArm(AgentContext& ctx, const Observation& obs, double t);
   /// The moves of a grasp planned around what the look saw (AgentParams::plan_arm), or the
   /// reason there are none.
   std::string PlanArmMoves(AgentContext& ctx, const Pose2& pose, const std::array<double, 4>& from,
-                           const GraspWaypoints& w, std::vector<ArmMotion::Move>* moves, double t);
+                           const GraspSite& site, const GraspWaypoints& w,
+                           std::vector<ArmMotion::Move>* moves, double t);
   BehaviourResult ArmDone(AgentContext& ctx, const Observation& obs, double t);
+  /// The base's twist back to where the arm's motion began: the arm's reaction and its contacts
+  /// push the base, and the grasp was planned from there.
+  void KeepStation(const AgentContext& ctx, Command* cmd) const;
 
   Step step_{Step::kApproach};
   int table_{-1};  // the table the object stands on
   GraspPlan grasps_;
+  GraspSite site_;  // the grasp chosen at the look
+  Pose2 station_;   // where the base stood when the arm began to move
   std::size_t index_{0};
   int attempts_{0};
   int poses_tried_{0};

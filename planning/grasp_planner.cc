@@ -4,37 +4,93 @@
 #include <cmath>
 #include <sstream>
 
+#include "perception/shape_completion.h"
+
 namespace seekbench::planning {
 
-double WidthAcross(const GraspTarget& target, const Eigen::Vector2d& closing) {
-  const Eigen::Vector2d major(std::cos(target.yaw_rad), std::sin(target.yaw_rad));
-  const Eigen::Vector2d c = closing.normalized();
-  const double along = std::abs(c.dot(major));
-  const double across = std::abs(c.x() * major.y() - c.y() * major.x());
-  return target.footprint_m.x() * along + target.footprint_m.y() * across;
+GraspTarget GraspTarget::Of(const perception::ObjectCandidate& o, double plane_height_m,
+                            const std::optional<Eigen::Vector3d>& camera_W, double voxel_m) {
+  GraspTarget t;
+  t.centroid_W = o.centroid_W;
+  t.footprint_m = o.extent_m.head<2>();
+  t.yaw_rad = o.yaw_rad;
+  t.top_z_m = plane_height_m + o.extent_m.z();
+  t.height_m = o.extent_m.z();
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(o.points_W.size());
+  for (const auto& p : o.points_W) points.push_back(p.cast<double>());
+  t.points_W = VoxelDownsample(points, voxel_m);
+  t.camera_W = camera_W;
+  return t;
+}
+
+std::vector<Eigen::Vector3d> GraspTarget::SurfacePoints(double step_m) const {
+  if (points_W.empty() && completed_W.empty()) {
+    return BoxSurfacePoints(centroid_W, Eigen::Vector3d(footprint_m.x(), footprint_m.y(), height_m),
+                            yaw_rad, step_m);
+  }
+  std::vector<Eigen::Vector3d> all = points_W;
+  all.insert(all.end(), completed_W.begin(), completed_W.end());
+  return all;
+}
+
+std::string CompleteTarget(GraspTarget* target, double max_residual_m, Rng* rng) {
+  target->completed_W.clear();
+  if (!target->camera_W || target->points_W.size() < 10) return "";
+  const auto shapes =
+      perception::CompleteShape(target->points_W, target->plane_height_m(), *target->camera_W,
+                                perception::ShapeCompletionParams{}, rng);
+  if (shapes.empty() || shapes.front().residual_m > max_residual_m) return "";
+  target->completed_W = shapes.front().points_W;
+  std::ostringstream s;
+  s.precision(3);
+  s << perception::CompletionMethodName(shapes.front().method) << ", residual "
+    << 1000 * shapes.front().residual_m << " mm";
+  return s.str();
 }
 
 double GripperOpening(const robots::ShellyParams& robot, const GraspParams& params) {
-  constexpr double kFingerThickness = 0.01;  // robots/shelly_mjcf.cc: 2 x 5 mm boxes
-  return 2 * robot.gripper_max_m - kFingerThickness - 2 * params.finger_clearance_m;
+  const double finger_thickness = 2 * robot.finger_half_m.y();
+  return 2 * robot.gripper_max_m - finger_thickness - 2 * params.finger_clearance_m;
 }
 
-GraspWaypoints GraspArmWaypoints(const GraspTarget& target, const Pose2& base,
+double ArmManipulabilityScale(const robots::ShellyParams& robot) {
+  return robot.upper_arm_m * robot.forearm_m * (robot.upper_arm_m + robot.forearm_m + robot.hand_m);
+}
+
+double ShoulderHeading(const robots::ShellyParams& robot, const Pose2& base,
+                       const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d shoulder_W = base.ToIsometry() * robot.arm_mount_B;
+  return std::atan2(p_W.y() - shoulder_W.y(), p_W.x() - shoulder_W.x());
+}
+
+GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
                                  const robots::ShellyParams& robot, const GraspParams& params) {
   GraspWaypoints w;
-  const double depth = std::min({params.max_depth_m, params.depth_fraction * target.height_m,
-                                 std::max(0.0, target.height_m - params.table_clearance_m)});
   const Eigen::Isometry3d X_BW = base.ToIsometry().inverse();
-  const Eigen::Vector3d top_W(target.centroid_W.x(), target.centroid_W.y(), target.top_z_m);
-  auto ik = [&](double above) {
-    return robots::ArmInverseKinematics(robot, X_BW * (top_W + Eigen::Vector3d(0, 0, above)),
-                                        M_PI / 2);
+  auto ik = [&](const Eigen::Vector3d& p_W) {
+    return robots::ArmInverseKinematics(robot, X_BW * p_W, site.pitch_rad);
   };
-  const auto pre = ik(params.pregrasp_above_m), grasp = ik(-depth), lift = ik(params.lift_above_m);
-  if (!pre || !grasp || !lift) return w;
-  w.pregrasp = *pre;
-  w.grasp = *grasp;
-  w.lift = *lift;
+  // The straight line from a to b in joint waypoints, both ends included.
+  auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                  std::vector<std::array<double, 4>>* out) {
+    const int n =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.cartesian_step_m)));
+    for (int i = 0; i <= n; ++i) {
+      const auto q = ik(a + (b - a) * (static_cast<double>(i) / n));
+      if (!q) return false;
+      out->push_back(*q);
+    }
+    return true;
+  };
+  const Eigen::Vector3d lift = site.tip_W + Eigen::Vector3d(0, 0, params.lift_above_m);
+  if (!line(site.tip_W - params.pregrasp_m * site.Approach(), site.tip_W, &w.way_in) ||
+      !line(site.tip_W, lift, &w.way_up)) {
+    return GraspWaypoints{};
+  }
+  w.pregrasp = w.way_in.front();
+  w.grasp = w.way_in.back();
+  w.lift = w.way_up.back();
   w.ok = true;
   return w;
 }
@@ -56,20 +112,18 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const robots::ShellyParams& robot, const Eigen::Vector2d& robot_xy,
                      const GraspParams& params, bool any_width) {
   GraspPlan plan;
-  const double opening = GripperOpening(robot, params);
-  int blocked = 0, unreachable = 0, too_wide = 0;
-  const Eigen::Vector2d c = target.centroid_W.head<2>();
-  for (int k = 0; k < params.directions; ++k) {
-    const double a = 2 * M_PI * k / params.directions;
-    const Eigen::Vector2d toward(std::cos(a), std::sin(a));  // from the base to the object
-    const double width = WidthAcross(target, Eigen::Vector2d(-toward.y(), toward.x()));
-    if (width > opening && !any_width) {
-      ++too_wide;
-      continue;
-    }
+  GraspRejections rejected;
+  const std::vector<GraspSite> sites =
+      SynthesizeGrasps(target.SurfacePoints(params.voxel_m), target.centroid_W,
+                       target.plane_height_m(), robot, params, any_width, &rejected);
+  const double scale = ArmManipulabilityScale(robot);
+  int blocked = 0, unreachable = 0;
+  for (const GraspSite& site : sites) {
+    const Eigen::Vector2d toward(std::cos(site.azimuth_rad), std::sin(site.azimuth_rad));
+    const Eigen::Vector2d tip = site.tip_W.head<2>();
     for (double r = params.standoff_min_m; r <= params.standoff_max_m + 1e-9;
          r += params.standoff_step_m) {
-      const Eigen::Vector2d p = c - r * toward;
+      const Eigen::Vector2d p = tip - r * toward;
       // The cell's clearance, less how far p may lie from the cell's centre.
       const Eigen::Vector2i cell = grid.ToCell(p);
       if (!grid.Free(cell) || grid.Clearance(cell) - M_SQRT1_2 * grid.resolution() <
@@ -77,20 +131,23 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
         ++blocked;
         continue;
       }
-      const Pose2 base{p.x(), p.y(), a};
+      const Pose2 base{p.x(), p.y(), site.azimuth_rad};
       const Eigen::Vector2d back = p - params.reach_margin_m * toward;
-      if (!GraspArmWaypoints(target, base, robot, params).ok ||
-          !GraspArmWaypoints(target, Pose2{back.x(), back.y(), a}, robot, params).ok) {
+      const GraspWaypoints w = GraspArmWaypoints(site, base, robot, params);
+      if (!w.ok ||
+          !GraspArmWaypoints(site, Pose2{back.x(), back.y(), site.azimuth_rad}, robot, params).ok) {
         ++unreachable;
         continue;
       }
       GraspCandidate g;
+      g.site = site;
       g.base = base;
-      g.width_m = width;
+      g.width_m = site.width_m;
       g.travel_m = (p - robot_xy).norm();
-      g.cost = g.travel_m + params.width_weight_per_m * width;
+      g.manipulability = robots::ArmManipulability(robot, w.grasp) / scale;
+      g.cost = g.travel_m + site.cost - params.manipulability_weight_m * g.manipulability;
       plan.candidates.push_back(g);
-      break;  // the nearest free standoff in this direction
+      break;  // the nearest free standoff for this site
     }
   }
   std::stable_sort(
@@ -98,9 +155,15 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
       [](const GraspCandidate& x, const GraspCandidate& y) { return x.cost < y.cost; });
   if (plan.candidates.empty()) {
     std::ostringstream why;
-    why << "no grasp: " << too_wide << " of " << params.directions
-        << " directions too wide for the gripper, " << blocked << " base poses blocked, "
-        << unreachable << " out of the arm's reach";
+    const int tried = params.directions * params.pitches;
+    if (sites.empty()) {
+      plan.ungraspable = true;
+      why << "no grasp fits the object from any of " << tried << " approaches ("
+          << rejected.Describe() << ")";
+    } else {
+      why << "no base pose for any of " << sites.size() << " grasps: " << blocked
+          << " base poses blocked, " << unreachable << " out of the arm's reach";
+    }
     plan.reason = why.str();
   }
   return plan;

@@ -157,9 +157,12 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
     if (!cluster) {
       s.infeasible = "unsegmented";
     } else {
-      plan = planning::PlanGrasps(
-          planning::GraspTarget::Of(*cluster, view.segmentation.plane_height_m), grid, robot,
-          first.position(), params.grasp);
+      planning::GraspTarget seen =
+          planning::GraspTarget::Of(*cluster, view.segmentation.plane_height_m,
+                                    near_camera.translation(), params.grasp.voxel_m);
+      Rng completion = rng.Child("grasp_completion");
+      planning::CompleteTarget(&seen, params.grasp.completion_max_residual_m, &completion);
+      plan = planning::PlanGrasps(seen, grid, robot, first.position(), params.grasp);
       if (plan.candidates.empty()) s.infeasible = "no base pose: " + plan.reason;
     }
     Pose2 base;
@@ -176,10 +179,25 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
         s.infeasible = "unsegmented from behind the grasp pose";
         continue;
       }
-      target = planning::GraspTarget::Of(*seen, near.segmentation.plane_height_m);
-      const Eigen::Vector2d to = target.centroid_W.head<2>() - base.position();
+      target = planning::GraspTarget::Of(*seen, near.segmentation.plane_height_m,
+                                         near_camera.translation(), params.grasp.voxel_m);
+      Rng near_completion = rng.Child("grasp_completion_near");
+      planning::CompleteTarget(&target, params.grasp.completion_max_residual_m, &near_completion);
+      // The planned grasp, moved with the object and re-evaluated on this view.
+      planning::GraspSite planned = plan.candidates[c].site;
+      planned.tip_W += target.centroid_W - cluster->centroid_W;
+      const Eigen::Vector2d to = planned.tip_W.head<2>() - base.position();
       base.yaw_rad = std::atan2(to.y(), to.x());
-      w = planning::GraspArmWaypoints(target, base, robot, params.grasp);
+      planning::GraspRejections rejected;
+      const auto site = planning::ReevaluateGrasp(
+          planned, target.SurfacePoints(params.grasp.voxel_m), target.centroid_W,
+          target.plane_height_m(), planning::ShoulderHeading(robot, base, planned.tip_W), robot,
+          params.grasp, false, &rejected);
+      if (!site) {
+        s.infeasible = "the grasp does not fit from here (" + rejected.Describe() + ")";
+        continue;
+      }
+      w = planning::GraspArmWaypoints(*site, base, robot, params.grasp);
       if (!w.ok) {
         s.infeasible = "out of reach";
         continue;

@@ -51,10 +51,15 @@ TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   scenarios::Scenario s = Small();
   s.queries.task = scenarios::Task::kDeliver;
-  const std::set<std::string> outcomes = {"delivered",         "no_grasp",
-                                          "grasp_failed",      "person_unreachable",
-                                          "nothing_delivered", "wrong_object_delivered",
-                                          "not_found",         "timeout"};
+  const std::set<std::string> outcomes = {"delivered",
+                                          "no_grasp",
+                                          "ungraspable",
+                                          "grasp_failed",
+                                          "person_unreachable",
+                                          "nothing_delivered",
+                                          "wrong_object_delivered",
+                                          "not_found",
+                                          "timeout"};
   int found = 0, looked = 0;
   for (long long seed : {0, 1}) {
     const EpisodeTrace t = RunEpisode(s, seed, "ground_truth", models);

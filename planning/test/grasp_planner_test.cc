@@ -33,15 +33,16 @@ TEST_F(GraspPlannerTest, ACupNearTheEdgeIsGraspedFromTheFreeSideWithinReach) {
   ASSERT_FALSE(plan.candidates.empty()) << plan.reason;
   for (const GraspCandidate& c : plan.candidates) {
     EXPECT_TRUE(grid.Free(grid.ToCell(c.base.position())));
-    // The base faces the object.
-    const Eigen::Vector2d to = cup.centroid_W.head<2>() - c.base.position();
+    // The base faces the grasp.
+    const Eigen::Vector2d to = c.site.tip_W.head<2>() - c.base.position();
     EXPECT_NEAR(WrapAngle(std::atan2(to.y(), to.x()) - c.base.yaw_rad), 0.0, 1e-9);
   }
   const GraspCandidate& best = plan.candidates.front();
   EXPECT_LE(best.base.y_m,
             2.9 - robot.base_radius_m - params.base_clearance_m);  // not the wall side
-  // The grasp waypoint puts the finger tips below the cup's top, above the table.
-  const GraspWaypoints w = GraspArmWaypoints(cup, best.base, robot, params);
+  // A top grasp: the finger tips below the cup's top, above the table.
+  EXPECT_DOUBLE_EQ(best.site.pitch_rad, M_PI / 2);
+  const GraspWaypoints w = GraspArmWaypoints(best.site, best.base, robot, params);
   ASSERT_TRUE(w.ok);
   const Eigen::Vector3d tip =
       best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.grasp).translation();
@@ -50,7 +51,7 @@ TEST_F(GraspPlannerTest, ACupNearTheEdgeIsGraspedFromTheFreeSideWithinReach) {
   EXPECT_NEAR(tip.z(), cup.top_z_m - 0.05, 1e-6);
   const Eigen::Vector3d above =
       best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.pregrasp).translation();
-  EXPECT_NEAR(above.z(), cup.top_z_m + params.pregrasp_above_m, 1e-6);
+  EXPECT_NEAR(above.z(), cup.top_z_m - 0.05 + params.pregrasp_m, 1e-6);
 }
 
 TEST_F(GraspPlannerTest, ALongObjectIsApproachedAlongItsLengthSoTheFingersCloseAcrossIt) {
@@ -63,7 +64,7 @@ TEST_F(GraspPlannerTest, ALongObjectIsApproachedAlongItsLengthSoTheFingersCloseA
   EXPECT_GE(best.base.x_m, 2.6 + robot.base_radius_m + params.base_clearance_m);
   EXPECT_LT(std::abs(std::cos(best.base.yaw_rad) + 1.0), 0.1);  // facing -x
   // Thin: the finger tips stay above the table.
-  const GraspWaypoints w = GraspArmWaypoints(pen, best.base, robot, params);
+  const GraspWaypoints w = GraspArmWaypoints(best.site, best.base, robot, params);
   ASSERT_TRUE(w.ok);
   const double tip_z =
       (best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.grasp).translation()).z();
@@ -74,7 +75,10 @@ TEST_F(GraspPlannerTest, TooWideOrOutOfReachGivesNoCandidateAndSaysWhy) {
   const GraspPlan wide =
       PlanGrasps(Object(2.0, 3.05, 0.14, 0.12, 0.1), grid, robot, Eigen::Vector2d(2, 1), params);
   EXPECT_TRUE(wide.candidates.empty());
-  EXPECT_NE(wide.reason.find("24 of 24 directions too wide"), std::string::npos) << wide.reason;
+  EXPECT_TRUE(wide.ungraspable);
+  EXPECT_NE(wide.reason.find("no grasp fits the object from any of 72 approaches"),
+            std::string::npos)
+      << wide.reason;
   // The magic grasp (the `grasp` privilege) takes any width.
   const GraspPlan magic = PlanGrasps(Object(2.0, 3.05, 0.14, 0.12, 0.1), grid, robot,
                                      Eigen::Vector2d(2, 1), params, /*any_width=*/true);
@@ -86,6 +90,7 @@ TEST_F(GraspPlannerTest, TooWideOrOutOfReachGivesNoCandidateAndSaysWhy) {
   const GraspPlan far =
       PlanGrasps(Object(2.0, 3.0, 0.06, 0.06, 0.1), deep, robot, Eigen::Vector2d(2, 1), params);
   EXPECT_TRUE(far.candidates.empty());
+  EXPECT_FALSE(far.ungraspable);
   EXPECT_NE(far.reason.find("out of the arm's reach"), std::string::npos) << far.reason;
 }
 
