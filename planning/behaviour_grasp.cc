@@ -186,13 +186,15 @@ BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt
         return done ? ArmDone(ctx, obs, t) : BehaviourResult::Running();
       }
     case Step::kRetract:
-      // Empty-handed: back to the folded pose the way planned, then the next base pose.
+      // Empty-handed: back to the folded pose the way planned, then the next base pose (or the
+      // end).
       cmd->head_pan_rad = ctx.k.head_pan_rad;
       cmd->head_tilt_rad = ctx.k.head_tilt_rad;
       if (!arm_.Tick(t, ctx.params.arm_settle_s, cmd)) {
         KeepStation(ctx, cmd);
         return BehaviourResult::Running();
       }
+      if (!retract_failure_.empty()) return BehaviourResult::Failed(retract_failure_);
       ++index_;
       return NextPose(ctx, t);
   }
@@ -512,13 +514,12 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
     return BehaviourResult::Succeeded("grasped");
   }
   ctx.Log(t, EventType::kGraspFailed, table_, detail.str() + ": nothing held");
-  if (attempts_ >= p.max_grasp_attempts) {
-    return BehaviourResult::Failed("grasp_failed: " + std::to_string(attempts_) +
-                                   " grasps held nothing");
-  }
-  // Try again from the next pose (the look there finds the object where it is now), the arm
-  // folded first along a planned path: a jump of the position servos from the carry pose to the
-  // folded one would sweep the hand through the tabletop.
+  // The arm folds first along a planned path (a jump of the position servos from the carry pose
+  // to the folded one would sweep the hand through the tabletop); then the next pose, where the
+  // look finds the object where it is now, or the end when no attempt is left.
+  retract_failure_ = attempts_ >= p.max_grasp_attempts
+                         ? "grasp_failed: " + std::to_string(attempts_) + " grasps held nothing"
+                         : "";
   std::array<double, 4> from;
   std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
   std::vector<ArmMotion::Move> moves = {{ArmAsidePose(ctx.robot), 0.0, 2 * p.arm_move_s}};

@@ -165,8 +165,9 @@ class Grasp : public Behaviour {
   Step step_{Step::kApproach};
   int table_{-1};  // the table the object stands on
   GraspPlan grasps_;
-  GraspSite site_;  // the grasp chosen at the look
-  Pose2 station_;   // where the base stood when the arm began to move
+  GraspSite site_;               // the grasp chosen at the look
+  Pose2 station_;                // where the base stood when the arm began to move
+  std::string retract_failure_;  // after folding the arm: fail with this ("": the next pose)
   std::size_t index_{0};
   int attempts_{0};
   int poses_tried_{0};
