@@ -105,7 +105,7 @@ BehaviourResult Grasp::Start(AgentContext& ctx, double t) {
   std::ostringstream detail;
   detail.precision(3);
   const GraspCandidate& best = grasps_.candidates[0];
-  detail << grasps_.candidates.size() << " base poses; best " << best.width_m
+  detail << grasps_.candidates.size() << " base poses; best " << best.site.width_m
          << " m across the fingers, pitched " << best.site.pitch_rad << " rad, "
          << best.site.offset_m << " m off centre"
          << (completed.empty() ? "; seen points only" : "; completed: " + completed);
@@ -344,16 +344,14 @@ std::optional<GraspSite> Grasp::ChooseSite(AgentContext& ctx, const GraspCandida
     return std::nullopt;
   }
   // The first whose approach and grasp are free of what the look saw, with open fingers.
+  const ArmObstacles with_target = WithTarget(obstacles_, target, gp.voxel_m);
   std::string contact;
   for (const auto& [cost, s] : same) {
     Pose2 base = candidate.base;
     const Eigen::Vector2d to = s.tip_W.head<2>() - base.position();
     base.yaw_rad = std::atan2(to.y(), to.x());
-    const GraspWaypoints w = GraspArmWaypoints(s, base, ctx.robot, gp);
-    const Eigen::Vector2d back =
-        base.position() -
-        gp.reach_margin_m * Eigen::Vector2d(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
-    if (!w.ok || !GraspArmWaypoints(s, Pose2{back.x(), back.y(), base.yaw_rad}, ctx.robot, gp).ok) {
+    const GraspWaypoints w = ReachableGrasp(s, base, ctx.robot, gp);
+    if (!w.ok) {
       contact = "out of the arm's reach";
       continue;
     }
@@ -362,8 +360,7 @@ std::optional<GraspSite> Grasp::ChooseSite(AgentContext& ctx, const GraspCandida
     at.SetGripper(ctx.robot.gripper_max_m);
     if (!PathFree(at, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) continue;
     // The pre-grasp is the planner's goal: free with padding, of the object too.
-    ArmCollisionChecker goal(ctx.robot, base, WithTarget(obstacles_, target, gp.voxel_m),
-                             ctx.params.arm_scene.padding_m);
+    ArmCollisionChecker goal(ctx.robot, base, with_target, ctx.params.arm_scene.padding_m);
     goal.SetGripper(ctx.robot.gripper_max_m);
     if (goal.Free(w.pregrasp)) return s;
     contact = "the pre-grasp: " + goal.Contact(w.pregrasp);

@@ -95,6 +95,18 @@ GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
   return w;
 }
 
+GraspWaypoints ReachableGrasp(const GraspSite& site, const Pose2& base,
+                              const robots::ShellyParams& robot, const GraspParams& params) {
+  GraspWaypoints w = GraspArmWaypoints(site, base, robot, params);
+  const Eigen::Vector2d back =
+      base.position() -
+      params.reach_margin_m * Eigen::Vector2d(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
+  if (w.ok && !GraspArmWaypoints(site, Pose2{back.x(), back.y(), base.yaw_rad}, robot, params).ok) {
+    return GraspWaypoints{};
+  }
+  return w;
+}
+
 std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double forward_m,
                                    double height_m) {
   const auto q =
@@ -132,17 +144,14 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
         continue;
       }
       const Pose2 base{p.x(), p.y(), site.azimuth_rad};
-      const Eigen::Vector2d back = p - params.reach_margin_m * toward;
-      const GraspWaypoints w = GraspArmWaypoints(site, base, robot, params);
-      if (!w.ok ||
-          !GraspArmWaypoints(site, Pose2{back.x(), back.y(), site.azimuth_rad}, robot, params).ok) {
+      const GraspWaypoints w = ReachableGrasp(site, base, robot, params);
+      if (!w.ok) {
         ++unreachable;
         continue;
       }
       GraspCandidate g;
       g.site = site;
       g.base = base;
-      g.width_m = site.width_m;
       g.travel_m = (p - robot_xy).norm();
       g.manipulability = robots::ArmManipulability(robot, w.grasp) / scale;
       g.cost = g.travel_m + site.cost - params.manipulability_weight_m * g.manipulability;

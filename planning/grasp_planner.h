@@ -124,7 +124,6 @@ struct GraspParams {
 struct GraspCandidate {
   GraspSite site;
   Pose2 base;                // where the base stands, facing the site
-  double width_m{0};         // the object across the fingers
   double manipulability{0};  // at the grasp, relative to the arm's scale (ArmManipulabilityScale)
   double travel_m{0};        // straight-line distance from the robot
   double cost{0};
@@ -160,6 +159,10 @@ struct GraspWaypoints {
 };
 GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
                                  const robots::ShellyParams& robot, const GraspParams& params);
+/// Whether `site` is in reach from `base`, and still from reach_margin_m farther back (the base's
+/// arrival tolerance); its waypoints from `base` if so, else not ok.
+GraspWaypoints ReachableGrasp(const GraspSite& site, const Pose2& base,
+                              const robots::ShellyParams& robot, const GraspParams& params);
 /// The heading from the shoulder of a base at `base` to `p_W`: the approach heading a grasp
 /// there has.
 double ShoulderHeading(const robots::ShellyParams& robot, const Pose2& base,

@@ -148,10 +148,8 @@ std::optional<GraspSite> Evaluate(const std::vector<Eigen::Vector3d>& p_G,
   GraspSite g;
   g.azimuth_rad = azimuth_rad;
   g.pitch_rad = pitch_rad;
-  g.v_m = v_m;
   g.tip_W = centre_W + R_WG * Eigen::Vector3d(tip_x, mid_y, v_m);
   g.width_m = width;
-  g.depth_m = depth;
   g.offset_m = (sum / contacts).norm();
   g.contacts = contacts;
   g.cost = params.width_weight_per_m * width + params.offset_weight_per_m * g.offset_m +

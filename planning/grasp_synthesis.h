@@ -37,9 +37,7 @@ struct GraspSite {
   Eigen::Vector3d tip_W{0, 0, 0};  // the gripper frame's origin at the grasp
   double azimuth_rad{0};           // of the approach, in W
   double pitch_rad{M_PI / 2};      // of the approach below the horizontal
-  double v_m{0};                   // the slab's offset along G's z from the object's centre
   double width_m{0};               // the contact's extent across the fingers
-  double depth_m{0};               // tips beyond where the approach meets the object
   double offset_m{0};              // the contact's centre from the object's centre
   int contacts{0};                 // points between the finger faces
   double cost{0};                  // the site's share of a candidate's cost (grasp_planner.h)

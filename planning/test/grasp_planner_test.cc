@@ -60,7 +60,7 @@ TEST_F(GraspPlannerTest, ALongObjectIsApproachedAlongItsLengthSoTheFingersCloseA
   const GraspPlan plan = PlanGrasps(pen, grid, robot, Eigen::Vector2d(2.0, 1.0), params);
   ASSERT_FALSE(plan.candidates.empty()) << plan.reason;
   const GraspCandidate& best = plan.candidates.front();
-  EXPECT_LT(best.width_m, 0.06);
+  EXPECT_LT(best.site.width_m, 0.06);
   EXPECT_GE(best.base.x_m, 2.6 + robot.base_radius_m + params.base_clearance_m);
   EXPECT_LT(std::abs(std::cos(best.base.yaw_rad) + 1.0), 0.1);  // facing -x
   // Thin: the finger tips stay above the table.
