@@ -178,10 +178,15 @@ ArmPath PlanArmPath(const ArmCollisionChecker& checker, const std::array<double,
   }
   setup.setStartAndGoalStates(start, goal);
   setup.setPlanner(found->second(setup.getSpaceInformation()));
-  if (setup.solve(params.time_limit_s) != ob::PlannerStatus::EXACT_SOLUTION) {
+  // Stop after a number of checks from now: the same work whatever the load.
+  auto after_checks = [&checker](long long budget) {
+    const long long stop = checker.checks() + budget;
+    return ob::PlannerTerminationCondition([&checker, stop] { return checker.checks() >= stop; });
+  };
+  if (setup.solve(after_checks(params.max_checks)) != ob::PlannerStatus::EXACT_SOLUTION) {
     return finish(ArmPlanStatus::kNoPath);
   }
-  if (params.simplify_s > 0) setup.simplifySolution(params.simplify_s);
+  if (params.simplify_checks > 0) setup.simplifySolution(after_checks(params.simplify_checks));
   const og::PathGeometric& solution = setup.getSolutionPath();
   for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
     const auto* x = solution.getState(i)->as<ob::RealVectorStateSpace::StateType>();

@@ -19,18 +19,21 @@ const std::vector<std::string>& ArmPlannerNames();
 
 struct ArmPlanParams {
   std::string planner{"RRTConnect"};
-  double time_limit_s{0.5};     // planning, before simplification
-  double simplify_s{0.05};      // the path simplifier's budget
-  double resolution_rad{0.02};  // motion checks: the largest joint step between samples
-  bool direct_first{true};      // a free straight line is the path, unplanned
-  std::uint32_t seed{1};        // OMPL's RNG is seeded before every call
+  // Budgets count configuration checks, not seconds, so that a path depends only on its inputs
+  // and the seed, never on the machine's load (single-threaded planners; the PRM family checks
+  // for a solution on a timer and is not reproducible).
+  long long max_checks{40000};      // planning, before simplification
+  long long simplify_checks{4000};  // the path simplifier's (0: keep the planner's path)
+  double resolution_rad{0.02};      // motion checks: the largest joint step between samples
+  bool direct_first{true};          // a free straight line is the path, unplanned
+  std::uint32_t seed{1};            // OMPL's RNG is seeded before every call
   /// The robot's joint velocity and acceleration limits scaled by this.
   double speed_scale{1.0};
   template <class Archive>
   void Serialize(Archive* a) {
     a->VisitOneOf("planner", &planner, ArmPlannerNames());
-    a->Visit("time_limit_s", &time_limit_s, 0.001, 30.0);
-    a->Visit("simplify_s", &simplify_s, 0.0, 10.0);
+    a->Visit("max_checks", &max_checks, 1LL, 100000000LL);
+    a->Visit("simplify_checks", &simplify_checks, 0LL, 100000000LL);
     a->Visit("resolution_rad", &resolution_rad, 0.001, 0.5);
     a->Visit("direct_first", &direct_first);
     a->Visit("seed", &seed);

@@ -95,7 +95,7 @@ struct BenchArmArgs {
   unsigned long long seed{2024};
   int clutter{6};
   std::string planner{"RRTConnect"};
-  double time_limit_s{0.5};
+  long long max_checks{40000};
   int width{640}, height{480};
   bool json{false};
   std::string json_out;

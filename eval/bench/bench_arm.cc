@@ -50,7 +50,7 @@ int BenchArmVerb(const BenchArmArgs& a) {
   p.seed = a.seed;
   p.clutter = a.clutter;
   p.plan.planner = a.planner;
-  p.plan.time_limit_s = a.time_limit_s;
+  p.plan.max_checks = a.max_checks;
   p.camera_width = a.width;
   p.camera_height = a.height;
   const ArmEvaluation e = EvaluateArm(p, Progress("staging"));

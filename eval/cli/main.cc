@@ -365,9 +365,11 @@ int main(int argc, char** argv) {
   bench_arm->add_option("--planner", bench_arm_args.planner, "OMPL planner")
       ->capture_default_str()
       ->check(CLI::IsMember(seekbench::planning::ArmPlannerNames()));
-  bench_arm->add_option("--time-limit", bench_arm_args.time_limit_s, "Planning time limit (s)")
+  bench_arm
+      ->add_option("--max-checks", bench_arm_args.max_checks,
+                   "Planning budget in configuration checks")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1LL, 100000000LL));
   bench_arm->add_option("--width", bench_arm_args.width, "Camera width")
       ->capture_default_str()
       ->check(CLI::Range(32, 4096));

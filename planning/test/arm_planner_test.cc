@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "perception/inspect.h"
 #include "planning/grasp_planner.h"
@@ -65,6 +67,33 @@ TEST_F(ArmPlannerTest, ABlockedStraightLineIsPlannedAroundAndEverySegmentIsFree)
   EXPECT_EQ(again.waypoints, path.waypoints);
 }
 
+TEST_F(ArmPlannerTest, BudgetsAreCountedInChecksSoThePathDoesNotDependOnTheLoad) {
+  const ArmCollisionChecker checker(robot, Pose2{}, Post());
+  const auto left = Reach(0.45, 0.25, 0.85), right = Reach(0.45, -0.25, 0.85);
+  ArmPlanParams p = params;
+  p.max_checks = 3000;
+  p.simplify_checks = 300;
+  const ArmPath path = PlanArmPath(checker, left, right, p);
+  ASSERT_TRUE(path.ok());
+  // The budgets bound the work: each may be overrun by the step that crosses it (the
+  // simplifier makes at least one pass).
+  EXPECT_LE(path.checks, 2 * (p.max_checks + p.simplify_checks));
+  // The same work while another thread loads the machine: the same path.
+  std::atomic<bool> stop{false};
+  std::thread load([&stop] {
+    volatile double x = 0;
+    while (!stop) x = x + std::sqrt(x + 1.0);
+  });
+  const ArmPath loaded = PlanArmPath(checker, left, right, p);
+  stop = true;
+  load.join();
+  EXPECT_EQ(loaded.waypoints, path.waypoints);
+  EXPECT_EQ(loaded.checks, path.checks);
+  // Too small a budget finds no way around the post.
+  p.max_checks = 5;
+  EXPECT_EQ(PlanArmPath(checker, left, right, p).status, ArmPlanStatus::kNoPath);
+}
+
 TEST_F(ArmPlannerTest, AFreeStraightLineIsThePath) {
   const ArmCollisionChecker checker(robot, Pose2{}, ArmObstacles{});
   const auto a = Reach(0.45, 0.25, 0.85), b = Reach(0.5, 0.1, 0.9);
@@ -78,7 +107,7 @@ TEST_F(ArmPlannerTest, EveryNamedPlannerFindsAWayAroundThePost) {
   const ArmCollisionChecker checker(robot, Pose2{}, Post());
   const auto left = Reach(0.45, 0.25, 0.85), right = Reach(0.45, -0.25, 0.85);
   ArmPlanParams p = params;
-  p.time_limit_s = 0.3;
+  p.max_checks = 20000;
   for (const char* name : {"RRT", "BiTRRT", "KPIECE1", "PRM"}) {
     p.planner = name;
     const ArmPath path = PlanArmPath(checker, left, right, p);

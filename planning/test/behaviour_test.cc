@@ -163,7 +163,9 @@ TEST_P(BehaviourContract, EndsWithinItsBudgetOrFailsWithAReason) {
   Command cmd;
   while (r.running() && rig->loop.time() < c.budget_s) r = rig->Tick(b.get(), &cmd);
   ASSERT_FALSE(r.running()) << c.name << " still running after " << c.budget_s << " s";
-  if (r.status == BehaviourStatus::kFailed) EXPECT_FALSE(r.reason.empty()) << c.name;
+  if (r.status == BehaviourStatus::kFailed) {
+    EXPECT_FALSE(r.reason.empty()) << c.name;
+  }
 }
 
 TEST_P(BehaviourContract, NeverDrivesTowardALaserReturnInsideTheSafetyDistance) {

@@ -185,24 +185,30 @@ TEST(ExecutiveTest, AFailedDriveDropsTheTableAndAsksAgain) {
   EXPECT_EQ(r.script.log, expected);
 }
 
+Observation At(double stamp_s) {
+  Observation o;
+  o.stamp_s = stamp_s;
+  return o;
+}
+
 TEST(ExecutiveTest, ASightingInPassingReplansTheDrive) {
   Rig r(/*deliver=*/false);
   r.script.answers = {0};
   r.script.navigate_forever = true;
   r.exec.StartQuery();
-  for (int i = 0; i < 5; ++i) r.exec.Tick(Observation{0.05 * i}, 0.05);
+  for (int i = 0; i < 5; ++i) r.exec.Tick(At(0.05 * i), 0.05);
   ASSERT_EQ(r.script.log.back(), "navigate(table_A)");
   // An updater saw the mug on B: the belief moves and the knowledge's revision with it.
   r.k.graph.RemoveEdgesFrom(EdgeKind::kBelievedAt, r.k.sought);
   r.k.graph.SetEdge(EdgeKind::kBelievedAt, r.k.sought, r.k.table_nodes[1]);
   ++r.k.revision;
-  r.exec.Tick(Observation{0.25}, 0.05);
+  r.exec.Tick(At(0.25), 0.05);
   const std::vector<std::string> expected = {"ask_policy()", "navigate(table_A)", "abandon",
                                              "navigate(table_B)"};
   EXPECT_EQ(r.script.log, expected);
   // A change the plan does not depend on leaves the drive running.
   ++r.k.revision;
-  r.exec.Tick(Observation{0.3}, 0.05);
+  r.exec.Tick(At(0.3), 0.05);
   EXPECT_EQ(r.script.log.size(), expected.size());
 }
 
