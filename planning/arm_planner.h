@@ -29,6 +29,16 @@ struct ArmPlanParams {
   std::uint32_t seed{1};            // OMPL's RNG is seeded before every call
   /// The robot's joint velocity and acceleration limits scaled by this.
   double speed_scale{1.0};
+  /// speed_scale's factor while the hand holds an object: a carry at the full limits shakes a
+  /// jar or a ball out of the fingers (GraspPhysicsTest on scene seeds 100..102: 16 of 21
+  /// lifted objects held at 1, 19 at 1/1.5, 20 at 1/2, 21 at 1/3).
+  double holding_speed_scale{0.33};
+  /// These parameters for a path the arm follows holding an object.
+  ArmPlanParams Holding() const {
+    ArmPlanParams p = *this;
+    p.speed_scale *= holding_speed_scale;
+    return p;
+  }
   template <class Archive>
   void Serialize(Archive* a) {
     a->VisitOneOf("planner", &planner, ArmPlannerNames());
@@ -38,6 +48,7 @@ struct ArmPlanParams {
     a->Visit("direct_first", &direct_first);
     a->Visit("seed", &seed);
     a->Visit("speed_scale", &speed_scale, 0.01, 1.0);
+    a->Visit("holding_speed_scale", &holding_speed_scale, 0.01, 1.0);
   }
 };
 

@@ -474,7 +474,7 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
       break;
     }
   }
-  const ArmPath back = PlanArmPath(checker, w.lift, carry, p.arm_plan);
+  const ArmPath back = PlanArmPath(checker, w.lift, carry, p.arm_plan.Holding());
   detail << "; back: " << ArmPlanStatusName(back.status) << ", " << back.waypoints.size()
          << " waypoints, " << back.plan_ms << " ms" << (back.direct ? ", direct" : "")
          << (back.contact.empty() ? "" : ", " + back.contact);
@@ -538,7 +538,10 @@ BehaviourResult HandOver::Start(AgentContext& ctx, double t) {
   const auto out =
       robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(0.5, 0.0, 1.0), M_PI / 2);
   const auto& carry = ctx.k.carry_arm_rad;
-  arm_.Start({{out ? *out : carry, 0.0, ctx.params.arm_move_s}}, carry, 0.0, t);
+  const std::array<double, 4> to = out ? *out : carry;
+  const double move_s = std::max(
+      ctx.params.arm_move_s, TimeArmPath({carry, to}, ctx.robot, ctx.params.arm_plan.Holding())[0]);
+  arm_.Start({{to, 0.0, move_s}}, carry, 0.0, t);
   return BehaviourResult::Running();
 }
 

@@ -67,6 +67,7 @@ struct GraspParams {
   double lift_above_m{0.15};         // after closing, straight up
   double depth_fraction{0.6};        // of the slab's depth along the approach, at most max_depth_m
   double max_depth_m{0.05};
+  double past_widest_m{0.015};      // the finger tips beyond the slab's widest part, if they fit
   double min_depth_m{0.006};        // a grasp the table keeps shallower than this is none
   double table_clearance_m{0.007};  // the open fingers and the palm above the supporting plane
   // Synthesis (grasp_synthesis.h).
@@ -101,6 +102,7 @@ struct GraspParams {
     a->Visit("lift_above_m", &lift_above_m, 0.0, 1.5);
     a->Visit("depth_fraction", &depth_fraction, 0.05, 1.0);
     a->Visit("max_depth_m", &max_depth_m, 0.0, 1.0);
+    a->Visit("past_widest_m", &past_widest_m, 0.0, 1.0);
     a->Visit("min_depth_m", &min_depth_m, 0.0, 1.0);
     a->Visit("table_clearance_m", &table_clearance_m, 0.0, 1.0);
     a->Visit("pitches", &pitches, 1, 19);

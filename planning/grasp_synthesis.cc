@@ -70,8 +70,28 @@ std::optional<GraspSite> Evaluate(const std::vector<Eigen::Vector3d>& p_G,
     ++why->no_contact;
     return std::nullopt;
   }
+  // Deep enough that the fingers reach past the slab's widest part by past_widest_m: on a
+  // round part a contact at the finger tips' edge creeps off them when lifted.
+  constexpr double kBin = 0.005;
+  const int bins = std::max(1, static_cast<int>(std::ceil((back - entry) / kBin)) + 1);
+  std::vector<double> bin_lo(bins, std::numeric_limits<double>::infinity()),
+      bin_hi(bins, -std::numeric_limits<double>::infinity());
+  for (const auto& p : p_G) {
+    if (std::abs(p.z() - v_m) > finger_half_z) continue;
+    const int b = std::min(bins - 1, static_cast<int>((p.x() - entry) / kBin));
+    bin_lo[b] = std::min(bin_lo[b], p.y());
+    bin_hi[b] = std::max(bin_hi[b], p.y());
+  }
+  double widest_x = entry, widest = 0;
+  for (int b = 0; b < bins; ++b) {
+    if (bin_hi[b] - bin_lo[b] > widest + 0.001) {
+      widest = bin_hi[b] - bin_lo[b];
+      widest_x = entry + (b + 0.5) * kBin;
+    }
+  }
   double depth =
-      std::min({params.max_depth_m, params.depth_fraction * (back - entry), finger_l - 0.005});
+      std::max(params.depth_fraction * (back - entry), widest_x + params.past_widest_m - entry);
+  depth = std::min({params.max_depth_m, depth, finger_l - 0.005});
   // The open fingers' and the palm's lowest points above the table (G's z tilts with the pitch).
   const double s = std::sin(pitch_rad), c = std::cos(pitch_rad);
   const double lowest_below_tip =

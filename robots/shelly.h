@@ -61,6 +61,9 @@ struct ShellyParams {
   /// The pose the arm holds while driving (folded against the torso, inside the footprint).
   std::array<double, 4> arm_fold_rad{{0.0, 1.7, -3.0, 2.6}};
   double gripper_max_m{0.065};  // each finger from the middle
+  /// Each finger's force limit when closing (its position servo saturates there): enough to
+  /// hold a 0.5 kg jar by friction without the soft contacts creeping.
+  double gripper_force_n{25.0};
   /// Joint limits, in the order above (the MJCF's ranges).
   std::array<double, 4> arm_min_rad{{-1.6, -1.9, -3.1, -2.8}};
   std::array<double, 4> arm_max_rad{{1.6, 1.9, 3.1, 2.8}};

@@ -112,10 +112,27 @@ void AddBox(std::vector<CollisionPrimitive>* out, const Eigen::Vector3d& pos,
   out->push_back({"box", pos, q, half});
 }
 
-// A round part's collision: per band of its profile a box of 0.85 of the band's radius
-// across (its corners reach 1.2 radii, so a gripper closing across the part meets it within
-// 15% of the visual surface) and its full height, so standing or lying it rests on a flat
-// face at the height of its visual.
+// Three boxes of half extents `half`, 30 degrees apart about z: a twelve-pointed star whose
+// corners reach sqrt(2) of half's x and y. A flat finger closing from any heading meets a corner
+// within 15 degrees of its diagonal, between 1.366 and 1.414 of half (a box's support varies
+// from 1 to 1.414), so the star grips like a round part. The first box rests on what is below;
+// the others stop 2 mm above it, so the part stands on four contacts.
+constexpr double kStarSupport = 0.94 / 1.366;  // half extents for a support of 0.94 radii
+void AddStar(std::vector<CollisionPrimitive>* out, const Eigen::Vector3d& pos,
+             const Eigen::Vector3d& half) {
+  AddBox(out, pos, half);
+  const double lift = std::min(0.002, half.z());
+  for (double yaw : {M_PI / 6, -M_PI / 6}) {
+    AddBox(out, pos + Eigen::Vector3d(0, 0, 0.5 * lift), half - Eigen::Vector3d(0, 0, 0.5 * lift),
+           Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
+  }
+}
+
+// A round part's collision, per band of its profile and its full height, so it rests on a flat
+// face at the height of its visual: upright, a star (AddStar) that a finger meets between 0.94
+// and 0.97 of the band's radius;
+// lying, a box of 0.85 of the radius across (its corners reach 1.2 radii, so a gripper closing
+// across the part meets it within 15% of the visual surface).
 void AddRoundCollision(std::vector<CollisionPrimitive>* out, const std::vector<Vec2>& profile,
                        char axis, const Eigen::Vector3d& c, const Eigen::Vector3d& E) {
   const int a = AxisIndex(axis), u = (a + 1) % 3, v = (a + 2) % 3;
@@ -123,6 +140,11 @@ void AddRoundCollision(std::vector<CollisionPrimitive>* out, const std::vector<V
     Eigen::Vector3d pos = c, half;
     pos[a] += (0.5 * (b.z0 + b.z1) - 0.5) * E[a];
     half[a] = 0.5 * (b.z1 - b.z0) * E[a];
+    if (a == 2) {
+      const double k = kStarSupport * b.r * 0.5;
+      AddStar(out, pos, Eigen::Vector3d(k * E[u], k * E[v], half[a]));
+      continue;
+    }
     half[u] = 0.85 * b.r * 0.5 * E[u];
     half[v] = 0.85 * b.r * 0.5 * E[v];
     // A lying part keeps its full height, so it rests where its surface touches the table.
@@ -204,13 +226,11 @@ ObjectGeometry BuildObjectGeometry(const CategoryModel& model, const ObjectInsta
       g.visual.Append(unit, X, uv0, uv1);
       if (!part.collide) continue;
       if (part.shape == "sphere") {
-        if (E.maxCoeff() - E.minCoeff() < 0.1 * E.maxCoeff()) {
-          g.collision.push_back(
-              {"sphere", c, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.5 * E.mean(), 0, 0)});
-        } else {
-          // Full height (it rests on its lowest point), three quarters across.
-          AddBox(&g.collision, c, Eigen::Vector3d(0.375 * E.x(), 0.375 * E.y(), 0.5 * E.z()));
-        }
+        // A star of its full height (it rests on its lowest point, and rolls away from no
+        // finger) that a finger meets between 0.94 and 0.97 of the radius.
+        AddStar(
+            &g.collision, c,
+            Eigen::Vector3d(kStarSupport * 0.5 * E.x(), kStarSupport * 0.5 * E.y(), 0.5 * E.z()));
       } else if (part.shape == "capsule") {
         const double r = 0.5 * std::min(E[u], E[v]);
         Eigen::Vector3d d = Eigen::Vector3d::Zero();

@@ -1,6 +1,7 @@
 // Grasps synthesized on an object's true surface (its visual mesh where the simulator put it),
-// executed by the simulated arm: how often does the planner's grasp lift the object? This is
-// the physics half of the grasp, without perception's errors.
+// executed by the simulated arm: how often does the planner's grasp lift the object, and does it
+// stay in the hand through the carry? This is the physics half of the grasp, without
+// perception's errors.
 
 #include <gtest/gtest.h>
 
@@ -67,7 +68,7 @@ struct Runner {
 };
 
 TEST(GraspPhysicsTest, SynthesizedGraspsLiftObjectsOfTheThesisScene) {
-  int tried = 0, lifted = 0;
+  int tried = 0, lifted = 0, carried = 0;
   const planning::GraspParams params;
   for (std::uint64_t seed : {0, 1, 2}) {
     sim::testing::SceneFixture f(seed, 64, 48, 8);
@@ -138,20 +139,35 @@ TEST(GraspPhysicsTest, SynthesizedGraspsLiftObjectsOfTheThesisScene) {
       }
       const Eigen::Vector3d end = w->Body(body).position_W;
       const bool up = end.z() - start.z() > 0.1;
+      // Carried: to the ready pose in the time the planner gives a held object, then held there
+      // 2 s.
+      const std::array<double, 4> carry = planning::ArmReadyPose(g.robot);
+      r.Move(
+          carry, 0.0,
+          planning::TimeArmPath({wp.lift, carry}, g.robot, planning::ArmPlanParams{}.Holding())[0]);
+      r.Move(carry, 0.0, 2.0);
+      const bool held = up && w->Body(body).position_W.z() - start.z() > 0.1;
+      carried += held;
       lifted += up;
       std::printf(
           "seed %d %-15s %.3fx%.3fx%.3f %.2f kg: pitch %.2f width %.3f | tip err %.3f | moved "
-          "%.3f before closing | rose %.3f gripper %.4f\n",
+          "%.3f before closing | rose %.3f gripper %.4f | %s\n",
           static_cast<int>(seed), o.category.c_str(), o.size_m.x(), o.size_m.y(), o.size_m.z(),
           o.mass_kg, c.site.pitch_rad, c.site.width_m, (tip - c.site.tip_W).norm(),
-          (before - start).norm(), end.z() - start.z(), w->ReadJoints().gripper_m);
+          (before - start).norm(), end.z() - start.z(), w->ReadJoints().gripper_m,
+          held ? "held"
+          : up ? "dropped"
+               : "-");
     }
   }
-  std::printf("lifted %d of %d\n", lifted, tried);
-  // Measured 2026-12-19: 16 of 25 (balls and jars squeezed out of angled and top grasps, flat
-  // objects on low tables). This guards against regressions.
+  std::printf("lifted %d of %d, carried and held %d\n", lifted, tried, carried);
+  // Measured 2026-12-20: 20 of 25 lifted and all 20 held through the carry (two jam jars tip out
+  // of 45-degree grasps, a ball and a teddy bear slip out of the closing fingers, a wine glass's
+  // grasp is not reached); on scene seeds 100..102, 21 of 30 lifted and 21 held.
+  // This guards against regressions.
   ASSERT_GT(tried, 8);
-  EXPECT_GE(2 * lifted, tried);
+  EXPECT_GE(4 * lifted, 3 * tried);
+  EXPECT_GE(10 * carried, 9 * lifted);
 }
 
 }  // namespace
