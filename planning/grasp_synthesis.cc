@@ -53,6 +53,30 @@ std::vector<Eigen::Vector3d> InGripperAxes(const std::vector<Eigen::Vector3d>& p
   return out;
 }
 
+// Where along the approach (x) the slab |z - v_m| <= half_z between entry and back is widest
+// across the fingers (y), in 5 mm bins; the nearest to the entry of bins within 1 mm.
+double WidestAlongApproach(const std::vector<Eigen::Vector3d>& p_G, double v_m, double half_z,
+                           double entry, double back) {
+  constexpr double kBin = 0.005;
+  const int bins = std::max(1, static_cast<int>(std::ceil((back - entry) / kBin)) + 1);
+  std::vector<double> lo(bins, std::numeric_limits<double>::infinity()),
+      hi(bins, -std::numeric_limits<double>::infinity());
+  for (const auto& p : p_G) {
+    if (std::abs(p.z() - v_m) > half_z) continue;
+    const int b = std::min(bins - 1, static_cast<int>((p.x() - entry) / kBin));
+    lo[b] = std::min(lo[b], p.y());
+    hi[b] = std::max(hi[b], p.y());
+  }
+  double widest_x = entry, widest = 0;
+  for (int b = 0; b < bins; ++b) {
+    if (hi[b] - lo[b] > widest + 0.001) {
+      widest = hi[b] - lo[b];
+      widest_x = entry + (b + 0.5) * kBin;
+    }
+  }
+  return widest_x;
+}
+
 std::optional<GraspSite> Evaluate(const std::vector<Eigen::Vector3d>& p_G,
                                   const Eigen::Vector3d& centre_W, double table_z_m,
                                   double azimuth_rad, double pitch_rad, double v_m,
@@ -72,23 +96,7 @@ std::optional<GraspSite> Evaluate(const std::vector<Eigen::Vector3d>& p_G,
   }
   // Deep enough that the fingers reach past the slab's widest part by past_widest_m: on a
   // round part a contact at the finger tips' edge creeps off them when lifted.
-  constexpr double kBin = 0.005;
-  const int bins = std::max(1, static_cast<int>(std::ceil((back - entry) / kBin)) + 1);
-  std::vector<double> bin_lo(bins, std::numeric_limits<double>::infinity()),
-      bin_hi(bins, -std::numeric_limits<double>::infinity());
-  for (const auto& p : p_G) {
-    if (std::abs(p.z() - v_m) > finger_half_z) continue;
-    const int b = std::min(bins - 1, static_cast<int>((p.x() - entry) / kBin));
-    bin_lo[b] = std::min(bin_lo[b], p.y());
-    bin_hi[b] = std::max(bin_hi[b], p.y());
-  }
-  double widest_x = entry, widest = 0;
-  for (int b = 0; b < bins; ++b) {
-    if (bin_hi[b] - bin_lo[b] > widest + 0.001) {
-      widest = bin_hi[b] - bin_lo[b];
-      widest_x = entry + (b + 0.5) * kBin;
-    }
-  }
+  const double widest_x = WidestAlongApproach(p_G, v_m, finger_half_z, entry, back);
   double depth =
       std::max(params.depth_fraction * (back - entry), widest_x + params.past_widest_m - entry);
   depth = std::min({params.max_depth_m, depth, finger_l - 0.005});

@@ -12,6 +12,24 @@ std::string RobotGeomAttrs() {
   return os.str();
 }
 
+// One finger of the parallel gripper, sliding along the hand's +y (`dir` 1) or -y (-1). The
+// pads: condim 4 adds torsional friction, so that an object held off its centre of mass does
+// not pivot about the line between the two contacts.
+std::string Finger(const ShellyParams& p, const char* side, int dir, const std::string& g) {
+  std::ostringstream os;
+  os << "          <body name=\"finger_" << side << "\" pos=\"" << p.hand_m - p.finger_half_m.x()
+     << " 0 0\">\n"
+     << "            <joint name=\"finger_" << side << "\" type=\"slide\" axis=\"0 " << dir
+     << " 0\" range=\"0 " << p.gripper_max_m << "\" damping=\"10\"/>\n"
+     << "            <geom name=\"robot_finger_" << side << "\" type=\"box\" size=\""
+     << p.finger_half_m.x() << " " << p.finger_half_m.y() << " " << p.finger_half_m.z()
+     << "\" density=\"8000\" condim=\"4\" friction=\"1 0.02 0.0001\" solref=\"0.004 1\" "
+        "rgba=\"0.5 0.5 0.5 1\" "
+     << g << "/>\n"
+     << "          </body>\n";
+  return os.str();
+}
+
 }  // namespace
 
 std::string ShellyBodyMjcf(const ShellyParams& p) {
@@ -90,31 +108,7 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << g << "/>\n"
      << "          <site name=\"" << ShellyNames::kGripperSite << "\" pos=\"" << p.hand_m
      << " 0 0\" size=\"0.01\" group=\"2\"/>\n"
-     // The finger pads: condim 4 adds torsional friction, so that an object held off its centre
-     // of mass does not pivot about the line between the two contacts.
-     << "          <body name=\"finger_left\" pos=\"" << p.hand_m - p.finger_half_m.x()
-     << " 0 0\">\n"
-     << "            <joint name=\"finger_left\" type=\"slide\" axis=\"0 1 0\" range=\"0 "
-     << p.gripper_max_m << "\" damping=\"10\"/>\n"
-     << "            <geom name=\"robot_finger_left\" type=\"box\" size=\"" << p.finger_half_m.x()
-     << " " << p.finger_half_m.y() << " " << p.finger_half_m.z()
-     << "\" density=\"8000\" condim=\"4\" friction=\"1 0.02 0.0001\" "
-        "solref=\"0.004 1\" rgba=\"0.5 0.5 "
-        "0.5 1\" "
-     << g << "/>\n"
-     << "          </body>\n"
-     << "          <body name=\"finger_right\" pos=\"" << p.hand_m - p.finger_half_m.x()
-     << " 0 0\">\n"
-     << "            <joint name=\"finger_right\" type=\"slide\" axis=\"0 -1 0\" range=\"0 "
-     << p.gripper_max_m << "\" damping=\"10\"/>\n"
-     << "            <geom name=\"robot_finger_right\" type=\"box\" size=\"" << p.finger_half_m.x()
-     << " " << p.finger_half_m.y() << " " << p.finger_half_m.z()
-     << "\" density=\"8000\" condim=\"4\" friction=\"1 0.02 0.0001\" "
-        "solref=\"0.004 1\" rgba=\"0.5 0.5 "
-        "0.5 1\" "
-     << g << "/>\n"
-     << "          </body>\n"
-     << "        </body>\n"
+     << Finger(p, "left", 1, g) << Finger(p, "right", -1, g) << "        </body>\n"
      << "      </body>\n"
      << "    </body>\n"
      << "  </body>\n"
@@ -139,14 +133,13 @@ std::string ShellyActuatorMjcf(const ShellyParams& p) {
      << "<position name=\"shoulder_yaw\" joint=\"shoulder_yaw\" kp=\"500\"/>\n"
      << "<position name=\"shoulder_pitch\" joint=\"shoulder_pitch\" kp=\"2000\"/>\n"
      << "<position name=\"elbow\" joint=\"elbow\" kp=\"1000\"/>\n"
-     << "<position name=\"wrist\" joint=\"wrist\" kp=\"100\"/>\n"
-     // Stiff finger servos that saturate at the force limit on anything wider than a centimetre.
-     << "<position name=\"finger_left\" joint=\"finger_left\" kp=\"2500\" forcelimited=\"true\" "
-        "forcerange=\""
-     << -p.gripper_force_n << " " << p.gripper_force_n << "\"/>\n"
-     << "<position name=\"finger_right\" joint=\"finger_right\" kp=\"2500\" forcelimited=\"true\" "
-        "forcerange=\""
-     << -p.gripper_force_n << " " << p.gripper_force_n << "\"/>\n";
+     << "<position name=\"wrist\" joint=\"wrist\" kp=\"100\"/>\n";
+  // Stiff finger servos that saturate at the force limit on anything wider than a centimetre.
+  for (const char* side : {"left", "right"}) {
+    os << "<position name=\"finger_" << side << "\" joint=\"finger_" << side
+       << "\" kp=\"2500\" forcelimited=\"true\" forcerange=\"" << -p.gripper_force_n << " "
+       << p.gripper_force_n << "\"/>\n";
+  }
   return os.str();
 }
 

@@ -130,9 +130,8 @@ void AddStar(std::vector<CollisionPrimitive>* out, const Eigen::Vector3d& pos,
 
 // A round part's collision, per band of its profile and its full height, so it rests on a flat
 // face at the height of its visual: upright, a star (AddStar) that a finger meets between 0.94
-// and 0.97 of the band's radius;
-// lying, a box of 0.85 of the radius across (its corners reach 1.2 radii, so a gripper closing
-// across the part meets it within 15% of the visual surface).
+// and 0.97 of the band's radius; lying, a box of 0.85 of the radius across (its corners reach
+// 1.2 radii, so a gripper closing across the part meets it within 15% of the visual surface).
 void AddRoundCollision(std::vector<CollisionPrimitive>* out, const std::vector<Vec2>& profile,
                        char axis, const Eigen::Vector3d& c, const Eigen::Vector3d& E) {
   const int a = AxisIndex(axis), u = (a + 1) % 3, v = (a + 2) % 3;
