@@ -70,6 +70,8 @@ const char* EventTypeName(EventType type) {
       return "grasped";
     case EventType::kGraspFailed:
       return "grasp_failed";
+    case EventType::kGraspEmpty:
+      return "grasp_empty";
     case EventType::kGoToPerson:
       return "go_to_person";
     case EventType::kHandOver:
@@ -83,20 +85,44 @@ const char* EventTypeName(EventType type) {
 }
 
 const std::vector<EventType>& AllEventTypes() {
-  static const std::vector<EventType> all{
-      EventType::kQuery,         EventType::kSemantics,    EventType::kPlan,
-      EventType::kAskOracle,     EventType::kFallback,     EventType::kGaveUp,
-      EventType::kFailed,        EventType::kChoose,       EventType::kSecondView,
-      EventType::kWander,        EventType::kReplan,       EventType::kRecovery,
-      EventType::kUnreachable,   EventType::kDoorBlocked,  EventType::kDoorOpen,
-      EventType::kArrived,       EventType::kInspected,    EventType::kVerify,
-      EventType::kGlimpse,       EventType::kDivert,       EventType::kFound,
-      EventType::kMiss,          EventType::kExplore,      EventType::kTableFound,
-      EventType::kTableGrown,    EventType::kFrontierDone, EventType::kGraspPlan,
-      EventType::kGraspApproach, EventType::kGraspLook,    EventType::kMagicGrasp,
-      EventType::kArmPlan,       EventType::kGrasped,      EventType::kGraspFailed,
-      EventType::kGoToPerson,    EventType::kHandOver,     EventType::kPassiveLearning,
-      EventType::kPassiveDone};
+  static const std::vector<EventType> all{EventType::kQuery,
+                                          EventType::kSemantics,
+                                          EventType::kPlan,
+                                          EventType::kAskOracle,
+                                          EventType::kFallback,
+                                          EventType::kGaveUp,
+                                          EventType::kFailed,
+                                          EventType::kChoose,
+                                          EventType::kSecondView,
+                                          EventType::kWander,
+                                          EventType::kReplan,
+                                          EventType::kRecovery,
+                                          EventType::kUnreachable,
+                                          EventType::kDoorBlocked,
+                                          EventType::kDoorOpen,
+                                          EventType::kArrived,
+                                          EventType::kInspected,
+                                          EventType::kVerify,
+                                          EventType::kGlimpse,
+                                          EventType::kDivert,
+                                          EventType::kFound,
+                                          EventType::kMiss,
+                                          EventType::kExplore,
+                                          EventType::kTableFound,
+                                          EventType::kTableGrown,
+                                          EventType::kFrontierDone,
+                                          EventType::kGraspPlan,
+                                          EventType::kGraspApproach,
+                                          EventType::kGraspLook,
+                                          EventType::kMagicGrasp,
+                                          EventType::kArmPlan,
+                                          EventType::kGrasped,
+                                          EventType::kGraspFailed,
+                                          EventType::kGraspEmpty,
+                                          EventType::kGoToPerson,
+                                          EventType::kHandOver,
+                                          EventType::kPassiveLearning,
+                                          EventType::kPassiveDone};
   return all;
 }
 

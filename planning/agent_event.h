@@ -49,7 +49,8 @@ enum class EventType {
   kMagicGrasp,  // the `grasp` privilege's attach
   kArmPlan,     // a collision-free arm path, or why there is none
   kGrasped,
-  kGraspFailed,
+  kGraspFailed,  // a grasp pose or an arm path given up before the fingers closed (why)
+  kGraspEmpty,   // the fingers closed, lifted and met: the arm's grasp held nothing
   kGoToPerson,
   kHandOver,
   // The PLSA's passive phase.

@@ -464,18 +464,24 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
   checker.AttachBox(X_WG.inverse() * X_WO, half);
   if (!PathFree(checker, w.way_up, step, &contact)) return "the lift collides (" + contact + ")";
   // The carry pose: the ready pose, or farther out or higher if the object held there would
-  // touch the robot (a long one, the tilting laser's housing).
+  // touch the robot (a long one, the tilting laser's housing). Carried nearer the head (0.18 m
+  // out, 1.30 m up) the hand met no door frame on scene seeds 100..104, but three objects slipped
+  // on the longer way up (5 of 25 delivered against 8).
   std::array<double, 4> carry = ArmReadyPose(ctx.robot);
+  double carry_forward = 0.26;
   for (const auto& [forward, height] : {std::pair{0.26, 1.22}, std::pair{0.34, 1.22},
                                         std::pair{0.42, 1.20}, std::pair{0.34, 1.30}}) {
-    const auto q = ArmReadyPose(ctx.robot, forward, height);
-    if (checker.Free(q)) {
-      carry = q;
+    const auto q =
+        robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(forward, 0, height), M_PI / 2);
+    if (q && checker.Free(*q)) {
+      carry = *q;
+      carry_forward = forward;
       break;
     }
   }
   const ArmPath back = PlanArmPath(checker, w.lift, carry, p.arm_plan.Holding());
-  detail << "; back: " << ArmPlanStatusName(back.status) << ", " << back.waypoints.size()
+  detail << "; back to the carry pose " << carry_forward
+         << " m out: " << ArmPlanStatusName(back.status) << ", " << back.waypoints.size()
          << " waypoints, " << back.plan_ms << " ms" << (back.direct ? ", direct" : "")
          << (back.contact.empty() ? "" : ", " + back.contact);
   if (!back.ok()) return "no collision-free arm path back holding it (" + detail.str() + ")";
@@ -510,7 +516,7 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
     ctx.Log(t, EventType::kGrasped, table_, detail.str());
     return BehaviourResult::Succeeded("grasped");
   }
-  ctx.Log(t, EventType::kGraspFailed, table_, detail.str() + ": nothing held");
+  ctx.Log(t, EventType::kGraspEmpty, table_, detail.str() + ": nothing held");
   // The arm folds first along a planned path (a jump of the position servos from the carry pose
   // to the folded one would sweep the hand through the tabletop); then the next pose, where the
   // look finds the object where it is now, or the end when no attempt is left.

@@ -1,5 +1,6 @@
 #include "scenarios/suite.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <map>
@@ -194,7 +195,13 @@ Suite LoadSuite(const std::string& path, const std::vector<std::string>& overrid
   for (const Entry& entry : entries) {
     for (const auto& point : points) {
       std::vector<std::string> all = entry.overrides;
-      all.insert(all.end(), common.begin(), common.end());
+      // The suite's seeds and policies, where the entry does not set its own.
+      for (const auto& c : common) {
+        const std::string key = c.substr(0, c.find('=') + 1);
+        const bool own = std::any_of(entry.overrides.begin(), entry.overrides.end(),
+                                     [&](const std::string& ov) { return ov.rfind(key, 0) == 0; });
+        if (!own) all.push_back(c);
+      }
       all.insert(all.end(), overrides.begin(), overrides.end());
       for (const auto& [key, value] : point) all.push_back(key + "=" + value);
       SuiteVariant v;

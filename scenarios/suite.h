@@ -8,6 +8,7 @@
 ///     - {file: ../thesis/ch9_policies.yaml, overrides: {queries.count: 3}}
 ///   seeds: 0..9                      # optional: replaces every scenario's seeds
 ///   policies: [tsp, plsa]            # optional: replaces every scenario's policies
+///                                    # (an entry's own overrides of either win)
 ///   sweep:                           # optional: every combination, for every scenario
 ///     scene.misplaced_rate: [0, 0.1, 0.3]
 ///   episode: {timeout_s: 1800, memory_mb: 4096}

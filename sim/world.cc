@@ -85,6 +85,7 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
       throw std::runtime_error(std::string("model has no body '") + links[k] + "'");
   }
   hand_body_ = arm_bodies_[2];
+  arm_base_body_ = m_->body_parentid[arm_bodies_[0]];
   finger_bodies_[0] = mj_name2id(m_, mjOBJ_BODY, "finger_left");
   finger_bodies_[1] = mj_name2id(m_, mjOBJ_BODY, "finger_right");
   resting_ = std::make_unique<RestingObjects>(m_, d_);
@@ -238,6 +239,35 @@ StepStatus World::Settle(double seconds) {
 }
 
 std::vector<std::string> World::RobotContactNames(int grasped_body) const {
+  return ContactNames(grasped_body, -1, false);
+}
+
+std::vector<std::string> World::ArmContactNames(int grasped_body, int ignored_body) const {
+  return ContactNames(grasped_body, ignored_body, true);
+}
+
+bool World::IsArmBody(int body) const {
+  for (; body > 0; body = m_->body_parentid[body]) {
+    if (body == arm_base_body_) return true;
+  }
+  return false;
+}
+
+bool World::HandTouches(int body) const {
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+    if (const int o = resting_->CarriedObjectBody(b1); o >= 0) b1 = o;
+    if (const int o = resting_->CarriedObjectBody(b2); o >= 0) b2 = o;
+    if (b2 == body) std::swap(b1, b2);
+    if (b1 == body && (b2 == hand_body_ || b2 == finger_bodies_[0] || b2 == finger_bodies_[1]))
+      return true;
+  }
+  return false;
+}
+
+std::vector<std::string> World::ContactNames(int grasped_body, int ignored_body,
+                                             bool arm_only) const {
   std::vector<std::string> names;
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];
@@ -250,6 +280,8 @@ std::vector<std::string> World::RobotContactNames(int grasped_body) const {
     const int carried = resting_->CarriedObjectBody(body);
     if (carried >= 0) body = carried;
     const int hand = m_->geom_bodyid[mine];
+    if (arm_only && !IsArmBody(hand)) continue;
+    if (body == ignored_body) continue;
     if (body == grasped_body &&
         (hand == hand_body_ || hand == finger_bodies_[0] || hand == finger_bodies_[1])) {
       continue;

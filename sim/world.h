@@ -81,6 +81,13 @@ class World {
   /// "geom <id>"; the robot's geom or body; sorted, without repeats. Contacts of the hand and
   /// fingers with body `grasped_body` are left out.
   std::vector<std::string> RobotContactNames(int grasped_body = -1) const;
+  /// The same for the arm alone (its mount, links, hand and fingers): what the arm touches now
+  /// other than the floor, body `grasped_body` with the hand and fingers, and body
+  /// `ignored_body` with any part (an object being carried, which may lean on the forearm).
+  std::vector<std::string> ArmContactNames(int grasped_body = -1, int ignored_body = -1) const;
+  /// Whether the hand or a finger touches body `body` now (an object simulated by a carrier
+  /// counts as its object).
+  bool HandTouches(int body) const;
   /// The gripper frame's origin (between the finger tips) in W.
   Eigen::Vector3d GripperPositionW() const;
   /// Takes object "obj_<index>" out of the home (a person took it from the robot): it rests
@@ -103,6 +110,10 @@ class World {
 
  private:
   void UpdateSleep();
+  // RobotContactNames' list without `ignored_body`, of the arm's contacts alone when
+  // `arm_only`.
+  std::vector<std::string> ContactNames(int grasped_body, int ignored_body, bool arm_only) const;
+  bool IsArmBody(int body) const;
   /// Puts the attached object at its grasp pose in the gripper frame.
   void FollowGripper();
   int JointQpos(const char* name) const;
@@ -117,7 +128,7 @@ class World {
   double sleep_radius_m_{0.35};
   int floor_geom_{-1};
   int gripper_site_{-1}, robot_body_{-1}, arm_bodies_[3]{-1, -1, -1};
-  int hand_body_{-1}, finger_bodies_[2]{-1, -1};
+  int arm_base_body_{-1}, hand_body_{-1}, finger_bodies_[2]{-1, -1};
   long long steps_{0};
   // The magic grasp: the attached object, its body, its pose in the gripper frame and, for a
   // free body, its geoms' collision bits while it is attached.

@@ -267,11 +267,22 @@ class EpisodeRun {
   // The query's outcome from the agent's state, with what the world holds at its end.
   void Judge(QueryRecord* q, bool timed_out);
   Observation Observe(bool want_rgbd);
+  // Every object's true bounding box now (index as SceneSpec::objects).
+  std::vector<TrueBox> ObjectBoxes() const;
+  // What the judge follows from tick to tick: contacts under way, and a delivery's target.
+  struct Watch {
+    int target_body{-1};
+    bool touching{false}, arm_touching{false};
+    std::optional<PickWatch> pick;
+  };
   // One control tick of the agent and the world; records the trajectory (under query `qi`, -1
-  // while learning passively) and counts contacts begun with anything but the floor and
-  // `target_body`. False if the simulation diverged.
-  bool Tick(int qi, int target_body, bool* touching, int* collisions,
-            std::vector<std::pair<double, std::string>>* collision_log);
+  // while learning passively), counts contacts begun with anything but the floor and the
+  // target (the query's or the passive phase's), and follows the target's pick. False if the
+  // simulation diverged.
+  bool Tick(int qi, Watch* watch);
+  // The stages the world shows after a tick of query `qi`: the target's pick and drops, the
+  // arm's contacts.
+  void WatchStages(QueryRecord* q, Watch* watch);
   void MarkRest(std::size_t from, const std::string& outcome);
   EpisodeTrace Finish(const std::string& reason);
   bool OutOfTime() const { return world_.time_s() - episode_start_ >= hooks_.max_sim_s - 1e-9; }
@@ -427,6 +438,16 @@ bool EpisodeRun::SettleAndCheck(std::string* reason) {
   return true;
 }
 
+std::vector<TrueBox> EpisodeRun::ObjectBoxes() const {
+  std::vector<TrueBox> boxes;
+  for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
+    // The body's origin is its bounding box's centre (scenes/mjcf_writer.cc).
+    const sim::BodyPose p = world_.Body(world_.BodyId("obj_" + std::to_string(i)));
+    boxes.push_back({p.position_W, p.orientation_W, spec_.objects[i].size_m});
+  }
+  return boxes;
+}
+
 Observation EpisodeRun::Observe(bool want_rgbd) {
   Observation obs;
   obs.stamp_s = world_.time_s();
@@ -454,8 +475,7 @@ Observation EpisodeRun::Observe(bool want_rgbd) {
   return obs;
 }
 
-bool EpisodeRun::Tick(int qi, int target_body, bool* touching, int* collisions,
-                      std::vector<std::pair<double, std::string>>* collision_log) {
+bool EpisodeRun::Tick(int qi, Watch* watch) {
   Command cmd;
   {
     ScopeTimer timer(&trace_.timings.agent_s);
@@ -492,26 +512,59 @@ bool EpisodeRun::Tick(int qi, int target_body, bool* touching, int* collisions,
     q.uncarried_objects = std::max(q.uncarried_objects, world_.uncarried());
     q.uncarried_s += steps_per_tick_ * scenario_.sim.timestep_s;
   }
-  const std::vector<std::string> contacts = world_.RobotContactNames(target_body);
+  const std::vector<std::string> contacts = world_.RobotContactNames(watch->target_body);
   const bool touches = !contacts.empty();
-  if (touches && !*touching) {
-    ++*collisions;
-    std::string what;
-    for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
-    if (collision_log) collision_log->emplace_back(world_.time_s(), what);
+  if (touches && !watch->touching) {
+    if (qi < 0) {
+      ++trace_.passive_collisions;
+    } else {
+      QueryRecord& q = trace_.queries[qi];
+      ++q.collisions;
+      std::string what;
+      for (const auto& c : contacts) what += (what.empty() ? "" : ", ") + c;
+      q.collision_log.emplace_back(world_.time_s(), what);
+    }
   }
-  *touching = touches;
+  watch->touching = touches;
+  if (qi >= 0) WatchStages(&trace_.queries[qi], watch);
   obs_ = Observe(cmd.request_rgbd);
   return true;
 }
 
+void EpisodeRun::WatchStages(QueryRecord* q, Watch* watch) {
+  const double t = world_.time_s();
+  const bool arm = !world_.ArmContactNames(-1, watch->target_body).empty();
+  if (arm && !watch->arm_touching) ++q->stages.arm_collisions;
+  watch->arm_touching = arm;
+  if (!watch->pick) return;
+  const bool in_hand =
+      world_.attached_object() == q->target_index || world_.HandTouches(watch->target_body);
+  const double z = world_.Body(watch->target_body).position_W.z();
+  switch (watch->pick->Update(t, z, in_hand)) {
+    case PickWatch::Change::kPicked:
+      q->stage_log.emplace_back(t, "picked (judge): the target lifted 5 cm and held 2 s");
+      break;
+    case PickWatch::Change::kDropped: {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "dropped (judge): the target out of the hand at %.2f m", z);
+      q->stage_log.emplace_back(t, buf);
+      break;
+    }
+    case PickWatch::Change::kNone:
+      break;
+  }
+  q->stages.picked_s = watch->pick->picked_s();
+  q->stages.drops = watch->pick->drops();
+}
+
 bool EpisodeRun::PassivePhase() {
   trace_.passive_start_s = world_.time_s();
-  bool touching = world_.RobotContacts() > 0;
+  Watch watch;
+  watch.touching = world_.RobotContacts() > 0;
   agent_->StartPassiveLearning(scenario_.passive_learning.wander_s, world_.time_s());
   obs_ = Observe(false);
   while (agent_->state() == planning::QueryState::kLearning && !OutOfTime()) {
-    if (!Tick(-1, -1, &touching, &trace_.passive_collisions, nullptr)) {
+    if (!Tick(-1, &watch)) {
       MarkRest(0, "sim_diverged");
       return false;
     }
@@ -539,20 +592,26 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
   q.start_s = world_.time_s();
   q.start_pose = world_.BasePose();
   q.first_event = agent.events().size();
-  bool touching = world_.RobotContacts() > 0;
+  Watch watch;
+  watch.touching = world_.RobotContacts() > 0;
+  watch.target_body = world_.BodyId("obj_" + std::to_string(q.target_index));
+  watch.arm_touching = !world_.ArmContactNames(-1, watch.target_body).empty();
+  q.objects_start_W = ObjectBoxes();
+  if (scenario_.queries.task == scenarios::Task::kDeliver) {
+    watch.pick.emplace(q.start_s, world_.Body(watch.target_body).position_W.z());
+  }
   agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s);
   q.sought_label = agent.sought_label();
   if (agent.map().complete) q.semantic_scores = agent.request_similarity();
   obs_ = Observe(false);
   bool timed_out = false;
-  const int target_body = world_.BodyId("obj_" + std::to_string(q.target_index));
   while (agent.state() == planning::QueryState::kSearching) {
     if (world_.time_s() - q.start_s > scenario_.queries.timeout_s) {
       timed_out = true;
       break;
     }
     if (OutOfTime()) break;
-    if (!Tick(static_cast<int>(qi), target_body, &touching, &q.collisions, &q.collision_log)) {
+    if (!Tick(static_cast<int>(qi), &watch)) {
       q.end_s = world_.time_s();
       q.end_event = agent.events().size();
       q.outcome = "sim_diverged";
@@ -570,10 +629,14 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
   q.end_event = agent.events().size();
   const int body = world_.BodyId("obj_" + std::to_string(q.target_index));
   if (body >= 0) q.target_position_W = world_.Body(body).position_W;
-  for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
-    // The body's origin is its bounding box's centre (scenes/mjcf_writer.cc).
-    const sim::BodyPose p = world_.Body(world_.BodyId("obj_" + std::to_string(i)));
-    q.objects_W.push_back({p.position_W, p.orientation_W, spec_.objects[i].size_m});
+  q.objects_W = ObjectBoxes();
+  for (std::size_t e = q.first_event; e < q.end_event; ++e) {
+    q.stages.grasp_attempts += agent.events()[e].type == planning::EventType::kGrasped ||
+                               agent.events()[e].type == planning::EventType::kGraspEmpty;
+  }
+  // The hand opens for the person: carried if the target is still held since its pick.
+  if (agent.state() == planning::QueryState::kDelivered && watch.pick && watch.pick->holding()) {
+    q.stages.carried_s = q.end_s - q.start_s;
   }
   if (OutOfTime()) {
     q.outcome = "stopped";
@@ -595,6 +658,7 @@ void EpisodeRun::Judge(QueryRecord* q, bool timed_out) {
       break;
     case planning::QueryState::kDelivered:
       q->outcome = DeliveredOutcome(&world_, spec_, q);
+      if (q->outcome == "delivered") q->stages.delivered_s = world_.time_s() - q->start_s;
       break;
     case planning::QueryState::kFailed:
       q->outcome = agent.failure_reason().substr(0, agent.failure_reason().find(':'));

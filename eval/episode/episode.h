@@ -11,6 +11,7 @@
 
 #include "core/mjcf_model.h"
 #include "core/types.h"
+#include "eval/episode/stages.h"
 #include "perception/inspect.h"
 #include "perception/recognizer.h"
 #include "perception/semantic_memory.h"
@@ -74,6 +75,11 @@ struct QueryRecord {
   /// Every object's true bounding box when the agent answered (index as SceneSpec::objects),
   /// for the judge's nearest-object test.
   std::vector<TrueBox> objects_W;
+  std::vector<TrueBox> objects_start_W;  // and when it was asked (the judge's found stage)
+  /// The fetch's stages as the judge saw them (found_s is the judge's, from the events).
+  FetchStages stages;
+  /// What the judge saw of the target's pick and of the arm's contacts: sim time and text.
+  std::vector<std::pair<double, std::string>> stage_log;
   /// Objects near the robot left without a physics carrier: the most at once, and the sim
   /// time during the query that any was left (0 in a sound run).
   int uncarried_objects{0};

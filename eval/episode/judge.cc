@@ -92,6 +92,12 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
     r.privileges = privileges;
     r.uncarried_objects = q.uncarried_objects;
     r.uncarried_s = q.uncarried_s;
+    r.picked_s = q.stages.picked_s;
+    r.carried_s = q.stages.carried_s;
+    r.delivered_s = q.stages.delivered_s;
+    r.grasp_attempts = q.stages.grasp_attempts;
+    r.drops = q.stages.drops;
+    r.arm_collisions = q.stages.arm_collisions;
     r.trajectory_hash = hash;
     r.sim_time_s = q.end_s - q.start_s;
     r.wall_time_s = trace.wall_time_s;
@@ -147,7 +153,15 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
         inspection_s += ev.stamp_s - arrived_at;
         arrived_at = -1.0;
       }
-      if (ev.type == planning::EventType::kFound) reported = ev.position_W;
+      if (ev.type == planning::EventType::kFound) {
+        reported = ev.position_W;
+        double distance_m = 0.0;
+        if (!r.found_s &&
+            NearestObject(q.objects_start_W, ev.position_W, &distance_m) == q.target_index &&
+            distance_m <= params.found_tolerance_m) {
+          r.found_s = ev.stamp_s - q.start_s;
+        }
+      }
       if (ev.type == planning::EventType::kReplan || ev.type == planning::EventType::kRecovery)
         ++r.replans;
       if (ev.type == planning::EventType::kUnreachable && ev.table == q.target_table)

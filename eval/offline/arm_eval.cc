@@ -39,14 +39,6 @@ void Stand(sim::World* world, const robots::ShellyParams& robot, const Pose2& po
   world->SetBasePose(pose);
 }
 
-bool IsArmPart(const std::string& contact) {
-  for (const char* part : {"(upper_arm)", "(forearm)", "(robot_hand)", "(robot_finger_left)",
-                           "(robot_finger_right)", "(arm_base)", "(hand)"}) {
-    if (contact.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
-
 struct Execution {
   std::vector<std::string> contacts;
   double error_m{0};
@@ -75,9 +67,7 @@ Execution Execute(const MjcfModel& mjcf, const robots::ShellyParams& robot, cons
     if (world.Step(per_tick) != sim::StepStatus::kOk) {
       throw std::runtime_error("arm bench: diverged: " + world.diverged_reason());
     }
-    for (const auto& c : world.RobotContactNames(target)) {
-      if (IsArmPart(c)) contacts.insert(c);
-    }
+    for (const auto& c : world.ArmContactNames(target)) contacts.insert(c);
     if (done || world.time_s() - t0 > 120.0) break;
   }
   Execution e;

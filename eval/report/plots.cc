@@ -90,6 +90,37 @@ bool PlotBarPairs(const std::vector<std::string>& labels, const std::string& nam
   return Run(g.str(), title, png, why);
 }
 
+bool PlotGroupedBars(const std::vector<std::string>& labels,
+                     const std::vector<std::pair<std::string, std::vector<Bar>>>& series,
+                     const std::string& title, const std::string& ylabel, const std::string& png,
+                     std::string* why) {
+  if (series.empty() || labels.empty()) {
+    *why = "no bars";
+    return false;
+  }
+  const double group = 0.8, width = group / series.size();
+  std::ostringstream g, plot;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    g << "$s" << k << " << EOD\n";
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const Bar& b = series[k].second[i];
+      g << Number(i - 0.5 * group + (k + 0.5) * width) << " " << Label(labels[i]) << " "
+        << Number(b.value) << " " << Number(b.lo) << " " << Number(b.hi) << "\n";
+    }
+    g << "EOD\n";
+    plot << (k ? ", \\\n     " : "plot ") << "$s" << k << " using 1:3:4:5:(" << Number(width)
+         << ") with boxerrorbars title " << Label(series[k].first);
+  }
+  g << "set ylabel " << Label(ylabel) << " noenhanced\nset style fill solid 0.45 border -1\n"
+    << "set xtics (";
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    g << (i ? ", " : "") << Label(labels[i]) << " " << i;
+  g << ") noenhanced\nset key outside right noenhanced\n"
+    << "set xrange [-0.6:" << labels.size() - 0.4 << "]\nset yrange [0:1.05]\n"
+    << plot.str() << "\n";
+  return Run(g.str(), title, png, why);
+}
+
 bool PlotEcdf(const std::map<std::string, std::vector<double>>& series, const std::string& title,
               const std::string& xlabel, const std::string& png, std::string* why) {
   std::ostringstream g, plot;

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace seekbench::eval {
@@ -24,6 +25,13 @@ bool PlotBarPairs(const std::vector<std::string>& labels, const std::string& nam
                   const std::vector<double>& a, const std::string& name_b,
                   const std::vector<Bar>& b, const std::string& title, const std::string& ylabel,
                   const std::string& png, std::string* why);
+
+/// Bar groups: one group per label, one bar with its interval per series in each group (e.g.
+/// the stages of a fetch per policy); values in [0, 1].
+bool PlotGroupedBars(const std::vector<std::string>& labels,
+                     const std::vector<std::pair<std::string, std::vector<Bar>>>& series,
+                     const std::string& title, const std::string& ylabel, const std::string& png,
+                     std::string* why);
 
 /// Empirical CDFs, one step line per series.
 bool PlotEcdf(const std::map<std::string, std::vector<double>>& series, const std::string& title,

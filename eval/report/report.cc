@@ -13,6 +13,7 @@
 #include "eval/report/buffer_curve.h"
 #include "eval/report/plots.h"
 #include "eval/report/report_html.h"
+#include "eval/report/stage_funnel.h"
 #include "eval/report/summary_format.h"
 #include "eval/stats/paired.h"
 #include "eval/store/episode_id.h"
@@ -459,6 +460,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   if (!suite.sweep_keys.empty()) WriteSweep(os, out_dir, suite, rows);
   WritePaired(os, out_dir, CompareAll(rows, suite.variants.front().scenario.policies));
   WriteAblation(os, rows);
+  WriteStageFunnels(os, out_dir, suite, rows);
   std::map<std::string, std::map<std::string, int>> reasons;
   for (const auto& r : rows) {
     if (r.status != RowStatus::kSuccess) ++reasons[r.policy][r.failure_reason];
@@ -474,14 +476,13 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
         "target as a star, numbers at the approach points in visiting order; below each, the "
         "executive's timeline.";
   std::map<std::tuple<std::string, std::string, long long>, std::pair<int, int>> episodes;
-  bool rank = false;
+  std::map<std::string, scenarios::Task> task;  // per variant: what a success is
+  for (const auto& v : suite.variants) task[v.id] = v.scenario.queries.task;
   for (const auto& r : rows) {
     auto& e = episodes[{r.variant, r.policy, r.seed}];
     e.first += r.status == RowStatus::kSuccess;
     ++e.second;
   }
-  for (const auto& v : suite.variants)
-    rank = rank || v.scenario.queries.task == scenarios::Task::kRank;
   if (episodes.size() > kEpisodesShown) {
     os << " The first " << kEpisodesShown << " of " << episodes.size()
        << " episodes are shown; every episode's files are under `episodes/`.";
@@ -490,8 +491,11 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   std::size_t shown = 0;
   for (const auto& [key, counts] : episodes) {
     const std::string id = EpisodeId(std::get<0>(key), std::get<1>(key), std::get<2>(key));
+    const scenarios::Task t = task[std::get<0>(key)];
     const std::string outcome = std::to_string(counts.first) + "/" + std::to_string(counts.second) +
-                                (rank ? " ranked right" : " found");
+                                (t == scenarios::Task::kRank      ? " ranked right"
+                                 : t == scenarios::Task::kDeliver ? " delivered"
+                                                                  : " found");
     if (shown++ >= kEpisodesShown) {
       os << "- " << id << ": " << outcome << "\n";
       continue;

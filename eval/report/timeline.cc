@@ -1,5 +1,6 @@
 #include "eval/report/timeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,21 +64,38 @@ void WriteTimeline(const EpisodeTrace& trace, const std::string& path) {
     tl << "query " << q.index + 1 << ": " << q.category << " (" << q.target_object << " on table "
        << trace.spec.tables[q.target_table].name << ") -> " << q.outcome
        << (q.failure_detail.empty() ? "" : " (" + q.failure_detail + ")") << "\n";
-    std::size_t next_collision = 0;
-    auto collisions_until = [&](double stamp) {
-      for (; next_collision < q.collision_log.size() &&
-             q.collision_log[next_collision].first <= stamp;
-           ++next_collision) {
+    if (q.stages.picked_s || q.stages.grasp_attempts > 0) {
+      auto stage = [](const std::optional<double>& s) {
+        if (!s) return std::string("-");
+        char buf[32];
+        std::snprintf(buf, sizeof(buf), "%.1f s", *s);
+        return std::string(buf);
+      };
+      tl << "  stages (judge): picked " << stage(q.stages.picked_s) << ", carried "
+         << stage(q.stages.carried_s) << ", delivered " << stage(q.stages.delivered_s) << "; "
+         << q.stages.grasp_attempts << " grasp attempts, " << q.stages.drops << " drops, "
+         << q.stages.arm_collisions << " arm contacts\n";
+    }
+    // The judge's notes (collisions, the target's pick and drops) among the agent's events.
+    std::vector<std::pair<double, std::string>> notes;
+    for (const auto& [t, what] : q.collision_log)
+      notes.emplace_back(t, "collision (judge): " + what);
+    notes.insert(notes.end(), q.stage_log.begin(), q.stage_log.end());
+    std::stable_sort(notes.begin(), notes.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::size_t next_note = 0;
+    auto notes_until = [&](double stamp) {
+      for (; next_note < notes.size() && notes[next_note].first <= stamp; ++next_note) {
         char buf[64];
-        std::snprintf(buf, sizeof(buf), "  %8.2f s  ", q.collision_log[next_collision].first);
-        tl << buf << "collision (judge): " << q.collision_log[next_collision].second << "\n";
+        std::snprintf(buf, sizeof(buf), "  %8.2f s  ", notes[next_note].first);
+        tl << buf << notes[next_note].second << "\n";
       }
     };
     for (std::size_t e = q.first_event; e < q.end_event; ++e) {
-      collisions_until(trace.events[e].stamp_s);
+      notes_until(trace.events[e].stamp_s);
       WriteEvent(trace, trace.events[e], tl);
     }
-    collisions_until(std::numeric_limits<double>::infinity());
+    notes_until(std::numeric_limits<double>::infinity());
   }
 }
 

@@ -34,6 +34,9 @@ std::string RowDigest(const ResultRow& r) {
      << (r.reported_distance_m ? *r.reported_distance_m : -1.0) << '|'
      << (r.target_offset_m ? *r.target_offset_m : -1.0) << '|' << r.uncarried_objects << '|'
      << r.uncarried_s;
+  for (const auto& stage : {r.found_s, r.picked_s, r.carried_s, r.delivered_s})
+    os << '|' << (stage ? *stage : -1.0);
+  os << '|' << r.grasp_attempts << '|' << r.drops << '|' << r.arm_collisions;
   const std::string s = os.str();
   return Hex(Fnv1a64(s.data(), s.size()));
 }

@@ -51,7 +51,14 @@ std::vector<std::pair<const char*, Cell>> Cells(const ResultRow& r) {
           {"reported_distance_m", Number(r.reported_distance_m)},
           {"target_offset_m", Number(r.target_offset_m)},
           {"uncarried_objects", Number(static_cast<long long>(r.uncarried_objects))},
-          {"uncarried_s", Number(r.uncarried_s)}};
+          {"uncarried_s", Number(r.uncarried_s)},
+          {"found_s", Number(r.found_s)},
+          {"picked_s", Number(r.picked_s)},
+          {"carried_s", Number(r.carried_s)},
+          {"delivered_s", Number(r.delivered_s)},
+          {"grasp_attempts", Number(static_cast<long long>(r.grasp_attempts))},
+          {"drops", Number(static_cast<long long>(r.drops))},
+          {"arm_collisions", Number(static_cast<long long>(r.arm_collisions))}};
 }
 
 // A cell as CSV writes it: a text as it is, a number in JSON's form, null as nothing.

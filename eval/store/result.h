@@ -68,6 +68,15 @@ struct ResultRow {
   /// collide; sim/resting_objects.h): the most at once, and the sim time any was left.
   int uncarried_objects{0};
   double uncarried_s{0.0};
+  /// A fetch's stages (HomeRobot OVMM's), each the sim time from the query's start at which
+  /// the judge saw it reached, null if not: found (the target reported, within the found
+  /// tolerance of where it stood when asked), picked (lifted 5 cm and held by the hand 2 s),
+  /// carried (still held when the hand opened for the person, no drop since), delivered (the
+  /// person has the target). A find query has found_s alone.
+  std::optional<double> found_s, picked_s, carried_s, delivered_s;
+  int grasp_attempts{0};  // arm grasps that closed the fingers
+  int drops{0};           // the target out of the hand after a pick
+  int arm_collisions{0};  // contacts begun between the arm and anything but the target
 };
 
 }  // namespace seekbench::eval

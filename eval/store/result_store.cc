@@ -65,6 +65,13 @@ CREATE TABLE IF NOT EXISTS results (
   target_offset_m REAL,
   uncarried_objects INTEGER NOT NULL DEFAULT 0,
   uncarried_s REAL NOT NULL DEFAULT 0,
+  found_s REAL,
+  picked_s REAL,
+  carried_s REAL,
+  delivered_s REAL,
+  grasp_attempts INTEGER NOT NULL DEFAULT 0,
+  drops INTEGER NOT NULL DEFAULT 0,
+  arm_collisions INTEGER NOT NULL DEFAULT 0,
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   PRIMARY KEY (suite, scenario_hash, seed, policy, query_index, code_version)
 );
@@ -85,9 +92,11 @@ constexpr const char* kInsertRowSql =
     "time_to_container_s, path_length_m, containers_visited, sim_time_s, wall_time_s, "
     "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans, "
     "request, target_table, semantic_scores, fallback, variant, params, reported_object, "
-    "reported_distance_m, target_offset_m, uncarried_objects, uncarried_s) "
+    "reported_distance_m, target_offset_m, uncarried_objects, uncarried_s, found_s, picked_s, "
+    "carried_s, delivered_s, grasp_attempts, drops, arm_collisions) "
     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
-    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34)";
+    "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35, ?36, "
+    "?37, ?38, ?39, ?40, ?41)";
 
 // Columns added after the first schema, with their definitions: a store written by an older
 // seekbench gains them on open (older rows read NULL or 0).
@@ -108,6 +117,13 @@ constexpr std::pair<const char*, const char*> kAddedColumns[] = {
     {"target_offset_m", "REAL"},
     {"uncarried_objects", "INTEGER NOT NULL DEFAULT 0"},
     {"uncarried_s", "REAL NOT NULL DEFAULT 0"},
+    {"found_s", "REAL"},
+    {"picked_s", "REAL"},
+    {"carried_s", "REAL"},
+    {"delivered_s", "REAL"},
+    {"grasp_attempts", "INTEGER NOT NULL DEFAULT 0"},
+    {"drops", "INTEGER NOT NULL DEFAULT 0"},
+    {"arm_collisions", "INTEGER NOT NULL DEFAULT 0"},
 };
 constexpr std::pair<const char*, const char*> kAddedEpisodeColumns[] = {
     {"variant", "TEXT NOT NULL DEFAULT ''"},
@@ -125,7 +141,8 @@ constexpr const char* kSelectRowsSql =
     "containers_visited, sim_time_s, wall_time_s, trajectory_hash, spl, collisions, "
     "localization_error_m, localization_error_max_m, replans, request, target_table, "
     "semantic_scores, fallback, variant, params, reported_object, reported_distance_m, "
-    "target_offset_m, uncarried_objects, uncarried_s FROM results ";
+    "target_offset_m, uncarried_objects, uncarried_s, found_s, picked_s, carried_s, "
+    "delivered_s, grasp_attempts, drops, arm_collisions FROM results ";
 constexpr const char* kRowsOrderSql =
     " ORDER BY suite, variant, policy, seed, query_index, scenario_hash, code_version";
 
@@ -417,6 +434,13 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(32, row.target_offset_m);
       insert_row.Bind(33, row.uncarried_objects);
       insert_row.Bind(34, row.uncarried_s);
+      insert_row.Bind(35, row.found_s);
+      insert_row.Bind(36, row.picked_s);
+      insert_row.Bind(37, row.carried_s);
+      insert_row.Bind(38, row.delivered_s);
+      insert_row.Bind(39, row.grasp_attempts);
+      insert_row.Bind(40, row.drops);
+      insert_row.Bind(41, row.arm_collisions);
       insert_row.Run();
     }
   }  // Statements are finalized before COMMIT.
@@ -490,6 +514,13 @@ std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
     row.target_offset_m = query.OptionalDouble(31);
     row.uncarried_objects = query.Int(32);
     row.uncarried_s = query.Double(33);
+    row.found_s = query.OptionalDouble(34);
+    row.picked_s = query.OptionalDouble(35);
+    row.carried_s = query.OptionalDouble(36);
+    row.delivered_s = query.OptionalDouble(37);
+    row.grasp_attempts = query.Int(38);
+    row.drops = query.Int(39);
+    row.arm_collisions = query.Int(40);
     rows.push_back(std::move(row));
   }
   return rows;

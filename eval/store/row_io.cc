@@ -54,6 +54,13 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
     optional("target_offset_m", r.target_offset_m);
     e << YAML::Key << "uncarried_objects" << YAML::Value << r.uncarried_objects;
     e << YAML::Key << "uncarried_s" << YAML::Value << r.uncarried_s;
+    optional("found_s", r.found_s);
+    optional("picked_s", r.picked_s);
+    optional("carried_s", r.carried_s);
+    optional("delivered_s", r.delivered_s);
+    e << YAML::Key << "grasp_attempts" << YAML::Value << r.grasp_attempts;
+    e << YAML::Key << "drops" << YAML::Value << r.drops;
+    e << YAML::Key << "arm_collisions" << YAML::Value << r.arm_collisions;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
@@ -104,6 +111,13 @@ std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episod
       r.target_offset_m = optional("target_offset_m");
       r.uncarried_objects = n["uncarried_objects"].as<int>(0);
       r.uncarried_s = n["uncarried_s"].as<double>(0.0);
+      r.found_s = optional("found_s");
+      r.picked_s = optional("picked_s");
+      r.carried_s = optional("carried_s");
+      r.delivered_s = optional("delivered_s");
+      r.grasp_attempts = n["grasp_attempts"].as<int>(0);
+      r.drops = n["drops"].as<int>(0);
+      r.arm_collisions = n["arm_collisions"].as<int>(0);
       rows.push_back(r);
     }
   } catch (const YAML::Exception& e) {

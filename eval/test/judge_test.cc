@@ -44,6 +44,7 @@ EpisodeTrace Trace(const Eigen::Vector3d& reported) {
   q.target_index = 0;
   q.objects_W = {{{5.0, 0.0, 0.80}, Eigen::Quaterniond::Identity(), {0.08, 0.08, 0.10}},
                  {{5.0, 0.10, 0.80}, Eigen::Quaterniond::Identity(), {0.08, 0.08, 0.10}}};
+  q.objects_start_W = q.objects_W;
   t.queries = {q};
   t.privileges = {"ground_truth_container"};
   return t;
@@ -98,6 +99,21 @@ TEST(JudgeTest, TheNearestTrueObjectMustBeTheTarget) {
   EXPECT_NEAR(*Score(turned, JudgeParams{})[0].reported_distance_m, 0.0, 1e-12);
   double d = -1;
   EXPECT_EQ(NearestObject({}, Eigen::Vector3d::Zero(), &d), -1);
+}
+
+TEST(JudgeTest, TheFoundStageIsTheFirstReportOfTheTargetWhereItStoodWhenAsked) {
+  EXPECT_EQ(Score(Trace({5.01, 0.0, 0.82}), JudgeParams{})[0].found_s, 11.0);
+  EXPECT_FALSE(Score(Trace({5.0, 0.095, 0.80}), JudgeParams{})[0].found_s);  // the neighbour
+  // A delivery: the target reported, then carried off (its box at the end is elsewhere).
+  EpisodeTrace carried = Trace({5.01, 0.0, 0.82});
+  carried.queries[0].objects_W[0].center_W = {0.0, -1.0, 1.0};
+  carried.queries[0].stages.picked_s = 20.0;
+  carried.queries[0].stages.grasp_attempts = 2;
+  const ResultRow r = Score(carried, JudgeParams{})[0];
+  EXPECT_EQ(r.found_s, 11.0);
+  EXPECT_EQ(r.picked_s, 20.0);
+  EXPECT_EQ(r.grasp_attempts, 2);
+  EXPECT_FALSE(r.delivered_s);
 }
 
 TEST(JudgeTest, ArrivalFarFromTheTableDoesNotCount) {

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "eval/store/row_io.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -71,6 +73,13 @@ ResultRow MakeRow(const EpisodeRecord& ep, int query_index) {
   row.localization_error_m = 0.004;
   row.localization_error_max_m = 0.012;
   row.replans = 2 * query_index;
+  row.uncarried_objects = query_index;
+  row.uncarried_s = 0.25 * query_index;
+  if (query_index != 1) row.found_s = 30.0 + query_index;
+  if (query_index == 2) row.picked_s = 61.0 / 3.0 + 40.0, row.carried_s = 90.5;
+  row.grasp_attempts = query_index;
+  row.drops = query_index / 2;
+  row.arm_collisions = 3 * query_index;
   return row;
 }
 
@@ -98,6 +107,15 @@ void ExpectRowEq(const ResultRow& a, const ResultRow& b) {
   EXPECT_EQ(a.localization_error_m, b.localization_error_m);
   EXPECT_EQ(a.localization_error_max_m, b.localization_error_max_m);
   EXPECT_EQ(a.replans, b.replans);
+  EXPECT_EQ(a.uncarried_objects, b.uncarried_objects);
+  EXPECT_EQ(a.uncarried_s, b.uncarried_s);
+  EXPECT_EQ(a.found_s, b.found_s);
+  EXPECT_EQ(a.picked_s, b.picked_s);
+  EXPECT_EQ(a.carried_s, b.carried_s);
+  EXPECT_EQ(a.delivered_s, b.delivered_s);
+  EXPECT_EQ(a.grasp_attempts, b.grasp_attempts);
+  EXPECT_EQ(a.drops, b.drops);
+  EXPECT_EQ(a.arm_collisions, b.arm_collisions);
 }
 
 // Each test gets its own database file, removed before and after.
@@ -147,6 +165,32 @@ TEST_F(ResultStoreTest, RoundTripsThroughReopen) {
   }
   EXPECT_EQ(read[1].time_to_container_s, std::nullopt);
   EXPECT_TRUE(store.Rows("other_suite").empty());
+}
+
+TEST(RowIoTest, RowsRoundTripThroughTheWorkersYaml) {
+  const EpisodeRecord ep = MakeEpisode(7, "tsp");
+  std::vector<ResultRow> rows = {MakeRow(ep, 0), MakeRow(ep, 1), MakeRow(ep, 2)};
+  rows[2].delivered_s = 120.0 / 7.0;
+  EpisodeTiming timing{12.5, 0.5};
+  std::string failure;
+  EpisodeTiming read_timing;
+  const std::vector<ResultRow> read =
+      RowsFromYaml(RowsToYaml(rows, "crash: SIGSEGV", timing), &failure, &read_timing);
+  EXPECT_EQ(failure, "crash: SIGSEGV");
+  EXPECT_EQ(read_timing.episode_s, 12.5);
+  ASSERT_EQ(read.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE("query_index " + std::to_string(i));
+    ResultRow expected = rows[i];
+    // The worker sends the metric fields; the keys are the parent's.
+    expected.suite = expected.scenario = expected.scenario_hash = expected.code_version = "";
+    expected.policy = "";
+    expected.seed = 0;
+    ResultRow got = read[i];
+    got.suite = got.scenario = got.scenario_hash = got.code_version = got.policy = "";
+    got.seed = 0;
+    ExpectRowEq(got, expected);
+  }
 }
 
 TEST_F(ResultStoreTest, AStoreFromBeforeTheNavigationColumnsIsMigratedAndKeepsItsRows) {

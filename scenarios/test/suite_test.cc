@@ -72,6 +72,20 @@ TEST(SuiteTest, ExpandsScenariosTimesTheSweepGrid) {
   EXPECT_EQ(one.variants[0].ParamsJson(), "");
 }
 
+TEST(SuiteTest, AnEntrysOwnSeedsAndPoliciesWinOverTheSuites) {
+  const std::string d = Dir();
+  std::ofstream(d + "/own.yaml")
+      << "suite: own\nscenarios:\n  - sub/a.yaml\n  - {file: sub/b.yaml, overrides: "
+         "{seeds: 1..1, policies: [ground_truth]}}\nseeds: 4..5\npolicies: [tsp, random]\n";
+  const Suite s = LoadSuite(d + "/own.yaml", {}, Load);
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[0].scenario.seeds.first, 4);
+  EXPECT_EQ(s.variants[0].scenario.policies, (std::vector<std::string>{"tsp", "random"}));
+  EXPECT_EQ(s.variants[1].scenario.seeds.first, 1);
+  EXPECT_EQ(s.variants[1].scenario.seeds.last, 1);
+  EXPECT_EQ(s.variants[1].scenario.policies, (std::vector<std::string>{"ground_truth"}));
+}
+
 TEST(SuiteTest, ASweptListNamesItsVariantsWithoutBrackets) {
   const std::string d = Dir();
   std::ofstream(d + "/ablation.yaml")
