@@ -57,14 +57,27 @@ void HashPose(std::uint64_t* h, const Pose2& p) {
   *h = Fnv1a64(q, sizeof(q), *h);
 }
 
-// The hand-over: the object attached to the gripper (the magic grasp) or else the one nearest
-// it, if one is between the fingers, goes to the person (out of the home). "delivered" if it
+// What the hand holds at the hand-over: the object attached to the gripper (the magic grasp),
+// else one the hand or a finger touches (the target first), else the one nearest the gripper if
+// one is between the fingers; -1 for none.
+int HeldObject(const sim::World& world, const scenes::SceneSpec& spec, int target) {
+  constexpr double kBetweenFingersM = 0.12;  // from the finger tips to the object's centre
+  if (world.attached_object() >= 0) return world.attached_object();
+  const auto touched = [&](int i) {
+    return world.HandTouches(world.BodyId("obj_" + std::to_string(i)));
+  };
+  if (touched(target)) return target;
+  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+    if (touched(i)) return i;
+  }
+  return NearestToGripper(world, spec, kBetweenFingersM);
+}
+
+// The hand-over: what the hand holds goes to the person (out of the home). "delivered" if it
 // was the target.
 std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, QueryRecord* q) {
-  constexpr double kBetweenFingersM = 0.12;  // from the finger tips to the object's centre
   const Eigen::Vector3d g = world->GripperPositionW();
-  const int held = world->attached_object() >= 0 ? world->attached_object()
-                                                 : NearestToGripper(*world, spec, kBetweenFingersM);
+  const int held = HeldObject(*world, spec, q->target_index);
   if (held < 0) {
     const Eigen::Vector3d t =
         world->Body(world->BodyId("obj_" + std::to_string(q->target_index))).position_W;

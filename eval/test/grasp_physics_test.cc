@@ -147,6 +147,9 @@ TEST(GraspPhysicsTest, SynthesizedGraspsLiftObjectsOfTheThesisScene) {
           planning::TimeArmPath({wp.lift, carry}, g.robot, planning::ArmPlanParams{}.Holding())[0]);
       r.Move(carry, 0.0, 2.0);
       const bool held = up && w->Body(body).position_W.z() - start.z() > 0.1;
+      // What the judge's stages and hand-over go by: the hand touches what it holds.
+      if (held) EXPECT_TRUE(w->HandTouches(body)) << o.category;
+      if (!up) EXPECT_FALSE(w->HandTouches(body) && end.z() - start.z() > 0.05) << o.category;
       carried += held;
       lifted += up;
       std::printf(
