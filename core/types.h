@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -104,6 +105,8 @@ struct JointState {
   double laser_tilt_rad{0.0};
   std::vector<double> arm_rad;  // shoulder yaw, shoulder pitch, elbow, wrist
   double gripper_m{0.0};
+  /// The finger pads' touch sensors (left, right): the normal force of what each pad touches (N).
+  std::array<double, 2> finger_touch_n{0.0, 0.0};
 };
 
 /// Everything the agent receives at one control tick. It never contains ground truth.

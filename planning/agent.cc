@@ -66,6 +66,8 @@ Command Agent::Step(const Observation& obs) {
                          ? (k_.estimate = ctx_.privileged->TruePose())
                          : localizer_.Update(ctx_, obs);
   UpdateRobotNode(k_, pose, t);
+  // The magic grasp holds without touch.
+  if (!learning && !ctx_.privileges.Has(Privilege::kGrasp)) WatchHold(k_, p_, obs, t);
   if (place_person_ && !learning) {
     place_person_ = false;
     Node& person = k_.graph.mutable_node(k_.person);

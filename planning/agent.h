@@ -69,7 +69,7 @@ class Agent {
   Command Step(const Observation& obs);
 
   QueryState state() const { return executive_.state(); }
-  /// kFailed: a short code (ungraspable, no_grasp, grasp_failed, person_unreachable,
+  /// kFailed: a short code (ungraspable, no_grasp, grasp_failed, slipped, person_unreachable,
   /// behaviour_error), a colon and the detail.
   const std::string& failure_reason() const { return executive_.failure_reason(); }
   /// True while the gripper holds what the robot grasped (it believes).

@@ -86,6 +86,11 @@ struct AgentParams {
   ArmSceneParams arm_scene;
   /// After lifting, fingers closer than this (each, m) hold nothing.
   double min_grip_opening_m{0.004};
+  /// A finger pad whose touch sensor reads less than this touches nothing (N). An object held
+  /// needs both pads on it; one carried is lost once neither pad has touched it for
+  /// hold_lost_s (a slip: the query ends `slipped`).
+  double min_touch_n{1.0};
+  double hold_lost_s{0.3};
   /// While the arm moves, the base servos back to where it began: this gain, within these.
   double station_gain_per_s{2.0};
   double station_max_speed_mps{0.05};
@@ -169,6 +174,8 @@ struct AgentParams {
     a->Section("arm_plan", &arm_plan);
     a->Section("arm_scene", &arm_scene);
     a->Visit("min_grip_opening_m", &min_grip_opening_m, 0.0, 1.0);
+    a->Visit("min_touch_n", &min_touch_n, 0.0, 100.0);
+    a->Visit("hold_lost_s", &hold_lost_s, 0.0, 10.0);
     a->Visit("station_gain_per_s", &station_gain_per_s, 0.0, 50.0);
     a->Visit("station_max_speed_mps", &station_max_speed_mps, 0.0, 1.0);
     a->Visit("station_max_yaw_rate_radps", &station_max_yaw_rate_radps, 0.0, 2.0);

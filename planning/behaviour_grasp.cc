@@ -507,9 +507,13 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
   const AgentParams& p = ctx.params;
   std::ostringstream detail;
   detail.precision(3);
-  detail << "fingers " << obs.joints.gripper_m << " m from the middle";
-  if (ctx.privileges.Has(Privilege::kGrasp) ? attached_
-                                            : obs.joints.gripper_m >= p.min_grip_opening_m) {
+  const auto& touch = obs.joints.finger_touch_n;
+  detail << "fingers " << obs.joints.gripper_m << " m from the middle, pads " << touch[0] << " and "
+         << touch[1] << " N";
+  // Held: the fingers stopped apart and both pads touch it.
+  const bool held =
+      obs.joints.gripper_m >= p.min_grip_opening_m && std::min(touch[0], touch[1]) >= p.min_touch_n;
+  if (ctx.privileges.Has(Privilege::kGrasp) ? attached_ : held) {
     k.graph.RemoveEdgesFrom(EdgeKind::kOn, k.found_node);
     k.graph.SetEdge(EdgeKind::kHolds, k.robot, k.found_node, 1.0, t);
     k.carry_arm_rad = carry_;

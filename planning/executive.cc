@@ -121,6 +121,8 @@ void Executive::StartQuery() {
   g.RemoveEdgesFrom(EdgeKind::kAt, k.robot);
   k.found.reset();
   k.found_node = NodeId{};
+  k.hold_lost_since_s = -1.0;
+  k.slipped.clear();
   k.glimpse_pending = false;
   k.frontiers_exhausted = false;
   failure_.clear();
@@ -364,6 +366,11 @@ Command Executive::Tick(const Observation& obs, double dt) {
   Command cmd = ctx_->Hold();
   std::string name;
   try {
+    if (searching && !ctx_->k.slipped.empty()) {
+      // The object left the hand on the way: it lies where no grasp plan reaches (the floor).
+      Fail(t, "slipped", ctx_->k.slipped);
+      return ctx_->Hold();
+    }
     if (!running_) {
       if (!Decide(t)) return ctx_->Hold();
     } else if (searching && ctx_->k.revision != revision_) {

@@ -67,6 +67,27 @@ void Localizer::Reset() {
   last_match_s_ = -1e18;
 }
 
+void WatchHold(Knowledge& k, const AgentParams& params, const Observation& obs, double t) {
+  const std::vector<NodeId> held = k.graph.Targets(EdgeKind::kHolds, k.robot);
+  if (held.empty() || !k.slipped.empty()) {
+    k.hold_lost_since_s = -1.0;
+    return;
+  }
+  const auto& touch = obs.joints.finger_touch_n;
+  if (std::max(touch[0], touch[1]) >= params.min_touch_n) {
+    k.hold_lost_since_s = -1.0;
+    return;
+  }
+  if (k.hold_lost_since_s < 0) k.hold_lost_since_s = t;
+  if (t - k.hold_lost_since_s < params.hold_lost_s - 1e-9) return;
+  std::ostringstream why;
+  why.precision(3);
+  why << k.graph.node(held.front()).label << " left the hand (pads " << touch[0] << " and "
+      << touch[1] << " N, fingers " << obs.joints.gripper_m << " m from the middle)";
+  k.slipped = why.str();
+  k.graph.RemoveEdgesFrom(EdgeKind::kHolds, k.robot);
+}
+
 void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t) {
   WorldModel& g = k.graph;
   Node& n = g.mutable_node(k.robot);

@@ -90,6 +90,8 @@ struct ShellyParams {
 std::string ShellyBodyMjcf(const ShellyParams& p);
 /// The <actuator> entries (without the enclosing element).
 std::string ShellyActuatorMjcf(const ShellyParams& p);
+/// The <sensor> entries (without the enclosing element): the finger pads' touch sensors.
+std::string ShellySensorMjcf();
 
 /// Names shared with the simulator.
 struct ShellyNames {
@@ -97,6 +99,8 @@ struct ShellyNames {
   static constexpr const char* kBaseLaserSite = "base_laser";
   static constexpr const char* kTiltLaserSite = "tilt_laser";
   static constexpr const char* kGripperSite = "gripper";
+  /// The finger pads' touch sensors and their sites: "touch_finger_left", "touch_finger_right".
+  static constexpr const char* kTouchPrefix = "touch_finger_";
 };
 
 /// Optical frame C (x right, y down, z forward) of the head camera in the base frame B.

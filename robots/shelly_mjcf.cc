@@ -25,7 +25,14 @@ std::string Finger(const ShellyParams& p, const char* side, int dir, const std::
      << p.finger_half_m.x() << " " << p.finger_half_m.y() << " " << p.finger_half_m.z()
      << "\" density=\"8000\" condim=\"4\" friction=\"1 0.02 0.0001\" solref=\"0.004 1\" "
         "rgba=\"0.5 0.5 0.5 1\" "
-     << g << "/>\n"
+     << g
+     << "/>\n"
+     // The touch sensor's volume: the pad grown by 2 mm, so that every contact point on it
+     // counts.
+     << "            <site name=\"" << ShellyNames::kTouchPrefix << side
+     << "\" type=\"box\" size=\"" << p.finger_half_m.x() + 0.002 << " "
+     << p.finger_half_m.y() + 0.002 << " " << p.finger_half_m.z() + 0.002
+     << "\" group=\"5\" rgba=\"0 0 0 0\"/>\n"
      << "          </body>\n";
   return os.str();
 }
@@ -139,6 +146,15 @@ std::string ShellyActuatorMjcf(const ShellyParams& p) {
     os << "<position name=\"finger_" << side << "\" joint=\"finger_" << side
        << "\" kp=\"2500\" forcelimited=\"true\" forcerange=\"" << -p.gripper_force_n << " "
        << p.gripper_force_n << "\"/>\n";
+  }
+  return os.str();
+}
+
+std::string ShellySensorMjcf() {
+  std::ostringstream os;
+  for (const char* side : {"left", "right"}) {
+    os << "<touch name=\"" << ShellyNames::kTouchPrefix << side << "\" site=\""
+       << ShellyNames::kTouchPrefix << side << "\"/>\n";
   }
   return os.str();
 }

@@ -289,7 +289,8 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
   }
   os << robots::ShellyBodyMjcf(robot);
   os << "</worldbody>\n<actuator>\n"
-     << robots::ShellyActuatorMjcf(robot) << "</actuator>\n</mujoco>\n";
+     << robots::ShellyActuatorMjcf(robot) << "</actuator>\n<sensor>\n"
+     << robots::ShellySensorMjcf() << "</sensor>\n</mujoco>\n";
   // The assets go before the world body.
   std::string xml = os.str();
   const std::size_t at = xml.find("<worldbody>");

@@ -88,6 +88,12 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
   arm_base_body_ = m_->body_parentid[arm_bodies_[0]];
   finger_bodies_[0] = mj_name2id(m_, mjOBJ_BODY, "finger_left");
   finger_bodies_[1] = mj_name2id(m_, mjOBJ_BODY, "finger_right");
+  for (int f = 0; f < 2; ++f) {
+    const std::string name =
+        std::string(robots::ShellyNames::kTouchPrefix) + (f ? "right" : "left");
+    const int sensor = mj_name2id(m_, mjOBJ_SENSOR, name.c_str());
+    touch_adr_[f] = sensor >= 0 ? m_->sensor_adr[sensor] : -1;
+  }
   resting_ = std::make_unique<RestingObjects>(m_, d_);
   mj_forward(m_, d_);
 }
@@ -209,6 +215,9 @@ JointState World::ReadJoints() const {
   j.laser_tilt_rad = d_->qpos[q_laser_];
   for (int i = 0; i < 4; ++i) j.arm_rad.push_back(d_->qpos[q_arm_[i]]);
   j.gripper_m = d_->qpos[q_fl_];
+  for (int f = 0; f < 2; ++f) {
+    if (touch_adr_[f] >= 0) j.finger_touch_n[f] = d_->sensordata[touch_adr_[f]];
+  }
   return j;
 }
 

@@ -129,6 +129,7 @@ class World {
   int floor_geom_{-1};
   int gripper_site_{-1}, robot_body_{-1}, arm_bodies_[3]{-1, -1, -1};
   int arm_base_body_{-1}, hand_body_{-1}, finger_bodies_[2]{-1, -1};
+  int touch_adr_[2]{-1, -1};  // the finger pads' touch sensors in sensordata (-1: none)
   long long steps_{0};
   // The magic grasp: the attached object, its body, its pose in the gripper frame and, for a
   // free body, its geoms' collision bits while it is attached.

@@ -647,6 +647,10 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
     q.stages.grasp_attempts += agent.events()[e].type == planning::EventType::kGrasped ||
                                agent.events()[e].type == planning::EventType::kGraspEmpty;
   }
+  if (watch.pick && watch.pick->EndQuery() == PickWatch::Change::kDropped) {
+    q.stage_log.emplace_back(q.end_s, "dropped (judge): the target out of the hand at the end");
+    q.stages.drops = watch.pick->drops();
+  }
   // The hand opens for the person: carried if the target is still held since its pick.
   if (agent.state() == planning::QueryState::kDelivered && watch.pick && watch.pick->holding()) {
     q.stages.carried_s = q.end_s - q.start_s;

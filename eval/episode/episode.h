@@ -68,7 +68,8 @@ struct QueryRecord {
   std::vector<std::pair<double, std::string>> collision_log;
   std::size_t first_event{0}, end_event{0};  // agent events [first, end) of this query
   /// found | delivered | not_found | timeout | sim_diverged | ungraspable | no_grasp | grasp_failed
-  /// | person_unreachable | nothing_delivered | wrong_object_delivered | ranked (task rank)
+  /// | slipped | person_unreachable | nothing_delivered | wrong_object_delivered | ranked (task
+  /// rank)
   std::string outcome;
   std::string failure_detail;                  // the agent's reason, for outcomes it failed
   Eigen::Vector3d target_position_W{0, 0, 0};  // true position when the agent answered

@@ -30,4 +30,12 @@ PickWatch::Change PickWatch::Update(double t, double z_m, bool in_hand) {
   return Change::kDropped;
 }
 
+PickWatch::Change PickWatch::EndQuery() {
+  if (!holding_ || !out_since_) return Change::kNone;
+  holding_ = false;
+  out_since_.reset();
+  ++drops_;
+  return Change::kDropped;
+}
+
 }  // namespace seekbench::eval

@@ -34,6 +34,9 @@ class PickWatch {
   /// touches it, or the magic grasp has it). Returns what changed: a pick, a drop, or nothing.
   enum class Change { kNone, kPicked, kDropped };
   Change Update(double t, double z_m, bool in_hand);
+  /// The query ended: a picked target out of the hand now (for less than drop_s: the agent
+  /// noticed first) is a drop.
+  Change EndQuery();
   /// When the target was first picked, from the query's start.
   std::optional<double> picked_s() const { return picked_s_; }
   int drops() const { return drops_; }

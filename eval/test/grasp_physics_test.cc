@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "eval/episode/scene_to_map.h"
+#include "planning/agent_params.h"
 #include "planning/arm_collision.h"
 #include "planning/arm_planner.h"
 #include "planning/grasp_planner.h"
@@ -148,8 +150,18 @@ TEST(GraspPhysicsTest, SynthesizedGraspsLiftObjectsOfTheThesisScene) {
       r.Move(carry, 0.0, 2.0);
       const bool held = up && w->Body(body).position_W.z() - start.z() > 0.1;
       // What the judge's stages and hand-over go by: the hand touches what it holds.
-      if (held) EXPECT_TRUE(w->HandTouches(body)) << o.category;
-      if (!up) EXPECT_FALSE(w->HandTouches(body) && end.z() - start.z() > 0.05) << o.category;
+      if (held) {
+        EXPECT_TRUE(w->HandTouches(body)) << o.category;
+      }
+      // What the agent goes by: both finger pads' touch sensors feel what the hand holds.
+      const auto touch = w->ReadJoints().finger_touch_n;
+      if (held) {
+        EXPECT_GE(std::min(touch[0], touch[1]), planning::AgentParams{}.min_touch_n)
+            << o.category << ": pads " << touch[0] << " and " << touch[1] << " N";
+      }
+      if (!up) {
+        EXPECT_FALSE(w->HandTouches(body) && end.z() - start.z() > 0.05) << o.category;
+      }
       carried += held;
       lifted += up;
       std::printf(

@@ -56,6 +56,20 @@ TEST(PickWatchTest, AShortGapIsNoDropALongOneIsAndARegraspPicksAgain) {
   EXPECT_EQ(w.drops(), 1);
 }
 
+TEST(PickWatchTest, OutOfTheHandWhenTheQueryEndsIsADrop) {
+  PickWatch w(0.0, 0.80);
+  Feed(&w, 0.0, 3.0, 0.95, true);
+  Feed(&w, 3.0, 3.3, 0.10, false);  // falling; the agent ends the query before drop_s
+  EXPECT_EQ(w.drops(), 0);
+  EXPECT_EQ(w.EndQuery(), PickWatch::Change::kDropped);
+  EXPECT_EQ(w.drops(), 1);
+  EXPECT_FALSE(w.holding());
+  PickWatch in_hand(0.0, 0.80);
+  Feed(&in_hand, 0.0, 3.0, 0.95, true);
+  EXPECT_EQ(in_hand.EndQuery(), PickWatch::Change::kNone);  // handed over in the hand
+  EXPECT_TRUE(in_hand.holding());
+}
+
 TEST(PickWatchTest, LiftedOutOfTheHandIsNoPick) {
   PickWatch w(0.0, 0.80);
   EXPECT_TRUE(Feed(&w, 0.0, 5.0, 1.0, false).empty());  // knocked up, or on another table

@@ -248,6 +248,47 @@ TEST(ExecutiveTest, ABehaviourThatThrowsFailsTheQueryWithItsMessage) {
   EXPECT_EQ(r.exec.state(), QueryState::kFound);
 }
 
+TEST(ExecutiveTest, AnObjectThatLeavesTheHandOnTheWayEndsTheQuerySlipped) {
+  Rig r(/*deliver=*/true);
+  r.script.answers = {1};
+  r.params.hold_lost_s = 0.1;
+  r.exec.StartQuery();
+  double held_since = -1;
+  for (int i = 0; i < 400 && r.exec.state() == QueryState::kSearching; ++i) {
+    Observation obs;
+    obs.stamp_s = 0.05 * i;
+    const bool holds = !r.k.graph.Targets(EdgeKind::kHolds, r.k.robot).empty();
+    if (holds && held_since < 0) held_since = obs.stamp_s;
+    // The pads touch it for 0.05 s after the grasp, then nothing.
+    const double touch = holds && obs.stamp_s - held_since < 0.06 ? 20.0 : 0.0;
+    obs.joints.finger_touch_n = {touch, touch};
+    WatchHold(r.k, r.params, obs, obs.stamp_s);
+    r.exec.Tick(obs, 0.05);
+  }
+  ASSERT_GE(held_since, 0.0);
+  EXPECT_EQ(r.exec.state(), QueryState::kFailed);
+  EXPECT_EQ(r.exec.failure_reason().rfind("slipped: mug left the hand", 0), 0u)
+      << r.exec.failure_reason();
+  EXPECT_TRUE(r.k.graph.Targets(EdgeKind::kHolds, r.k.robot).empty());
+  EXPECT_EQ(r.script.log.back(), "abandon");  // the behaviour under way is stopped
+}
+
+TEST(ExecutiveTest, AHeldObjectIsNotLostWhileAPadTouchesIt) {
+  Rig r(/*deliver=*/true);
+  r.script.answers = {1};
+  r.params.hold_lost_s = 0.1;
+  r.exec.StartQuery();
+  for (int i = 0; i < 400 && r.exec.state() == QueryState::kSearching; ++i) {
+    Observation obs;
+    obs.stamp_s = 0.05 * i;
+    obs.joints.finger_touch_n = {0.0, 3.0};  // one pad on it: still in the hand
+    WatchHold(r.k, r.params, obs, obs.stamp_s);
+    r.exec.Tick(obs, 0.05);
+  }
+  EXPECT_EQ(r.exec.state(), QueryState::kDelivered);
+  EXPECT_TRUE(r.k.slipped.empty());
+}
+
 TEST(ExecutiveTest, EveryActionKindHasOneBehaviour) {
   for (ActionKind kind :
        {ActionKind::kAskOracle, ActionKind::kGoToRoom, ActionKind::kGoToContainer,
