@@ -159,11 +159,14 @@ StepStatus World::Step(int n) {
   if (!diverged_reason_.empty()) return StepStatus::kDiverged;
   for (int i = 0; i < n; ++i) {
     if (steps_++ % 10 == 0) UpdateSleep();
+    const mjtNum before = d_->time;
     mj_step(m_, d_);
     resting_->Sync();
     FollowGripper();
     for (int k = 0; k < 6; ++k) {
       if (d_->warning[kFatal[k]].number > 0) {
+        // MuJoCo has reset the state (its time too): the clock goes on from the failed step.
+        d_->time = before + m_->opt.timestep;
         diverged_reason_ =
             std::string("sim_diverged: ") + kNames[k] + " at t=" + std::to_string(d_->time) + " s";
         return StepStatus::kDiverged;

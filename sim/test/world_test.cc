@@ -56,9 +56,16 @@ TEST(WorldTest, RobotContactsNameWhatTheRobotTouches) {
 
 TEST(WorldTest, DivergenceIsReportedNotReset) {
   testing::SceneFixture f;
+  ASSERT_EQ(f.world->Step(100), StepStatus::kOk);
+  const double before = f.world->time_s();
   f.world->data()->qvel[0] = std::nan("");
   EXPECT_EQ(f.world->Step(5), StepStatus::kDiverged);
   EXPECT_NE(f.world->diverged_reason().find("sim_diverged"), std::string::npos);
+  // MuJoCo's reset does not turn the clock back: the failed step's time is kept and named.
+  EXPECT_NEAR(f.world->time_s(), before + f.world->timestep_s(), 1e-9);
+  EXPECT_NE(f.world->diverged_reason().find("at t=" + std::to_string(f.world->time_s())),
+            std::string::npos)
+      << f.world->diverged_reason();
   EXPECT_EQ(f.world->Step(1), StepStatus::kDiverged);
 }
 
