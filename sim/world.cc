@@ -258,6 +258,10 @@ std::vector<std::string> World::ArmContactNames(int grasped_body, int ignored_bo
   return ContactNames(grasped_body, ignored_body, true);
 }
 
+bool World::IsHandBody(int body) const {
+  return body == hand_body_ || body == finger_bodies_[0] || body == finger_bodies_[1];
+}
+
 bool World::IsArmBody(int body) const {
   for (; body > 0; body = m_->body_parentid[body]) {
     if (body == arm_base_body_) return true;
@@ -272,8 +276,7 @@ bool World::HandTouches(int body) const {
     if (const int o = resting_->CarriedObjectBody(b1); o >= 0) b1 = o;
     if (const int o = resting_->CarriedObjectBody(b2); o >= 0) b2 = o;
     if (b2 == body) std::swap(b1, b2);
-    if (b1 == body && (b2 == hand_body_ || b2 == finger_bodies_[0] || b2 == finger_bodies_[1]))
-      return true;
+    if (b1 == body && IsHandBody(b2)) return true;
   }
   return false;
 }
@@ -294,10 +297,7 @@ std::vector<std::string> World::ContactNames(int grasped_body, int ignored_body,
     const int hand = m_->geom_bodyid[mine];
     if (arm_only && !IsArmBody(hand)) continue;
     if (body == ignored_body) continue;
-    if (body == grasped_body &&
-        (hand == hand_body_ || hand == finger_bodies_[0] || hand == finger_bodies_[1])) {
-      continue;
-    }
+    if (body == grasped_body && IsHandBody(hand)) continue;
     const char* g = carried >= 0 ? nullptr : mj_id2name(m_, mjOBJ_GEOM, other);
     const char* b = mj_id2name(m_, mjOBJ_BODY, body);
     const char* part = mj_id2name(m_, mjOBJ_GEOM, mine);

@@ -114,6 +114,7 @@ class World {
   // `arm_only`.
   std::vector<std::string> ContactNames(int grasped_body, int ignored_body, bool arm_only) const;
   bool IsArmBody(int body) const;
+  bool IsHandBody(int body) const;  // the hand or a finger
   /// Puts the attached object at its grasp pose in the gripper frame.
   void FollowGripper();
   int JointQpos(const char* name) const;

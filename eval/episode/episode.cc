@@ -640,8 +640,7 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
   }
   q.end_s = world_.time_s();
   q.end_event = agent.events().size();
-  const int body = world_.BodyId("obj_" + std::to_string(q.target_index));
-  if (body >= 0) q.target_position_W = world_.Body(body).position_W;
+  if (watch.target_body >= 0) q.target_position_W = world_.Body(watch.target_body).position_W;
   q.objects_W = ObjectBoxes();
   for (std::size_t e = q.first_event; e < q.end_event; ++e) {
     q.stages.grasp_attempts += agent.events()[e].type == planning::EventType::kGrasped ||

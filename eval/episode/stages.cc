@@ -24,14 +24,15 @@ PickWatch::Change PickWatch::Update(double t, double z_m, bool in_hand) {
   if (!holding_) return Change::kNone;
   if (!out_since_) out_since_ = t;
   if (t - *out_since_ < params_.drop_s - kEps) return Change::kNone;
-  holding_ = false;
-  out_since_.reset();
-  ++drops_;
-  return Change::kDropped;
+  return Drop();
 }
 
 PickWatch::Change PickWatch::EndQuery() {
   if (!holding_ || !out_since_) return Change::kNone;
+  return Drop();
+}
+
+PickWatch::Change PickWatch::Drop() {
   holding_ = false;
   out_since_.reset();
   ++drops_;

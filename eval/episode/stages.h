@@ -44,6 +44,8 @@ class PickWatch {
   bool holding() const { return holding_; }
 
  private:
+  Change Drop();
+
   const double start_s_, rest_z_m_;
   const PickParams params_;
   std::optional<double> up_since_, out_since_, picked_s_;
