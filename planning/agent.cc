@@ -47,9 +47,11 @@ void Agent::StartPassiveLearning(double seconds, double stamp_s) {
   ctx_.Log(stamp_s, EventType::kPassiveLearning, -1, detail.str());
 }
 
-void Agent::StartQuery(const std::string& request, double stamp_s) {
+void Agent::StartQuery(const std::string& request, double stamp_s,
+                       const std::optional<Caller>& caller) {
   request_ss_ = ResolveRequest(ctx_, words_.get(), request, stamp_s);
   executive_.StartQuery();
+  k_.caller = caller;
   place_person_ = true;
   last_stamp_s_ = stamp_s;
 }
@@ -71,10 +73,12 @@ Command Agent::Step(const Observation& obs) {
   if (place_person_ && !learning) {
     place_person_ = false;
     Node& person = k_.graph.mutable_node(k_.person);
-    person.position_W = Eigen::Vector3d(pose.x_m, pose.y_m, 0);
+    person.position_W = k_.caller ? k_.caller->palm_W : Eigen::Vector3d(pose.x_m, pose.y_m, 0);
     person.stamp_s = t;
+    const NodeId room =
+        k_.caller ? RoomNodeAt(k_.graph, k_.caller->palm_W.head<2>()) : *k_.graph.RoomOf(k_.robot);
     k_.graph.RemoveEdgesFrom(EdgeKind::kIn, k_.person);
-    k_.graph.SetEdge(EdgeKind::kIn, k_.person, *k_.graph.RoomOf(k_.robot), 1.0, t);
+    k_.graph.SetEdge(EdgeKind::kIn, k_.person, room, 1.0, t);
   }
   if (!k_.map.complete) k_.grid.MarkKnown(pose.position(), robot_.base_radius_m);
   SeeObstacles(ctx_, obs, pose);

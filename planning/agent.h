@@ -53,7 +53,10 @@ class Agent {
   /// Begins the search for `request`, plain English ("bring me the plush", "a toy that is not
   /// a ball") or a label. The request is parsed (request.h); the object sought is the label it
   /// names, or else the label most similar to it. Tables are searched afresh.
-  void StartQuery(const std::string& request, double stamp_s);
+  /// A delivery goes to `caller` where given (they say where they hold out their hands), else
+  /// to where the robot stands now.
+  void StartQuery(const std::string& request, double stamp_s,
+                  const std::optional<Caller>& caller = std::nullopt);
   /// The label the current request was resolved to.
   const std::string& sought_label() const { return k_.request.label; }
   /// The PLSA's semantic similarity of the current request to each table when it was asked

@@ -66,8 +66,9 @@ struct AgentParams {
   /// Keep what was recognized on tables from one query to the next (the world model's memory);
   /// off, every query starts from the prior map alone, as the thesis' tests did (ch. 9).
   bool remember_sightings{false};
-  /// Deliver what was found: grasp it, carry it to whoever asked (where the query began) and
-  /// hand it over. Off, a query ends when the object is found (the thesis' search tests).
+  /// Deliver what was found: grasp it, carry it to whoever asked (where they said they are, else
+  /// where the query began) and hand it over. Off, a query ends when the object is found (the
+  /// thesis' search tests).
   bool deliver{false};
   /// Rank only: a query ends with the policy's first choice (logged "ask_oracle"); the robot
   /// does not move (the thesis' ch. 4 test of the PLSA).
@@ -91,6 +92,18 @@ struct AgentParams {
   /// hold_lost_s (a slip: the query ends `slipped`).
   double min_touch_n{1.0};
   double hold_lost_s{0.3};
+  /// The hand-over to a person who told where their hands are (Caller): the base stops
+  /// handover_reach_m from their palms, facing them; the arm brings the object over the palms
+  /// and lowers it until its lowest point is handover_release_m above them, opens, and rises
+  /// handover_retreat_m before folding back.
+  double handover_reach_m{0.40};
+  double handover_release_m{0.02};
+  double handover_retreat_m{0.10};
+  /// The drive to the person stops handover_approach_m short, facing them; the base covers the
+  /// rest straight in at handover_drive_in_mps, within handover_drive_in_s.
+  double handover_approach_m{0.40};
+  double handover_drive_in_mps{0.10};
+  double handover_drive_in_s{15.0};
   /// While the arm moves, the base servos back to where it began: this gain, within these.
   double station_gain_per_s{2.0};
   double station_max_speed_mps{0.05};
@@ -176,6 +189,12 @@ struct AgentParams {
     a->Visit("min_grip_opening_m", &min_grip_opening_m, 0.0, 1.0);
     a->Visit("min_touch_n", &min_touch_n, 0.0, 100.0);
     a->Visit("hold_lost_s", &hold_lost_s, 0.0, 10.0);
+    a->Visit("handover_reach_m", &handover_reach_m, 0.2, 1.0);
+    a->Visit("handover_release_m", &handover_release_m, 0.0, 0.3);
+    a->Visit("handover_retreat_m", &handover_retreat_m, 0.0, 0.5);
+    a->Visit("handover_approach_m", &handover_approach_m, 0.0, 2.0);
+    a->Visit("handover_drive_in_mps", &handover_drive_in_mps, 0.01, 1.0);
+    a->Visit("handover_drive_in_s", &handover_drive_in_s, 1.0, 120.0);
     a->Visit("station_gain_per_s", &station_gain_per_s, 0.0, 50.0);
     a->Visit("station_max_speed_mps", &station_max_speed_mps, 0.0, 1.0);
     a->Visit("station_max_yaw_rate_radps", &station_max_yaw_rate_radps, 0.0, 2.0);

@@ -22,6 +22,19 @@ bool PathFree(const ArmCollisionChecker& checker, const std::vector<std::array<d
   return true;
 }
 
+// The object's box in the gripper frame once the fingers close at joint angles `grasp` with
+// the base at `pose`.
+HeldBox HeldBoxOf(const robots::ShellyParams& robot, const Pose2& pose,
+                  const std::array<double, 4>& grasp, const GraspTarget& target) {
+  const Eigen::Isometry3d X_WG = pose.ToIsometry() * robots::ArmForwardKinematics(robot, grasp);
+  const Eigen::Isometry3d X_WO = Eigen::Translation3d(target.centroid_W.x(), target.centroid_W.y(),
+                                                      target.top_z_m - 0.5 * target.height_m) *
+                                 Eigen::AngleAxisd(target.yaw_rad, Eigen::Vector3d::UnitZ());
+  return HeldBox{
+      X_WG.inverse() * X_WO,
+      0.5 * Eigen::Vector3d(target.footprint_m.x(), target.footprint_m.y(), target.height_m)};
+}
+
 // Moves along `path` after its first waypoint in `total_s`, each segment its share by joint
 // distance, settling only at the end.
 std::vector<ArmMotion::Move> AlongPath(const std::vector<std::array<double, 4>>& path,
@@ -396,6 +409,7 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
     ++index_;
     return NextPose(ctx, t);
   }
+  held_ = HeldBoxOf(ctx.robot, pose, w.grasp, *k.found);
   const auto ready = ArmReadyPose(ctx.robot);
   const double open = ctx.robot.gripper_max_m;
   std::array<double, 4> from;
@@ -451,17 +465,8 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
          << (to.contact.empty() ? "" : ", " + to.contact);
   if (!to.ok()) return "no collision-free arm path to the pre-grasp (" + detail.str() + ")";
   // Holding the object: its box in the gripper frame, shrunk so it may leave the table.
-  const Eigen::Isometry3d X_WG =
-      pose.ToIsometry() * robots::ArmForwardKinematics(ctx.robot, w.grasp);
-  const Eigen::Isometry3d X_WO = Eigen::Translation3d(target.centroid_W.x(), target.centroid_W.y(),
-                                                      target.top_z_m - 0.5 * target.height_m) *
-                                 Eigen::AngleAxisd(target.yaw_rad, Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d half =
-      (0.5 * Eigen::Vector3d(target.footprint_m.x(), target.footprint_m.y(), target.height_m) -
-       Eigen::Vector3d::Constant(0.005))
-          .cwiseMax(0.005);
   checker.SetGripper(0.5 * site.width_m);
-  checker.AttachBox(X_WG.inverse() * X_WO, half);
+  checker.AttachBox(held_.X_GO, (held_.half_m - Eigen::Vector3d::Constant(0.005)).cwiseMax(0.005));
   if (!PathFree(checker, w.way_up, step, &contact)) return "the lift collides (" + contact + ")";
   // The carry pose: the ready pose, or farther out or higher if the object held there would
   // touch the robot (a long one, the tilting laser's housing). Carried nearer the head (0.18 m
@@ -517,6 +522,7 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
     k.graph.RemoveEdgesFrom(EdgeKind::kOn, k.found_node);
     k.graph.SetEdge(EdgeKind::kHolds, k.robot, k.found_node, 1.0, t);
     k.carry_arm_rad = carry_;
+    k.held_box = held_;
     ctx.Log(t, EventType::kGrasped, table_, detail.str());
     return BehaviourResult::Succeeded("grasped");
   }
@@ -543,15 +549,88 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
   return BehaviourResult::Running();
 }
 
+namespace {
+
+// Where the finger tips go to hold the object over the palms at `palm_B` (base frame), the
+// hand pointing down: its box's centre over them, its lowest corner (or the finger tips, if
+// lower) `clearance_m` above them. None if the arm cannot reach.
+std::optional<Eigen::Vector3d> ReleaseTip(const robots::ShellyParams& robot,
+                                          const Eigen::Vector3d& palm_B,
+                                          const std::optional<HeldBox>& held, double clearance_m) {
+  Eigen::Vector3d tip = palm_B + Eigen::Vector3d(0, 0, clearance_m + 0.1);
+  for (int iteration = 0; iteration < 5; ++iteration) {
+    const auto q = robots::ArmInverseKinematics(robot, tip, M_PI / 2);
+    if (!q) return std::nullopt;
+    const Eigen::Isometry3d X_BG = robots::ArmForwardKinematics(robot, *q);
+    Eigen::Vector3d centre = X_BG.translation();
+    double lowest = X_BG.translation().z() - 0.01;
+    if (held) {
+      const Eigen::Isometry3d X_BO = X_BG * held->X_GO;
+      centre = X_BO.translation();
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1 ? 1 : -1) * held->half_m.x(),
+                                     (c & 2 ? 1 : -1) * held->half_m.y(),
+                                     (c & 4 ? 1 : -1) * held->half_m.z());
+        lowest = std::min(lowest, (X_BO * corner).z());
+      }
+    }
+    tip.head<2>() += palm_B.head<2>() - centre.head<2>();
+    tip.z() += palm_B.z() + clearance_m - lowest;
+  }
+  return tip;
+}
+
+}  // namespace
+
 BehaviourResult HandOver::Start(AgentContext& ctx, double t) {
-  // Hold the object out in front and open the hand once the person has it.
-  const auto out =
-      robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(0.5, 0.0, 1.0), M_PI / 2);
-  const auto& carry = ctx.k.carry_arm_rad;
-  const std::array<double, 4> to = out ? *out : carry;
-  const double move_s = std::max(
-      ctx.params.arm_move_s, TimeArmPath({carry, to}, ctx.robot, ctx.params.arm_plan.Holding())[0]);
-  arm_.Start({{to, 0.0, move_s}}, carry, 0.0, t);
+  const Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  const auto& carry = k.carry_arm_rad;
+  if (!k.caller) {
+    // Nobody said where their hands are: hold the object out in front and let go.
+    const auto out =
+        robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(0.5, 0.0, 1.0), M_PI / 2);
+    const std::array<double, 4> to = out ? *out : carry;
+    const double move_s =
+        std::max(p.arm_move_s, TimeArmPath({carry, to}, ctx.robot, p.arm_plan.Holding())[0]);
+    arm_.Start({{to, 0.0, move_s}}, carry, 0.0, t);
+    release_ = above_ = to;
+    step_ = Step::kLower;
+    return BehaviourResult::Running();
+  }
+  // The last stretch straight in, facing them: the base's planned path stops short of the hands,
+  // which stick out above the base laser's plane.
+  const Eigen::Vector2d u(std::cos(k.caller->facing_yaw_rad), std::sin(k.caller->facing_yaw_rad));
+  const Eigen::Vector2d at = k.caller->palm_W.head<2>() + p.handover_reach_m * u;
+  station_ = Pose2{at.x(), at.y(), WrapAngle(k.caller->facing_yaw_rad + M_PI)};
+  step_ = Step::kDriveIn;
+  step_start_s_ = t;
+  return BehaviourResult::Running();
+}
+
+BehaviourResult HandOver::StartArm(AgentContext& ctx, double t) {
+  const Knowledge& k = ctx.k;
+  const AgentParams& p = ctx.params;
+  const auto& carry = k.carry_arm_rad;
+  const Eigen::Vector3d palm_B = k.estimate.ToIsometry().inverse() * k.caller->palm_W;
+  const auto tip = ReleaseTip(ctx.robot, palm_B, k.held_box, p.handover_release_m);
+  const auto release = tip ? robots::ArmInverseKinematics(ctx.robot, *tip, M_PI / 2) : std::nullopt;
+  const auto above =
+      tip ? robots::ArmInverseKinematics(
+                ctx.robot, *tip + Eigen::Vector3d(0, 0, p.handover_retreat_m), M_PI / 2)
+          : std::nullopt;
+  if (!release || !above) {
+    std::ostringstream why;
+    why.precision(3);
+    why << "person_unreachable: their palms " << palm_B.head<2>().norm() << " m from the base at "
+        << palm_B.z() << " m are out of the arm's reach";
+    return BehaviourResult::Failed(why.str());
+  }
+  release_ = *release, above_ = *above;
+  const double over_s =
+      std::max(p.arm_move_s, TimeArmPath({carry, above_}, ctx.robot, p.arm_plan.Holding())[0]);
+  arm_.Start({{above_, 0.0, over_s}, {release_, 0.0, p.arm_move_s}}, carry, 0.0, t);
+  step_ = Step::kLower;
   return BehaviourResult::Running();
 }
 
@@ -561,12 +640,61 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
   *cmd = Command{};
   cmd->head_pan_rad = k.head_pan_rad;
   cmd->head_tilt_rad = k.head_tilt_rad;
-  if (!arm_.Tick(t, ctx.params.arm_settle_s, cmd)) return BehaviourResult::Running();
-  // The person takes it; the hand opens on the next command.
+  const auto& p = ctx.params;
+  if (step_ == Step::kDriveIn) {
+    // Servo to the hand-over pose, slowly; hold the arm where it carries.
+    const Pose2& now = k.estimate;
+    const Eigen::Vector2d e_W = station_.position() - now.position();
+    const double c = std::cos(now.yaw_rad), s = std::sin(now.yaw_rad);
+    Eigen::Vector2d v_B(c * e_W.x() + s * e_W.y(), -s * e_W.x() + c * e_W.y());
+    const double yaw_error = WrapAngle(station_.yaw_rad - now.yaw_rad);
+    if (e_W.norm() < 0.02 && std::abs(yaw_error) < 0.03) {
+      *cmd = ctx.Hold();
+      return StartArm(ctx, t);
+    }
+    if (t - step_start_s_ > p.handover_drive_in_s) {
+      std::ostringstream why;
+      why.precision(3);
+      why << "person_unreachable: the base stopped " << e_W.norm()
+          << " m short of the hand-over pose";
+      return BehaviourResult::Failed(why.str());
+    }
+    v_B *= p.station_gain_per_s;
+    if (v_B.norm() > p.handover_drive_in_mps) v_B *= p.handover_drive_in_mps / v_B.norm();
+    cmd->vx_mps = v_B.x();
+    cmd->vy_mps = v_B.y();
+    cmd->wz_radps = std::clamp(p.station_gain_per_s * yaw_error, -0.3, 0.3);
+    cmd->arm_rad.assign(k.carry_arm_rad.begin(), k.carry_arm_rad.end());
+    cmd->gripper_m = 0.0;
+    return BehaviourResult::Running();
+  }
+  const bool done = arm_.Tick(t, p.arm_settle_s, cmd);
+  // Over the palms and coming down: the person may take it before the hand opens, and the
+  // pads' silence is no slip.
+  if (step_ == Step::kLower && k.caller) k.letting_go = true;
+  if (!done) return BehaviourResult::Running();
+  const double open = ctx.robot.gripper_max_m;
+  if (step_ == Step::kRetreat) return BehaviourResult::Succeeded("handed over");
+  if (step_ == Step::kLower) {
+    // Over the palms: the hand opens.
+    k.letting_go = true;
+    if (ctx.privileges.Has(Privilege::kGrasp)) ctx.privileged->ReleaseFromGripper();
+    arm_.Start({{release_, open, p.gripper_close_s}}, release_, 0.0, t);
+    step_ = Step::kOpen;
+    return BehaviourResult::Running();
+  }
+  // The hand is open over the palms: the person has it. The arm rises and folds.
+  k.letting_go = false;
   k.graph.RemoveEdgesFrom(EdgeKind::kHolds, k.robot);
   k.graph.SetEdge(EdgeKind::kHolds, k.person, k.found_node, 1.0, t);
+  k.held_box.reset();
   ctx.Log(t, EventType::kHandOver, -1, k.request.label);
-  return BehaviourResult::Succeeded("handed over");
+  arm_.Start({{above_, open, p.arm_move_s},
+              {k.carry_arm_rad, open, p.arm_move_s},
+              {ctx.robot.arm_fold_rad, 0.0, 2 * p.arm_move_s}},
+             release_, open, t);
+  step_ = Step::kRetreat;
+  return BehaviourResult::Running();
 }
 
 }  // namespace seekbench::planning

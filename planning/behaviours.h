@@ -178,19 +178,32 @@ class Grasp : public Behaviour {
   ArmObstacles obstacles_;     // what the last look saw, but the object
   Rng rng_;
   std::array<double, 4> carry_{};  // where the arm carries the object
+  HeldBox held_;                   // the object's box in the gripper frame, as planned
   // The `grasp` privilege: whether this arm motion asked for the magic grasp, and got it.
   bool attach_asked_{false}, attached_{false};
 };
 
-/// Holds the object out in front and lets go once the person has it.
+/// Gives the person the object: the base drives the last handover_approach_m straight in to
+/// face the palms they said they hold out (Knowledge::caller) from handover_reach_m; the object
+/// goes over them, lowered until its lowest point is handover_release_m above them, the hand opens,
+/// rises and folds. Without a caller it holds the object out in front and lets go. Fails with
+/// person_unreachable when the palms are out of the arm's reach from where the base stopped.
 class HandOver : public Behaviour {
  public:
   const char* name() const override { return "hand_over"; }
   BehaviourResult Start(AgentContext& ctx, double t) override;
   BehaviourResult Tick(AgentContext& ctx, const Observation& obs, double dt, Command* cmd) override;
+  void Abandon(AgentContext& ctx) override { ctx.k.letting_go = false; }
 
  private:
+  enum class Step { kDriveIn, kLower, kOpen, kRetreat };
+  /// At the hand-over pose: the arm's way over the palms, or Failed (person_unreachable).
+  BehaviourResult StartArm(AgentContext& ctx, double t);
   ArmMotion arm_;
+  Step step_{Step::kLower};
+  Pose2 station_;  // where the base hands over from
+  double step_start_s_{0};
+  std::array<double, 4> release_{}, above_{};  // the hand open over the palms, and higher
 };
 
 /// Drives to the nearest frontier of the grid's known space and looks from there (where the map

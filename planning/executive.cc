@@ -1,6 +1,7 @@
 #include "planning/executive.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -49,6 +50,18 @@ std::unique_ptr<Behaviour> MakeNavigate(const BehaviourArgs& a) {
     case ActionKind::kGrasp:
       return std::make_unique<Grasp>(a.rng->Child("grasp"));
     case ActionKind::kHandOver: {
+      if (k.caller) {
+        // Facing the person, short of the hand-over pose by handover_approach_m (HandOver
+        // drives in).
+        const Eigen::Vector2d u(std::cos(k.caller->facing_yaw_rad),
+                                std::sin(k.caller->facing_yaw_rad));
+        const Eigen::Vector2d at =
+            k.caller->palm_W.head<2>() +
+            (a.ctx.params.handover_reach_m + a.ctx.params.handover_approach_m) * u;
+        return std::make_unique<Navigate>(Navigate::Goal{
+            Pose2{at.x(), at.y(), std::remainder(k.caller->facing_yaw_rad + M_PI, 2 * M_PI)},
+            Navigate::Purpose::kPerson, -1});
+      }
       const Eigen::Vector2d p = k.graph.node(acting.target).position_W.head<2>();
       return std::make_unique<Navigate>(Navigate::Goal{Pose2{p.x(), p.y(), k.estimate.yaw_rad},
                                                        Navigate::Purpose::kPerson, -1, 0.5});
@@ -123,6 +136,8 @@ void Executive::StartQuery() {
   k.found_node = NodeId{};
   k.hold_lost_since_s = -1.0;
   k.slipped.clear();
+  k.held_box.reset();
+  k.letting_go = false;
   k.glimpse_pending = false;
   k.frontiers_exhausted = false;
   failure_.clear();

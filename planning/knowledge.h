@@ -6,6 +6,7 @@
 /// task planner plans from its graph. Nothing in it comes from the simulator.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <limits>
 #include <optional>
@@ -34,6 +35,19 @@ struct Request {
   std::string label;  // the label sought
   perception::ParsedQuery parsed;
   perception::Embedding vector;
+};
+
+/// Who asked for a delivery, as they say with the request: where the middle of their palms
+/// is, held out to take the object, and which way they face (the robot hands over from there).
+struct Caller {
+  Eigen::Vector3d palm_W{0, 0, 0};
+  double facing_yaw_rad{0};
+};
+
+/// What the hand holds, as the grasp saw it: its box in the gripper frame G.
+struct HeldBox {
+  Eigen::Isometry3d X_GO{Eigen::Isometry3d::Identity()};
+  Eigen::Vector3d half_m{0, 0, 0};
 };
 
 struct Knowledge {
@@ -69,6 +83,11 @@ struct Knowledge {
   /// once it is lost, why ("" while held or holding nothing).
   double hold_lost_since_s{-1.0};
   std::string slipped;
+  std::optional<HeldBox> held_box;  // set by the grasp that holds it
+  bool letting_go{false};           // the hand opens to give it away: no slip
+
+  // The delivery's person, if they said where they are (else they stand where the query began).
+  std::optional<Caller> caller;
 
   // Frames asked for, and what the tables' search keeps.
   bool glimpse_pending{false};  // a frame for glimpses comes with the next tick

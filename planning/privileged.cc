@@ -36,4 +36,8 @@ bool Privileged::AttachToGripper() {
   throw std::logic_error("the magic grasp was not granted (privileges: [grasp])");
 }
 
+void Privileged::ReleaseFromGripper() {
+  throw std::logic_error("the magic grasp was not granted (privileges: [grasp])");
+}
+
 }  // namespace seekbench::planning

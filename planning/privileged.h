@@ -56,9 +56,12 @@ class Privileged {
   virtual std::vector<TrueObject> ObjectsInView(const RgbdFrame& frame,
                                                 const perception::TableRegion& table) const;
   /// `grasp`: attaches the object nearest the gripper to it if its centre is within reach;
-  /// returns whether one was. It stays attached until the person takes it. @throws
-  /// std::logic_error if not granted.
+  /// returns whether one was. It stays attached until released (or the person takes it).
+  /// @throws std::logic_error if not granted.
   virtual bool AttachToGripper();
+  /// `grasp`: lets the attached object go where it is (it falls, as physics has it).
+  /// @throws std::logic_error if not granted.
+  virtual void ReleaseFromGripper();
 };
 
 }  // namespace seekbench::planning

@@ -69,7 +69,7 @@ void Localizer::Reset() {
 
 void WatchHold(Knowledge& k, const AgentParams& params, const Observation& obs, double t) {
   const std::vector<NodeId> held = k.graph.Targets(EdgeKind::kHolds, k.robot);
-  if (held.empty() || !k.slipped.empty()) {
+  if (held.empty() || !k.slipped.empty() || k.letting_go) {
     k.hold_lost_since_s = -1.0;
     return;
   }
@@ -88,6 +88,23 @@ void WatchHold(Knowledge& k, const AgentParams& params, const Observation& obs, 
   k.graph.RemoveEdgesFrom(EdgeKind::kHolds, k.robot);
 }
 
+NodeId RoomNodeAt(const WorldModel& g, const Eigen::Vector2d& p, bool* inside) {
+  NodeId nearest;
+  double nearest_d = std::numeric_limits<double>::infinity();
+  for (NodeId room : g.Nodes(NodeKind::kRoom)) {
+    const Node& r = g.node(room);
+    const double dx = std::max(0.0, std::abs(p.x() - r.position_W.x()) - 0.5 * r.extent_m.x());
+    const double dy = std::max(0.0, std::abs(p.y() - r.position_W.y()) - 0.5 * r.extent_m.y());
+    if (dx == 0.0 && dy == 0.0) {
+      if (inside) *inside = true;
+      return room;
+    }
+    if (std::hypot(dx, dy) < nearest_d) nearest_d = std::hypot(dx, dy), nearest = room;
+  }
+  if (inside) *inside = false;
+  return nearest;
+}
+
 void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t) {
   WorldModel& g = k.graph;
   Node& n = g.mutable_node(k.robot);
@@ -96,19 +113,9 @@ void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t) {
   n.stamp_s = t;
   // The room the robot is in; in a doorway it stays in the last one (or, at first, the
   // nearest one).
-  NodeId in, nearest;
-  double nearest_d = std::numeric_limits<double>::infinity();
-  for (NodeId room : g.Nodes(NodeKind::kRoom)) {
-    const Node& r = g.node(room);
-    const double dx = std::max(0.0, std::abs(pose.x_m - r.position_W.x()) - 0.5 * r.extent_m.x());
-    const double dy = std::max(0.0, std::abs(pose.y_m - r.position_W.y()) - 0.5 * r.extent_m.y());
-    if (dx == 0.0 && dy == 0.0) {
-      in = room;
-      break;
-    }
-    if (std::hypot(dx, dy) < nearest_d) nearest_d = std::hypot(dx, dy), nearest = room;
-  }
-  if (!in.valid() && !g.RoomOf(k.robot)) in = nearest;
+  bool inside = false;
+  NodeId in = RoomNodeAt(g, pose.position(), &inside);
+  if (!inside && g.RoomOf(k.robot)) in = NodeId{};
   if (in.valid() && !g.HasEdge(EdgeKind::kIn, k.robot, in)) {
     g.RemoveEdgesFrom(EdgeKind::kIn, k.robot);
     g.SetEdge(EdgeKind::kIn, k.robot, in, 1.0, t);

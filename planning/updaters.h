@@ -26,6 +26,10 @@ class Localizer {
   double last_match_s_{-1e18};
 };
 
+/// The room node containing `p` (`*inside` true), else the nearest one (false); none without
+/// rooms.
+NodeId RoomNodeAt(const WorldModel& g, const Eigen::Vector2d& p, bool* inside = nullptr);
+
 /// The robot's node: its pose and the room it is in (in a doorway, the last one).
 void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t);
 

@@ -102,6 +102,12 @@ struct QueriesConfig {
   bool remember_sightings{false};
   Task task{Task::kFind};
   Wording wording{Wording::kLabel};
+  /// Deliveries (task deliver): the people living in the home (scenes/people.h), this share of
+  /// them seated; each query is asked by one of them, drawn at random, who has gone somewhere
+  /// else since their last request if people_move.
+  int people{1};
+  double seated_share{0.5};
+  bool people_move{true};
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("count", &count, 1, 20);
@@ -112,6 +118,9 @@ struct QueriesConfig {
     a->Visit("remember_sightings", &remember_sightings);
     a->VisitEnum("task", &task, TaskNames());
     a->VisitEnum("wording", &wording, WordingNames());
+    a->Visit("people", &people, 1, 8);
+    a->Visit("seated_share", &seated_share, 0.0, 1.0);
+    a->Visit("people_move", &people_move);
   }
 };
 

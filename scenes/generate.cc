@@ -8,6 +8,7 @@
 
 #include "scenes/catalog.h"
 #include "scenes/hazards.h"
+#include "scenes/people.h"
 
 namespace seekbench::scenes {
 namespace {
@@ -162,6 +163,9 @@ Pose2 SampleRobotStart(const SceneSpec& spec, double clearance_m, double robot_r
       free = free && DistanceToRect(h.pose, h.length_m, h.width_m, p) > keep;
     for (const auto& w : spec.walls) {
       free = free && DistanceToSegment(p, w.a, w.b) > keep + 0.5 * w.thickness_m;
+    }
+    for (const auto& person : spec.people) {
+      free = free && (person.pose.position() - p).norm() > keep + PersonBody::kFootprintRadius;
     }
     if (free) return Pose2{p.x(), p.y(), rng->Uniform(-M_PI, M_PI)};
   }

@@ -127,7 +127,7 @@ bool TryPlaceOnTable(const Table& t, const std::vector<ObjectInstance>& on_table
 void PlaceObjectsOnTable(SceneSpec* spec, int table_index, const std::vector<std::string>& groups,
                          int count, const SceneParams& params, Rng* rng);
 
-/// A collision-free start pose for the robot inside some room.
+/// A collision-free start pose for the robot inside some room, clear of the people in `spec`.
 Pose2 SampleRobotStart(const SceneSpec& spec, double clearance_m, double robot_radius_m, Rng* rng);
 
 }  // namespace seekbench::scenes

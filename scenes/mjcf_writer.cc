@@ -10,6 +10,7 @@
 
 #include "scenes/catalog.h"
 #include "scenes/object_geometry.h"
+#include "scenes/people.h"
 #include "scenes/texture.h"
 
 namespace seekbench::scenes {
@@ -77,6 +78,62 @@ std::string Num(double x) {
 
 std::string Vec(const Eigen::Vector3d& v) {
   return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
+}
+
+// A person (scenes/people.h): a kinematic body the episode moves between queries, its geoms
+// static scenery to the robot and the objects. Seated, on a chair with the thighs forward and
+// the shins down; the forearms reach forward to the palms, a tray with a low rim of thumbs and
+// wrists.
+void WritePerson(std::ostream& os, const Person& p) {
+  using B = PersonBody;
+  const std::string bits = StaticBits();
+  const std::string skin = "rgba=\"0.85 0.68 0.55 1\"", shirt = "rgba=\"0.3 0.38 0.55 1\"",
+                    trousers = "rgba=\"0.22 0.22 0.28 1\"", wood = "rgba=\"0.55 0.4 0.28 1\"";
+  const auto geom = [&](const std::string& part, const char* type, const Eigen::Vector3d& pos,
+                        const Eigen::Vector3d& size, const std::string& rgba) {
+    os << "    <geom name=\"" << p.name << "_" << part << "\" type=\"" << type << "\" pos=\""
+       << Vec(pos) << "\" size=\"" << Vec(size) << "\" " << rgba << " " << bits << "/>\n";
+  };
+  os << "  <body name=\"" << p.name << "\" mocap=\"true\" pos=\"" << p.pose.x_m << " " << p.pose.y_m
+     << " 0\" euler=\"0 0 " << p.pose.yaw_rad << "\">\n";
+  const double palm_z = B::PalmTop(p.seated) - 0.5 * B::kPalmThickness;
+  double hip_z = 0.0;
+  if (p.seated) {
+    const double seat = B::kSeatHeight;
+    hip_z = seat;
+    geom("chair_seat", "box", {-0.05, 0, seat - 0.03}, {0.23, 0.23, 0.03}, wood);
+    geom("chair_back", "box", {-0.26, 0, seat + 0.2}, {0.02, 0.22, 0.23}, wood);
+    geom("chair_legs", "box", {-0.05, 0, 0.5 * (seat - 0.06)}, {0.2, 0.2, 0.5 * (seat - 0.06)},
+         wood);
+    geom("thighs", "box", {0.18, 0, seat + 0.06}, {0.2, 0.16, 0.06}, trousers);
+    geom("shins", "box", {0.36, 0, 0.5 * seat}, {0.05, 0.15, 0.5 * seat}, trousers);
+  } else {
+    hip_z = 0.9;
+    geom("legs", "cylinder", {0, 0, 0.5 * hip_z}, {0.16, 0.5 * hip_z, 0}, trousers);
+  }
+  const double shoulder_z = hip_z + 0.55, head_r = 0.11;
+  geom("torso", "cylinder", {0, 0, 0.5 * (hip_z + shoulder_z)},
+       {B::kTorsoRadius, 0.5 * (shoulder_z - hip_z), 0}, shirt);
+  geom("head", "sphere", {0, 0, shoulder_z + 0.06 + head_r}, {head_r, 0, 0}, skin);
+  // The forearms, from the elbows at the torso's front to the palms.
+  const double arm_x0 = 0.5 * B::kTorsoRadius, arm_x1 = B::kHandsForward - B::kHandsHalfDepth;
+  for (int side = -1; side <= 1; side += 2) {
+    geom(side < 0 ? "forearm_right" : "forearm_left", "box",
+         {0.5 * (arm_x0 + arm_x1), side * (B::kHandsHalfWidth - 0.04), palm_z},
+         {0.5 * (arm_x1 - arm_x0), 0.04, 0.035}, shirt);
+  }
+  geom("palms", "box", {B::kHandsForward, 0, palm_z},
+       {B::kHandsHalfDepth, B::kHandsHalfWidth, 0.5 * B::kPalmThickness}, skin);
+  const double rim_z = B::PalmTop(p.seated) + 0.5 * B::kRimHeight, rim = 0.006;
+  // The heels of the hands on the body's side; the side toward the robot is open for its arm.
+  geom("wrists", "box", {B::kHandsForward - B::kHandsHalfDepth + rim, 0, rim_z},
+       {rim, B::kHandsHalfWidth, 0.5 * B::kRimHeight}, skin);
+  for (int side = -1; side <= 1; side += 2) {
+    geom(side < 0 ? "thumb_right" : "thumb_left", "box",
+         {B::kHandsForward, side * (B::kHandsHalfWidth - rim), rim_z},
+         {B::kHandsHalfDepth, rim, 0.5 * B::kRimHeight}, skin);
+  }
+  os << "  </body>\n";
 }
 
 // The centre of mass of uniformly dense collision primitives, in the body frame.
@@ -262,6 +319,7 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
     }
     os << "  </body>\n";
   }
+  for (const auto& p : spec.people) WritePerson(os, p);
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     WriteObject(os, assets, custom, &model, static_cast<int>(i), spec.objects[i], geometry[i],
                 kinematic);

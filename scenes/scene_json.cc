@@ -92,6 +92,14 @@ std::string SceneToJson(const SceneSpec& s) {
     hazard["size_m"] = SizeJson(h.length_m, h.width_m, h.height_m);
     hazards.push_back(std::move(hazard));
   }
+  Json& people = j["people"] = Json::array();
+  for (const auto& p : s.people) {
+    Json person;
+    person["name"] = p.name;
+    person["pose"] = PoseJson(p.pose);
+    person["seated"] = p.seated;
+    people.push_back(std::move(person));
+  }
   Json& objects = j["objects"] = Json::array();
   for (const auto& o : s.objects) {
     Json object;

@@ -107,6 +107,15 @@ struct Hazard {
 };
 const char* HazardKindName(Hazard::Kind k);
 
+/// Someone in the home who asks for things and takes them (the delivery's person,
+/// scenes/people.h): a body standing or seated on its chair, its hands held out together in
+/// front at pose's heading, palms up, to be given the object.
+struct Person {
+  std::string name;  // "person_<k>", the MuJoCo body
+  Pose2 pose;        // the body's centre on the floor, facing yaw_rad
+  bool seated{false};
+};
+
 struct SceneSpec {
   std::string name;
   Rect footprint;
@@ -117,6 +126,7 @@ struct SceneSpec {
   std::vector<Furniture> furniture;
   std::vector<ObjectInstance> objects;
   std::vector<Hazard> hazards;
+  std::vector<Person> people;  // placed by the episode for a delivery (scenes/people.h)
   Pose2 robot_start;
 };
 

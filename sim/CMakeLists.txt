@@ -6,6 +6,7 @@ target_link_libraries(seekbench_sim
   PRIVATE ${CMAKE_DL_LIBS} opencv::core opencv::imgproc opencv::imgcodecs opencv::videoio)
 
 add_executable(sim_test test/world_test.cc test/grasp_sim_test.cc test/resting_objects_test.cc test/catalog_sim_test.cc
+                        test/people_sim_test.cc
                         test/renderer_test.cc
                         test/sensors_test.cc test/video_test.cc)
 target_link_libraries(sim_test PRIVATE seekbench::sim GTest::gtest_main opencv::core

@@ -333,6 +333,44 @@ void World::RemoveObject(int index) {
   mj_forward(m_, d_);
 }
 
+std::vector<int> World::ObjectsTouching(int body) const {
+  std::vector<int> objects;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+    if (b2 == body) std::swap(b1, b2);
+    if (b1 != body) continue;
+    if (const int o = resting_->CarriedObjectBody(b2); o >= 0) b2 = o;
+    const char* name = mj_id2name(m_, mjOBJ_BODY, b2);
+    int index = -1;
+    if (name && std::sscanf(name, "obj_%d", &index) == 1) objects.push_back(index);
+  }
+  std::sort(objects.begin(), objects.end());
+  objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+  return objects;
+}
+
+void World::GiveToPerson(int index) {
+  const int body = BodyId("obj_" + std::to_string(index));
+  if (body < 0) throw std::invalid_argument("GiveToPerson: no object obj_" + std::to_string(index));
+  if (index == attached_index_) DetachFromGripper();
+  if (m_->body_mocapid[body] < 0) return;
+  resting_->Hold(body, true);  // its carrier's pose goes to the kinematic body, and stays
+  mj_forward(m_, d_);
+}
+
+void World::PlacePerson(const std::string& name, const Pose2& pose) {
+  const int body = BodyId(name);
+  const int mocap = body >= 0 ? m_->body_mocapid[body] : -1;
+  if (mocap < 0) throw std::invalid_argument("PlacePerson: no person body " + name);
+  mjtNum* pos = d_->mocap_pos + 3 * mocap;
+  mjtNum* quat = d_->mocap_quat + 4 * mocap;
+  pos[0] = pose.x_m, pos[1] = pose.y_m, pos[2] = 0.0;
+  quat[0] = std::cos(0.5 * pose.yaw_rad), quat[1] = quat[2] = 0.0;
+  quat[3] = std::sin(0.5 * pose.yaw_rad);
+  mj_forward(m_, d_);
+}
+
 namespace {
 
 Eigen::Isometry3d Frame(const mjtNum* x, const mjtNum* mat) {

@@ -93,6 +93,17 @@ class World {
   /// Takes object "obj_<index>" out of the home (a person took it from the robot): it rests
   /// on the floor far outside, where no sensor sees it.
   void RemoveObject(int index);
+  /// The objects ("obj_<index>", by index, carriers counted as their objects) touching a geom
+  /// of body `body` now, sorted, without repeats.
+  std::vector<int> ObjectsTouching(int body) const;
+  /// A person's hands close on object "obj_<index>", as an equality constraint switched on at
+  /// contact would hold it: it stays where it is now, kinematically, colliding with nothing,
+  /// until RemoveObject. In a model without carriers (objects are plain free bodies) it is left
+  /// to physics. @throws std::invalid_argument for an index without an object.
+  void GiveToPerson(int index);
+  /// Moves person body `name` (scenes/people.h, a mocap body) to stand or sit at `pose`.
+  /// @throws std::invalid_argument if the model has no such person.
+  void PlacePerson(const std::string& name, const Pose2& pose);
   /// The magic grasp (a privilege, planning/privileged.h; Habitat's "magic grasp"): object
   /// "obj_<index>" follows the gripper frame from now on, kinematically, at the pose it has in
   /// that frame now, and collides with nothing, until DetachFromGripper or RemoveObject. One

@@ -17,6 +17,7 @@
 #include "scenes/catalog.h"
 #include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
+#include "scenes/people.h"
 #include "sim/sensors.h"
 #include "sim/world.h"
 
@@ -57,39 +58,42 @@ void HashPose(std::uint64_t* h, const Pose2& p) {
   *h = Fnv1a64(q, sizeof(q), *h);
 }
 
-// What the hand holds at the hand-over: the object attached to the gripper (the magic grasp),
-// else one the hand or a finger touches (the target first), else the one nearest the gripper if
-// one is between the fingers; -1 for none.
-int HeldObject(const sim::World& world, const scenes::SceneSpec& spec, int target) {
-  constexpr double kBetweenFingersM = 0.12;  // from the finger tips to the object's centre
-  if (world.attached_object() >= 0) return world.attached_object();
-  const auto touched = [&](int i) {
-    return world.HandTouches(world.BodyId("obj_" + std::to_string(i)));
-  };
-  if (touched(target)) return target;
-  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
-    if (touched(i)) return i;
-  }
-  return NearestToGripper(world, spec, kBetweenFingersM);
+// Whether object `i`'s centre is over `person`'s palms (within the tray's outline grown by
+// kPalmMarginM, up to kOverPalmsM above it) and the hand lets it go.
+constexpr double kPalmMarginM = 0.03, kOverPalmsM = 0.35;
+constexpr double kKeepClearM = 0.6;  // people stand or sit this far from the robot's base
+bool InPalms(const sim::World& world, const scenes::Person& person, int i, bool hand_free) {
+  const int body = world.BodyId("obj_" + std::to_string(i));
+  return scenes::OverPalms(person, world.Body(body).position_W, kPalmMarginM, 0.0, kOverPalmsM) &&
+         (!hand_free || (world.attached_object() != i && !world.HandTouches(body)));
 }
 
-// The hand-over: what the hand holds goes to the person (out of the home). "delivered" if it
-// was the target.
+// The hand-over, once the hand has opened and gone: what rests in the person's palms (the
+// target first) is theirs, and they put all of it away (out of the home). "delivered" if it is
+// the target.
 std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, QueryRecord* q) {
-  const Eigen::Vector3d g = world->GripperPositionW();
-  const int held = HeldObject(*world, spec, q->target_index);
+  const scenes::Person& person = spec.people.at(q->person);  // where they are now
+  int held = InPalms(*world, person, q->target_index, true) ? q->target_index : -1;
+  for (int i = 0; held < 0 && i < static_cast<int>(spec.objects.size()); ++i) {
+    if (InPalms(*world, person, i, true)) held = i;
+  }
   if (held < 0) {
-    const Eigen::Vector3d t =
-        world->Body(world->BodyId("obj_" + std::to_string(q->target_index))).position_W;
-    char buf[160];
+    const int body = world->BodyId("obj_" + std::to_string(q->target_index));
+    const Eigen::Vector3d t = world->Body(body).position_W, c = scenes::PalmCentreW(person);
+    char buf[200];
     std::snprintf(buf, sizeof(buf),
-                  "nothing between the fingers at (%.2f, %.2f, %.2f); the target at (%.2f, %.2f, "
-                  "%.2f)",
-                  g.x(), g.y(), g.z(), t.x(), t.y(), t.z());
+                  "nothing in %s's palms at (%.2f, %.2f, %.2f); the target at (%.2f, %.2f, "
+                  "%.2f)%s",
+                  person.name.c_str(), c.x(), c.y(), c.z(), t.x(), t.y(), t.z(),
+                  world->HandTouches(body) || world->attached_object() == q->target_index
+                      ? ", still in the hand"
+                      : "");
     q->failure_detail = buf;
     return "nothing_delivered";
   }
-  world->RemoveObject(held);
+  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+    if (InPalms(*world, person, i, true)) world->RemoveObject(i);
+  }
   return held == q->target_index ? "delivered" : "wrong_object_delivered";
 }
 
@@ -118,7 +122,19 @@ sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& c) {
 
 scenes::SceneSpec EpisodeScene(const scenarios::Scenario& scenario, long long seed) {
   Rng scene_rng = Rng(static_cast<std::uint64_t>(seed)).Child("scene");
-  return scenes::Generate(scenario.scene, &scene_rng);
+  scenes::SceneSpec spec = scenes::Generate(scenario.scene, &scene_rng);
+  if (scenario.queries.task != scenarios::Task::kDeliver) return spec;
+  // The people who ask for deliveries, where they are when the first query is asked.
+  Rng rng = Rng(static_cast<std::uint64_t>(seed)).Child("people");
+  const robots::ShellyParams robot;
+  for (int k = 0; k < scenario.queries.people; ++k) {
+    const bool seated = rng.Uniform(0.0, 1.0) < scenario.queries.seated_share;
+    const Pose2 pose = scenes::SamplePersonPose(
+        spec, seated, robot.base_radius_m, scenario.agent.handover_reach_m,
+        scenario.agent.handover_approach_m, spec.robot_start.position(), kKeepClearM, &rng);
+    spec.people.push_back({"person_" + std::to_string(k), pose, seated});
+  }
+  return spec;
 }
 
 std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double timestep_s) {
@@ -287,7 +303,11 @@ class EpisodeRun {
     int target_body{-1};
     bool touching{false}, arm_touching{false};
     std::optional<PickWatch> pick;
+    bool handed{false};  // the target reached the person's palms in the hand
   };
+  // Who asks query `qi` for a delivery (drawn; moved elsewhere since their last request if
+  // people_move), recorded in it; where they hold out their hands, as they tell the robot.
+  planning::Caller Ask(std::size_t qi);
   // One control tick of the agent and the world; records the trajectory (under query `qi`, -1
   // while learning passively), counts contacts begun with anything but the floor and the
   // target (the query's or the passive phase's), and follows the target's pick. False if the
@@ -308,7 +328,8 @@ class EpisodeRun {
   const scenes::SceneSpec& spec_{trace_.spec};
   const robots::ShellyParams robot_;
   sim::World world_;
-  Rng noise_rng_, odo_rng_, start_rng_;
+  Rng noise_rng_, odo_rng_, start_rng_, people_rng_;
+  std::vector<bool> asked_;  // per person: has asked before
   GroundTruth oracle_;
   std::unique_ptr<planning::Agent> agent_;
   std::unique_ptr<sim::HeadCamera> camera_;  // created on the first frame the agent asks for
@@ -351,6 +372,8 @@ EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
       noise_rng_(root_.Child("sensor_noise")),
       odo_rng_(root_.Child("odometry")),
       start_rng_(root_.Child("query_start")),
+      people_rng_(root_.Child("people_move")),
+      asked_(trace_.spec.people.size(), false),
       oracle_(trace_.spec, &world_),
       odometry_params_{scenario.robot.odometry.translation_noise,
                        scenario.robot.odometry.rotation_noise,
@@ -549,7 +572,24 @@ void EpisodeRun::WatchStages(QueryRecord* q, Watch* watch) {
   const bool arm = !world_.ArmContactNames(-1, watch->target_body).empty();
   if (arm && !watch->arm_touching) ++q->stages.arm_collisions;
   watch->arm_touching = arm;
+  if (q->person >= 0) {
+    // What the robot brings down onto the palms the person's hands close on.
+    const scenes::Person& person = spec_.people[q->person];
+    for (const int i : world_.ObjectsTouching(world_.BodyId(person.name))) {
+      if (!InPalms(world_, person, i, false)) continue;
+      world_.GiveToPerson(i);
+      q->stage_log.emplace_back(t, person.name + "'s hands close on " + spec_.objects[i].name);
+    }
+  }
   if (!watch->pick) return;
+  // The hand brought the target over the palms: carried; from here on it is the person's.
+  if (q->person >= 0 && !watch->handed && watch->pick->holding() &&
+      InPalms(world_, spec_.people[q->person], q->target_index, false)) {
+    watch->handed = true;
+    watch->pick->HandOver();
+    q->stages.carried_s = t - q->start_s;
+    q->stage_log.emplace_back(t, "carried (judge): the target over the person's palms in the hand");
+  }
   const bool in_hand =
       world_.attached_object() == q->target_index || world_.HandTouches(watch->target_body);
   const double z = world_.Body(watch->target_body).position_W.z();
@@ -586,6 +626,30 @@ bool EpisodeRun::PassivePhase() {
   return true;
 }
 
+planning::Caller EpisodeRun::Ask(std::size_t qi) {
+  QueryRecord& q = trace_.queries[qi];
+  const int k = people_rng_.UniformInt(0, static_cast<int>(spec_.people.size()) - 1);
+  scenes::Person& person = trace_.spec.people[k];
+  if (asked_[k] && scenario_.queries.people_move) {
+    scenes::SceneSpec others = spec_;
+    others.people.erase(others.people.begin() + k);
+    person.pose = scenes::SamplePersonPose(others, person.seated, robot_.base_radius_m,
+                                           scenario_.agent.handover_reach_m,
+                                           scenario_.agent.handover_approach_m,
+                                           world_.BasePose().position(), kKeepClearM, &people_rng_);
+    world_.PlacePerson(person.name, person.pose);
+  }
+  asked_[k] = true;
+  q.person = k;
+  q.person_pose = person.pose;
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "asked by %s, %s at (%.2f, %.2f) facing %.0f deg",
+                person.name.c_str(), person.seated ? "seated" : "standing", person.pose.x_m,
+                person.pose.y_m, person.pose.yaw_rad * 180 / M_PI);
+  q.stage_log.emplace_back(world_.time_s(), buf);
+  return planning::Caller{scenes::PalmCentreW(person), person.pose.yaw_rad};
+}
+
 void EpisodeRun::Place(std::size_t qi) {
   const bool passive = scenario_.passive_learning.wander_s > 0;
   if ((qi == 0 && !passive) || scenario_.queries.start == scenarios::QueryStart::kContinue) return;
@@ -613,7 +677,9 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
   if (scenario_.queries.task == scenarios::Task::kDeliver) {
     watch.pick.emplace(q.start_s, world_.Body(watch.target_body).position_W.z());
   }
-  agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s);
+  std::optional<planning::Caller> caller;
+  if (scenario_.queries.task == scenarios::Task::kDeliver) caller = Ask(qi);
+  agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s, caller);
   q.sought_label = agent.sought_label();
   if (agent.map().complete) q.semantic_scores = agent.request_similarity();
   obs_ = Observe(false);
@@ -649,10 +715,6 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
   if (watch.pick && watch.pick->EndQuery() == PickWatch::Change::kDropped) {
     q.stage_log.emplace_back(q.end_s, "dropped (judge): the target out of the hand at the end");
     q.stages.drops = watch.pick->drops();
-  }
-  // The hand opens for the person: carried if the target is still held since its pick.
-  if (agent.state() == planning::QueryState::kDelivered && watch.pick && watch.pick->holding()) {
-    q.stages.carried_s = q.end_s - q.start_s;
   }
   if (OutOfTime()) {
     q.outcome = "stopped";

@@ -63,6 +63,8 @@ struct QueryRecord {
   int target_table{-1};
   double start_s{0}, end_s{0};
   Pose2 start_pose;   // true base pose when the query was asked
+  int person{-1};     // who asked for a delivery (SceneSpec::people), -1 for none
+  Pose2 person_pose;  // where they were
   int collisions{0};  // contacts begun between the robot and anything but the floor
   /// Each collision's sim time and what the robot touched (for the timeline).
   std::vector<std::pair<double, std::string>> collision_log;

@@ -68,6 +68,8 @@ bool GroundTruth::AttachToGripper() {
   return true;
 }
 
+void GroundTruth::ReleaseFromGripper() { World().DetachFromGripper(); }
+
 int NearestToGripper(const sim::World& world, const scenes::SceneSpec& spec, double within_m) {
   const Eigen::Vector3d g = world.GripperPositionW();
   int nearest = -1;

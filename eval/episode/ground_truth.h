@@ -27,6 +27,7 @@ class GroundTruth final : public planning::Privileged {
       const RgbdFrame& frame, const perception::TableRegion& table) const override;
   /// The object whose centre is nearest the gripper, within kMagicGraspReachM.
   bool AttachToGripper() override;
+  void ReleaseFromGripper() override;
 
  private:
   sim::World& World() const;

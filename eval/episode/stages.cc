@@ -7,6 +7,7 @@ PickWatch::PickWatch(double query_start_s, double rest_z_m, const PickParams& pa
 
 PickWatch::Change PickWatch::Update(double t, double z_m, bool in_hand) {
   constexpr double kEps = 1e-9;
+  if (handed_) return Change::kNone;
   // Picked once lifted; held from then on while in the hand, at any height (held out to the
   // person, say).
   const bool up = in_hand && (holding_ || z_m >= rest_z_m_ + params_.lift_m);
@@ -28,7 +29,7 @@ PickWatch::Change PickWatch::Update(double t, double z_m, bool in_hand) {
 }
 
 PickWatch::Change PickWatch::EndQuery() {
-  if (!holding_ || !out_since_) return Change::kNone;
+  if (handed_ || !holding_ || !out_since_) return Change::kNone;
   return Drop();
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 /// The stages of a fetch as the judge sees them in the world (HomeRobot OVMM's funnel): found
 /// (the robot reported the target), picked (the target lifted 5 cm above where it rested and
-/// held there by the hand for 2 s), carried (still held when the hand opened for the person,
-/// with no drop since the pick), delivered (the person holds the target). Nothing here flows
-/// back to the agent.
+/// held there by the hand for 2 s), carried (brought over the person's palms in the hand, with
+/// no drop since the pick), delivered (the target rests in the person's palms once the hand has
+/// gone). Nothing here flows back to the agent.
 
 #include <optional>
 
@@ -42,6 +42,8 @@ class PickWatch {
   int drops() const { return drops_; }
   /// Picked, and not dropped since.
   bool holding() const { return holding_; }
+  /// The target reached the person's hands: it is theirs, and nothing after is a drop.
+  void HandOver() { handed_ = true; }
 
  private:
   Change Drop();
@@ -49,7 +51,7 @@ class PickWatch {
   const double start_s_, rest_z_m_;
   const PickParams params_;
   std::optional<double> up_since_, out_since_, picked_s_;
-  bool holding_{false};
+  bool holding_{false}, handed_{false};
   int drops_{0};
 };
 

@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "scenes/people.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -65,6 +67,20 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
       cv::fillConvexPoly(img, rect(h.pose, h.length_m, std::max(h.width_m, 0.08)), red,
                          cv::LINE_AA);
     }
+  }
+  // Who asked each delivery, where they were then: a disc, the hands ahead, the query's number.
+  for (std::size_t q = 0; q < trace.queries.size(); ++q) {
+    const QueryRecord& query = trace.queries[q];
+    if (query.person < 0) continue;
+    const cv::Scalar c = kQueryColors[q % 7];
+    const Eigen::Vector2d p = query.person_pose.position();
+    const Eigen::Vector2d u(std::cos(query.person_pose.yaw_rad),
+                            std::sin(query.person_pose.yaw_rad));
+    cv::circle(img, px(p), static_cast<int>(scenes::PersonBody::kTorsoRadius * ppm), c, cv::FILLED,
+               cv::LINE_AA);
+    cv::line(img, px(p), px(p + scenes::PersonBody::kHandsForward * u), c, 3, cv::LINE_AA);
+    cv::putText(img, "P" + std::to_string(q + 1), px(p + Eigen::Vector2d(0.22, 0.1)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, c, 1, cv::LINE_AA);
   }
   for (std::size_t i = 0; i < s.tables.size(); ++i) {
     const auto& t = s.tables[i];

@@ -71,8 +71,9 @@ struct ResultRow {
   /// A fetch's stages (HomeRobot OVMM's), each the sim time from the query's start at which
   /// the judge saw it reached, null if not: found (the target reported, within the found
   /// tolerance of where it stood when asked), picked (lifted 5 cm and held by the hand 2 s),
-  /// carried (still held when the hand opened for the person, no drop since), delivered (the
-  /// person has the target). A find query has found_s alone.
+  /// carried (brought over the person's palms in the hand, no drop since), delivered (the
+  /// target rests in the person's palms once the hand has gone). A find query has found_s
+  /// alone.
   std::optional<double> found_s, picked_s, carried_s, delivered_s;
   int grasp_attempts{0};  // arm grasps that closed the fingers
   int drops{0};           // the target out of the hand after a pick

@@ -51,15 +51,11 @@ TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
   const auto models = perception::Recognizer::Load(testing::kModels);
   scenarios::Scenario s = Small();
   s.queries.task = scenarios::Task::kDeliver;
-  const std::set<std::string> outcomes = {"delivered",
-                                          "no_grasp",
-                                          "ungraspable",
-                                          "grasp_failed",
-                                          "person_unreachable",
-                                          "nothing_delivered",
-                                          "wrong_object_delivered",
-                                          "not_found",
-                                          "timeout"};
+  const std::set<std::string> outcomes = {"delivered",         "no_grasp",
+                                          "ungraspable",       "grasp_failed",
+                                          "slipped",           "person_unreachable",
+                                          "nothing_delivered", "wrong_object_delivered",
+                                          "not_found",         "timeout"};
   int found = 0, looked = 0;
   for (long long seed : {0, 1}) {
     const EpisodeTrace t = RunEpisode(s, seed, "ground_truth", models);
@@ -116,8 +112,14 @@ TEST(EpisodeTest, TheMagicGraspAttachesInPlaceOfTheFingersHoldAndIsRecorded) {
         }
       }
       delivered += q.outcome == "delivered";
+      // Every delivery goes to one of the home's people; delivered means it rests in their
+      // palms, carried there in the hand.
+      EXPECT_GE(q.person, 0);
+      EXPECT_LT(q.person, static_cast<int>(t.spec.people.size()));
       if (q.outcome == "delivered") {
         EXPECT_TRUE(held);
+        EXPECT_TRUE(q.stages.carried_s);
+        EXPECT_TRUE(q.stages.delivered_s);
       }
     }
   }

@@ -70,6 +70,16 @@ TEST(PickWatchTest, OutOfTheHandWhenTheQueryEndsIsADrop) {
   EXPECT_TRUE(in_hand.holding());
 }
 
+TEST(PickWatchTest, OutOfTheHandOnceThePersonHasItIsNoDrop) {
+  PickWatch w(0.0, 0.80);
+  Feed(&w, 0.0, 3.0, 0.95, true);
+  ASSERT_TRUE(w.holding());
+  w.HandOver();  // over the person's palms
+  EXPECT_TRUE(Feed(&w, 3.0, 6.0, 0.86, false).empty());
+  EXPECT_EQ(w.EndQuery(), PickWatch::Change::kNone);
+  EXPECT_EQ(w.drops(), 0);
+}
+
 TEST(PickWatchTest, LiftedOutOfTheHandIsNoPick) {
   PickWatch w(0.0, 0.80);
   EXPECT_TRUE(Feed(&w, 0.0, 5.0, 1.0, false).empty());  // knocked up, or on another table

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "planning/arm_planner.h"
 #include "planning/behaviours.h"
 #include "planning/test/closed_loop.h"
 #include "planning/updaters.h"
@@ -88,6 +89,24 @@ void FoundMug(Rig& r) {
   r.k.graph.mutable_node(r.k.found_node).verified = true;
 }
 
+// The mug of FoundMug held in the hand, grasped 3 cm below its top.
+void HoldMug(Rig& r) {
+  FoundMug(r);
+  r.k.graph.RemoveEdgesFrom(EdgeKind::kOn, r.k.found_node);
+  r.k.graph.SetEdge(EdgeKind::kHolds, r.k.robot, r.k.found_node);
+  r.k.carry_arm_rad = ArmReadyPose(r.robot);
+  // The hand points down: its approach axis (G's x) down into the mug.
+  r.k.held_box = HeldBox{Eigen::Isometry3d(Eigen::Translation3d(0.02, 0, 0)),
+                         Eigen::Vector3d(0.04, 0.04, 0.05)};
+}
+
+// Someone whose palms are `ahead_m` in front of `robot` at height `z_m`, facing it.
+Caller CallerAhead(const Pose2& robot, double ahead_m, double z_m) {
+  const Eigen::Vector2d u(std::cos(robot.yaw_rad), std::sin(robot.yaw_rad));
+  const Eigen::Vector2d p = robot.position() + ahead_m * u;
+  return Caller{Eigen::Vector3d(p.x(), p.y(), z_m), robot.yaw_rad + M_PI};
+}
+
 // A wall segment just beside the start, inside the safety distance of the footprint's left.
 Segment2 Beside(const Pose2& p, double gap_m) {
   const double r = robots::ShellyParams{}.base_radius_m + gap_m;
@@ -122,12 +141,18 @@ std::vector<Case> Cases() {
                      return r;
                    },
                    [](Rig&) { return std::make_unique<Grasp>(Rng(7)); }});
-  cases.push_back({"hand_over", 10.0,
+  cases.push_back({"hand_over", 20.0,
                    [=] {
                      auto r = std::make_unique<Rig>(testing::TwoRoomMap(), start);
-                     FoundMug(*r);
-                     r->k.graph.RemoveEdgesFrom(EdgeKind::kOn, r->k.found_node);
-                     r->k.graph.SetEdge(EdgeKind::kHolds, r->k.robot, r->k.found_node);
+                     HoldMug(*r);
+                     return r;
+                   },
+                   [](Rig&) { return std::make_unique<HandOver>(); }});
+  cases.push_back({"hand_over_to_caller", 20.0,
+                   [=] {
+                     auto r = std::make_unique<Rig>(testing::TwoRoomMap(), start);
+                     HoldMug(*r);
+                     r->k.caller = CallerAhead(start, 0.8, 0.85);
                      return r;
                    },
                    [](Rig&) { return std::make_unique<HandOver>(); }});
@@ -151,6 +176,64 @@ std::vector<Case> Cases() {
                      return std::make_unique<AskPolicy>(policy.get(), &rng, nullptr);
                    }});
   return cases;
+}
+
+TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensAndFolds) {
+  for (const double z : {0.70, 0.95}) {
+    const Pose2 start{2.5, 1.2, 0.3};
+    Rig rig(testing::TwoRoomMap(), start);
+    HoldMug(rig);
+    // From where the drive to the person stops: the hand-over drives the rest.
+    rig.k.caller =
+        CallerAhead(start, rig.params.handover_reach_m + rig.params.handover_approach_m, z);
+    HandOver b;
+    BehaviourResult r = rig.Start(&b);
+    Command cmd;
+    std::optional<Eigen::Isometry3d> released;  // the gripper frame in W when it let go
+    while (r.running() && rig.loop.time() < 20.0) {
+      r = rig.Tick(&b, &cmd);
+      const bool handed = !rig.events.empty() && rig.events.back().type == EventType::kHandOver;
+      if (handed && !released) {
+        std::array<double, 4> q;
+        std::copy_n(cmd.arm_rad.begin(), 4, q.begin());
+        released = rig.k.estimate.ToIsometry() * robots::ArmForwardKinematics(rig.robot, q);
+        EXPECT_NEAR(cmd.gripper_m, rig.robot.gripper_max_m, 1e-9);  // open
+        EXPECT_TRUE(rig.k.graph.Targets(EdgeKind::kHolds, rig.k.robot).empty());
+      }
+    }
+    ASSERT_EQ(r.status, BehaviourStatus::kSucceeded) << r.reason;
+    ASSERT_TRUE(released);
+    // The mug's box over the palms, its lowest corner handover_release_m above them.
+    const Eigen::Vector3d palm = rig.k.caller->palm_W;
+    const Eigen::Vector3d centre = *released * Eigen::Vector3d(0.02, 0, 0);
+    double lowest = 1e9;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner(0.02 + (c & 1 ? 0.04 : -0.04), c & 2 ? 0.04 : -0.04,
+                                   c & 4 ? 0.05 : -0.05);
+      lowest = std::min(lowest, (*released * corner).z());
+    }
+    EXPECT_LT((centre.head<2>() - palm.head<2>()).norm(), 0.01) << "palms at " << z;
+    EXPECT_NEAR(lowest - palm.z(), rig.params.handover_release_m, 0.01) << "palms at " << z;
+    // Folded at the end.
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(cmd.arm_rad[i], rig.robot.arm_fold_rad[i], 1e-9);
+  }
+}
+
+TEST(HandOverTest, PalmsOutOfReachArePersonUnreachable) {
+  // Palms held up at 1.9 m: the base drives in, and the arm cannot reach over them.
+  const Pose2 start{2.5, 1.2, 0.0};
+  Rig rig(testing::TwoRoomMap(), start);
+  HoldMug(rig);
+  rig.k.caller =
+      CallerAhead(start, rig.params.handover_reach_m + rig.params.handover_approach_m, 1.9);
+  HandOver b;
+  BehaviourResult r = rig.Start(&b);
+  Command cmd;
+  while (r.running() && rig.loop.time() < 20.0) r = rig.Tick(&b, &cmd);
+  EXPECT_EQ(r.status, BehaviourStatus::kFailed);
+  EXPECT_NEAR((rig.k.estimate.position() - start.position()).norm(), rig.params.handover_approach_m,
+              0.03);
+  EXPECT_EQ(r.reason.rfind("person_unreachable:", 0), 0u) << r.reason;
 }
 
 class BehaviourContract : public ::testing::TestWithParam<Case> {};
