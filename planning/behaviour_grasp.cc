@@ -35,6 +35,20 @@ HeldBox HeldBoxOf(const robots::ShellyParams& robot, const Pose2& pose,
       0.5 * Eigen::Vector3d(target.footprint_m.x(), target.footprint_m.y(), target.height_m)};
 }
 
+// The base's twist from `at` toward `to`: proportional at `gain_per_s`, within these limits.
+void ServoBase(const Pose2& at, const Pose2& to, double gain_per_s, double max_speed_mps,
+               double max_yaw_rate_radps, Command* cmd) {
+  const Eigen::Vector2d error_W = to.position() - at.position();
+  const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
+  Eigen::Vector2d v_B(c * error_W.x() + s * error_W.y(), -s * error_W.x() + c * error_W.y());
+  v_B *= gain_per_s;
+  if (v_B.norm() > max_speed_mps) v_B *= max_speed_mps / v_B.norm();
+  cmd->vx_mps = v_B.x();
+  cmd->vy_mps = v_B.y();
+  cmd->wz_radps = std::clamp(gain_per_s * WrapAngle(to.yaw_rad - at.yaw_rad), -max_yaw_rate_radps,
+                             max_yaw_rate_radps);
+}
+
 // Moves along `path` after its first waypoint in `total_s`, each segment its share by joint
 // distance, settling only at the end.
 std::vector<ArmMotion::Move> AlongPath(const std::vector<std::array<double, 4>>& path,
@@ -312,16 +326,8 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
 
 void Grasp::KeepStation(const AgentContext& ctx, Command* cmd) const {
   const AgentParams& p = ctx.params;
-  const Pose2& at = ctx.k.estimate;
-  const Eigen::Vector2d error_W = station_.position() - at.position();
-  const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
-  Eigen::Vector2d v_B(c * error_W.x() + s * error_W.y(), -s * error_W.x() + c * error_W.y());
-  v_B *= p.station_gain_per_s;
-  if (v_B.norm() > p.station_max_speed_mps) v_B *= p.station_max_speed_mps / v_B.norm();
-  cmd->vx_mps = v_B.x();
-  cmd->vy_mps = v_B.y();
-  cmd->wz_radps = std::clamp(p.station_gain_per_s * WrapAngle(station_.yaw_rad - at.yaw_rad),
-                             -p.station_max_yaw_rate_radps, p.station_max_yaw_rate_radps);
+  ServoBase(ctx.k.estimate, station_, p.station_gain_per_s, p.station_max_speed_mps,
+            p.station_max_yaw_rate_radps, cmd);
 }
 
 std::optional<GraspSite> Grasp::ChooseSite(AgentContext& ctx, const GraspCandidate& candidate,
@@ -645,8 +651,6 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
     // Servo to the hand-over pose, slowly; hold the arm where it carries.
     const Pose2& now = k.estimate;
     const Eigen::Vector2d e_W = station_.position() - now.position();
-    const double c = std::cos(now.yaw_rad), s = std::sin(now.yaw_rad);
-    Eigen::Vector2d v_B(c * e_W.x() + s * e_W.y(), -s * e_W.x() + c * e_W.y());
     const double yaw_error = WrapAngle(station_.yaw_rad - now.yaw_rad);
     if (e_W.norm() < 0.02 && std::abs(yaw_error) < 0.03) {
       *cmd = ctx.Hold();
@@ -659,11 +663,7 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
           << " m short of the hand-over pose";
       return BehaviourResult::Failed(why.str());
     }
-    v_B *= p.station_gain_per_s;
-    if (v_B.norm() > p.handover_drive_in_mps) v_B *= p.handover_drive_in_mps / v_B.norm();
-    cmd->vx_mps = v_B.x();
-    cmd->vy_mps = v_B.y();
-    cmd->wz_radps = std::clamp(p.station_gain_per_s * yaw_error, -0.3, 0.3);
+    ServoBase(now, station_, p.station_gain_per_s, p.handover_drive_in_mps, 0.3, cmd);
     cmd->arm_rad.assign(k.carry_arm_rad.begin(), k.carry_arm_rad.end());
     cmd->gripper_m = 0.0;
     return BehaviourResult::Running();

@@ -73,11 +73,11 @@ bool InPalms(const sim::World& world, const scenes::Person& person, int i, bool 
 // the target.
 std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, QueryRecord* q) {
   const scenes::Person& person = spec.people.at(q->person);  // where they are now
-  int held = InPalms(*world, person, q->target_index, true) ? q->target_index : -1;
-  for (int i = 0; held < 0 && i < static_cast<int>(spec.objects.size()); ++i) {
-    if (InPalms(*world, person, i, true)) held = i;
+  std::vector<int> in_palms;
+  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+    if (InPalms(*world, person, i, true)) in_palms.push_back(i);
   }
-  if (held < 0) {
+  if (in_palms.empty()) {
     const int body = world->BodyId("obj_" + std::to_string(q->target_index));
     const Eigen::Vector3d t = world->Body(body).position_W, c = scenes::PalmCentreW(person);
     char buf[200];
@@ -91,10 +91,9 @@ std::string DeliveredOutcome(sim::World* world, const scenes::SceneSpec& spec, Q
     q->failure_detail = buf;
     return "nothing_delivered";
   }
-  for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
-    if (InPalms(*world, person, i, true)) world->RemoveObject(i);
-  }
-  return held == q->target_index ? "delivered" : "wrong_object_delivered";
+  for (const int i : in_palms) world->RemoveObject(i);
+  return std::count(in_palms.begin(), in_palms.end(), q->target_index) ? "delivered"
+                                                                       : "wrong_object_delivered";
 }
 
 }  // namespace
@@ -303,7 +302,8 @@ class EpisodeRun {
     int target_body{-1};
     bool touching{false}, arm_touching{false};
     std::optional<PickWatch> pick;
-    bool handed{false};  // the target reached the person's palms in the hand
+    bool handed{false};   // the target reached the person's palms in the hand
+    int person_body{-1};  // who asked, for a delivery
   };
   // Who asks query `qi` for a delivery (drawn; moved elsewhere since their last request if
   // people_move), recorded in it; where they hold out their hands, as they tell the robot.
@@ -575,7 +575,7 @@ void EpisodeRun::WatchStages(QueryRecord* q, Watch* watch) {
   if (q->person >= 0) {
     // What the robot brings down onto the palms the person's hands close on.
     const scenes::Person& person = spec_.people[q->person];
-    for (const int i : world_.ObjectsTouching(world_.BodyId(person.name))) {
+    for (const int i : world_.ObjectsTouching(watch->person_body)) {
       if (!InPalms(world_, person, i, false)) continue;
       world_.GiveToPerson(i);
       q->stage_log.emplace_back(t, person.name + "'s hands close on " + spec_.objects[i].name);
@@ -678,7 +678,10 @@ EpisodeRun::QueryEnd EpisodeRun::RunQuery(std::size_t qi) {
     watch.pick.emplace(q.start_s, world_.Body(watch.target_body).position_W.z());
   }
   std::optional<planning::Caller> caller;
-  if (scenario_.queries.task == scenarios::Task::kDeliver) caller = Ask(qi);
+  if (scenario_.queries.task == scenarios::Task::kDeliver) {
+    caller = Ask(qi);
+    watch.person_body = world_.BodyId(spec_.people[q.person].name);
+  }
   agent.StartQuery(q.request.empty() ? q.category : q.request, q.start_s, caller);
   q.sought_label = agent.sought_label();
   if (agent.map().complete) q.semantic_scores = agent.request_similarity();
