@@ -113,7 +113,7 @@ struct ArmCollisionChecker::Impl {
   }
 
   // Places every part at `q`; the first colliding pair's names, or none.
-  bool Check(const std::array<double, 4>& q, bool padded, std::string* contact) const {
+  bool Check(const robots::ArmQ& q, bool padded, std::string* contact) const {
     ++checks;
     const auto links = robots::ArmLinkFrames(robot, q);
     const Eigen::Isometry3d X_BG = robots::ArmForwardKinematics(robot, q);
@@ -217,26 +217,25 @@ void ArmCollisionChecker::DetachBox() {
   impl_->holding = false;
 }
 
-bool ArmCollisionChecker::Free(const std::array<double, 4>& q, bool padded) const {
+bool ArmCollisionChecker::Free(const robots::ArmQ& q, bool padded) const {
   return !impl_->Check(q, padded, nullptr);
 }
 
-std::string ArmCollisionChecker::Contact(const std::array<double, 4>& q, bool padded) const {
+std::string ArmCollisionChecker::Contact(const robots::ArmQ& q, bool padded) const {
   std::string contact;
   impl_->Check(q, padded, &contact);
   return contact;
 }
 
-bool ArmCollisionChecker::SegmentFree(const std::array<double, 4>& a,
-                                      const std::array<double, 4>& b, double step_rad,
+bool ArmCollisionChecker::SegmentFree(const robots::ArmQ& a, const robots::ArmQ& b, double step_rad,
                                       bool padded) const {
   double largest = 0;
-  for (int i = 0; i < 4; ++i) largest = std::max(largest, std::abs(b[i] - a[i]));
+  for (Eigen::Index i = 0; i < a.size(); ++i) largest = std::max(largest, std::abs(b[i] - a[i]));
   const int n = std::max(1, static_cast<int>(std::ceil(largest / step_rad)));
   for (int k = 0; k <= n; ++k) {
     const double s = static_cast<double>(k) / n;
-    std::array<double, 4> q;
-    for (int i = 0; i < 4; ++i) q[i] = a[i] + s * (b[i] - a[i]);
+    robots::ArmQ q(a.size());
+    for (Eigen::Index i = 0; i < a.size(); ++i) q[i] = a[i] + s * (b[i] - a[i]);
     if (!Free(q, padded)) return false;
   }
   return true;

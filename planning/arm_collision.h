@@ -97,12 +97,12 @@ class ArmCollisionChecker {
   void AttachBox(const Eigen::Isometry3d& X_GO, const Eigen::Vector3d& half);
   void DetachBox();
 
-  bool Free(const std::array<double, 4>& q, bool padded = true) const;
+  bool Free(const robots::ArmQ& q, bool padded = true) const;
   /// "<arm part> - <obstacle>" of the first collision at `q`, or "" when free.
-  std::string Contact(const std::array<double, 4>& q, bool padded = true) const;
+  std::string Contact(const robots::ArmQ& q, bool padded = true) const;
   /// Whether joint interpolation from `a` to `b`, sampled every `step_rad` (largest joint
   /// change), stays free.
-  bool SegmentFree(const std::array<double, 4>& a, const std::array<double, 4>& b, double step_rad,
+  bool SegmentFree(const robots::ArmQ& a, const robots::ArmQ& b, double step_rad,
                    bool padded = true) const;
 
   const robots::ShellyParams& robot() const;

@@ -66,9 +66,9 @@ const std::vector<std::pair<std::string, Allocator>>& Planners() {
   return planners;
 }
 
-double Distance(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+double Distance(const robots::ArmQ& a, const robots::ArmQ& b) {
   double s = 0;
-  for (int i = 0; i < 4; ++i) s += (b[i] - a[i]) * (b[i] - a[i]);
+  for (Eigen::Index i = 0; i < a.size(); ++i) s += (b[i] - a[i]) * (b[i] - a[i]);
   return std::sqrt(s);
 }
 
@@ -103,15 +103,16 @@ double ArmPath::duration_s() const {
   return t;
 }
 
-std::vector<double> TimeArmPath(const std::vector<std::array<double, 4>>& waypoints,
+std::vector<double> TimeArmPath(const std::vector<robots::ArmQ>& waypoints,
                                 const robots::ShellyParams& robot, const ArmPlanParams& params) {
   std::vector<double> durations;
+  const robots::ArmQ max_v = robots::ArmMaxVelocity(robot), max_a = robots::ArmMaxAccel(robot);
   for (std::size_t k = 1; k < waypoints.size(); ++k) {
     double t = 0;
-    for (int i = 0; i < 4; ++i) {
+    for (Eigen::Index i = 0; i < waypoints[k].size(); ++i) {
       const double d = std::abs(waypoints[k][i] - waypoints[k - 1][i]);
-      const double v = params.speed_scale * robot.arm_max_velocity_radps[i];
-      const double a = params.speed_scale * robot.arm_max_accel_radps2[i];
+      const double v = params.speed_scale * max_v[i];
+      const double a = params.speed_scale * max_a[i];
       // Rest to rest: a triangle if the joint never reaches v, else a trapezoid.
       const double tri = 2.0 * std::sqrt(d / a);
       t = std::max(t, d <= v * v / a ? tri : d / v + v / a);
@@ -121,8 +122,8 @@ std::vector<double> TimeArmPath(const std::vector<std::array<double, 4>>& waypoi
   return durations;
 }
 
-ArmPath PlanArmPath(const ArmCollisionChecker& checker, const std::array<double, 4>& from,
-                    const std::array<double, 4>& to, const ArmPlanParams& params) {
+ArmPath PlanArmPath(const ArmCollisionChecker& checker, const robots::ArmQ& from,
+                    const robots::ArmQ& to, const ArmPlanParams& params) {
   const auto start_time = std::chrono::steady_clock::now();
   const long long checks0 = checker.checks();
   const auto found = std::find_if(Planners().begin(), Planners().end(),
@@ -157,22 +158,26 @@ ArmPath PlanArmPath(const ArmCollisionChecker& checker, const std::array<double,
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(params.seed);
   const robots::ShellyParams& robot = checker.robot();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(4);
-  ob::RealVectorBounds bounds(4);
-  for (int i = 0; i < 4; ++i) {
-    bounds.setLow(i, std::min(robot.arm_min_rad[i], std::min(from[i], to[i])));
-    bounds.setHigh(i, std::max(robot.arm_max_rad[i], std::max(from[i], to[i])));
+  const int dof = robots::ArmDof(robot);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
+  const robots::ArmQ lo = robots::ArmMin(robot), hi = robots::ArmMax(robot);
+  for (int i = 0; i < dof; ++i) {
+    bounds.setLow(i, std::min(lo[i], std::min(from[i], to[i])));
+    bounds.setHigh(i, std::max(hi[i], std::max(from[i], to[i])));
   }
   space->setBounds(bounds);
+  auto as_q = [dof](const ob::State* s) {
+    return robots::ArmQ(
+        Eigen::Map<const robots::ArmQ>(s->as<ob::RealVectorStateSpace::StateType>()->values, dof));
+  };
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker([&checker](const ob::State* s) {
-    const auto* x = s->as<ob::RealVectorStateSpace::StateType>();
-    return checker.Free({x->values[0], x->values[1], x->values[2], x->values[3]});
-  });
+  setup.setStateValidityChecker(
+      [&checker, as_q](const ob::State* s) { return checker.Free(as_q(s)); });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(params.resolution_rad /
                                                                   space->getMaximumExtent());
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < dof; ++i) {
     start[i] = from[i];
     goal[i] = to[i];
   }
@@ -189,8 +194,7 @@ ArmPath PlanArmPath(const ArmCollisionChecker& checker, const std::array<double,
   if (params.simplify_checks > 0) setup.simplifySolution(after_checks(params.simplify_checks));
   const og::PathGeometric& solution = setup.getSolutionPath();
   for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
-    const auto* x = solution.getState(i)->as<ob::RealVectorStateSpace::StateType>();
-    path.waypoints.push_back({x->values[0], x->values[1], x->values[2], x->values[3]});
+    path.waypoints.push_back(as_q(solution.getState(i)));
   }
   return finish(ArmPlanStatus::kOk);
 }

@@ -57,9 +57,9 @@ const char* ArmPlanStatusName(ArmPlanStatus s);
 
 struct ArmPath {
   ArmPlanStatus status{ArmPlanStatus::kNoPath};
-  std::vector<std::array<double, 4>> waypoints;  // from start to goal
-  std::vector<double> durations_s;               // one per segment
-  double length_rad{0};                          // summed joint-space length
+  std::vector<robots::ArmQ> waypoints;  // from start to goal
+  std::vector<double> durations_s;      // one per segment
+  double length_rad{0};                 // summed joint-space length
   double plan_ms{0};
   bool direct{false};   // the straight line was free
   std::string contact;  // at a blocked start or goal: the colliding pair
@@ -69,12 +69,12 @@ struct ArmPath {
 };
 
 /// A path from `from` to `to` that `checker` finds free (padded checks).
-ArmPath PlanArmPath(const ArmCollisionChecker& checker, const std::array<double, 4>& from,
-                    const std::array<double, 4>& to, const ArmPlanParams& params);
+ArmPath PlanArmPath(const ArmCollisionChecker& checker, const robots::ArmQ& from,
+                    const robots::ArmQ& to, const ArmPlanParams& params);
 
 /// Each segment's duration: the slowest joint's rest-to-rest trapezoid within the robot's
 /// limits times params.speed_scale.
-std::vector<double> TimeArmPath(const std::vector<std::array<double, 4>>& waypoints,
+std::vector<double> TimeArmPath(const std::vector<robots::ArmQ>& waypoints,
                                 const robots::ShellyParams& robot, const ArmPlanParams& params);
 
 }  // namespace seekbench::planning

@@ -50,7 +50,7 @@ void AgentContext::SetArm(Command* cmd) const {
     cmd->arm_rad.assign(k.carry_arm_rad.begin(), k.carry_arm_rad.end());
     cmd->gripper_m = 0.0;
   } else {
-    cmd->arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
+    cmd->arm_rad = robots::ArmFoldVector(robot);
   }
 }
 

@@ -11,7 +11,7 @@ namespace seekbench::planning {
 namespace {
 
 // Whether every segment of `path` is free; else the first contact.
-bool PathFree(const ArmCollisionChecker& checker, const std::vector<std::array<double, 4>>& path,
+bool PathFree(const ArmCollisionChecker& checker, const std::vector<robots::ArmQ>& path,
               double step_rad, std::string* contact) {
   for (std::size_t k = 1; k < path.size(); ++k) {
     if (!checker.SegmentFree(path[k - 1], path[k], step_rad, false)) {
@@ -24,8 +24,8 @@ bool PathFree(const ArmCollisionChecker& checker, const std::vector<std::array<d
 
 // The object's box in the gripper frame once the fingers close at joint angles `grasp` with
 // the base at `pose`.
-HeldBox HeldBoxOf(const robots::ShellyParams& robot, const Pose2& pose,
-                  const std::array<double, 4>& grasp, const GraspTarget& target) {
+HeldBox HeldBoxOf(const robots::ShellyParams& robot, const Pose2& pose, const robots::ArmQ& grasp,
+                  const GraspTarget& target) {
   const Eigen::Isometry3d X_WG = pose.ToIsometry() * robots::ArmForwardKinematics(robot, grasp);
   const Eigen::Isometry3d X_WO = Eigen::Translation3d(target.centroid_W.x(), target.centroid_W.y(),
                                                       target.top_z_m - 0.5 * target.height_m) *
@@ -51,12 +51,12 @@ void ServoBase(const Pose2& at, const Pose2& to, double gain_per_s, double max_s
 
 // Moves along `path` after its first waypoint in `total_s`, each segment its share by joint
 // distance, settling only at the end.
-std::vector<ArmMotion::Move> AlongPath(const std::vector<std::array<double, 4>>& path,
-                                       double gripper_m, double total_s) {
+std::vector<ArmMotion::Move> AlongPath(const std::vector<robots::ArmQ>& path, double gripper_m,
+                                       double total_s) {
   std::vector<double> length(path.size(), 0.0);
   double sum = 0;
   for (std::size_t k = 1; k < path.size(); ++k) {
-    for (int i = 0; i < 4; ++i)
+    for (Eigen::Index i = 0; i < path[k].size(); ++i)
       length[k] = std::max(length[k], std::abs(path[k][i] - path[k - 1][i]));
     sum += length[k];
   }
@@ -89,8 +89,8 @@ std::vector<ArmMotion::Move> ArmMotion::PathMoves(const ArmPath& path, double gr
   return moves;
 }
 
-void ArmMotion::Start(std::vector<Move> moves, const std::array<double, 4>& from,
-                      double gripper_from_m, double t) {
+void ArmMotion::Start(std::vector<Move> moves, const robots::ArmQ& from, double gripper_from_m,
+                      double t) {
   moves_ = std::move(moves);
   index_ = 0;
   from_ = from;
@@ -101,8 +101,9 @@ void ArmMotion::Start(std::vector<Move> moves, const std::array<double, 4>& from
 bool ArmMotion::Tick(double t, double settle_s, Command* cmd) {
   const Move& m = moves_[index_];
   const double s = std::clamp((t - start_s_) / m.duration_s, 0.0, 1.0);
-  cmd->arm_rad.resize(4);
-  for (int i = 0; i < 4; ++i) cmd->arm_rad[i] = from_[i] + s * (m.q[i] - from_[i]);
+  cmd->arm_rad.resize(from_.size());
+  for (Eigen::Index i = 0; i < from_.size(); ++i)
+    cmd->arm_rad[i] = from_[i] + s * (m.q[i] - from_[i]);
   cmd->gripper_m = gripper_from_m_ + s * (m.gripper_m - gripper_from_m_);
   if (t - start_s_ < m.duration_s + (m.settle ? settle_s : 0.0)) return false;
   // This move is done.
@@ -418,8 +419,7 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
   held_ = HeldBoxOf(ctx.robot, pose, w.grasp, *k.found);
   const auto ready = ArmReadyPose(ctx.robot);
   const double open = ctx.robot.gripper_max_m;
-  std::array<double, 4> from;
-  std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
+  const robots::ArmQ from = robots::ArmQOf(obs.joints.arm_rad);
   std::vector<ArmMotion::Move> moves;
   if (p.plan_arm) {
     const std::string why = PlanArmMoves(ctx, pose, from, *site, w, &moves, t);
@@ -445,10 +445,9 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
   return BehaviourResult::Running();
 }
 
-std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
-                                const std::array<double, 4>& from, const GraspSite& site,
-                                const GraspWaypoints& w, std::vector<ArmMotion::Move>* moves,
-                                double t) {
+std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose, const robots::ArmQ& from,
+                                const GraspSite& site, const GraspWaypoints& w,
+                                std::vector<ArmMotion::Move>* moves, double t) {
   const AgentParams& p = ctx.params;
   const GraspTarget& target = *ctx.k.found;
   const double open = ctx.robot.gripper_max_m;
@@ -478,7 +477,7 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose,
   // touch the robot (a long one, the tilting laser's housing). Carried nearer the head (0.18 m
   // out, 1.30 m up) the hand met no door frame on scene seeds 100..104, but three objects slipped
   // on the longer way up (5 of 25 delivered against 8).
-  std::array<double, 4> carry = ArmReadyPose(ctx.robot);
+  robots::ArmQ carry = ArmReadyPose(ctx.robot);
   double carry_forward = 0.26;
   for (const auto& [forward, height] : {std::pair{0.26, 1.22}, std::pair{0.34, 1.22},
                                         std::pair{0.42, 1.20}, std::pair{0.34, 1.30}}) {
@@ -539,8 +538,7 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
   retract_failure_ = attempts_ >= p.max_grasp_attempts
                          ? "grasp_failed: " + std::to_string(attempts_) + " grasps held nothing"
                          : "";
-  std::array<double, 4> from;
-  std::copy_n(obs.joints.arm_rad.begin(), 4, from.begin());
+  const robots::ArmQ from = robots::ArmQOf(obs.joints.arm_rad);
   std::vector<ArmMotion::Move> moves = {{ArmAsidePose(ctx.robot), 0.0, 2 * p.arm_move_s}};
   if (p.plan_arm) {
     ArmCollisionChecker checker(ctx.robot, k.estimate, obstacles_, p.arm_scene.padding_m);
@@ -548,7 +546,7 @@ BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double
     const ArmPath path = PlanArmPath(checker, from, ArmAsidePose(ctx.robot), p.arm_plan);
     if (path.ok()) moves = ArmMotion::PathMoves(path, 0.0);
   }
-  moves.push_back({ctx.robot.arm_fold_rad, 0.0, p.arm_move_s});
+  moves.push_back({robots::ArmFold(ctx.robot), 0.0, p.arm_move_s});
   station_ = k.estimate;
   arm_.Start(std::move(moves), from, obs.joints.gripper_m, t);
   step_ = Step::kRetract;
@@ -596,7 +594,7 @@ BehaviourResult HandOver::Start(AgentContext& ctx, double t) {
     // Nobody said where their hands are: hold the object out in front and let go.
     const auto out =
         robots::ArmInverseKinematics(ctx.robot, Eigen::Vector3d(0.5, 0.0, 1.0), M_PI / 2);
-    const std::array<double, 4> to = out ? *out : carry;
+    const robots::ArmQ to = out ? *out : carry;
     const double move_s =
         std::max(p.arm_move_s, TimeArmPath({carry, to}, ctx.robot, p.arm_plan.Holding())[0]);
     arm_.Start({{to, 0.0, move_s}}, carry, 0.0, t);
@@ -691,7 +689,7 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
   ctx.Log(t, EventType::kHandOver, -1, k.request.label);
   arm_.Start({{above_, open, p.arm_move_s},
               {k.carry_arm_rad, open, p.arm_move_s},
-              {ctx.robot.arm_fold_rad, 0.0, 2 * p.arm_move_s}},
+              {robots::ArmFold(ctx.robot), 0.0, 2 * p.arm_move_s}},
              release_, open, t);
   step_ = Step::kRetreat;
   return BehaviourResult::Running();

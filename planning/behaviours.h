@@ -100,15 +100,14 @@ class Inspect : public Behaviour {
 class ArmMotion {
  public:
   struct Move {
-    std::array<double, 4> q;
+    robots::ArmQ q;
     double gripper_m;
     double duration_s;
     bool settle{true};  // wait arm_settle_s after it (not between a planned path's waypoints)
   };
   /// A planned path's moves after its start, each in its time, settling only at the end.
   static std::vector<Move> PathMoves(const ArmPath& path, double gripper_m);
-  void Start(std::vector<Move> moves, const std::array<double, 4>& from, double gripper_from_m,
-             double t);
+  void Start(std::vector<Move> moves, const robots::ArmQ& from, double gripper_from_m, double t);
   /// Writes this tick's arm command; true when the last move has settled.
   bool Tick(double t, double settle_s, Command* cmd);
   /// The move under way (0 first), moves().size() once all have settled.
@@ -117,7 +116,7 @@ class ArmMotion {
  private:
   std::vector<Move> moves_;
   std::size_t index_{0};
-  std::array<double, 4> from_{};
+  robots::ArmQ from_{};
   double gripper_from_m_{0.04};
   double start_s_{0};
 };
@@ -154,7 +153,7 @@ class Grasp : public Behaviour {
   BehaviourResult StartArm(AgentContext& ctx, const Observation& obs, double t);
   /// The moves of a grasp planned around what the look saw (AgentParams::plan_arm), or the
   /// reason there are none.
-  std::string PlanArmMoves(AgentContext& ctx, const Pose2& pose, const std::array<double, 4>& from,
+  std::string PlanArmMoves(AgentContext& ctx, const Pose2& pose, const robots::ArmQ& from,
                            const GraspSite& site, const GraspWaypoints& w,
                            std::vector<ArmMotion::Move>* moves, double t);
   BehaviourResult ArmDone(AgentContext& ctx, const Observation& obs, double t);
@@ -177,8 +176,8 @@ class Grasp : public Behaviour {
   std::size_t close_move_{0};  // the move that closes the fingers
   ArmObstacles obstacles_;     // what the last look saw, but the object
   Rng rng_;
-  std::array<double, 4> carry_{};  // where the arm carries the object
-  HeldBox held_;                   // the object's box in the gripper frame, as planned
+  robots::ArmQ carry_{};  // where the arm carries the object
+  HeldBox held_;          // the object's box in the gripper frame, as planned
   // The `grasp` privilege: whether this arm motion asked for the magic grasp, and got it.
   bool attach_asked_{false}, attached_{false};
 };
@@ -203,7 +202,7 @@ class HandOver : public Behaviour {
   Step step_{Step::kLower};
   Pose2 station_;  // where the base hands over from
   double step_start_s_{0};
-  std::array<double, 4> release_{}, above_{};  // the hand open over the palms, and higher
+  robots::ArmQ release_{}, above_{};  // the hand open over the palms, and higher
 };
 
 /// Drives to the nearest frontier of the grid's known space and looks from there (where the map

@@ -73,7 +73,7 @@ GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
   };
   // The straight line from a to b in joint waypoints, both ends included.
   auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                  std::vector<std::array<double, 4>>* out) {
+                  std::vector<robots::ArmQ>* out) {
     const int n =
         std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.cartesian_step_m)));
     for (int i = 0; i <= n; ++i) {
@@ -107,15 +107,14 @@ GraspWaypoints ReachableGrasp(const GraspSite& site, const Pose2& base,
   return w;
 }
 
-std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double forward_m,
-                                   double height_m) {
+robots::ArmQ ArmReadyPose(const robots::ShellyParams& robot, double forward_m, double height_m) {
   const auto q =
       robots::ArmInverseKinematics(robot, Eigen::Vector3d(forward_m, 0, height_m), M_PI / 2);
-  return q ? *q : robot.arm_fold_rad;
+  return q ? *q : robots::ArmFold(robot);
 }
 
-std::array<double, 4> ArmAsidePose(const robots::ShellyParams& robot) {
-  std::array<double, 4> q = robot.arm_fold_rad;
+robots::ArmQ ArmAsidePose(const robots::ShellyParams& robot) {
+  robots::ArmQ q = robots::ArmFold(robot);
   q[0] = robot.arm_min_rad[0] + 0.1;
   return q;
 }

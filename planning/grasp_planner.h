@@ -155,8 +155,8 @@ double ArmManipulabilityScale(const robots::ShellyParams& robot);
 /// every cartesian_step_m (joint interpolation alone would bow the way in). Not ok if one is
 /// out of reach.
 struct GraspWaypoints {
-  std::array<double, 4> pregrasp{}, grasp{}, lift{};
-  std::vector<std::array<double, 4>> way_in, way_up;  // pregrasp..grasp, grasp..lift
+  robots::ArmQ pregrasp{}, grasp{}, lift{};
+  std::vector<robots::ArmQ> way_in, way_up;  // pregrasp..grasp, grasp..lift
   bool ok{false};
 };
 GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
@@ -172,10 +172,10 @@ double ShoulderHeading(const robots::ShellyParams& robot, const Pose2& base,
 
 /// The arm high in front of the torso, pointing down: between the folded pose and a grasp,
 /// and, holding an object, while driving (`forward_m` from the base centre, at `height_m`).
-std::array<double, 4> ArmReadyPose(const robots::ShellyParams& robot, double forward_m = 0.26,
-                                   double height_m = 1.22);
+robots::ArmQ ArmReadyPose(const robots::ShellyParams& robot, double forward_m = 0.26,
+                          double height_m = 1.22);
 /// The folded arm swung aside to the shoulder's limit, out of the head camera's view (the look
 /// before a grasp, and where the arm's planned way to the grasp begins).
-std::array<double, 4> ArmAsidePose(const robots::ShellyParams& robot);
+robots::ArmQ ArmAsidePose(const robots::ShellyParams& robot);
 
 }  // namespace seekbench::planning

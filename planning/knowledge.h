@@ -78,7 +78,7 @@ struct Knowledge {
   std::optional<CameraIntrinsics> intrinsics;   // from the first frame
   double head_pan_rad{0}, head_tilt_rad{0.35};  // where the head is commanded
   /// Where the arm carries what it holds: the first of the carry poses free with it (Grasp).
-  std::array<double, 4> carry_arm_rad{};
+  robots::ArmQ carry_arm_rad{};
   /// While the robot holds an object: since when no finger pad has touched it (-1: they do);
   /// once it is lost, why ("" while held or holding nothing).
   double hold_lost_since_s{-1.0};

@@ -61,49 +61,257 @@ Eigen::Isometry3d TiltLaserInBase(const ShellyParams& p, double tilt_rad) {
          Rot(Eigen::Vector3d::UnitY(), tilt_rad);
 }
 
+const char* ArmKindName(ArmKind kind) {
+  switch (kind) {
+    case ArmKind::k4Dof:
+      return "4dof";
+    case ArmKind::k5Dof:
+      return "5dof";
+    case ArmKind::k7Dof:
+      return "7dof";
+  }
+  return "?";
+}
+
+const std::vector<ArmJoint>& ArmJoints(ArmKind kind) {
+  static const std::vector<ArmJoint> four = {{"shoulder_yaw", 'z', 0, 0},
+                                             {"shoulder_pitch", 'y', 0, 1},
+                                             {"elbow", 'y', 1, 2},
+                                             {"wrist", 'y', 2, 3}};
+  static const std::vector<ArmJoint> five = {{"shoulder_yaw", 'z', 0, 0},
+                                             {"shoulder_pitch", 'y', 0, 1},
+                                             {"elbow", 'y', 1, 2},
+                                             {"wrist", 'y', 2, 3},
+                                             {"wrist_roll", 'x', 2, -1}};
+  static const std::vector<ArmJoint> seven = {
+      {"shoulder_yaw", 'z', 0, 0}, {"shoulder_pitch", 'y', 0, 1}, {"upper_arm_roll", 'x', 0, -1},
+      {"elbow", 'y', 1, 2},        {"forearm_roll", 'x', 1, -1},  {"wrist", 'y', 2, 3},
+      {"wrist_roll", 'x', 2, -1}};
+  switch (kind) {
+    case ArmKind::k5Dof:
+      return five;
+    case ArmKind::k7Dof:
+      return seven;
+    case ArmKind::k4Dof:
+      break;
+  }
+  return four;
+}
+
 namespace {
-// Frames after each joint, for FK and the Jacobian: index i is the frame of joint i.
-std::array<Eigen::Isometry3d, 5> ArmFrames(const ShellyParams& p, const std::array<double, 4>& q) {
-  std::array<Eigen::Isometry3d, 5> f;
+
+// Per joint: the main joints' entry of `main`, else `roll`.
+ArmQ PerJoint(const ShellyParams& p, const std::array<double, 4>& main, double roll) {
+  const auto& joints = ArmJoints(p.arm);
+  ArmQ q(static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    q[i] = joints[i].main >= 0 ? main[joints[i].main] : roll;
+  }
+  return q;
+}
+
+Eigen::Vector3d Axis(char axis) {
+  return axis == 'z'   ? Eigen::Vector3d::UnitZ()
+         : axis == 'y' ? Eigen::Vector3d::UnitY()
+                       : Eigen::Vector3d::UnitX();
+}
+
+// The chain's frames: each joint's frame before its rotation (where its axis lies) and after
+// it, and the gripper frame.
+struct ArmChainFrames {
+  std::array<Eigen::Isometry3d, 7> at, after;
+  Eigen::Isometry3d gripper;
+  int n{0};
+};
+
+ArmChainFrames ArmFrames(const ShellyParams& p, const ArmQ& q) {
+  const auto& joints = ArmJoints(p.arm);
+  ArmChainFrames f;
+  f.n = static_cast<int>(joints.size());
   Eigen::Isometry3d X = Trans(p.arm_mount_B.x(), p.arm_mount_B.y(), p.arm_mount_B.z());
-  f[0] = X;
-  X = X * Rot(Eigen::Vector3d::UnitZ(), q[0]);
-  f[1] = X;
-  X = X * Rot(Eigen::Vector3d::UnitY(), q[1]) * Trans(p.upper_arm_m, 0, 0);
-  f[2] = X;
-  X = X * Rot(Eigen::Vector3d::UnitY(), q[2]) * Trans(p.forearm_m, 0, 0);
-  f[3] = X;
-  X = X * Rot(Eigen::Vector3d::UnitY(), q[3]) * Trans(p.hand_m, 0, 0);
-  f[4] = X;
+  int segment = 0;
+  for (int i = 0; i < f.n; ++i) {
+    for (; segment < joints[i].segment; ++segment) {
+      X = X * Trans(segment == 0 ? p.upper_arm_m : p.forearm_m, 0, 0);
+    }
+    f.at[i] = X;
+    X = X * Rot(Axis(joints[i].axis), q[i]);
+    f.after[i] = X;
+  }
+  f.gripper = X * Trans(p.hand_m, 0, 0);
   return f;
 }
-}  // namespace
 
-Eigen::Isometry3d ArmForwardKinematics(const ShellyParams& p, const std::array<double, 4>& q) {
-  return ArmFrames(p, q)[4];
+Eigen::Matrix3d RotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).matrix(); }
+Eigen::Matrix3d RotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).matrix(); }
+Eigen::Matrix3d RotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix(); }
+
+// The yaw, shoulder pitch, elbow and wrist pitch that put the wrist (the hand's joint) at
+// `wrist_B` with the hand pitched `pitch_rad`, heading `yaw`; elbow up. Not limit-checked.
+std::optional<std::array<double, 4>> PlanarIk(const ShellyParams& p, const Eigen::Vector3d& wrist_B,
+                                              double yaw, double pitch_rad) {
+  const Eigen::Vector3d d = wrist_B - p.arm_mount_B;
+  const double a = d.x() * std::cos(yaw) + d.y() * std::sin(yaw);
+  const double b = -d.z();
+  const double l1 = p.upper_arm_m, l2 = p.forearm_m;
+  const double c2 = (a * a + b * b - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  if (c2 < -1.0 || c2 > 1.0) return std::nullopt;
+  const double q2 = std::acos(c2);
+  const double q1 = std::atan2(b, a) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+  return std::array<double, 4>{{yaw, q1, q2, WrapAngle(pitch_rad - q1 - q2)}};
 }
 
-Eigen::Matrix<double, 6, 4> ArmJacobian(const ShellyParams& p, const std::array<double, 4>& q) {
-  const auto f = ArmFrames(p, q);
-  const Eigen::Vector3d tip = f[4].translation();
-  // Joint axes in B and points on them: joint 0 about z at f[0]; joints 1..3 about the local y
-  // at the start of their link (f[1], f[2], f[3]).
-  const std::array<Eigen::Vector3d, 4> axis = {
-      f[0].linear() * Eigen::Vector3d::UnitZ(), f[1].linear() * Eigen::Vector3d::UnitY(),
-      f[2].linear() * Eigen::Vector3d::UnitY(), f[3].linear() * Eigen::Vector3d::UnitY()};
-  const std::array<Eigen::Vector3d, 4> point = {f[0].translation(), f[1].translation(),
-                                                f[2].translation(), f[3].translation()};
-  Eigen::Matrix<double, 6, 4> J;
-  for (int i = 0; i < 4; ++i) {
-    J.block<3, 1>(0, i) = axis[i].cross(tip - point[i]);
-    J.block<3, 1>(3, i) = axis[i];
+// Rx(a) Ry(b) Rx(c) = R (the 7-DOF's spherical wrist: forearm roll, wrist pitch, wrist roll),
+// the solution of the smaller rolls that `ok` accepts.
+template <class Ok>
+std::optional<std::array<double, 3>> RollPitchRoll(const Eigen::Matrix3d& R, Ok ok) {
+  const double cb = std::clamp(R(0, 0), -1.0, 1.0);
+  const double sb = std::sqrt(std::max(0.0, 1.0 - cb * cb));
+  if (sb < 1e-9) {
+    if (cb < 0) return std::nullopt;  // the hand folded back on the forearm
+    const std::array<double, 3> w{{0.0, 0.0, std::atan2(R(2, 1), R(1, 1))}};
+    return ok(w) ? std::optional(w) : std::nullopt;
+  }
+  std::optional<std::array<double, 3>> best;
+  for (double sign : {1.0, -1.0}) {
+    const std::array<double, 3> w{{std::atan2(sign * R(1, 0), -sign * R(2, 0)),
+                                   std::atan2(sign * sb, cb),
+                                   std::atan2(sign * R(0, 1), sign * R(0, 2))}};
+    if (!ok(w)) continue;
+    if (!best || std::abs(w[0]) + std::abs(w[2]) < std::abs((*best)[0]) + std::abs((*best)[2])) {
+      best = w;
+    }
+  }
+  return best;
+}
+
+// Whether `q` puts the gripper at `X_BG`.
+bool Reaches(const ShellyParams& p, const ArmQ& q, const Eigen::Isometry3d& X_BG) {
+  const Eigen::Isometry3d X = ArmForwardKinematics(p, q);
+  return (X.translation() - X_BG.translation()).norm() < 1e-6 &&
+         (X.linear() - X_BG.linear()).cwiseAbs().maxCoeff() < 1e-6;
+}
+
+// The 4- and 5-DOF arms: the yaw from the wrist, the approach in its vertical plane.
+std::optional<ArmQ> PlanarArmIk(const ShellyParams& p, const Eigen::Isometry3d& X_BG) {
+  const Eigen::Matrix3d& R = X_BG.linear();
+  const Eigen::Vector3d wrist = X_BG.translation() - p.hand_m * R.col(0);
+  const Eigen::Vector3d d = wrist - p.arm_mount_B;
+  if (std::hypot(d.x(), d.y()) < 1e-6) return std::nullopt;
+  const double yaw = std::atan2(d.y(), d.x());
+  const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0);
+  const Eigen::Vector3d across(-std::sin(yaw), std::cos(yaw), 0);
+  if (std::abs(R.col(0).dot(across)) > 1e-6) return std::nullopt;
+  const double pitch = std::atan2(-R.col(0).z(), R.col(0).dot(heading));
+  const auto main = PlanarIk(p, wrist, yaw, pitch);
+  if (!main) return std::nullopt;
+  ArmQ q = PerJoint(p, *main, 0.0);
+  if (p.arm == ArmKind::k5Dof) {
+    const Eigen::Matrix3d before = RotZ(yaw) * RotY(pitch);
+    q[4] = std::atan2(before.col(2).dot(R.col(1)), before.col(1).dot(R.col(1)));
+  }
+  if (!ArmWithinLimits(p, q) || !Reaches(p, q, X_BG)) return std::nullopt;
+  return q;
+}
+
+// The 7-DOF arm (shoulder yaw, pitch, roll; elbow; forearm roll, wrist pitch, roll).
+std::optional<ArmQ> SpatialArmIk(const ShellyParams& p, const Eigen::Isometry3d& X_BG,
+                                 double elbow_angle_rad) {
+  const double l1 = p.upper_arm_m, l2 = p.forearm_m;
+  const Eigen::Vector3d S = p.arm_mount_B;
+  const Eigen::Vector3d W = X_BG.translation() - p.hand_m * X_BG.linear().col(0);
+  const Eigen::Vector3d v = W - S;
+  const double d = v.norm();
+  const double c_elbow = (d * d - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  if (d < 1e-6 || c_elbow <= -1.0 || c_elbow >= 1.0 - 1e-9) return std::nullopt;
+  const Eigen::Vector3d u = v / d;
+  // The elbow on its circle about the shoulder-wrist line: angle 0 straight up from the line
+  // (across it if the line is vertical), positive to the line's left.
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - u.z() * u;
+  if (up.norm() < 1e-6) up = Eigen::Vector3d::UnitX() - u.x() * u;
+  up.normalize();
+  const Eigen::Vector3d left = up.cross(u);
+  const double c_shoulder = (l1 * l1 + d * d - l2 * l2) / (2 * l1 * d);
+  const double s_shoulder = std::sqrt(std::max(0.0, 1.0 - c_shoulder * c_shoulder));
+  const Eigen::Vector3d a1 = c_shoulder * u + s_shoulder * (std::cos(elbow_angle_rad) * up +
+                                                            std::sin(elbow_angle_rad) * left);
+  const Eigen::Vector3d a2 = (W - (S + l1 * a1)) / l2;
+  const double elbow = std::acos(std::clamp(c_elbow, -1.0, 1.0));
+  const double yaw = std::atan2(a1.y(), a1.x());
+  const double pitch = std::atan2(-a1.z(), std::hypot(a1.x(), a1.y()));
+  // The upper arm's roll turns its y (the elbow's axis) normal to the arm's plane.
+  const Eigen::Vector3d z_upper = (std::cos(elbow) * a1 - a2) / std::sin(elbow);
+  const Eigen::Vector3d y_upper = z_upper.cross(a1);
+  const Eigen::Matrix3d R1 = RotZ(yaw) * RotY(pitch);
+  const Eigen::Vector3d y_local = R1.transpose() * y_upper;
+  const double roll = std::atan2(y_local.z(), y_local.y());
+  const Eigen::Matrix3d R_forearm = R1 * RotX(roll) * RotY(elbow);
+  const ArmQ lo = ArmMin(p), hi = ArmMax(p);
+  auto within = [&](int i, double a) { return a >= lo[i] && a <= hi[i]; };
+  const auto wrist = RollPitchRoll(R_forearm.transpose() * X_BG.linear(), [&](const auto& w) {
+    return within(4, w[0]) && within(5, w[1]) && within(6, w[2]);
+  });
+  if (!wrist) return std::nullopt;
+  const ArmQ q = MakeArmQ({yaw, pitch, roll, elbow, (*wrist)[0], (*wrist)[1], (*wrist)[2]});
+  if (!ArmWithinLimits(p, q) || !Reaches(p, q, X_BG)) return std::nullopt;
+  return q;
+}
+
+}  // namespace
+
+ArmQ ArmMin(const ShellyParams& p) { return PerJoint(p, p.arm_min_rad, -p.arm_roll_limit_rad); }
+ArmQ ArmMax(const ShellyParams& p) { return PerJoint(p, p.arm_max_rad, p.arm_roll_limit_rad); }
+ArmQ ArmFold(const ShellyParams& p) { return PerJoint(p, p.arm_fold_rad, 0.0); }
+std::vector<double> ArmFoldVector(const ShellyParams& p) {
+  const ArmQ q = ArmFold(p);
+  return std::vector<double>(q.data(), q.data() + q.size());
+}
+ArmQ ArmMaxVelocity(const ShellyParams& p) {
+  return PerJoint(p, p.arm_max_velocity_radps, p.arm_roll_max_velocity_radps);
+}
+ArmQ ArmMaxAccel(const ShellyParams& p) {
+  return PerJoint(p, p.arm_max_accel_radps2, p.arm_roll_max_accel_radps2);
+}
+
+bool ArmWithinLimits(const ShellyParams& p, const ArmQ& q) {
+  const auto& joints = ArmJoints(p.arm);
+  if (q.size() != static_cast<Eigen::Index>(joints.size())) return false;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const int m = joints[i].main;
+    const double lo = m >= 0 ? p.arm_min_rad[m] : -p.arm_roll_limit_rad;
+    const double hi = m >= 0 ? p.arm_max_rad[m] : p.arm_roll_limit_rad;
+    if (q[i] < lo || q[i] > hi) return false;
+  }
+  return true;
+}
+
+Eigen::Isometry3d ArmForwardKinematics(const ShellyParams& p, const ArmQ& q) {
+  return ArmFrames(p, q).gripper;
+}
+
+ArmJacobianMatrix ArmJacobian(const ShellyParams& p, const ArmQ& q) {
+  const auto& joints = ArmJoints(p.arm);
+  const ArmChainFrames f = ArmFrames(p, q);
+  const Eigen::Vector3d tip = f.gripper.translation();
+  // Each joint's axis in B and a point on it: where the joint sits, before its rotation.
+  ArmJacobianMatrix J(6, f.n);
+  for (int i = 0; i < f.n; ++i) {
+    const Eigen::Vector3d axis = f.at[i].linear() * Axis(joints[i].axis);
+    J.block<3, 1>(0, i) = axis.cross(tip - f.at[i].translation());
+    J.block<3, 1>(3, i) = axis;
   }
   return J;
 }
 
-std::optional<std::array<double, 4>> ArmInverseKinematics(const ShellyParams& p,
-                                                          const Eigen::Vector3d& target_B,
-                                                          double pitch_rad) {
+std::optional<ArmQ> ArmInverseKinematics(const ShellyParams& p, const Eigen::Vector3d& target_B,
+                                         double pitch_rad) {
+  if (p.arm != ArmKind::k4Dof) {
+    const Eigen::Vector3d d = target_B - p.arm_mount_B;
+    Eigen::Isometry3d X_BG = Eigen::Isometry3d::Identity();
+    X_BG.linear() = RotZ(std::atan2(d.y(), d.x())) * RotY(pitch_rad);
+    X_BG.translation() = target_B;
+    return ArmInverseKinematics(p, X_BG, 0.0);
+  }
   // In the arm's vertical plane: a along the shoulder's yaw direction, b downward, so each
   // link at cumulative pitch phi points along (cos phi, sin phi).
   const Eigen::Vector3d d = target_B - p.arm_mount_B;
@@ -115,15 +323,19 @@ std::optional<std::array<double, 4>> ArmInverseKinematics(const ShellyParams& p,
   if (c2 < -1.0 || c2 > 1.0) return std::nullopt;
   const double q2 = std::acos(c2);  // >= 0: the elbow bends down, so it stays up
   const double q1 = std::atan2(b, a) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
-  const std::array<double, 4> q{{yaw, q1, q2, WrapAngle(pitch_rad - q1 - q2)}};
-  for (int i = 0; i < 4; ++i) {
-    if (q[i] < p.arm_min_rad[i] || q[i] > p.arm_max_rad[i]) return std::nullopt;
-  }
+  const ArmQ q = MakeArmQ({yaw, q1, q2, WrapAngle(pitch_rad - q1 - q2)});
+  if (!ArmWithinLimits(p, q)) return std::nullopt;
   return q;
 }
 
-double ArmManipulability(const ShellyParams& p, const std::array<double, 4>& q) {
-  const Eigen::Matrix<double, 3, 4> Jv = ArmJacobian(p, q).topRows<3>();
+std::optional<ArmQ> ArmInverseKinematics(const ShellyParams& p, const Eigen::Isometry3d& X_BG,
+                                         double elbow_angle_rad) {
+  return p.arm == ArmKind::k7Dof ? SpatialArmIk(p, X_BG, elbow_angle_rad) : PlanarArmIk(p, X_BG);
+}
+
+double ArmManipulability(const ShellyParams& p, const ArmQ& q) {
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, 7> Jv =
+      ArmJacobian(p, q).topRows<3>();
   return std::sqrt(std::max(0.0, (Jv * Jv.transpose()).determinant()));
 }
 
@@ -152,11 +364,13 @@ RobotShape Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const
 
 }  // namespace
 
-std::array<Eigen::Isometry3d, 3> ArmLinkFrames(const ShellyParams& p,
-                                               const std::array<double, 4>& q) {
-  const auto f = ArmFrames(p, q);
-  return {f[1] * Rot(Eigen::Vector3d::UnitY(), q[1]), f[2] * Rot(Eigen::Vector3d::UnitY(), q[2]),
-          f[3] * Rot(Eigen::Vector3d::UnitY(), q[3])};
+std::array<Eigen::Isometry3d, 3> ArmLinkFrames(const ShellyParams& p, const ArmQ& q) {
+  // Each link's frame after the last joint at its start.
+  const auto& joints = ArmJoints(p.arm);
+  const ArmChainFrames f = ArmFrames(p, q);
+  std::array<Eigen::Isometry3d, 3> links;
+  for (int i = 0; i < f.n; ++i) links[joints[i].segment] = f.after[i];
+  return links;
 }
 
 std::vector<RobotShape> BodyShapes(const ShellyParams& p) {

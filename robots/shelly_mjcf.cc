@@ -37,6 +37,22 @@ std::string Finger(const ShellyParams& p, const char* side, int dir, const std::
   return os.str();
 }
 
+// The arm's roll joints at `segment` (0 the shoulder, 1 the elbow, 2 the wrist), after its pitch:
+// geared, so with armature, each about its link's x.
+std::string Rolls(const ShellyParams& p, int segment, const char* indent) {
+  std::ostringstream os;
+  for (const ArmJoint& j : ArmJoints(p.arm)) {
+    if (j.main >= 0 || j.segment != segment) continue;
+    os << indent << "<joint name=\"" << j.name << "\" type=\"hinge\" axis=\"1 0 0\" range=\""
+       << -p.arm_roll_limit_rad << " " << p.arm_roll_limit_rad << "\" damping=\""
+       << (segment == 0   ? 10
+           : segment == 1 ? 3
+                          : 0.5)
+       << "\" armature=\"0.02\"/>\n";
+  }
+  return os.str();
+}
+
 }  // namespace
 
 std::string ShellyBodyMjcf(const ShellyParams& p) {
@@ -88,7 +104,8 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << "    <site name=\"" << ShellyNames::kTiltLaserSite
      << "\" pos=\"0 0 0\" size=\"0.02\" group=\"2\"/>\n"
      << "  </body>\n"
-     // The 4-DOF arm: shoulder yaw, shoulder pitch, elbow, wrist, and a parallel gripper.
+     // The arm: shoulder yaw, shoulder pitch, elbow, wrist (and the rolls of ArmJoints), and a
+     // parallel gripper.
      << "  <body name=\"arm_base\" pos=\"" << p.arm_mount_B.x() << " " << p.arm_mount_B.y() << " "
      << p.arm_mount_B.z() << "\">\n"
      << "    <joint name=\"shoulder_yaw\" type=\"hinge\" axis=\"0 0 1\" range=\""
@@ -98,18 +115,21 @@ std::string ShellyBodyMjcf(const ShellyParams& p) {
      << "    <body name=\"upper_arm\">\n"
      << "      <joint name=\"shoulder_pitch\" type=\"hinge\" axis=\"0 1 0\" range=\""
      << p.arm_min_rad[1] << " " << p.arm_max_rad[1] << "\" damping=\"20\"/>\n"
-     << "      <geom type=\"capsule\" fromto=\"0 0 0 " << p.upper_arm_m << " 0 0\" size=\""
-     << p.upper_arm_radius_m << "\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << Rolls(p, 0, "      ") << "      <geom type=\"capsule\" fromto=\"0 0 0 " << p.upper_arm_m
+     << " 0 0\" size=\"" << p.upper_arm_radius_m << "\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" "
+     << g << "/>\n"
      << "      <body name=\"forearm\" pos=\"" << p.upper_arm_m << " 0 0\">\n"
      << "        <joint name=\"elbow\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.arm_min_rad[2]
      << " " << p.arm_max_rad[2] << "\" damping=\"6\"/>\n"
-     << "        <geom type=\"capsule\" fromto=\"0 0 0 " << p.forearm_m << " 0 0\" size=\""
-     << p.forearm_radius_m << "\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g << "/>\n"
+     << Rolls(p, 1, "        ") << "        <geom type=\"capsule\" fromto=\"0 0 0 " << p.forearm_m
+     << " 0 0\" size=\"" << p.forearm_radius_m << "\" density=\"300\" rgba=\"0.2 0.4 0.8 1\" " << g
+     << "/>\n"
      << "        <body name=\"hand\" pos=\"" << p.forearm_m << " 0 0\">\n"
      << "          <joint name=\"wrist\" type=\"hinge\" axis=\"0 1 0\" range=\"" << p.arm_min_rad[3]
      << " " << p.arm_max_rad[3] << "\" damping=\"0.5\"/>\n"
-     << "          <geom name=\"robot_hand\" type=\"box\" size=\"" << p.hand_half_m.x() << " "
-     << p.hand_half_m.y() << " " << p.hand_half_m.z() << "\" pos=\"" << p.hand_half_m.x()
+     << Rolls(p, 2, "          ") << "          <geom name=\"robot_hand\" type=\"box\" size=\""
+     << p.hand_half_m.x() << " " << p.hand_half_m.y() << " " << p.hand_half_m.z() << "\" pos=\""
+     << p.hand_half_m.x()
      << " 0 0\" density=\"300\" "
         "rgba=\"0.3 0.3 0.3 1\" "
      << g << "/>\n"
@@ -141,6 +161,14 @@ std::string ShellyActuatorMjcf(const ShellyParams& p) {
      << "<position name=\"shoulder_pitch\" joint=\"shoulder_pitch\" kp=\"2000\"/>\n"
      << "<position name=\"elbow\" joint=\"elbow\" kp=\"1000\"/>\n"
      << "<position name=\"wrist\" joint=\"wrist\" kp=\"100\"/>\n";
+  for (const ArmJoint& j : ArmJoints(p.arm)) {
+    if (j.main >= 0) continue;
+    os << "<position name=\"" << j.name << "\" joint=\"" << j.name << "\" kp=\""
+       << (j.segment == 0   ? 500
+           : j.segment == 1 ? 200
+                            : 100)
+       << "\"/>\n";
+  }
   // Stiff finger servos that saturate at the force limit on anything wider than a centimetre.
   for (const char* side : {"left", "right"}) {
     os << "<position name=\"finger_" << side << "\" joint=\"finger_" << side

@@ -76,6 +76,13 @@ const EnumNames<DepthNoise>& DepthNoiseNames() {
   return kNames;
 }
 
+const EnumNames<robots::ArmKind>& ArmKindNames() {
+  static const EnumNames<robots::ArmKind> kNames = {{"4dof", robots::ArmKind::k4Dof},
+                                                    {"5dof", robots::ArmKind::k5Dof},
+                                                    {"7dof", robots::ArmKind::k7Dof}};
+  return kNames;
+}
+
 const EnumNames<PriorMapKind>& PriorMapKindNames() {
   static const EnumNames<PriorMapKind> kNames = {
       {"rooms_and_tables", PriorMapKind::kRoomsAndTables},

@@ -9,6 +9,7 @@
 #include "core/params.h"
 #include "planning/agent_params.h"
 #include "planning/privileged.h"
+#include "robots/shelly.h"
 #include "scenes/generate.h"
 
 namespace seekbench::scenarios {
@@ -53,12 +54,18 @@ struct OdometryConfig {
   }
 };
 
+/// robot.arm: "4dof" (the thesis' arm, the default), "5dof" (with a wrist roll) or "7dof"
+/// (robots/shelly.h).
+const EnumNames<robots::ArmKind>& ArmKindNames();
+
 struct RobotConfig {
+  robots::ArmKind arm{robots::ArmKind::k4Dof};
   CameraConfig camera;
   OdometryConfig odometry;
   double base_laser_hz{5.0};
   template <class Archive>
   void Serialize(Archive* a) {
+    a->VisitEnum("arm", &arm, ArmKindNames());
     a->Section("camera", &camera);
     a->Section("odometry", &odometry);
     a->Visit("base_laser_hz", &base_laser_hz, 0.0, 50.0);

@@ -62,12 +62,13 @@ World::World(const MjcfModel& mjcf, const robots::ShellyParams& robot) : robot_(
   a_pan_ = Actuator("head_pan");
   a_tilt_ = Actuator("head_tilt");
   a_laser_ = Actuator("laser_tilt");
-  const char* arm[4] = {"shoulder_yaw", "shoulder_pitch", "elbow", "wrist"};
-  for (int i = 0; i < 4; ++i) {
-    a_arm_[i] = Actuator(arm[i]);
-    q_arm_[i] = JointQpos(arm[i]);
-    d_->qpos[q_arm_[i]] = robot_.arm_fold_rad[i];
-    d_->ctrl[a_arm_[i]] = robot_.arm_fold_rad[i];
+  const robots::ArmQ fold = robots::ArmFold(robot_);
+  for (const robots::ArmJoint& j : robots::ArmJoints(robot_.arm)) {
+    const std::size_t i = a_arm_.size();
+    a_arm_.push_back(Actuator(j.name));
+    q_arm_.push_back(JointQpos(j.name));
+    d_->qpos[q_arm_[i]] = fold[i];
+    d_->ctrl[a_arm_[i]] = fold[i];
   }
   a_fl_ = Actuator("finger_left");
   a_fr_ = Actuator("finger_right");
@@ -201,8 +202,8 @@ void World::ApplyCommand(const Command& cmd) {
   d_->ctrl[a_wz_] = cmd.wz_radps;
   d_->ctrl[a_pan_] = cmd.head_pan_rad;
   d_->ctrl[a_tilt_] = cmd.head_tilt_rad;
-  if (cmd.arm_rad.size() == 4) {
-    for (int i = 0; i < 4; ++i) d_->ctrl[a_arm_[i]] = cmd.arm_rad[i];
+  if (cmd.arm_rad.size() == a_arm_.size()) {
+    for (std::size_t i = 0; i < a_arm_.size(); ++i) d_->ctrl[a_arm_[i]] = cmd.arm_rad[i];
   }
   const double g = std::clamp(cmd.gripper_m, 0.0, robot_.gripper_max_m);
   d_->ctrl[a_fl_] = g;
@@ -216,7 +217,7 @@ JointState World::ReadJoints() const {
   j.head_pan_rad = d_->qpos[q_pan_];
   j.head_tilt_rad = d_->qpos[q_tilt_];
   j.laser_tilt_rad = d_->qpos[q_laser_];
-  for (int i = 0; i < 4; ++i) j.arm_rad.push_back(d_->qpos[q_arm_[i]]);
+  for (int q : q_arm_) j.arm_rad.push_back(d_->qpos[q]);
   j.gripper_m = d_->qpos[q_fl_];
   for (int f = 0; f < 2; ++f) {
     if (touch_adr_[f] >= 0) j.finger_touch_n[f] = d_->sensordata[touch_adr_[f]];
@@ -245,7 +246,7 @@ BodyPose World::Body(int body_id) const {
 
 StepStatus World::Settle(double seconds) {
   Command hold;
-  hold.arm_rad.assign(robot_.arm_fold_rad.begin(), robot_.arm_fold_rad.end());
+  hold.arm_rad = robots::ArmFoldVector(robot_);
   ApplyCommand(hold);
   return Step(static_cast<int>(std::lround(seconds / m_->opt.timestep)));
 }

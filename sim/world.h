@@ -151,8 +151,9 @@ class World {
   // Cached indices.
   int qx_{-1}, qy_{-1}, qyaw_{-1}, vx_{-1}, vy_{-1}, vyaw_{-1};
   int a_vx_{-1}, a_vy_{-1}, a_wz_{-1}, a_pan_{-1}, a_tilt_{-1}, a_laser_{-1};
-  int a_arm_[4]{-1, -1, -1, -1}, a_fl_{-1}, a_fr_{-1};
-  int q_pan_{-1}, q_tilt_{-1}, q_laser_{-1}, q_arm_[4]{-1, -1, -1, -1}, q_fl_{-1};
+  std::vector<int> a_arm_, q_arm_;  // in robots::ArmJoints order
+  int a_fl_{-1}, a_fr_{-1};
+  int q_pan_{-1}, q_tilt_{-1}, q_laser_{-1}, q_fl_{-1};
 };
 
 }  // namespace seekbench::sim

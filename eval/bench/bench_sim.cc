@@ -46,7 +46,7 @@ Command Drive(const robots::ShellyParams& robot) {
   c.vx_mps = 0.2;
   c.wz_radps = 0.15;
   c.head_tilt_rad = 0.35;
-  c.arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
+  c.arm_rad = robots::ArmFoldVector(robot);
   return c;
 }
 
@@ -62,10 +62,11 @@ double BareStepsPerSecond(const std::string& xml_path, const scenes::SceneSpec& 
   d->qpos[m->jnt_qposadr[jy]] = spec.robot_start.y_m;
   d->qpos[m->jnt_qposadr[jyaw]] = spec.robot_start.yaw_rad;
   const robots::ShellyParams robot;
-  const char* arm[4] = {"shoulder_yaw", "shoulder_pitch", "elbow", "wrist"};
-  for (int i = 0; i < 4; ++i) {
-    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, arm[i])]] = robot.arm_fold_rad[i];
-    d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, arm[i])] = robot.arm_fold_rad[i];
+  const robots::ArmQ fold = robots::ArmFold(robot);
+  for (std::size_t i = 0; i < robots::ArmJoints(robot.arm).size(); ++i) {
+    const char* name = robots::ArmJoints(robot.arm)[i].name;
+    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, name)]] = fold[i];
+    d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, name)] = fold[i];
   }
   const double yaw = spec.robot_start.yaw_rad;
   d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, "base_vx")] = 0.2 * std::cos(yaw);

@@ -38,12 +38,12 @@ int RenderVerb(const RenderArgs& a) {
 
   if (!a.out.empty()) {
     const scenes::SceneSpec spec = EpisodeScene(scenario, a.seed);
-    const robots::ShellyParams robot;
+    const robots::ShellyParams robot = RobotFor(scenario);
     sim::World world(EpisodeMjcf(scenario, spec), robot);
     world.SetBasePose(spec.robot_start);
     Command cmd;
     cmd.head_tilt_rad = 0.35;
-    cmd.arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
+    cmd.arm_rad = robots::ArmFoldVector(robot);
     world.ApplyCommand(cmd);
     if (world.Step(static_cast<int>(
             std::lround(std::max(0.5, scenario.sim.settle_s) / scenario.sim.timestep_s))) !=

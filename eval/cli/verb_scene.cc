@@ -37,8 +37,8 @@ void WriteFile(const std::string& path, const std::string& text) {
 
 // A settled world of `spec` with the robot at its start, rendered from camera `name`.
 RgbImage RenderSettled(const scenes::SceneSpec& spec, const MjcfModel& mjcf,
-                       const std::string& camera, sim::GlBackend backend, int w, int h) {
-  const robots::ShellyParams robot;
+                       const robots::ShellyParams& robot, const std::string& camera,
+                       sim::GlBackend backend, int w, int h) {
   sim::World world(mjcf, robot);
   world.SetBasePose(spec.robot_start);
   if (world.Settle(0.5) != sim::StepStatus::kOk) throw std::runtime_error(world.diverged_reason());
@@ -68,7 +68,7 @@ int ScenePreviewVerb(const SceneArgs& a) {
   WriteTopDown(trace, scenario.name + " / seed " + std::to_string(a.seed) + " (" + spec.name + ")",
                a.out + "/topdown.png", /*label_objects=*/true);
   sim::WritePng(a.out + "/view.png",
-                RenderSettled(spec, mjcf, "three_quarter",
+                RenderSettled(spec, mjcf, RobotFor(scenario), "three_quarter",
                               sim::ParseGlBackend(scenario.sim.render_backend), 1024, 768));
   std::cerr << "seekbench: wrote " << a.out
             << "/{topdown.png, view.png, scene.json, scene.xml} and " << mjcf.assets.size()

@@ -163,13 +163,19 @@ std::string UnstableObject(const scenes::SceneSpec& spec, double seconds, double
   return "";
 }
 
+robots::ShellyParams RobotFor(const scenarios::Scenario& scenario) {
+  robots::ShellyParams robot;
+  robot.arm = scenario.robot.arm;
+  return robot;
+}
+
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec) {
   scenes::MjcfOptions mjcf;
   mjcf.timestep_s = scenario.sim.timestep_s;
   mjcf.offscreen_width = scenario.robot.camera.width;
   mjcf.offscreen_height = scenario.robot.camera.height;
   if (scenario.sim.sleep_radius_m > 0) mjcf.object_carriers = scenario.sim.max_simulated_objects;
-  return scenes::ToMjcf(spec, robots::ShellyParams{}, mjcf);
+  return scenes::ToMjcf(spec, RobotFor(scenario), mjcf);
 }
 
 AgentModels LoadAgentModels(const std::string& folder_or_file) {
@@ -326,7 +332,7 @@ class EpisodeRun {
   const Rng root_;
   EpisodeTrace trace_;
   const scenes::SceneSpec& spec_{trace_.spec};
-  const robots::ShellyParams robot_;
+  const robots::ShellyParams robot_{RobotFor(scenario_)};
   sim::World world_;
   Rng noise_rng_, odo_rng_, start_rng_, people_rng_;
   std::vector<bool> asked_;  // per person: has asked before

@@ -147,6 +147,9 @@ sim::DepthNoiseParams NoiseFor(const scenarios::CameraConfig& camera);
 
 /// The scene and the robot as MJCF, sized for the scenario's camera and timestep; objects rest
 /// kinematically with sim.max_simulated_objects carriers unless sim.sleep_radius_m is 0.
+/// The robot a scenario names (robot.arm).
+robots::ShellyParams RobotFor(const scenarios::Scenario& scenario);
+/// The episode's MJCF: the scene with the scenario's robot.
 MjcfModel EpisodeMjcf(const scenarios::Scenario& scenario, const scenes::SceneSpec& spec);
 
 /// What the robot knows of kinds of objects: the recognizer and the word vectors.

@@ -46,7 +46,7 @@ void PlaceAndAim(sim::World* world, const robots::ShellyParams& robot, const Pos
   Command cmd;
   cmd.head_pan_rad = pan;
   cmd.head_tilt_rad = tilt;
-  cmd.arm_rad.assign(robot.arm_fold_rad.begin(), robot.arm_fold_rad.end());
+  cmd.arm_rad = robots::ArmFoldVector(robot);
   world->ApplyCommand(cmd);
   if (world->Step(400) != sim::StepStatus::kOk) {
     throw std::runtime_error(what +

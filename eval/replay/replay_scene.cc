@@ -33,7 +33,7 @@ ReplayScene::ReplayScene(const std::string& dir, const std::string& episode, int
   scenario.robot.camera.width = std::max(scenario.robot.camera.width, width);
   scenario.robot.camera.height = std::max(scenario.robot.camera.height, height);
   spec = EpisodeScene(scenario, log.seed);
-  world = std::make_unique<sim::World>(EpisodeMjcf(scenario, spec), robots::ShellyParams{});
+  world = std::make_unique<sim::World>(EpisodeMjcf(scenario, spec), RobotFor(scenario));
 }
 
 ReplayScene::~ReplayScene() = default;

@@ -43,11 +43,11 @@ std::vector<Eigen::Vector3d> SurfaceSamples(const scenes::TriMesh& mesh,
 
 struct Runner {
   sim::World* w;
-  std::array<double, 4> at;
+  robots::ArmQ at;
   double gripper;
   Pose2 station;
   // Moves the arm (and gripper) to q over `seconds`, the base held at `station`, then 0.3 s.
-  void Move(const std::array<double, 4>& q, double to_gripper, double seconds) {
+  void Move(const robots::ArmQ& q, double to_gripper, double seconds) {
     const int n = std::max(1, static_cast<int>(seconds / 0.05));
     for (int k = 1; k <= n + 6; ++k) {
       const double s = std::min(1.0, static_cast<double>(k) / n);
@@ -106,7 +106,7 @@ TEST(GraspPhysicsTest, SynthesizedGraspsLiftObjectsOfTheThesisScene) {
       ASSERT_EQ(w->Settle(0.3), sim::StepStatus::kOk);
       if ((w->BasePose().position() - c.base.position()).norm() > 0.01) continue;
       const Eigen::Vector3d start = w->Body(body).position_W;
-      Runner r{w, g.robot.arm_fold_rad, 0.05, c.base};
+      Runner r{w, robots::ArmFold(g.robot), 0.05, c.base};
       // Around the object's and the table's true boxes to the pre-grasp.
       planning::ArmObstacles obstacles;
       obstacles.boxes.push_back({Eigen::Translation3d(pose.position_W) * pose.orientation_W,
@@ -143,7 +143,7 @@ TEST(GraspPhysicsTest, SynthesizedGraspsLiftObjectsOfTheThesisScene) {
       const bool up = end.z() - start.z() > 0.1;
       // Carried: to the ready pose in the time the planner gives a held object, then held there
       // 2 s.
-      const std::array<double, 4> carry = planning::ArmReadyPose(g.robot);
+      const robots::ArmQ carry = planning::ArmReadyPose(g.robot);
       r.Move(
           carry, 0.0,
           planning::TimeArmPath({wp.lift, carry}, g.robot, planning::ArmPlanParams{}.Holding())[0]);

@@ -16,10 +16,10 @@ struct ArmPlannerTest : ::testing::Test {
   robots::ShellyParams robot;
   ArmPlanParams params;
 
-  std::array<double, 4> Reach(double x, double y, double z) const {
+  robots::ArmQ Reach(double x, double y, double z) const {
     const auto q = robots::ArmInverseKinematics(robot, Eigen::Vector3d(x, y, z), M_PI / 2);
     EXPECT_TRUE(q.has_value());
-    return q.value_or(std::array<double, 4>{});
+    return q.value_or(robots::ArmQ{});
   }
   static ArmObstacles::Box Box(double x, double y, double z, double hx, double hy, double hz,
                                const std::string& name) {
@@ -39,11 +39,12 @@ struct ArmPlannerTest : ::testing::Test {
 
 TEST_F(ArmPlannerTest, TheFoldedAndReadyArmAreFreeOfTheRobotsOwnBody) {
   const ArmCollisionChecker checker(robot, Pose2{}, ArmObstacles{});
-  EXPECT_EQ(checker.Contact(robot.arm_fold_rad), "");
+  EXPECT_EQ(checker.Contact(robots::ArmFold(robot)), "");
   EXPECT_EQ(checker.Contact(ArmReadyPose(robot)), "");
   EXPECT_EQ(checker.Contact(ArmAsidePose(robot)), "");
   // The forearm folded back into the torso is not.
-  EXPECT_NE(checker.Contact({0.0, 1.0, 2.5, 0.0}).find("robot torso"), std::string::npos);
+  EXPECT_NE(checker.Contact(robots::MakeArmQ({0.0, 1.0, 2.5, 0.0})).find("robot torso"),
+            std::string::npos);
 }
 
 TEST_F(ArmPlannerTest, ABlockedStraightLineIsPlannedAroundAndEverySegmentIsFree) {
@@ -175,8 +176,9 @@ TEST_F(ArmPlannerTest, AHeldObjectClearsTheLaserHousingFartherOut) {
 }
 
 TEST_F(ArmPlannerTest, TimingKeepsEveryJointWithinItsLimits) {
-  const std::vector<std::array<double, 4>> w = {
-      {0, 0, 0, 0}, {0.5, -0.2, 1.0, 0.1}, {0.5, -0.2, 1.0, 0.1001}};
+  const std::vector<robots::ArmQ> w = {robots::MakeArmQ({0, 0, 0, 0}),
+                                       robots::MakeArmQ({0.5, -0.2, 1.0, 0.1}),
+                                       robots::MakeArmQ({0.5, -0.2, 1.0, 0.1001})};
   const auto d = TimeArmPath(w, robot, params);
   ASSERT_EQ(d.size(), 2u);
   for (std::size_t k = 0; k < d.size(); ++k) {
@@ -184,8 +186,8 @@ TEST_F(ArmPlannerTest, TimingKeepsEveryJointWithinItsLimits) {
     for (int i = 0; i < 4; ++i) {
       const double delta = std::abs(w[k + 1][i] - w[k][i]);
       // A trapezoid's mean speed is below its peak, the peak at most the limit.
-      EXPECT_LE(delta / d[k], robot.arm_max_velocity_radps[i] + 1e-12);
-      EXPECT_GE(d[k], 2.0 * std::sqrt(delta / robot.arm_max_accel_radps2[i]) - 1e-12);
+      EXPECT_LE(delta / d[k], robots::ArmMaxVelocity(robot)[i] + 1e-12);
+      EXPECT_GE(d[k], 2.0 * std::sqrt(delta / robots::ArmMaxAccel(robot)[i]) - 1e-12);
     }
   }
   // The elbow's 1 rad at 1 rad/s and 2 rad/s^2 takes 1.5 s.

@@ -194,8 +194,7 @@ TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensAndFolds) {
       r = rig.Tick(&b, &cmd);
       const bool handed = !rig.events.empty() && rig.events.back().type == EventType::kHandOver;
       if (handed && !released) {
-        std::array<double, 4> q;
-        std::copy_n(cmd.arm_rad.begin(), 4, q.begin());
+        const robots::ArmQ q = robots::ArmQOf(cmd.arm_rad);
         released = rig.k.estimate.ToIsometry() * robots::ArmForwardKinematics(rig.robot, q);
         EXPECT_NEAR(cmd.gripper_m, rig.robot.gripper_max_m, 1e-9);  // open
         EXPECT_TRUE(rig.k.graph.Targets(EdgeKind::kHolds, rig.k.robot).empty());
@@ -215,7 +214,7 @@ TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensAndFolds) {
     EXPECT_LT((centre.head<2>() - palm.head<2>()).norm(), 0.01) << "palms at " << z;
     EXPECT_NEAR(lowest - palm.z(), rig.params.handover_release_m, 0.01) << "palms at " << z;
     // Folded at the end.
-    for (int i = 0; i < 4; ++i) EXPECT_NEAR(cmd.arm_rad[i], rig.robot.arm_fold_rad[i], 1e-9);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(cmd.arm_rad[i], robots::ArmFold(rig.robot)[i], 1e-9);
   }
 }
 

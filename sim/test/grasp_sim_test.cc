@@ -17,8 +17,7 @@ double DistanceToTable(const scenes::Table& t, const Eigen::Vector2d& p) {
 }
 
 // Drives the arm from its current joint angles to q over `seconds`, then holds for 0.3 s.
-void MoveArm(World* w, std::array<double, 4>* at, const std::array<double, 4>& q, double gripper,
-             double seconds) {
+void MoveArm(World* w, robots::ArmQ* at, const robots::ArmQ& q, double gripper, double seconds) {
   static double g0 = 0.05;
   const int n = static_cast<int>(seconds / 0.05);
   for (int k = 1; k <= n + 6; ++k) {
@@ -72,7 +71,7 @@ TEST(GraspSimTest, TopGraspLiftsMostObjectsThatFitTheGripper) {
       const auto pre = ik(0.12), grasp = ik(0.0), lift = ik(0.2);
       if (!pre || !grasp || !lift) continue;
       ++tried;
-      std::array<double, 4> at = g.robot.arm_fold_rad;
+      robots::ArmQ at = robots::ArmFold(g.robot);
       MoveArm(w, &at, *robots::ArmInverseKinematics(g.robot, {0.3, 0.0, 1.2}, M_PI / 2), 0.05, 1.5);
       MoveArm(w, &at, *pre, 0.05, 1.5);
       MoveArm(w, &at, *grasp, 0.05, 1.5);

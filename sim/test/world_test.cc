@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scenes/catalog.h"
+#include "scenes/generate.h"
+#include "scenes/mjcf_writer.h"
 #include "sim/test/sim_fixture.h"
 
 namespace seekbench::sim {
@@ -118,7 +121,7 @@ TEST(WorldTest, KinematicModelMatchesTheSimulatedRobot) {
   EXPECT_TRUE((X_WC.linear() * Eigen::Vector3d::UnitY()).isApprox(-R_mj.col(1), 1e-6));
   // Gripper site.
   const int site = mj_name2id(m, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
-  const std::array<double, 4> q{j.arm_rad[0], j.arm_rad[1], j.arm_rad[2], j.arm_rad[3]};
+  const robots::ArmQ q = robots::ArmQOf(j.arm_rad);
   const Eigen::Vector3d tip =
       base.ToIsometry() * robots::ArmForwardKinematics(f.robot, q).translation();
   const Eigen::Vector3d tip_mj(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
@@ -126,6 +129,53 @@ TEST(WorldTest, KinematicModelMatchesTheSimulatedRobot) {
   EXPECT_TRUE(tip.isApprox(tip_mj, 1e-6)) << tip.transpose() << " vs " << tip_mj.transpose();
   // The arm servos track their targets.
   EXPECT_NEAR(j.arm_rad[1], 0.5, 0.05);
+}
+
+TEST(WorldTest, EveryArmsKinematicModelMatchesItsMjcfAndItsServosTrack) {
+  for (robots::ArmKind arm :
+       {robots::ArmKind::k4Dof, robots::ArmKind::k5Dof, robots::ArmKind::k7Dof}) {
+    robots::ShellyParams robot;
+    robot.arm = arm;
+    Rng rng(3);
+    const scenes::SceneSpec spec =
+        scenes::SingleObjectScene(scenes::Catalog().front(), 0.0, 0.0, &rng);
+    World world(scenes::ToMjcf(spec, robot, scenes::MjcfOptions{}), robot);
+    const Pose2 base{0.5, -0.3, 0.4};
+    world.SetBasePose(base);
+    ASSERT_EQ(world.ReadJoints().arm_rad.size(), robots::ArmJoints(arm).size());
+    // Joint angles written straight into the state: the site's whole pose is the model's.
+    const robots::ArmQ lo = robots::ArmMin(robot), hi = robots::ArmMax(robot);
+    robots::ArmQ q(lo.size());
+    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = lo[i] + (0.3 + 0.05 * i) * (hi[i] - lo[i]);
+    mjData* d = world.data();
+    const mjModel* m = world.model();
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      const char* name = robots::ArmJoints(arm)[i].name;
+      d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, name)]] = q[i];
+    }
+    mj_forward(m, d);
+    const int site = mj_name2id(m, mjOBJ_SITE, robots::ShellyNames::kGripperSite);
+    const Eigen::Isometry3d X_WG = base.ToIsometry() * robots::ArmForwardKinematics(robot, q);
+    const Eigen::Vector3d p_mj(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                               d->site_xpos[3 * site + 2]);
+    Eigen::Matrix3d R_mj;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R_mj(r, c) = d->site_xmat[9 * site + 3 * r + c];
+    EXPECT_LT((X_WG.translation() - p_mj).norm(), 1e-6) << robots::ArmKindName(arm);
+    EXPECT_LT((X_WG.linear() - R_mj).cwiseAbs().maxCoeff(), 1e-6) << robots::ArmKindName(arm);
+    // The servos hold a commanded pose with the arm's own weight on them.
+    Command cmd;
+    cmd.arm_rad = robots::ArmFoldVector(robot);
+    const robots::ArmQ ready =
+        *robots::ArmInverseKinematics(robot, Eigen::Vector3d(0.45, -0.1, 0.9), M_PI / 2 - 0.3);
+    cmd.arm_rad.assign(ready.data(), ready.data() + ready.size());
+    world.ApplyCommand(cmd);
+    ASSERT_EQ(world.Step(1500), StepStatus::kOk) << robots::ArmKindName(arm);
+    const JointState j = world.ReadJoints();
+    for (Eigen::Index i = 0; i < ready.size(); ++i) {
+      EXPECT_NEAR(j.arm_rad[i], ready[i], 0.05) << robots::ArmKindName(arm) << " joint " << i;
+    }
+  }
 }
 
 }  // namespace
