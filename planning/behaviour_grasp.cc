@@ -393,22 +393,28 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
   Knowledge& k = ctx.k;
   const AgentParams& p = ctx.params;
   const Pose2 pose = k.estimate;
-  // The grasp from where the base stopped: the shoulder's heading to it sets the fingers'.
-  // Failing that, the slabs half a step either side.
+  // The grasp from where the base stopped: the shoulder's heading to it sets the fingers' (an
+  // arm that turns its fingers keeps the grasp's own heading first). Failing that, the slabs
+  // half a step either side.
   GraspRejections rejected;
-  const double heading = ShoulderHeading(ctx.robot, pose, site_.tip_W);
-  const Eigen::Vector3d z_W = GripperRotation(heading, site_.pitch_rad).col(2);
+  std::vector<double> headings = {ShoulderHeading(ctx.robot, pose, site_.tip_W)};
+  if (TurnsFingersFor(ctx.robot, site_)) headings.insert(headings.begin(), site_.azimuth_rad);
   const std::vector<Eigen::Vector3d> points = k.found->SurfacePoints(p.grasp.voxel_m);
   std::optional<GraspSite> site;
-  for (double dv : {0.0, 0.5, -0.5}) {
-    GraspSite moved = site_;
-    moved.tip_W += dv * p.grasp.slab_step_m * z_W;
-    site = ReevaluateGrasp(moved, points, k.found->centroid_W, k.found->plane_height_m(), heading,
-                           ctx.robot, p.grasp, ctx.privileges.Has(Privilege::kGrasp), &rejected);
-    if (site) break;
+  GraspWaypoints w;
+  for (const double heading : headings) {
+    const Eigen::Vector3d z_W = GripperRotation(heading, site_.pitch_rad).col(2);
+    for (double dv : {0.0, 0.5, -0.5}) {
+      GraspSite moved = site_;
+      moved.tip_W += dv * p.grasp.slab_step_m * z_W;
+      site = ReevaluateGrasp(moved, points, k.found->centroid_W, k.found->plane_height_m(),
+                             heading, ctx.robot, p.grasp, ctx.privileges.Has(Privilege::kGrasp),
+                             &rejected);
+      if (site) break;
+    }
+    w = site ? GraspArmWaypoints(*site, pose, ctx.robot, p.grasp) : GraspWaypoints{};
+    if (w.ok) break;
   }
-  const GraspWaypoints w =
-      site ? GraspArmWaypoints(*site, pose, ctx.robot, p.grasp) : GraspWaypoints{};
   if (!w.ok) {
     ctx.Log(t, EventType::kGraspFailed, table_,
             !site ? "the grasp does not fit from here (" + rejected.Describe() + ")"

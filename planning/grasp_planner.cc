@@ -64,8 +64,83 @@ double ShoulderHeading(const robots::ShellyParams& robot, const Pose2& base,
   return std::atan2(p_W.y() - shoulder_W.y(), p_W.x() - shoulder_W.x());
 }
 
+bool TurnsFingersFor(const robots::ShellyParams& robot, const GraspSite& site) {
+  return robot.arm == robots::ArmKind::k7Dof ||
+         (robot.arm == robots::ArmKind::k5Dof && std::abs(site.pitch_rad - M_PI / 2) < 1e-6);
+}
+
+namespace {
+
+// The arms with rolls: the site's own gripper frame (or turned half a turn about the approach),
+// the 7-DOF's elbow swivel the most manipulable at the grasp that keeps the way in and the lift
+// in reach, without a joint jumping between waypoints.
+GraspWaypoints RollingArmWaypoints(const GraspSite& site, const Pose2& base,
+                                   const robots::ShellyParams& robot, const GraspParams& params) {
+  const Eigen::Isometry3d X_BW = base.ToIsometry().inverse();
+  const Eigen::Matrix3d R_BG = X_BW.linear() * site.X_WG().linear();
+  const Eigen::Matrix3d turned =
+      R_BG * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  auto ik = [&](const Eigen::Matrix3d& R, const Eigen::Vector3d& p_W, double theta) {
+    Eigen::Isometry3d X_BG = Eigen::Isometry3d::Identity();
+    X_BG.linear() = R;
+    X_BG.translation() = X_BW * p_W;
+    return robots::ArmInverseKinematics(robot, X_BG, theta);
+  };
+  // The ways to try, the most manipulable at the grasp first.
+  struct Way {
+    const Eigen::Matrix3d* R;
+    double theta, manipulability;
+  };
+  std::vector<Way> ways;
+  const int n = robot.arm == robots::ArmKind::k7Dof ? params.elbow_angles : 1;
+  for (const Eigen::Matrix3d* R : {&R_BG, &turned}) {
+    for (int k = 0; k < n; ++k) {
+      const double theta =
+          n == 1 ? 0.0 : params.elbow_angle_max_rad * (2.0 * k / (n - 1) - 1.0);
+      if (const auto q = ik(*R, site.tip_W, theta)) {
+        ways.push_back({R, theta, robots::ArmManipulability(robot, *q)});
+      }
+    }
+  }
+  std::stable_sort(ways.begin(), ways.end(), [](const Way& a, const Way& b) {
+    return a.manipulability > b.manipulability;
+  });
+  auto line = [&](const Way& way, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                  std::vector<robots::ArmQ>* out) {
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.cartesian_step_m)));
+    for (int i = 0; i <= steps; ++i) {
+      const auto q = ik(*way.R, a + (b - a) * (static_cast<double>(i) / steps), way.theta);
+      if (!q) return false;
+      if (!out->empty() &&
+          (*q - out->back()).cwiseAbs().maxCoeff() > params.max_waypoint_step_rad) {
+        return false;
+      }
+      out->push_back(*q);
+    }
+    return true;
+  };
+  const Eigen::Vector3d lift = site.tip_W + Eigen::Vector3d(0, 0, params.lift_above_m);
+  for (const Way& way : ways) {
+    GraspWaypoints w;
+    if (!line(way, site.tip_W - params.pregrasp_m * site.Approach(), site.tip_W, &w.way_in) ||
+        !line(way, site.tip_W, lift, &w.way_up)) {
+      continue;
+    }
+    w.pregrasp = w.way_in.front();
+    w.grasp = w.way_in.back();
+    w.lift = w.way_up.back();
+    w.ok = true;
+    return w;
+  }
+  return GraspWaypoints{};
+}
+
+}  // namespace
+
 GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
                                  const robots::ShellyParams& robot, const GraspParams& params) {
+  if (robot.arm != robots::ArmKind::k4Dof) return RollingArmWaypoints(site, base, robot, params);
   GraspWaypoints w;
   const Eigen::Isometry3d X_BW = base.ToIsometry().inverse();
   auto ik = [&](const Eigen::Vector3d& p_W) {
@@ -130,7 +205,16 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
   const double scale = ArmManipulabilityScale(robot);
   int blocked = 0, unreachable = 0;
   for (const GraspSite& site : sites) {
-    const Eigen::Vector2d toward(std::cos(site.azimuth_rad), std::sin(site.azimuth_rad));
+    // Where the base may stand: behind the grasp on its heading, and for an arm that turns its
+    // fingers, off it too.
+    std::vector<double> bearings = {site.azimuth_rad};
+    for (int k = 1; TurnsFingersFor(robot, site) && k <= params.base_bearings; ++k) {
+      for (double side : {1.0, -1.0}) {
+        bearings.push_back(site.azimuth_rad + side * k * params.base_bearing_step_rad);
+      }
+    }
+    for (const double bearing : bearings) {
+    const Eigen::Vector2d toward(std::cos(bearing), std::sin(bearing));
     const Eigen::Vector2d tip = site.tip_W.head<2>();
     for (double r = params.standoff_min_m; r <= params.standoff_max_m + 1e-9;
          r += params.standoff_step_m) {
@@ -142,7 +226,7 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
         ++blocked;
         continue;
       }
-      const Pose2 base{p.x(), p.y(), site.azimuth_rad};
+      const Pose2 base{p.x(), p.y(), bearing};
       const GraspWaypoints w = ReachableGrasp(site, base, robot, params);
       if (!w.ok) {
         ++unreachable;
@@ -155,7 +239,8 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
       g.manipulability = robots::ArmManipulability(robot, w.grasp) / scale;
       g.cost = g.travel_m + site.cost - params.manipulability_weight_m * g.manipulability;
       plan.candidates.push_back(g);
-      break;  // the nearest free standoff for this site
+      break;  // the nearest free standoff for this site and bearing
+    }
     }
   }
   std::stable_sort(
@@ -163,7 +248,7 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
       [](const GraspCandidate& x, const GraspCandidate& y) { return x.cost < y.cost; });
   if (plan.candidates.empty()) {
     std::ostringstream why;
-    const int tried = params.directions * params.pitches;
+    const int tried = params.directions * params.pitches;  // the sites' approaches
     if (sites.empty()) {
       plan.ungraspable = true;
       why << "no grasp fits the object from any of " << tried << " approaches ("

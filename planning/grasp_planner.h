@@ -87,6 +87,18 @@ struct GraspParams {
   double offset_weight_per_m{4.0};      // per m of the contact from the object's centre
   double side_cost_m{0.3};              // a side grasp's cost over a top grasp's (linear in pitch)
   double manipulability_weight_m{0.3};  // per unit of manipulability, relative to the arm's scale
+  // Arms that turn their fingers (robots::ArmKind: the 5-DOF's top grasps, any 7-DOF grasp):
+  // the base may also stand off the grasp's heading, base_bearings each side this far apart.
+  int base_bearings{2};
+  double base_bearing_step_rad{0.5};
+  // The 7-DOF's elbow swivel (robots::ArmInverseKinematics' theta): elbow_angles from
+  // -elbow_angle_max_rad to +elbow_angle_max_rad, the most manipulable at the grasp whose way
+  // in and lift are in reach.
+  int elbow_angles{7};
+  double elbow_angle_max_rad{1.2};
+  /// Along a way in or a lift, no joint of an arm with rolls turns more than this between
+  /// waypoints (a wrist flipping to its other solution).
+  double max_waypoint_step_rad{0.5};
   /// Every tunable with its range (core/params.h).
   template <class Archive>
   void Serialize(Archive* a) {
@@ -120,6 +132,11 @@ struct GraspParams {
     a->Visit("offset_weight_per_m", &offset_weight_per_m, 0.0, 200.0);
     a->Visit("side_cost_m", &side_cost_m, 0.0, 100.0);
     a->Visit("manipulability_weight_m", &manipulability_weight_m, 0.0, 100.0);
+    a->Visit("base_bearings", &base_bearings, 0, 8);
+    a->Visit("base_bearing_step_rad", &base_bearing_step_rad, 0.0, 1.5707963267948966);
+    a->Visit("elbow_angles", &elbow_angles, 1, 61);
+    a->Visit("elbow_angle_max_rad", &elbow_angle_max_rad, 0.0, 3.0);
+    a->Visit("max_waypoint_step_rad", &max_waypoint_step_rad, 0.01, 3.2);
   }
 };
 
@@ -153,7 +170,9 @@ double ArmManipulabilityScale(const robots::ShellyParams& robot);
 /// Joint waypoints of a grasp from base pose `base`: pre-grasp back along the approach, the
 /// grasp, and the lift straight up, with the straight lines between them in joint waypoints
 /// every cartesian_step_m (joint interpolation alone would bow the way in). Not ok if one is
-/// out of reach.
+/// out of reach. The 4-DOF arm closes its fingers across its heading to the grasp; the arms
+/// with rolls take the site's own gripper frame (or the same turned half a turn about the
+/// approach: the fingers are alike), the 7-DOF with the most manipulable elbow swivel.
 struct GraspWaypoints {
   robots::ArmQ pregrasp{}, grasp{}, lift{};
   std::vector<robots::ArmQ> way_in, way_up;  // pregrasp..grasp, grasp..lift
@@ -165,8 +184,11 @@ GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
 /// arrival tolerance); its waypoints from `base` if so, else not ok.
 GraspWaypoints ReachableGrasp(const GraspSite& site, const Pose2& base,
                               const robots::ShellyParams& robot, const GraspParams& params);
+/// Whether the arm can take `site` from a base standing off its heading (a roll turns the
+/// fingers about the approach: the 5-DOF's top grasps, every grasp of the 7-DOF).
+bool TurnsFingersFor(const robots::ShellyParams& robot, const GraspSite& site);
 /// The heading from the shoulder of a base at `base` to `p_W`: the approach heading a grasp
-/// there has.
+/// there has (the 4-DOF's fingers close across it).
 double ShoulderHeading(const robots::ShellyParams& robot, const Pose2& base,
                        const Eigen::Vector3d& p_W);
 

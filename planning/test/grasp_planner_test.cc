@@ -71,6 +71,62 @@ TEST_F(GraspPlannerTest, ALongObjectIsApproachedAlongItsLengthSoTheFingersCloseA
   EXPECT_GE(tip_z, 0.75 + params.table_clearance_m - 1e-9);
 }
 
+TEST_F(GraspPlannerTest, AnArmThatTurnsItsFingersGraspsALongObjectFromItsSide) {
+  // 20 x 4 cm along x in the middle of table A's near side: the 4-DOF arm would have to stand
+  // on the table, in line with it, for its fingers to close across it.
+  const GraspTarget pen = Object(2.0, 3.05, 0.20, 0.04, 0.03);
+  const GraspPlan stiff = PlanGrasps(pen, grid, robot, Eigen::Vector2d(2.0, 1.0), params);
+  EXPECT_TRUE(stiff.candidates.empty());
+  EXPECT_FALSE(stiff.ungraspable);
+  for (robots::ArmKind arm : {robots::ArmKind::k5Dof, robots::ArmKind::k7Dof}) {
+    robots::ShellyParams turning = robot;
+    turning.arm = arm;
+    const GraspPlan plan = PlanGrasps(pen, grid, turning, Eigen::Vector2d(2.0, 1.0), params);
+    ASSERT_FALSE(plan.candidates.empty()) << robots::ArmKindName(arm) << ": " << plan.reason;
+    const GraspCandidate& best = plan.candidates.front();
+    EXPECT_LT(best.site.width_m, 0.06);
+    EXPECT_TRUE(grid.Free(grid.ToCell(best.base.position())));
+    EXPECT_GT(std::abs(std::sin(best.base.yaw_rad)), 0.4);  // off the pen's axis
+    const GraspWaypoints w = GraspArmWaypoints(best.site, best.base, turning, params);
+    ASSERT_TRUE(w.ok);
+    // At the grasp the gripper frame is the site's, or the same turned half a turn: the
+    // fingers close across the pen.
+    const Eigen::Isometry3d X_WG =
+        best.base.ToIsometry() * robots::ArmForwardKinematics(turning, w.grasp);
+    EXPECT_LT((X_WG.translation() - best.site.tip_W).norm(), 1e-6);
+    EXPECT_NEAR(std::abs(X_WG.linear().col(1).dot(Eigen::Vector3d::UnitY())), 1.0, 1e-6);
+    EXPECT_NEAR(X_WG.linear().col(0).dot(best.site.Approach()), 1.0, 1e-6);
+    // No joint jumps along the way in.
+    for (std::size_t k = 1; k < w.way_in.size(); ++k) {
+      EXPECT_LE((w.way_in[k] - w.way_in[k - 1]).cwiseAbs().maxCoeff(),
+                params.max_waypoint_step_rad);
+    }
+  }
+}
+
+TEST_F(GraspPlannerTest, TheSevenDofArmTakesTheMostManipulableElbowSwivel) {
+  robots::ShellyParams seven = robot;
+  seven.arm = robots::ArmKind::k7Dof;
+  const GraspTarget cup = Object(2.0, 3.05, 0.07, 0.07, 0.1);
+  const GraspPlan plan = PlanGrasps(cup, grid, seven, Eigen::Vector2d(2.0, 1.0), params);
+  ASSERT_FALSE(plan.candidates.empty()) << plan.reason;
+  const GraspCandidate& best = plan.candidates.front();
+  const GraspWaypoints w = GraspArmWaypoints(best.site, best.base, seven, params);
+  ASSERT_TRUE(w.ok);
+  // Against every other swivel on the grid that reaches the same grasp.
+  Eigen::Isometry3d X_BG = robots::ArmForwardKinematics(seven, w.grasp);
+  const double chosen = robots::ArmManipulability(seven, w.grasp);
+  int others = 0;
+  for (int k = 0; k < params.elbow_angles; ++k) {
+    const double theta = params.elbow_angle_max_rad * (2.0 * k / (params.elbow_angles - 1) - 1.0);
+    if (const auto q = robots::ArmInverseKinematics(seven, X_BG, theta)) {
+      ++others;
+      EXPECT_LE(robots::ArmManipulability(seven, *q), chosen + 1e-12) << theta;
+    }
+  }
+  EXPECT_GE(others, 2);
+}
+
 TEST_F(GraspPlannerTest, TooWideOrOutOfReachGivesNoCandidateAndSaysWhy) {
   const GraspPlan wide =
       PlanGrasps(Object(2.0, 3.05, 0.14, 0.12, 0.1), grid, robot, Eigen::Vector2d(2, 1), params);
