@@ -95,16 +95,14 @@ GraspWaypoints RollingArmWaypoints(const GraspSite& site, const Pose2& base,
   const int n = robot.arm == robots::ArmKind::k7Dof ? params.elbow_angles : 1;
   for (const Eigen::Matrix3d* R : {&R_BG, &turned}) {
     for (int k = 0; k < n; ++k) {
-      const double theta =
-          n == 1 ? 0.0 : params.elbow_angle_max_rad * (2.0 * k / (n - 1) - 1.0);
+      const double theta = n == 1 ? 0.0 : params.elbow_angle_max_rad * (2.0 * k / (n - 1) - 1.0);
       if (const auto q = ik(*R, site.tip_W, theta)) {
         ways.push_back({R, theta, robots::ArmManipulability(robot, *q)});
       }
     }
   }
-  std::stable_sort(ways.begin(), ways.end(), [](const Way& a, const Way& b) {
-    return a.manipulability > b.manipulability;
-  });
+  std::stable_sort(ways.begin(), ways.end(),
+                   [](const Way& a, const Way& b) { return a.manipulability > b.manipulability; });
   auto line = [&](const Way& way, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                   std::vector<robots::ArmQ>* out) {
     const int steps =
@@ -140,7 +138,7 @@ GraspWaypoints RollingArmWaypoints(const GraspSite& site, const Pose2& base,
 
 GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
                                  const robots::ShellyParams& robot, const GraspParams& params) {
-  if (robot.arm != robots::ArmKind::k4Dof) return RollingArmWaypoints(site, base, robot, params);
+  if (TurnsFingersFor(robot, site)) return RollingArmWaypoints(site, base, robot, params);
   GraspWaypoints w;
   const Eigen::Isometry3d X_BW = base.ToIsometry().inverse();
   auto ik = [&](const Eigen::Vector3d& p_W) {
@@ -214,33 +212,33 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
       }
     }
     for (const double bearing : bearings) {
-    const Eigen::Vector2d toward(std::cos(bearing), std::sin(bearing));
-    const Eigen::Vector2d tip = site.tip_W.head<2>();
-    for (double r = params.standoff_min_m; r <= params.standoff_max_m + 1e-9;
-         r += params.standoff_step_m) {
-      const Eigen::Vector2d p = tip - r * toward;
-      // The cell's clearance, less how far p may lie from the cell's centre.
-      const Eigen::Vector2i cell = grid.ToCell(p);
-      if (!grid.Free(cell) || grid.Clearance(cell) - M_SQRT1_2 * grid.resolution() <
-                                  robot.base_radius_m + params.base_clearance_m) {
-        ++blocked;
-        continue;
+      const Eigen::Vector2d toward(std::cos(bearing), std::sin(bearing));
+      const Eigen::Vector2d tip = site.tip_W.head<2>();
+      for (double r = params.standoff_min_m; r <= params.standoff_max_m + 1e-9;
+           r += params.standoff_step_m) {
+        const Eigen::Vector2d p = tip - r * toward;
+        // The cell's clearance, less how far p may lie from the cell's centre.
+        const Eigen::Vector2i cell = grid.ToCell(p);
+        if (!grid.Free(cell) || grid.Clearance(cell) - M_SQRT1_2 * grid.resolution() <
+                                    robot.base_radius_m + params.base_clearance_m) {
+          ++blocked;
+          continue;
+        }
+        const Pose2 base{p.x(), p.y(), bearing};
+        const GraspWaypoints w = ReachableGrasp(site, base, robot, params);
+        if (!w.ok) {
+          ++unreachable;
+          continue;
+        }
+        GraspCandidate g;
+        g.site = site;
+        g.base = base;
+        g.travel_m = (p - robot_xy).norm();
+        g.manipulability = robots::ArmManipulability(robot, w.grasp) / scale;
+        g.cost = g.travel_m + site.cost - params.manipulability_weight_m * g.manipulability;
+        plan.candidates.push_back(g);
+        break;  // the nearest free standoff for this site and bearing
       }
-      const Pose2 base{p.x(), p.y(), bearing};
-      const GraspWaypoints w = ReachableGrasp(site, base, robot, params);
-      if (!w.ok) {
-        ++unreachable;
-        continue;
-      }
-      GraspCandidate g;
-      g.site = site;
-      g.base = base;
-      g.travel_m = (p - robot_xy).norm();
-      g.manipulability = robots::ArmManipulability(robot, w.grasp) / scale;
-      g.cost = g.travel_m + site.cost - params.manipulability_weight_m * g.manipulability;
-      plan.candidates.push_back(g);
-      break;  // the nearest free standoff for this site and bearing
-    }
     }
   }
   std::stable_sort(

@@ -170,9 +170,10 @@ double ArmManipulabilityScale(const robots::ShellyParams& robot);
 /// Joint waypoints of a grasp from base pose `base`: pre-grasp back along the approach, the
 /// grasp, and the lift straight up, with the straight lines between them in joint waypoints
 /// every cartesian_step_m (joint interpolation alone would bow the way in). Not ok if one is
-/// out of reach. The 4-DOF arm closes its fingers across its heading to the grasp; the arms
-/// with rolls take the site's own gripper frame (or the same turned half a turn about the
-/// approach: the fingers are alike), the 7-DOF with the most manipulable elbow swivel.
+/// out of reach. The 4-DOF arm closes its fingers across its heading to the grasp, as does the
+/// 5-DOF (rolls at 0) but for top grasps; where the arm turns its fingers (TurnsFingersFor) it
+/// takes the site's own gripper frame (or the same turned half a turn about the approach: the
+/// fingers are alike), the 7-DOF with the most manipulable elbow swivel.
 struct GraspWaypoints {
   robots::ArmQ pregrasp{}, grasp{}, lift{};
   std::vector<robots::ArmQ> way_in, way_up;  // pregrasp..grasp, grasp..lift

@@ -237,24 +237,35 @@ std::optional<ArmQ> SpatialArmIk(const ShellyParams& p, const Eigen::Isometry3d&
                                                             std::sin(elbow_angle_rad) * left);
   const Eigen::Vector3d a2 = (W - (S + l1 * a1)) / l2;
   const double elbow = std::acos(std::clamp(c_elbow, -1.0, 1.0));
-  const double yaw = std::atan2(a1.y(), a1.x());
-  const double pitch = std::atan2(-a1.z(), std::hypot(a1.x(), a1.y()));
   // The upper arm's roll turns its y (the elbow's axis) normal to the arm's plane.
   const Eigen::Vector3d z_upper = (std::cos(elbow) * a1 - a2) / std::sin(elbow);
   const Eigen::Vector3d y_upper = z_upper.cross(a1);
-  const Eigen::Matrix3d R1 = RotZ(yaw) * RotY(pitch);
-  const Eigen::Vector3d y_local = R1.transpose() * y_upper;
-  const double roll = std::atan2(y_local.z(), y_local.y());
-  const Eigen::Matrix3d R_forearm = R1 * RotX(roll) * RotY(elbow);
   const ArmQ lo = ArmMin(p), hi = ArmMax(p);
   auto within = [&](int i, double a) { return a >= lo[i] && a <= hi[i]; };
-  const auto wrist = RollPitchRoll(R_forearm.transpose() * X_BG.linear(), [&](const auto& w) {
-    return within(4, w[0]) && within(5, w[1]) && within(6, w[2]);
-  });
-  if (!wrist) return std::nullopt;
-  const ArmQ q = MakeArmQ({yaw, pitch, roll, elbow, (*wrist)[0], (*wrist)[1], (*wrist)[2]});
-  if (!ArmWithinLimits(p, q) || !Reaches(p, q, X_BG)) return std::nullopt;
-  return q;
+  // The upper arm's direction as a yaw and a pitch, two ways: pitched within a quarter turn
+  // of the horizontal, or over the top (yaw half a turn round, as the 4-DOF arm reaches up and
+  // back); the one within the limits with the smaller rolls.
+  const double yaw0 = std::atan2(a1.y(), a1.x());
+  const double pitch0 = std::atan2(-a1.z(), std::hypot(a1.x(), a1.y()));
+  std::optional<ArmQ> best;
+  double best_rolls = 0;
+  for (const auto& [yaw, pitch] :
+       {std::pair{yaw0, pitch0}, std::pair{WrapAngle(yaw0 + M_PI), WrapAngle(M_PI - pitch0)}}) {
+    if (!within(0, yaw) || !within(1, pitch)) continue;
+    const Eigen::Matrix3d R1 = RotZ(yaw) * RotY(pitch);
+    const Eigen::Vector3d y_local = R1.transpose() * y_upper;
+    const double roll = std::atan2(y_local.z(), y_local.y());
+    const Eigen::Matrix3d R_forearm = R1 * RotX(roll) * RotY(elbow);
+    const auto wrist = RollPitchRoll(R_forearm.transpose() * X_BG.linear(), [&](const auto& w) {
+      return within(4, w[0]) && within(5, w[1]) && within(6, w[2]);
+    });
+    if (!wrist) continue;
+    const ArmQ q = MakeArmQ({yaw, pitch, roll, elbow, (*wrist)[0], (*wrist)[1], (*wrist)[2]});
+    if (!ArmWithinLimits(p, q) || !Reaches(p, q, X_BG)) continue;
+    const double rolls = std::abs(q[2]) + std::abs(q[4]) + std::abs(q[6]);
+    if (!best || rolls < best_rolls) best = q, best_rolls = rolls;
+  }
+  return best;
 }
 
 }  // namespace

@@ -91,6 +91,7 @@ struct BenchCompletionArgs {
 int BenchCompletionVerb(const BenchCompletionArgs& a);
 
 struct BenchArmArgs {
+  std::string arm{"4dof"};
   int scenes{30};
   unsigned long long seed{2024};
   int clutter{6};

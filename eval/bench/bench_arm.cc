@@ -11,6 +11,7 @@
 #include "eval/offline/arm_eval.h"
 #include "eval/offline/perception_eval.h"
 #include "eval/report/summary_format.h"
+#include "scenarios/scenario.h"
 
 namespace seekbench::eval {
 namespace {
@@ -46,6 +47,9 @@ Json SideJson(const Side& s) {
 
 int BenchArmVerb(const BenchArmArgs& a) {
   ArmEvalParams p;
+  for (const auto& [name, kind] : scenarios::ArmKindNames()) {
+    if (a.arm == name) p.arm = kind;
+  }
   p.scenes = a.scenes;
   p.seed = a.seed;
   p.clutter = a.clutter;
@@ -82,8 +86,8 @@ int BenchArmVerb(const BenchArmArgs& a) {
   char line[512];
   std::snprintf(
       line, sizeof(line),
-      "%d staged tabletops (%d objects of clutter each at most, seed %llu): %d feasible\n",
-      static_cast<int>(e.samples.size()), a.clutter, a.seed, feasible);
+      "%d staged tabletops (%d objects of clutter each at most, seed %llu, %s arm): %d feasible\n",
+      static_cast<int>(e.samples.size()), a.clutter, a.seed, a.arm.c_str(), feasible);
   text << line;
   for (const auto& [why, n] : infeasible) text << "  infeasible, " << why << ": " << n << "\n";
   std::snprintf(line, sizeof(line),
@@ -127,6 +131,7 @@ int BenchArmVerb(const BenchArmArgs& a) {
             {"seed", a.seed},
             {"clutter", a.clutter},
             {"planner", a.planner},
+            {"arm", a.arm},
             {"feasible", feasible},
             {"infeasible", infeasible_json},
             {"statuses", status_json},

@@ -355,6 +355,9 @@ int main(int argc, char** argv) {
       "The arm's approach to a grasp planned around what the camera saw (OMPL + FCL) against "
       "straight joint interpolation, on staged cluttered tabletops: success, ms, path length, "
       "the simulator's arm contacts");
+  bench_arm->add_option("--arm", bench_arm_args.arm, "The robot's arm")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"4dof", "5dof", "7dof"}));
   bench_arm->add_option("--scenes", bench_arm_args.scenes, "Staged tabletops")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
@@ -483,6 +486,16 @@ int main(int argc, char** argv) {
   catalog_render->add_option("--instances", catalog.instances, "Seeded instances")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  auto* catalog_grasps = catalog_cmd->add_subcommand(
+      "grasps",
+      "Whether each model can be grasped, per arm: a seeded instance alone on a table, grasps "
+      "planned on its true surface (no camera)");
+  catalog_grasps->add_option("--arm", catalog.arm, "4dof, 5dof, 7dof or all")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"4dof", "5dof", "7dof", "all"}));
+  catalog_grasps->add_option("--seed", catalog.seed, "Seed of the instances")
+      ->capture_default_str();
+  catalog_grasps->add_flag("--json", catalog.json, "Print the table as one JSON object");
   auto* catalog_sheet = catalog_cmd->add_subcommand(
       "sheet", "A contact sheet (PNG) of every model, one close-up per instance");
   catalog_sheet->add_option("--out", catalog.out, "Output PNG file")->required();
@@ -515,6 +528,7 @@ int main(int argc, char** argv) {
     if (stats->parsed()) return SceneStatsVerb(scene);
     if (catalog_list->parsed()) return CatalogListVerb(catalog);
     if (catalog_render->parsed()) return CatalogRenderVerb(catalog);
+    if (catalog_grasps->parsed()) return CatalogGraspsVerb(catalog);
     if (catalog_sheet->parsed()) return CatalogSheetVerb(catalog);
     if (bench_sim->parsed()) {
       bench.episode = !no_episode;

@@ -10,7 +10,9 @@
 
 #include "core/json.h"
 #include "eval/cli/verbs.h"
+#include "eval/offline/catalog_grasps.h"
 #include "robots/shelly.h"
+#include "scenarios/scenario.h"
 #include "scenes/catalog.h"
 #include "scenes/generate.h"
 #include "scenes/mjcf_writer.h"
@@ -92,6 +94,72 @@ int CatalogListVerb(const CatalogArgs& a) {
   }
   std::cout << os.str();
   std::cerr << catalog.size() << " models in " << scenes::CatalogGroups().size() << " categories\n";
+  return 0;
+}
+
+int CatalogGraspsVerb(const CatalogArgs& a) {
+  std::vector<robots::ArmKind> arms;
+  for (const auto& [name, kind] : scenarios::ArmKindNames()) {
+    if (a.arm == "all" || a.arm == name) arms.push_back(kind);
+  }
+  std::vector<std::vector<ModelGrasps>> tables;
+  for (robots::ArmKind arm : arms) {
+    robots::ShellyParams robot;
+    robot.arm = arm;
+    tables.push_back(CatalogGrasps(robot, planning::GraspParams{}, a.seed));
+  }
+  const std::size_t n = tables.front().size();
+  if (a.json) {
+    Json j;
+    j["seed"] = a.seed;
+    for (std::size_t k = 0; k < arms.size(); ++k) {
+      Json models = Json::array();
+      int graspable = 0;
+      for (const auto& m : tables[k]) {
+        graspable += m.candidates > 0;
+        models.push_back({{"model", m.model},
+                          {"candidates", m.candidates},
+                          {"ungraspable", m.ungraspable},
+                          {"reason", m.reason},
+                          {"best_width_m", m.best_width_m},
+                          {"best_pitch_rad", m.best_pitch_rad}});
+      }
+      j["arms"][robots::ArmKindName(arms[k])] = {{"graspable", graspable},
+                                                 {"models", static_cast<int>(n)},
+                                                 {"per_model", std::move(models)}};
+    }
+    std::cout << DumpJson(j) << "\n";
+    return 0;
+  }
+  std::ostringstream os;
+  os << "base poses with a grasp in reach, per arm (seeded instance " << a.seed
+     << ", alone on a table):\n";
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "%-16s", "model");
+  os << buf;
+  for (robots::ArmKind arm : arms) {
+    std::snprintf(buf, sizeof(buf), " %6s", robots::ArmKindName(arm));
+    os << buf;
+  }
+  os << "  why none (the last arm's)\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof(buf), "%-16s", tables.front()[i].model.c_str());
+    os << buf;
+    for (const auto& t : tables) {
+      std::snprintf(buf, sizeof(buf), " %6d", t[i].candidates);
+      os << buf;
+    }
+    const ModelGrasps& last = tables.back()[i];
+    if (last.candidates == 0)
+      os << "  " << (last.ungraspable ? "ungraspable: " : "") << last.reason;
+    os << "\n";
+  }
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    int graspable = 0;
+    for (const auto& m : tables[k]) graspable += m.candidates > 0;
+    os << robots::ArmKindName(arms[k]) << ": " << graspable << " of " << n << " models graspable\n";
+  }
+  std::cout << os.str();
   return 0;
 }
 

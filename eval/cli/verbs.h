@@ -134,8 +134,13 @@ struct CatalogArgs {
   int views{3};
   int instances{1};
   bool json{false};
+  std::string arm{"all"};  // grasps: 4dof, 5dof, 7dof or all
+  unsigned long long seed{7};
 };
 int CatalogListVerb(const CatalogArgs& a);
+/// `catalog grasps`: each model's seeded instance alone on a table, grasps planned on its true
+/// surface for each arm: how many base poses serve a grasp, or why none does.
+int CatalogGraspsVerb(const CatalogArgs& a);
 int CatalogRenderVerb(const CatalogArgs& a);
 int CatalogSheetVerb(const CatalogArgs& a);
 

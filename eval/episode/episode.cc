@@ -575,8 +575,14 @@ bool EpisodeRun::Tick(int qi, Watch* watch) {
 
 void EpisodeRun::WatchStages(QueryRecord* q, Watch* watch) {
   const double t = world_.time_s();
-  const bool arm = !world_.ArmContactNames(-1, watch->target_body).empty();
-  if (arm && !watch->arm_touching) ++q->stages.arm_collisions;
+  const std::vector<std::string> arm_contacts = world_.ArmContactNames(-1, watch->target_body);
+  const bool arm = !arm_contacts.empty();
+  if (arm && !watch->arm_touching) {
+    ++q->stages.arm_collisions;
+    std::string what;
+    for (const auto& c : arm_contacts) what += (what.empty() ? "" : ", ") + c;
+    q->stage_log.emplace_back(t, "arm contact (judge): " + what);
+  }
   watch->arm_touching = arm;
   if (q->person >= 0) {
     // What the robot brings down onto the palms the person's hands close on.

@@ -94,7 +94,8 @@ std::vector<const scenes::CategoryModel*> Targets(double opening_m) {
 
 ArmEvaluation EvaluateArm(const ArmEvalParams& params,
                           const std::function<void(int, int)>& progress) {
-  const robots::ShellyParams robot;
+  robots::ShellyParams robot;
+  robot.arm = params.arm;
   const double opening = planning::GripperOpening(robot, params.grasp);
   const auto targets = Targets(opening);
   const Rng root(params.seed);

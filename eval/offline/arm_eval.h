@@ -17,6 +17,7 @@
 namespace seekbench::eval {
 
 struct ArmEvalParams {
+  robots::ArmKind arm{robots::ArmKind::k4Dof};
   int scenes{30};
   unsigned long long seed{2024};
   int clutter{6};  // objects besides the target

@@ -109,6 +109,27 @@ TEST(ShellyKinematicsTest, InverseKinematicsReachesTargetsPointingDown) {
   }
 }
 
+TEST(ShellyKinematicsTest, TheLongerArmsTakeTheFourDofSolutionWithTheirRollsAtZero) {
+  // Pointing down in the arm's vertical plane, the 5- and 7-DOF arms (elbow swivel 0) are the
+  // 4-DOF arm with rolls at 0, also reaching up and back over the shoulder (the carry pose).
+  const ShellyParams four;
+  for (ArmKind arm : {ArmKind::k5Dof, ArmKind::k7Dof}) {
+    const ShellyParams p = WithArm(arm);
+    for (const Eigen::Vector3d& target :
+         {Eigen::Vector3d(0.26, 0.0, 1.22), Eigen::Vector3d(0.5, 0.0, 0.85),
+          Eigen::Vector3d(0.4, -0.25, 0.8), Eigen::Vector3d(0.34, 0.0, 1.30)}) {
+      const auto q4 = ArmInverseKinematics(four, target, M_PI / 2);
+      const auto q = ArmInverseKinematics(p, target, M_PI / 2);
+      ASSERT_TRUE(q4 && q) << ArmKindName(arm) << " " << target.transpose();
+      const auto& joints = ArmJoints(arm);
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        EXPECT_NEAR((*q)[i], joints[i].main >= 0 ? (*q4)[joints[i].main] : 0.0, 1e-9)
+            << ArmKindName(arm) << " " << joints[i].name << " at " << target.transpose();
+      }
+    }
+  }
+}
+
 TEST(ShellyKinematicsTest, InverseKinematicsRefusesWhatIsOutOfReachOrBeyondALimit) {
   for (ArmKind arm : kArms) {
     const ShellyParams p = WithArm(arm);
