@@ -182,8 +182,12 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
       planning::GraspRejections rejected;
       const auto site = planning::ReevaluateGrasp(
           planned, target.SurfacePoints(params.grasp.voxel_m), target.centroid_W,
-          target.plane_height_m(), planning::ShoulderHeading(robot, base, planned.tip_W), robot,
-          params.grasp, false, &rejected);
+          target.plane_height_m(),
+          // An arm that turns its fingers keeps the grasp's heading; else the shoulder's sets it.
+          planning::TurnsFingersFor(robot, planned)
+              ? planned.azimuth_rad
+              : planning::ShoulderHeading(robot, base, planned.tip_W),
+          robot, params.grasp, false, &rejected);
       if (!site) {
         s.infeasible = "the grasp does not fit from here (" + rejected.Describe() + ")";
         continue;

@@ -291,6 +291,10 @@ TEST(ScenarioParamsTest, EveryTunableIsStrictAndRangeChecked) {
   EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "robot.camera.depth_noise=gaussian"})
                 .find("key 'robot.camera.depth_noise': expected one of {kinect, none}"),
             std::string::npos);
+  const std::string arm = Write("arm.yaml", "name: x\nrobot:\n  arm: 6dof\n");
+  EXPECT_NE(ErrorOf(arm).find("arm.yaml:3: key 'robot.arm': expected one of {4dof, 5dof, 7dof}"),
+            std::string::npos)
+      << ErrorOf(arm);
   EXPECT_NE(ErrorOf(p, {"scene.robot_clearance_m=0.5", "agent.arm_plan.planner=Dijkstra"})
                 .find("key 'agent.arm_plan.planner': expected one of {RRTConnect, RRT,"),
             std::string::npos)
