@@ -231,7 +231,7 @@ ArmEvaluation EvaluateArm(const ArmEvalParams& params,
       const auto ready = planning::ArmReadyPose(robot);
       for (const auto& [a, b] : {std::pair{from, ready}, std::pair{ready, w.pregrasp}}) {
         double d = 0;
-        for (int j = 0; j < 4; ++j) d += (b[j] - a[j]) * (b[j] - a[j]);
+        for (Eigen::Index j = 0; j < a.size(); ++j) d += (b[j] - a[j]) * (b[j] - a[j]);
         s.straight_rad += std::sqrt(d);
       }
       const Eigen::Vector3d grasp_W =
