@@ -94,11 +94,13 @@ struct AgentParams {
   double hold_lost_s{0.3};
   /// The hand-over to a person who told where their hands are (Caller): the base stops
   /// handover_reach_m from their palms, facing them; the arm brings the object over the palms
-  /// and lowers it until its lowest point is handover_release_m above them, opens, and rises
-  /// handover_retreat_m before folding back.
+  /// and lowers it until its lowest point is handover_release_m above them, opens, rises
+  /// handover_retreat_m, and backs the base handover_back_off_m away before folding (the fold
+  /// swings the forearm out over where the palms are).
   double handover_reach_m{0.40};
   double handover_release_m{0.02};
   double handover_retreat_m{0.10};
+  double handover_back_off_m{0.30};
   /// The drive to the person stops handover_approach_m short, facing them; the base covers the
   /// rest straight in at handover_drive_in_mps, within handover_drive_in_s.
   double handover_approach_m{0.40};
@@ -192,6 +194,7 @@ struct AgentParams {
     a->Visit("handover_reach_m", &handover_reach_m, 0.2, 1.0);
     a->Visit("handover_release_m", &handover_release_m, 0.0, 0.3);
     a->Visit("handover_retreat_m", &handover_retreat_m, 0.0, 0.5);
+    a->Visit("handover_back_off_m", &handover_back_off_m, 0.0, 1.0);
     a->Visit("handover_approach_m", &handover_approach_m, 0.0, 2.0);
     a->Visit("handover_drive_in_mps", &handover_drive_in_mps, 0.01, 1.0);
     a->Visit("handover_drive_in_s", &handover_drive_in_s, 1.0, 120.0);

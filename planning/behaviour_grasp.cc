@@ -407,9 +407,8 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
     for (double dv : {0.0, 0.5, -0.5}) {
       GraspSite moved = site_;
       moved.tip_W += dv * p.grasp.slab_step_m * z_W;
-      site = ReevaluateGrasp(moved, points, k.found->centroid_W, k.found->plane_height_m(),
-                             heading, ctx.robot, p.grasp, ctx.privileges.Has(Privilege::kGrasp),
-                             &rejected);
+      site = ReevaluateGrasp(moved, points, k.found->centroid_W, k.found->plane_height_m(), heading,
+                             ctx.robot, p.grasp, ctx.privileges.Has(Privilege::kGrasp), &rejected);
       if (site) break;
     }
     w = site ? GraspArmWaypoints(*site, pose, ctx.robot, p.grasp) : GraspWaypoints{};
@@ -651,6 +650,26 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
   cmd->head_pan_rad = k.head_pan_rad;
   cmd->head_tilt_rad = k.head_tilt_rad;
   const auto& p = ctx.params;
+  if (step_ == Step::kBackOff) {
+    // Away from the person before the arm folds, the open hand held high; straight back the way
+    // the base came in.
+    const Pose2& now = k.estimate;
+    if ((station_.position() - now.position()).norm() < 0.03 ||
+        t - step_start_s_ > p.handover_drive_in_s) {
+      arm_.Start({{k.carry_arm_rad, ctx.robot.gripper_max_m, p.arm_move_s},
+                  {robots::ArmFold(ctx.robot), 0.0, 2 * p.arm_move_s}},
+                 above_, ctx.robot.gripper_max_m, t);
+      step_ = Step::kRetreat;
+      *cmd = ctx.Hold();
+      cmd->arm_rad.assign(above_.begin(), above_.end());
+      cmd->gripper_m = ctx.robot.gripper_max_m;
+      return BehaviourResult::Running();
+    }
+    ServoBase(now, station_, p.station_gain_per_s, p.handover_drive_in_mps, 0.3, cmd);
+    cmd->arm_rad.assign(above_.begin(), above_.end());
+    cmd->gripper_m = ctx.robot.gripper_max_m;
+    return BehaviourResult::Running();
+  }
   if (step_ == Step::kDriveIn) {
     // Servo to the hand-over pose, slowly; hold the arm where it carries.
     const Pose2& now = k.estimate;
@@ -679,6 +698,16 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
   if (!done) return BehaviourResult::Running();
   const double open = ctx.robot.gripper_max_m;
   if (step_ == Step::kRetreat) return BehaviourResult::Succeeded("handed over");
+  if (step_ == Step::kRise) {
+    // Risen over the palms: the base backs off, then the arm folds.
+    const Pose2& now = k.estimate;
+    const Eigen::Vector2d back(std::cos(now.yaw_rad), std::sin(now.yaw_rad));
+    const Eigen::Vector2d to = now.position() - p.handover_back_off_m * back;
+    station_ = Pose2{to.x(), to.y(), now.yaw_rad};
+    step_ = Step::kBackOff;
+    step_start_s_ = t;
+    return BehaviourResult::Running();
+  }
   if (step_ == Step::kLower) {
     // Over the palms: the hand opens.
     k.letting_go = true;
@@ -687,17 +716,15 @@ BehaviourResult HandOver::Tick(AgentContext& ctx, const Observation& obs, double
     step_ = Step::kOpen;
     return BehaviourResult::Running();
   }
-  // The hand is open over the palms: the person has it. The arm rises and folds.
+  // The hand is open over the palms: the person has it. The arm rises; the base backs off and the
+  // arm folds.
   k.letting_go = false;
   k.graph.RemoveEdgesFrom(EdgeKind::kHolds, k.robot);
   k.graph.SetEdge(EdgeKind::kHolds, k.person, k.found_node, 1.0, t);
   k.held_box.reset();
   ctx.Log(t, EventType::kHandOver, -1, k.request.label);
-  arm_.Start({{above_, open, p.arm_move_s},
-              {k.carry_arm_rad, open, p.arm_move_s},
-              {robots::ArmFold(ctx.robot), 0.0, 2 * p.arm_move_s}},
-             release_, open, t);
-  step_ = Step::kRetreat;
+  arm_.Start({{above_, open, p.arm_move_s}}, release_, open, t);
+  step_ = Step::kRise;
   return BehaviourResult::Running();
 }
 

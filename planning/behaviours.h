@@ -195,7 +195,7 @@ class HandOver : public Behaviour {
   void Abandon(AgentContext& ctx) override { ctx.k.letting_go = false; }
 
  private:
-  enum class Step { kDriveIn, kLower, kOpen, kRetreat };
+  enum class Step { kDriveIn, kLower, kOpen, kRise, kBackOff, kRetreat };
   /// At the hand-over pose: the arm's way over the palms, or Failed (person_unreachable).
   BehaviourResult StartArm(AgentContext& ctx, double t);
   ArmMotion arm_;

@@ -38,15 +38,16 @@ std::string Finger(const ShellyParams& p, const char* side, int dir, const std::
 }
 
 // The arm's roll joints at `segment` (0 the shoulder, 1 the elbow, 2 the wrist), after its pitch:
-// geared, so with armature, each about its link's x.
+// geared, so with armature, each about its link's x, damped and (ShellyActuatorMjcf) servoed as
+// stiffly as the pitch joint there, so the arm does not sag sideways as it swings.
 std::string Rolls(const ShellyParams& p, int segment, const char* indent) {
   std::ostringstream os;
   for (const ArmJoint& j : ArmJoints(p.arm)) {
     if (j.main >= 0 || j.segment != segment) continue;
     os << indent << "<joint name=\"" << j.name << "\" type=\"hinge\" axis=\"1 0 0\" range=\""
        << -p.arm_roll_limit_rad << " " << p.arm_roll_limit_rad << "\" damping=\""
-       << (segment == 0   ? 10
-           : segment == 1 ? 3
+       << (segment == 0   ? 20
+           : segment == 1 ? 6
                           : 0.5)
        << "\" armature=\"0.02\"/>\n";
   }
@@ -164,8 +165,8 @@ std::string ShellyActuatorMjcf(const ShellyParams& p) {
   for (const ArmJoint& j : ArmJoints(p.arm)) {
     if (j.main >= 0) continue;
     os << "<position name=\"" << j.name << "\" joint=\"" << j.name << "\" kp=\""
-       << (j.segment == 0   ? 500
-           : j.segment == 1 ? 200
+       << (j.segment == 0   ? 2000
+           : j.segment == 1 ? 1000
                             : 100)
        << "\"/>\n";
   }

@@ -178,7 +178,7 @@ std::vector<Case> Cases() {
   return cases;
 }
 
-TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensAndFolds) {
+TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensBacksOffAndFolds) {
   for (const double z : {0.70, 0.95}) {
     const Pose2 start{2.5, 1.2, 0.3};
     Rig rig(testing::TwoRoomMap(), start);
@@ -190,7 +190,7 @@ TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensAndFolds) {
     BehaviourResult r = rig.Start(&b);
     Command cmd;
     std::optional<Eigen::Isometry3d> released;  // the gripper frame in W when it let go
-    while (r.running() && rig.loop.time() < 20.0) {
+    while (r.running() && rig.loop.time() < 40.0) {
       r = rig.Tick(&b, &cmd);
       const bool handed = !rig.events.empty() && rig.events.back().type == EventType::kHandOver;
       if (handed && !released) {
@@ -213,8 +213,10 @@ TEST(HandOverTest, LowersTheObjectOverTheCallersPalmsOpensAndFolds) {
     }
     EXPECT_LT((centre.head<2>() - palm.head<2>()).norm(), 0.01) << "palms at " << z;
     EXPECT_NEAR(lowest - palm.z(), rig.params.handover_release_m, 0.01) << "palms at " << z;
-    // Folded at the end.
+    // Folded at the end, backed off first: the fold swings the forearm out over the palms.
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(cmd.arm_rad[i], robots::ArmFold(rig.robot)[i], 1e-9);
+    EXPECT_NEAR((rig.k.estimate.position() - palm.head<2>()).norm(),
+                rig.params.handover_reach_m + rig.params.handover_back_off_m, 0.04);
   }
 }
 
