@@ -132,7 +132,7 @@ int CatalogGraspsVerb(const CatalogArgs& a) {
     return 0;
   }
   std::ostringstream os;
-  os << "base poses with a grasp in reach, per arm (seeded instance " << a.seed
+  os << "base poses with a grasp in reach, per arm (one instance of each model, seed " << a.seed
      << ", alone on a table):\n";
   char buf[256];
   std::snprintf(buf, sizeof(buf), "%-16s", "model");
