@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "perception/shape_completion.h"
@@ -71,6 +72,38 @@ bool TurnsFingersFor(const robots::ShellyParams& robot, const GraspSite& site) {
 
 namespace {
 
+// A grasp's waypoints with the joint angles `ik` gives each finger-tip point: the way in from
+// the pre-grasp along the approach and the lift straight up, each a straight line in joint
+// waypoints every cartesian_step_m, both ends included; not ok if a point is out of reach or a
+// joint turns more than `max_step_rad` between waypoints.
+template <class Ik>
+GraspWaypoints WaypointsAlong(const GraspSite& site, const GraspParams& params, double max_step_rad,
+                              Ik ik) {
+  auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                  std::vector<robots::ArmQ>* out) {
+    const int n =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.cartesian_step_m)));
+    for (int i = 0; i <= n; ++i) {
+      const auto q = ik(a + (b - a) * (static_cast<double>(i) / n));
+      if (!q) return false;
+      if (!out->empty() && (*q - out->back()).cwiseAbs().maxCoeff() > max_step_rad) return false;
+      out->push_back(*q);
+    }
+    return true;
+  };
+  GraspWaypoints w;
+  const Eigen::Vector3d lift = site.tip_W + Eigen::Vector3d(0, 0, params.lift_above_m);
+  if (!line(site.tip_W - params.pregrasp_m * site.Approach(), site.tip_W, &w.way_in) ||
+      !line(site.tip_W, lift, &w.way_up)) {
+    return GraspWaypoints{};
+  }
+  w.pregrasp = w.way_in.front();
+  w.grasp = w.way_in.back();
+  w.lift = w.way_up.back();
+  w.ok = true;
+  return w;
+}
+
 // The arms with rolls: the site's own gripper frame (or turned half a turn about the approach),
 // the 7-DOF's elbow swivel the most manipulable at the grasp that keeps the way in and the lift
 // in reach, without a joint jumping between waypoints.
@@ -103,33 +136,11 @@ GraspWaypoints RollingArmWaypoints(const GraspSite& site, const Pose2& base,
   }
   std::stable_sort(ways.begin(), ways.end(),
                    [](const Way& a, const Way& b) { return a.manipulability > b.manipulability; });
-  auto line = [&](const Way& way, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                  std::vector<robots::ArmQ>* out) {
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.cartesian_step_m)));
-    for (int i = 0; i <= steps; ++i) {
-      const auto q = ik(*way.R, a + (b - a) * (static_cast<double>(i) / steps), way.theta);
-      if (!q) return false;
-      if (!out->empty() &&
-          (*q - out->back()).cwiseAbs().maxCoeff() > params.max_waypoint_step_rad) {
-        return false;
-      }
-      out->push_back(*q);
-    }
-    return true;
-  };
-  const Eigen::Vector3d lift = site.tip_W + Eigen::Vector3d(0, 0, params.lift_above_m);
   for (const Way& way : ways) {
-    GraspWaypoints w;
-    if (!line(way, site.tip_W - params.pregrasp_m * site.Approach(), site.tip_W, &w.way_in) ||
-        !line(way, site.tip_W, lift, &w.way_up)) {
-      continue;
-    }
-    w.pregrasp = w.way_in.front();
-    w.grasp = w.way_in.back();
-    w.lift = w.way_up.back();
-    w.ok = true;
-    return w;
+    const GraspWaypoints w =
+        WaypointsAlong(site, params, params.max_waypoint_step_rad,
+                       [&](const Eigen::Vector3d& p_W) { return ik(*way.R, p_W, way.theta); });
+    if (w.ok) return w;
   }
   return GraspWaypoints{};
 }
@@ -139,33 +150,12 @@ GraspWaypoints RollingArmWaypoints(const GraspSite& site, const Pose2& base,
 GraspWaypoints GraspArmWaypoints(const GraspSite& site, const Pose2& base,
                                  const robots::ShellyParams& robot, const GraspParams& params) {
   if (TurnsFingersFor(robot, site)) return RollingArmWaypoints(site, base, robot, params);
-  GraspWaypoints w;
+  // The fingers close across the shoulder's heading to each point: any step between waypoints.
   const Eigen::Isometry3d X_BW = base.ToIsometry().inverse();
-  auto ik = [&](const Eigen::Vector3d& p_W) {
-    return robots::ArmInverseKinematics(robot, X_BW * p_W, site.pitch_rad);
-  };
-  // The straight line from a to b in joint waypoints, both ends included.
-  auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                  std::vector<robots::ArmQ>* out) {
-    const int n =
-        std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.cartesian_step_m)));
-    for (int i = 0; i <= n; ++i) {
-      const auto q = ik(a + (b - a) * (static_cast<double>(i) / n));
-      if (!q) return false;
-      out->push_back(*q);
-    }
-    return true;
-  };
-  const Eigen::Vector3d lift = site.tip_W + Eigen::Vector3d(0, 0, params.lift_above_m);
-  if (!line(site.tip_W - params.pregrasp_m * site.Approach(), site.tip_W, &w.way_in) ||
-      !line(site.tip_W, lift, &w.way_up)) {
-    return GraspWaypoints{};
-  }
-  w.pregrasp = w.way_in.front();
-  w.grasp = w.way_in.back();
-  w.lift = w.way_up.back();
-  w.ok = true;
-  return w;
+  return WaypointsAlong(site, params, std::numeric_limits<double>::infinity(),
+                        [&](const Eigen::Vector3d& p_W) {
+                          return robots::ArmInverseKinematics(robot, X_BW * p_W, site.pitch_rad);
+                        });
 }
 
 GraspWaypoints ReachableGrasp(const GraspSite& site, const Pose2& base,

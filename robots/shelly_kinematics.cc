@@ -285,15 +285,8 @@ ArmQ ArmMaxAccel(const ShellyParams& p) {
 }
 
 bool ArmWithinLimits(const ShellyParams& p, const ArmQ& q) {
-  const auto& joints = ArmJoints(p.arm);
-  if (q.size() != static_cast<Eigen::Index>(joints.size())) return false;
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const int m = joints[i].main;
-    const double lo = m >= 0 ? p.arm_min_rad[m] : -p.arm_roll_limit_rad;
-    const double hi = m >= 0 ? p.arm_max_rad[m] : p.arm_roll_limit_rad;
-    if (q[i] < lo || q[i] > hi) return false;
-  }
-  return true;
+  if (q.size() != ArmDof(p)) return false;
+  return (q.array() >= ArmMin(p).array()).all() && (q.array() <= ArmMax(p).array()).all();
 }
 
 Eigen::Isometry3d ArmForwardKinematics(const ShellyParams& p, const ArmQ& q) {

@@ -77,9 +77,13 @@ const EnumNames<DepthNoise>& DepthNoiseNames() {
 }
 
 const EnumNames<robots::ArmKind>& ArmKindNames() {
-  static const EnumNames<robots::ArmKind> kNames = {{"4dof", robots::ArmKind::k4Dof},
-                                                    {"5dof", robots::ArmKind::k5Dof},
-                                                    {"7dof", robots::ArmKind::k7Dof}};
+  static const EnumNames<robots::ArmKind> kNames = [] {
+    EnumNames<robots::ArmKind> names;
+    for (auto kind : {robots::ArmKind::k4Dof, robots::ArmKind::k5Dof, robots::ArmKind::k7Dof}) {
+      names.emplace_back(robots::ArmKindName(kind), kind);
+    }
+    return names;
+  }();
   return kNames;
 }
 

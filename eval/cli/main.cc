@@ -9,6 +9,17 @@
 #include "eval/cli/verbs.h"
 #include "eval/run/suite_runner.h"
 #include "planning/arm_planner.h"
+#include "scenarios/scenario.h"
+
+namespace {
+// The arms' names (robot.arm) for an option's check, and `extra` after them.
+std::vector<std::string> ArmNames(std::vector<std::string> extra = {}) {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : seekbench::scenarios::ArmKindNames()) names.push_back(name);
+  names.insert(names.end(), extra.begin(), extra.end());
+  return names;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace seekbench::eval;
@@ -357,7 +368,7 @@ int main(int argc, char** argv) {
       "the simulator's arm contacts");
   bench_arm->add_option("--arm", bench_arm_args.arm, "The robot's arm")
       ->capture_default_str()
-      ->check(CLI::IsMember({"4dof", "5dof", "7dof"}));
+      ->check(CLI::IsMember(ArmNames()));
   bench_arm->add_option("--scenes", bench_arm_args.scenes, "Staged tabletops")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
@@ -492,7 +503,7 @@ int main(int argc, char** argv) {
       "planned on its true surface (no camera)");
   catalog_grasps->add_option("--arm", catalog.arm, "4dof, 5dof, 7dof or all")
       ->capture_default_str()
-      ->check(CLI::IsMember({"4dof", "5dof", "7dof", "all"}));
+      ->check(CLI::IsMember(ArmNames({"all"})));
   catalog_grasps->add_option("--seed", catalog.seed, "Seed of the instances")
       ->capture_default_str();
   catalog_grasps->add_flag("--json", catalog.json, "Print the table as one JSON object");
