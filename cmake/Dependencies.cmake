@@ -21,11 +21,12 @@ set(SEEKBENCH_ALLOWED_scenarios core robots scenes perception planning)
 set(SEEKBENCH_ALLOWED_eval_store core)
 set(SEEKBENCH_ALLOWED_eval_stats core code_version robots scenes perception planning scenarios
     eval_store)
-set(SEEKBENCH_ALLOWED_eval_episode core robots scenes sim perception planning scenarios eval_store)
+set(SEEKBENCH_ALLOWED_eval_episode core code_version robots scenes sim perception planning
+    scenarios eval_store)
 set(SEEKBENCH_ALLOWED_eval_offline core code_version robots scenes sim perception planning
     scenarios eval_store eval_episode)
-set(SEEKBENCH_ALLOWED_eval_replay core robots scenes sim perception planning scenarios eval_store
-    eval_episode)
+set(SEEKBENCH_ALLOWED_eval_replay core code_version robots scenes sim perception planning
+    scenarios eval_store eval_episode)
 set(SEEKBENCH_ALLOWED_eval_report core code_version robots scenes sim perception planning
     scenarios eval_store eval_stats eval_episode eval_replay)
 set(SEEKBENCH_ALLOWED_eval_run core code_version robots scenes sim perception planning scenarios

@@ -27,6 +27,14 @@ add_test(NAME train_test_recognizer
                  --out ${SEEKBENCH_TEST_MODELS})
 set_tests_properties(train_test_recognizer PROPERTIES FIXTURES_SETUP test_models
                      LABELS integration)
+# Its calibration, beside it (test_recognizer.calibration.yml), on two training homes of the
+# ch. 9 flat at the tests' camera size.
+add_test(NAME calibrate_test_recognizer
+         COMMAND seekbench train calibration --models ${SEEKBENCH_TEST_MODELS}
+                 --scenario ${PROJECT_SOURCE_DIR}/scenarios/thesis/ch9_policies.yaml
+                 --seeds 100..101 --views 2 robot.camera.width=320 robot.camera.height=240)
+set_tests_properties(calibrate_test_recognizer PROPERTIES FIXTURES_SETUP test_models
+                     DEPENDS train_test_recognizer LABELS integration)
 # Word vectors for the tests: the catalog's words and perception/test/data/vocabulary.txt,
 # derived from the package; byte for byte the unit tests' committed copy.
 add_test(NAME derive_test_word_vectors

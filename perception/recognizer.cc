@@ -257,9 +257,12 @@ Recognition Recognizer::Recognize(const ObjectFeatures& f, const RecognizerParam
     for (double d : best)
       if (std::isfinite(d)) dmax = std::max(dmax, d);
     int gbest = 0;
+    r.geometry_score.resize(L);
     for (int l = 0; l < L; ++l) {
       const double d = std::isfinite(best[l]) ? best[l] : dmax + p.geometry_temperature;
-      log_p[l] += p.geometry_weight * (-(d - dmin) / p.geometry_temperature);
+      const double s = p.geometry_weight * (-(d - dmin) / p.geometry_temperature);
+      r.geometry_score[l] = static_cast<float>(s);
+      log_p[l] += calibration_.geometry * s;
       if (best[l] < best[gbest]) gbest = l;
     }
     r.geometry_label = m.labels[gbest];
@@ -277,8 +280,11 @@ Recognition Recognizer::Recognize(const ObjectFeatures& f, const RecognizerParam
       if (l >= 0 && l < L) count[l] = votes.at<int>(1, c), total += count[l];
     }
     int abest = 0;
+    r.appearance_score.resize(L);
     for (int l = 0; l < L; ++l) {
-      log_p[l] += p.appearance_weight * std::log((count[l] + 0.5) / (total + 0.5 * L));
+      const double s = p.appearance_weight * std::log((count[l] + 0.5) / (total + 0.5 * L));
+      r.appearance_score[l] = static_cast<float>(s);
+      log_p[l] += calibration_.appearance * s;
       if (count[l] > count[abest]) abest = l;
     }
     r.appearance_label = m.labels[abest];

@@ -5,8 +5,9 @@
 /// - geometry: the VFH of the view with its metric extents, matched with a FLANN kd-tree
 ///   against the views of the database (thesis ch. 8 sec. V-B);
 /// - appearance: a random forest (OpenCV ml::RTrees) over the crop's colour histogram and HOG.
-/// Per label, log P = w_g log P_geometry + w_a log P_appearance, normalized; the top-k labels
-/// are kept, since semantically close confusions (mug for cup) matter later.
+/// Per label, log P = c_g w_g log P_geometry + c_a w_a log P_appearance, normalized; the top-k
+/// labels are kept, since semantically close confusions (mug for cup) matter later. c_g and c_a
+/// are the calibration (perception/calibration.h), fitted on views in homes; 1 and 1 untrained.
 
 #include <cstdint>
 #include <memory>
@@ -49,6 +50,15 @@ struct Recognition {
   double confidence{0};  // combined posterior of the best label, in [0, 1]
   std::vector<std::pair<std::string, double>> top_k;  // (label, posterior), best first
   std::string geometry_label, appearance_label;       // each cue's own best (diagnostics)
+  /// Per label of Recognizer::labels(), each cue's weighted log score before calibration
+  /// (empty for a cue that did not apply, both empty for unknown): what calibration fits on.
+  std::vector<float> geometry_score, appearance_score;
+};
+
+/// Per-cue inverse temperatures: the combined log score is c_g x geometry + c_a x appearance.
+struct RecognizerCalibration {
+  double geometry{1.0};
+  double appearance{1.0};
 };
 
 /// One training view: its label and features.
@@ -83,6 +93,10 @@ class Recognizer {
   /// @throws std::logic_error on an untrained recognizer.
   Recognition Recognize(const ObjectFeatures& f, const RecognizerParams& params) const;
 
+  /// Posteriors from now on use `c` (the recognizer's data stays shared between copies).
+  void set_calibration(const RecognizerCalibration& c) { calibration_ = c; }
+  const RecognizerCalibration& calibration() const { return calibration_; }
+
   bool empty() const;
   const std::vector<std::string>& labels() const;
   const std::string& provenance() const;
@@ -92,6 +106,7 @@ class Recognizer {
  private:
   struct Impl;
   std::shared_ptr<const Impl> impl_;
+  RecognizerCalibration calibration_;
 };
 
 }  // namespace seekbench::perception

@@ -1,7 +1,7 @@
 # The command line: main and the thin verbs over the libraries above.
 add_library(seekbench_eval_cli verb_run.cc verb_render.cc verb_train.cc verb_scene.cc
             verb_catalog.cc verb_perception.cc verb_semantics.cc verb_results.cc verb_slurm.cc
-            verb_video.cc)
+            verb_video.cc verb_calibrate.cc)
 add_library(seekbench::eval_cli ALIAS seekbench_eval_cli)
 target_link_libraries(seekbench_eval_cli
   PUBLIC seekbench::eval_bench seekbench::eval_store seekbench::scenarios

@@ -257,6 +257,28 @@ int main(int argc, char** argv) {
                                "Comma-separated catalog categories (default: all)");
   train_recognizer->add_flag("--force", train.force, "Train even if the file is up to date");
   train_recognizer->add_flag("--json", train.json, "Print what was written as JSON");
+  CalibrateArgs calibrate;
+  auto* train_calibration = train_cmd->add_subcommand(
+      "calibration",
+      "The recognizer's posterior calibration (one temperature per cue, maximum likelihood) on "
+      "its recognitions of views around every table of training-seed homes; written beside the "
+      "recognizer and required by every verb that loads it; skipped when up to date");
+  train_calibration->add_option("--models", calibrate.models, "Models folder (or recognizer file)")
+      ->capture_default_str();
+  train_calibration
+      ->add_option("--scenario", calibrate.scenarios,
+                   "Scenario whose homes are viewed (repeatable)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  train_calibration->add_option("overrides", calibrate.overrides,
+                                "Scenario overrides key=value, for every scenario");
+  train_calibration->add_option("--seeds", calibrate.seeds,
+                                "Seed range, 100 and up (default: each scenario's training_seeds)");
+  train_calibration->add_option("--views", calibrate.views, "Views per table")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  train_calibration->add_flag("--force", calibrate.force, "Fit even if the file is up to date");
+  train_calibration->add_flag("--json", calibrate.json, "Print the fit as JSON");
 
   auto* eval_cmd = app.add_subcommand("eval", "Measure parts of the stack against ground truth");
   eval_cmd->require_subcommand(1);
@@ -528,6 +550,7 @@ int main(int argc, char** argv) {
     if (regress_cmd->parsed()) return RegressVerb(regress);
     if (slurm_cmd->parsed()) return SlurmVerb(slurm);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
+    if (train_calibration->parsed()) return TrainCalibrationVerb(calibrate);
     if (bench_scenes->parsed()) return BenchScenesVerb(bench_sc);
     if (bench_completion->parsed()) return BenchCompletionVerb(bench_co);
     if (bench_arm->parsed()) return BenchArmVerb(bench_arm_args);

@@ -38,6 +38,8 @@ Json FiguresJson(const PerceptionFigures& f) {
   j["mean_iou"] = f.mean_iou();
   j["top1"] = f.top1_accuracy();
   j["top3"] = f.top3_accuracy();
+  j["ece"] = f.ece();
+  j["ece_uncalibrated"] = f.raw_ece();
   j["recognized"] = f.recognized;
   j["position_error_median_m"] = Quantile(f.position_error_m, 0.5);
   j["position_error_p95_m"] = Quantile(f.position_error_m, 0.95);
@@ -63,6 +65,8 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   std::filesystem::create_directories(out);
   const std::string confusion = out + "/confusion.png";
   WriteConfusionPng(e.near, recognizer.labels(), confusion);
+  const std::string reliability = out + "/reliability.png";
+  WriteReliabilityPng(e.all, scenario.name + " seeds " + a.seeds + ", all views", reliability);
   Json j;
   j["scenario"] = scenario.name;
   j["seeds"] = a.seeds;
@@ -71,6 +75,9 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   j["near"] = FiguresJson(e.near);
   j["all"] = FiguresJson(e.all);
   j["confusion_png"] = confusion;
+  j["reliability_png"] = reliability;
+  j["calibration"] = {{"geometry", recognizer.calibration().geometry},
+                      {"appearance", recognizer.calibration().appearance}};
   const std::string json = DumpJson(j);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << json << "\n";
   if (a.json) {
@@ -96,8 +103,10 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   row("segmentation precision", e.near.segmentation_precision(), e.all.segmentation_precision(),
       "");
   row("mean IoU", e.near.mean_iou(), e.all.mean_iou(), "");
-  row("recognition top-1", e.near.top1_accuracy(), e.all.top1_accuracy(), ">= 0.8");
-  row("recognition top-3", e.near.top3_accuracy(), e.all.top3_accuracy(), ">= 0.95");
+  row("recognition top-1", e.near.top1_accuracy(), e.all.top1_accuracy(), ">= 0.93");
+  row("recognition top-3", e.near.top3_accuracy(), e.all.top3_accuracy(), ">= 0.99");
+  row("calibration error (ECE)", e.near.ece(), e.all.ece(), "<= 0.05");
+  row("ECE uncalibrated", e.near.raw_ece(), e.all.raw_ece(), "");
   row("position error, median (cm)", 100 * Quantile(e.near.position_error_m, 0.5),
       100 * Quantile(e.all.position_error_m, 0.5), "<= 1.5", 2);
   row("position error, 95th pct (cm)", 100 * Quantile(e.near.position_error_m, 0.95),
@@ -105,7 +114,8 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   row("pipeline ms per view, median", Quantile(e.near.pipeline_ms, 0.5),
       Quantile(e.all.pipeline_ms, 0.5), "", 1);
   std::cout << "objects scored: " << e.near.objects_visible << " near, " << e.all.objects_visible
-            << " all; confusion matrix (near views): " << confusion << "\n";
+            << " all; confusion matrix (near views): " << confusion
+            << "; reliability diagram (all views): " << reliability << "\n";
   return 0;
 }
 

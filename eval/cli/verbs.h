@@ -113,6 +113,20 @@ struct TrainArgs {
 };
 int TrainRecognizerVerb(const TrainArgs& a);
 
+/// `train calibration`: the recognizer's per-cue temperatures (perception/calibration.h),
+/// fitted on its recognitions of views in homes of training seeds.
+struct CalibrateArgs {
+  std::string models{"models/"};
+  std::vector<std::string> scenarios{"scenarios/thesis/ch9_policies.yaml",
+                                     "scenarios/thesis/ch8_apartment.yaml"};
+  std::vector<std::string> overrides;  // applied to every scenario
+  std::string seeds;                   // default: each scenario's training_seeds
+  int views{4};                        // per table
+  bool force{false};
+  bool json{false};
+};
+int TrainCalibrationVerb(const CalibrateArgs& a);
+
 /// `eval perception`: the pipeline against ground truth (perception_eval.h).
 int EvalPerceptionVerb(const PerceptionArgs& a);
 

@@ -5,4 +5,5 @@ add_library(seekbench_eval_episode episode.cc judge.cc scene_to_map.cc ground_tr
 add_library(seekbench::eval_episode ALIAS seekbench_eval_episode)
 target_link_libraries(seekbench_eval_episode
   PUBLIC seekbench::eval_store seekbench::scenarios seekbench::scenes seekbench::planning
-         seekbench::perception seekbench::sim)
+         seekbench::perception seekbench::sim
+  PRIVATE seekbench::code_version)

@@ -1,6 +1,10 @@
 #include "eval/episode/models.h"
 
 #include <filesystem>
+#include <stdexcept>
+
+#include "core/code_version.h"
+#include "perception/calibration.h"
 
 namespace seekbench::eval {
 
@@ -20,8 +24,44 @@ std::string WordVectorsPath(const std::string& folder_or_file) {
   return (dir / "word_vectors.sbwv").string();
 }
 
+std::string CalibrationPath(const std::string& folder_or_file) {
+  std::string s = RecognizerPath(folder_or_file);
+  for (const char* ext : {".gz", ".yml", ".yaml", ".xml"}) {
+    const std::string e(ext);
+    if (s.size() > e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0)
+      s.resize(s.size() - e.size());
+  }
+  return s + ".calibration.yml";
+}
+
 perception::Recognizer LoadRecognizer(const std::string& folder_or_file) {
-  return perception::Recognizer::Load(RecognizerPath(folder_or_file));
+  const std::string path = RecognizerPath(folder_or_file);
+  perception::Recognizer r = perception::Recognizer::Load(path);
+  const std::string calibration = CalibrationPath(folder_or_file);
+  const std::string fit = "fit one with `seekbench train calibration --models " + path + "`";
+  // Trained by other code, its features or parameters may not be this code's.
+  const std::string tag = ", code ";
+  const std::size_t at = r.provenance().rfind(tag);
+  const std::string code = at == std::string::npos ? "" : r.provenance().substr(at + tag.size());
+  if (std::string(CodeVersion()) != "unknown" && code != CodeVersion()) {
+    throw std::runtime_error(path + " was trained by code " +
+                             (code.empty() ? "of no version" : code) + ", this is code " +
+                             CodeVersion() + ": retrain with `seekbench train recognizer --out " +
+                             path + "`, then `seekbench train calibration --models " + path + "`");
+  }
+  if (!std::filesystem::exists(calibration)) {
+    throw std::runtime_error(
+        "no calibration for " + path + " at " + calibration +
+        " (a models folder from before calibration, or not fitted yet): " + fit);
+  }
+  const perception::CalibrationRecord c = perception::LoadCalibration(calibration);
+  if (c.recognizer_provenance != r.provenance()) {
+    throw std::runtime_error(calibration + " was fitted for another recognizer (\"" +
+                             c.recognizer_provenance + "\", not \"" + r.provenance() +
+                             "\"): " + fit);
+  }
+  r.set_calibration(c.calibration);
+  return r;
 }
 
 }  // namespace seekbench::eval

@@ -15,7 +15,14 @@ std::string RecognizerPath(const std::string& folder_or_file);
 /// (its folder's), or the .sbwv file itself.
 std::string WordVectorsPath(const std::string& folder_or_file);
 
-/// Loads the recognizer at RecognizerPath(folder_or_file). @throws std::runtime_error.
+/// The calibration kept beside a recognizer file: <name>.calibration.yml for <name>.yml.gz
+/// (models/recognizer.calibration.yml for models/).
+std::string CalibrationPath(const std::string& folder_or_file);
+
+/// Loads the recognizer at RecognizerPath(folder_or_file) with its calibration
+/// (CalibrationPath) applied. @throws std::runtime_error on either file missing or malformed,
+/// a recognizer trained by another code version (its provenance's "code" is not CodeVersion()),
+/// or a calibration fitted for another recognizer, naming the `seekbench train` command to run.
 perception::Recognizer LoadRecognizer(const std::string& folder_or_file);
 
 }  // namespace seekbench::eval

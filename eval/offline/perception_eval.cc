@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -48,6 +50,12 @@ double PerceptionFigures::mean_iou() const {
 }
 double PerceptionFigures::top1_accuracy() const { return Ratio(top1, recognized); }
 double PerceptionFigures::top3_accuracy() const { return Ratio(top3, recognized); }
+double PerceptionFigures::ece() const {
+  return perception::ExpectedCalibrationError(top1_confidence);
+}
+double PerceptionFigures::raw_ece() const {
+  return perception::ExpectedCalibrationError(raw_top1_confidence);
+}
 
 double Quantile(std::vector<double> v, double p) {
   if (v.empty()) return std::nan("");
@@ -145,6 +153,7 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
                                         const PerceptionEvalParams& params) {
   using Clock = std::chrono::steady_clock;
   PerceptionEvaluation out;
+  const std::vector<std::string>& labels = recognizer.labels();  // sorted
   for (const PerceptionView& view : views) {
     PerceptionFigures* figs[2] = {&out.all,
                                   view.distance_m <= params.near_distance_m ? &out.near : nullptr};
@@ -248,6 +257,19 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
         for (const auto& [label, p] : r.top_k) in3 = in3 || label == obj.category;
         g.top3 += in3;
         ++g.confusion[{obj.category, r.label}];
+        g.top1_confidence.emplace_back(r.confidence, r.label == obj.category);
+        if (!r.geometry_score.empty() || !r.appearance_score.empty()) {
+          const std::vector<double> p =
+              perception::CalibratedPosterior(r.geometry_score, r.appearance_score, {});
+          const int top = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+          g.raw_top1_confidence.emplace_back(p[top], labels[top] == obj.category);
+          const auto known = std::lower_bound(labels.begin(), labels.end(), obj.category);
+          if (known != labels.end() && *known == obj.category)
+            g.samples.push_back(
+                {r.geometry_score, r.appearance_score, static_cast<int>(known - labels.begin())});
+        } else {
+          g.raw_top1_confidence.emplace_back(0.0, false);
+        }
         g.position_error_m.push_back((clusters[best_c].centroid_W - obj.centre_W).norm());
       });
     }
@@ -300,6 +322,64 @@ void WriteConfusionPng(const PerceptionFigures& f, const std::vector<std::string
   rotated.copyTo(canvas(cv::Rect(margin, 0, n * cell, margin)));
   cv::putText(canvas, "true (rows) x predicted (columns)", cv::Point(4, 14), cv::FONT_HERSHEY_PLAIN,
               0.9, cv::Scalar(0, 0, 0));
+  if (!cv::imwrite(path, canvas)) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace seekbench::eval
+
+namespace seekbench::eval {
+
+namespace {
+
+std::string Fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+}  // namespace
+
+void WriteReliabilityPng(const PerceptionFigures& f, const std::string& title,
+                         const std::string& path) {
+  const int bins = 15, size = 360, left = 50, top = 40, bottom = 50;
+  cv::Mat canvas(top + size + bottom, left + size + 90, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto at = [&](double confidence, double accuracy) {
+    return cv::Point(left + static_cast<int>(std::lround(confidence * size)),
+                     top + size - static_cast<int>(std::lround(accuracy * size)));
+  };
+  const cv::Scalar grey(200, 200, 200), black(0, 0, 0), bar(180, 120, 40), raw(40, 40, 220);
+  for (int i = 0; i <= 10; ++i) {
+    cv::line(canvas, at(i / 10.0, 0), at(i / 10.0, 1), grey);
+    cv::line(canvas, at(0, i / 10.0), at(1, i / 10.0), grey);
+    if (i % 2 == 0) {
+      const std::string t = Fixed(i / 10.0, 1);
+      cv::putText(canvas, t, at(i / 10.0, 0) + cv::Point(-10, 16), cv::FONT_HERSHEY_PLAIN, 0.9,
+                  black);
+      cv::putText(canvas, t, at(0, i / 10.0) + cv::Point(-32, 5), cv::FONT_HERSHEY_PLAIN, 0.9,
+                  black);
+    }
+  }
+  const auto calibrated = perception::Reliability(f.top1_confidence, bins);
+  for (const auto& b : calibrated) {
+    if (b.count == 0) continue;
+    cv::rectangle(canvas, at(b.lower, b.accuracy) + cv::Point(1, 0),
+                  at(b.upper, 0) - cv::Point(1, 0), bar, cv::FILLED);
+  }
+  cv::line(canvas, at(0, 0), at(1, 1), black, 1, cv::LINE_AA);
+  for (const auto& b : perception::Reliability(f.raw_top1_confidence, bins)) {
+    if (b.count > 0) cv::circle(canvas, at(b.mean_confidence, b.accuracy), 4, raw, cv::FILLED);
+  }
+  cv::rectangle(canvas, at(0, 1), at(1, 0), black);
+  cv::putText(canvas, title, cv::Point(8, 16), cv::FONT_HERSHEY_PLAIN, 1.0, black);
+  cv::putText(
+      canvas,
+      "bars: calibrated, ECE " + Fixed(f.ece(), 3) + "; dots: raw, ECE " + Fixed(f.raw_ece(), 3),
+      cv::Point(8, 32), cv::FONT_HERSHEY_PLAIN, 0.9, black);
+  cv::putText(
+      canvas,
+      "top-1 confidence (x) vs accuracy (y), n = " + std::to_string(f.top1_confidence.size()),
+      cv::Point(8, top + size + 38), cv::FONT_HERSHEY_PLAIN, 0.9, black);
   if (!cv::imwrite(path, canvas)) throw std::runtime_error("cannot write " + path);
 }
 

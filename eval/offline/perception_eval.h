@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "perception/calibration.h"
 #include "perception/inspect.h"
 #include "perception/recognizer.h"
 #include "perception/table_detection.h"
@@ -72,6 +73,12 @@ struct PerceptionFigures {
   std::vector<double> position_error_m;
   std::map<std::pair<std::string, std::string>, int> confusion;  // (true, predicted)
   std::vector<double> pipeline_ms;  // attention + segmentation + recognition per view
+  /// Per recognized object: (top-1 confidence, top-1 right), with the recognizer's calibration
+  /// and without it (both cues' temperatures 1), for the reliability diagram.
+  std::vector<std::pair<double, bool>> top1_confidence, raw_top1_confidence;
+  /// Per recognized object of a label the recognizer knows: its cue scores (what
+  /// `train calibration` fits on).
+  std::vector<perception::CalibrationSample> samples;
 
   double table_recall() const;
   double table_precision() const;
@@ -80,6 +87,8 @@ struct PerceptionFigures {
   double mean_iou() const;
   double top1_accuracy() const;
   double top3_accuracy() const;
+  double ece() const;      // expected calibration error of top1_confidence
+  double raw_ece() const;  // the same, uncalibrated
 };
 
 struct PerceptionEvaluation {
@@ -92,6 +101,11 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
 
 /// The p-quantile (0..1) of `v` (linear interpolation); NaN when empty.
 double Quantile(std::vector<double> v, double p);
+
+/// A reliability diagram: per confidence bin, the accuracy of the calibrated top-1 (bars) and
+/// of the uncalibrated one (dots), against the diagonal of perfect calibration.
+void WriteReliabilityPng(const PerceptionFigures& f, const std::string& title,
+                         const std::string& path);
 
 /// A confusion-matrix picture (rows: true label, columns: predicted), labels along both axes.
 void WriteConfusionPng(const PerceptionFigures& f, const std::vector<std::string>& labels,

@@ -30,6 +30,7 @@ TEST(CliTest, HelpExplainsEveryVerb) {
                            "run",
                            "render",
                            "train recognizer",
+                           "train calibration",
                            "bench sim",
                            "bench scenes",
                            "scene preview",
@@ -119,6 +120,8 @@ TEST(CliSemanticsTest, ParseNearestSimilarityAndMissingVectors) {
   const std::string dir = ::testing::TempDir() + "/cli_models_without_words/";
   fs::create_directories(dir);
   fs::copy_file(testing::kModels, dir + "recognizer.yml.gz", fs::copy_options::overwrite_existing);
+  fs::copy_file(testing::ModelsCalibration(), dir + "recognizer.calibration.yml",
+                fs::copy_options::overwrite_existing);
   const std::string out = ::testing::TempDir() + "/cli_plsa_out";
   fs::remove_all(out);
   const Result no_words = RunCli("run " + Write("cli_plsa.yaml", "name: x\n") +

@@ -7,6 +7,7 @@
 
 #include "eval/episode/judge.h"
 #include "eval/episode/load.h"
+#include "eval/episode/models.h"
 #include "eval/test/test_paths.h"
 #include "scenes/scene_spec.h"
 
@@ -25,7 +26,7 @@ scenarios::Scenario Small() {
 TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
   // Seed 4 (random): driving to table D the robot passes table B with the tablet it was asked
   // for (as the tests' recognizer sees it; the episode is deterministic).
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const EpisodeTrace t = RunEpisode(Small(), 4, "random", models);
   int divert_table = -1;
   bool found_there = false;
@@ -48,7 +49,7 @@ TEST(EpisodeTest, AQueryGlimpsedWhileDrivingIsADivertThatEndsFound) {
 }
 
 TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   scenarios::Scenario s = Small();
   s.queries.task = scenarios::Task::kDeliver;
   const std::set<std::string> outcomes = {"delivered",         "no_grasp",
@@ -90,7 +91,7 @@ TEST(EpisodeTest, DeliveringGraspsWhatWasFoundOrEndsWithARecordedReason) {
 }
 
 TEST(EpisodeTest, TheMagicGraspAttachesInPlaceOfTheFingersHoldAndIsRecorded) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   scenarios::Scenario s = Small();
   s.queries.task = scenarios::Task::kDeliver;
   s.privileges = {planning::Privilege::kGrasp};
@@ -130,7 +131,7 @@ TEST(EpisodeTest, TheMagicGraspAttachesInPlaceOfTheFingersHoldAndIsRecorded) {
 TEST(EpisodeTest, WithoutTablesOnTheMapTheRobotExploresFindsThemAndSearchesThem) {
   // prior_map: rooms: walls, doors and rooms only. The frontier policy explores the nearest
   // frontier, adds the tables its camera finds, inspects them; the same seed does the same.
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   scenarios::Scenario s = Small();
   s.prior_map = scenarios::PriorMapKind::kRooms;
   s.queries.count = 1;
@@ -159,7 +160,7 @@ TEST(EpisodeTest, WithoutTablesOnTheMapTheRobotExploresFindsThemAndSearchesThem)
 }
 
 TEST(EpisodeTest, SameSeedSameRowsAndTrajectory) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const scenarios::Scenario s = Small();
   const EpisodeTrace a = RunEpisode(s, 3, "random", models);
   const EpisodeTrace b = RunEpisode(s, 3, "random", models);
@@ -181,8 +182,13 @@ TEST(EpisodeTest, SameSeedSameRowsAndTrajectory) {
 }
 
 TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
-  const EpisodeTrace t = RunEpisode(Small(), 1, "ground_truth", models);
+  const auto models = LoadRecognizer(testing::kModels);
+  // Glimpses off: what the policy chooses is the first table visited. (A glimpse of the tests'
+  // tiny recognizer from afar can divert the robot; diverting is the executive's, tested in
+  // AQueryGlimpsedWhileDrivingIsADivertThatEndsFound.)
+  scenarios::Scenario s = Small();
+  s.agent.glimpses = false;
+  const EpisodeTrace t = RunEpisode(s, 1, "ground_truth", models);
   const auto rows = Score(t, {});
   ASSERT_EQ(rows.size(), 2u);
   // The tests' tiny recognizer (2 x 3 views a category at 320 x 240) misses some objects,
@@ -199,7 +205,7 @@ TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
 }
 
 TEST(EpisodeTest, ModulesSwappedForGroundTruthAreRecordedAndDoTheirPart) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   scenarios::Scenario s = Small();
   s.privileges = {planning::Privilege::kPerception, planning::Privilege::kLocalization,
                   planning::Privilege::kTargetTable};
@@ -225,7 +231,7 @@ TEST(EpisodeTest, ModulesSwappedForGroundTruthAreRecordedAndDoTheirPart) {
 }
 
 TEST(EpisodeTest, HonestPoliciesCarryNoPrivilegesAndSearchUntilFound) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const EpisodeTrace trace = RunEpisode(Small(), 2, "tsp", models);
   // The agent's world model holds what it recognized, on which table.
   EXPECT_NE(trace.world_model.ToJson().find("{\"kind\":\"on\",\"from\":"), std::string::npos)
@@ -246,7 +252,7 @@ TEST(EpisodeTest, ScanMatchingHoldsTheEstimateWhereOdometryDrifts) {
   std::ofstream(path) << "name: drift\nrobot: {camera: {width: 320, height: 240}, "
                          "odometry: {drift_yaw_per_m: 0.03}}\n"
                          "queries: {count: 2, start: continue}\nsim: {settle_s: 0.5}\n";
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const EpisodeTrace t = RunEpisode(LoadScenarioFile(path, {}), 2, "tsp", models);
   double odometry = 0, estimate = 0;
   for (const auto& s : t.trajectory) {
@@ -275,7 +281,7 @@ std::vector<bool> SameRoom(const EpisodeTrace& t) {
 
 TEST(EpisodeTest, ADoorwayBarelyWiderThanTheRobotIsDrivenThrough) {
   // 0.76 m: the 0.56 m base with 10 cm to spare on each side.
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const EpisodeTrace t =
       RunEpisode(TwoRooms("narrow", "door_width_m: 0.76"), 0, "ground_truth", models);
   const auto rows = Score(t, {});
@@ -292,7 +298,7 @@ TEST(EpisodeTest, ADoorwayBarelyWiderThanTheRobotIsDrivenThrough) {
 }
 
 TEST(EpisodeTest, AClosedDoorWithNoOtherRouteEndsTheQueryWithAReason) {
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const scenarios::Scenario s = TwoRooms("closed", "hazards: {closed_doors: 1}");
   const EpisodeTrace t = RunEpisode(s, 0, "ground_truth", models);
   ASSERT_EQ(t.spec.hazards.size(), 1u);
@@ -327,7 +333,7 @@ TEST(EpisodeTest, BoxesOnTheFloorAndAPersonInADoorwayAreDrivenAroundWithoutTouch
   // Procedural home seed 2 with three boxes and a person in a doorway: without the guard on
   // the map and on what the laser saw (kept after it has passed it: the laser sees nothing
   // behind the base) the robot touched walls and a box 5 times in this episode.
-  const auto models = perception::Recognizer::Load(testing::kModels);
+  const auto models = LoadRecognizer(testing::kModels);
   const EpisodeTrace t = RunEpisode(
       LoadScenarioFile(std::string(testing::kSourceDir) + "/scenarios/procedural/homes.yaml",
                        {"scene.hazards.floor_boxes=3", "scene.hazards.people_in_doorways=1"}),
@@ -348,7 +354,7 @@ namespace seekbench::eval {
 namespace {
 
 AgentModels ModelsWithWords() {
-  return AgentModels(perception::Recognizer::Load(testing::kModels),
+  return AgentModels(LoadRecognizer(testing::kModels),
                      std::make_shared<const perception::WordVectors>(
                          perception::WordVectors::Open(SEEKBENCH_TEST_WORD_VECTORS)));
 }
@@ -422,8 +428,7 @@ TEST(PlsaEpisodeTest, WithoutAPassivePhaseThePlsaFallsBackAndSaysWhy) {
     EXPECT_EQ(q.outcome, "ranked");
   }
   // Without word vectors the semantic policies are refused up front.
-  EXPECT_THROW(RunEpisode(s, 0, "plsa", perception::Recognizer::Load(testing::kModels)),
-               std::invalid_argument);
+  EXPECT_THROW(RunEpisode(s, 0, "plsa", LoadRecognizer(testing::kModels)), std::invalid_argument);
 }
 
 }  // namespace

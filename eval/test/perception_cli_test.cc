@@ -42,6 +42,64 @@ TEST(PerceptionCliTest, TrainingIsReproducibleAndCached) {
   EXPECT_FALSE(fs::exists(dir + "/x/recognizer.yml.gz"));
 }
 
+TEST(PerceptionCliTest, CalibrationIsFittedOnTrainingHomesCachedAndRequired) {
+  const std::string dir = ::testing::TempDir() + "/pcli_calibration";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(testing::kModels, dir + "/recognizer.yml.gz");
+  const std::string scenario = ::testing::TempDir() + "/pcli_calibration.yaml";
+  std::ofstream(scenario) << "name: pcli_calibration\nrobot: {camera: {width: 320, height: 240}}\n";
+  // A models folder without its calibration is refused, naming the command that fits it.
+  const Result missing = RunCli("eval perception " + scenario + " --seeds 0 --views 1 --models " +
+                                dir + "/ --out " + dir + "/eval");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.err.find("seekbench train calibration --models"), std::string::npos)
+      << missing.err;
+  // Evaluation seeds are refused; nothing is written.
+  const std::string fit = "train calibration --models " + dir + "/ --scenario " + scenario;
+  const Result eval_seeds = RunCli(fit + " --seeds 0..1 --views 1");
+  EXPECT_EQ(eval_seeds.code, 2) << eval_seeds.err;
+  EXPECT_NE(eval_seeds.err.find("training seeds"), std::string::npos) << eval_seeds.err;
+  EXPECT_FALSE(fs::exists(dir + "/recognizer.calibration.yml"));
+  const Result a = RunCli(fit + " --seeds 100 --views 1 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_FALSE(j["cached"].get<bool>());
+  EXPECT_GT(j["samples"].get<int>(), 0);
+  EXPECT_LE(j["nll_after"].get<double>(), j["nll_before"].get<double>());
+  EXPECT_TRUE(fs::exists(dir + "/recognizer.calibration.yml"));
+  const Result b = RunCli(fit + " --seeds 100 --views 1 --json");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_TRUE(nlohmann::json::parse(b.out)["cached"].get<bool>()) << b.out;
+  // Loaded with its recognizer, the calibration is applied.
+  const Result e = RunCli("eval perception " + scenario + " --seeds 0 --views 1 --models " + dir +
+                          "/ --out " + dir + "/eval --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto je = nlohmann::json::parse(e.out);
+  EXPECT_DOUBLE_EQ(je["calibration"]["geometry"].get<double>(), j["geometry"].get<double>());
+  // A recognizer trained by other code is refused, naming the commands that retrain it.
+  const std::string old_code = dir + "/old_code.yml";
+  ASSERT_EQ(
+      std::system(("gzip -dc '" + std::string(testing::kModels) +
+                   "' | sed 's/, code [0-9a-f]*\"/, code 000000000000\"/' > '" + old_code + "'")
+                      .c_str()),
+      0);
+  const Result stale = RunCli("eval perception " + scenario + " --seeds 0 --views 1 --models " +
+                              old_code + " --out " + dir + "/eval");
+  EXPECT_EQ(stale.code, 1);
+  EXPECT_NE(stale.err.find("trained by code 000000000000"), std::string::npos) << stale.err;
+  EXPECT_NE(stale.err.find("seekbench train recognizer --out"), std::string::npos) << stale.err;
+  // A calibration fitted for another recognizer is refused.
+  std::string text = Slurp(dir + "/recognizer.calibration.yml");
+  const std::string key = "recognizer_provenance: \"";
+  text.insert(text.find(key) + key.size(), "other ");
+  std::ofstream(dir + "/recognizer.calibration.yml") << text;
+  const Result other = RunCli("eval perception " + scenario + " --seeds 0 --views 1 --models " +
+                              dir + "/ --out " + dir + "/eval");
+  EXPECT_EQ(other.code, 1);
+  EXPECT_NE(other.err.find("fitted for another recognizer"), std::string::npos) << other.err;
+}
+
 TEST(PerceptionCliTest, EvalPerceptionReportsEveryFigure) {
   const std::string out = ::testing::TempDir() + "/pcli_eval";
   fs::remove_all(out);
@@ -50,11 +108,13 @@ TEST(PerceptionCliTest, EvalPerceptionReportsEveryFigure) {
   const Result r = RunCli("eval perception " + scenario + " --seeds 0 --views 1 --models " +
                           testing::kModels + " --out " + out + " --json");
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* key : {"\"table_recall\"", "\"segmentation_recall\"", "\"mean_iou\"", "\"top1\"",
-                          "\"top3\"", "\"position_error_median_m\"", "\"near\"", "\"all\""}) {
+  for (const char* key :
+       {"\"table_recall\"", "\"segmentation_recall\"", "\"mean_iou\"", "\"top1\"", "\"top3\"",
+        "\"ece\"", "\"ece_uncalibrated\"", "\"position_error_median_m\"", "\"near\"", "\"all\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
   EXPECT_TRUE(fs::exists(out + "/confusion.png"));
+  EXPECT_FALSE(cv::imread(out + "/reliability.png").empty());
   // Views were scored: at least one table in view and detected.
   EXPECT_EQ(r.out.find("\"tables_in_view\":0,"), std::string::npos) << r.out;
   const Result bad = RunCli("eval perception " + scenario + " --seeds 0..x --models " +

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "core/rng.h"
+#include "perception/calibration.h"
 
 namespace seekbench::perception {
 namespace {
@@ -63,6 +65,31 @@ TEST(RecognizerTest, CombinesBothCuesAndKeepsTopK) {
   bad.top_k = 0;
   EXPECT_THROW(rec.Recognize(huge, bad), std::invalid_argument);
   EXPECT_THROW(Recognizer().Recognize(huge, RecognizerParams{}), std::logic_error);
+}
+
+TEST(RecognizerTest, ItsCalibrationScalesEachCueOfThePosterior) {
+  Rng rng(7);
+  Recognizer rec = Recognizer::Train(Views(&rng), FeatureParams{}, {20, 10, 3}, "test");
+  const ObjectFeatures f = Sample(1, &rng);
+  const Recognition raw = rec.Recognize(f, RecognizerParams{});
+  ASSERT_EQ(raw.geometry_score.size(), 3u);
+  ASSERT_EQ(raw.appearance_score.size(), 3u);
+  // The posterior is the softmax of the cue scores the recognition reports.
+  const auto labels = rec.labels();
+  auto index = [&](const std::string& l) {
+    return std::find(labels.begin(), labels.end(), l) - labels.begin();
+  };
+  const std::vector<double> p = CalibratedPosterior(raw.geometry_score, raw.appearance_score, {});
+  for (const auto& [label, posterior] : raw.top_k) EXPECT_NEAR(p[index(label)], posterior, 1e-6);
+  // Sharper temperatures keep the ranking and raise the confidence, as their softmax says.
+  rec.set_calibration({3.0, 2.0});
+  const Recognition sharp = rec.Recognize(f, RecognizerParams{});
+  EXPECT_EQ(sharp.label, raw.label);
+  EXPECT_GT(sharp.confidence, raw.confidence);
+  const std::vector<double> q =
+      CalibratedPosterior(raw.geometry_score, raw.appearance_score, {3.0, 2.0});
+  EXPECT_NEAR(sharp.confidence, q[index(sharp.label)], 1e-6);
+  EXPECT_EQ(sharp.geometry_score, raw.geometry_score);  // scores are before calibration
 }
 
 TEST(RecognizerTest, TrainingIsDeterministicAndSurvivesSaveAndLoad) {

@@ -1,0 +1,122 @@
+// `seekbench train calibration`.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "core/code_version.h"
+#include "core/error.h"
+#include "core/json.h"
+#include "eval/cli/verbs.h"
+#include "eval/episode/load.h"
+#include "eval/episode/models.h"
+#include "eval/offline/perception_eval.h"
+#include "perception/calibration.h"
+
+namespace seekbench::eval {
+namespace {
+
+// Is `out` newer than this binary and `recognizer`, and fitted with `provenance` for it?
+bool UpToDate(const std::string& out, const std::string& recognizer,
+              const std::string& recognizer_provenance, const std::string& provenance) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || !fs::exists(out) || fs::last_write_time(out) <= fs::last_write_time(exe) ||
+      fs::last_write_time(out) < fs::last_write_time(recognizer))
+    return false;
+  try {
+    const perception::CalibrationRecord old = perception::LoadCalibration(out);
+    return old.provenance == provenance && old.recognizer_provenance == recognizer_provenance;
+  } catch (const std::exception&) {
+    return false;  // unreadable or older format: fit again
+  }
+}
+
+}  // namespace
+
+int TrainCalibrationVerb(const CalibrateArgs& a) {
+  const std::string recognizer_path = RecognizerPath(a.models);
+  const perception::Recognizer recognizer = perception::Recognizer::Load(recognizer_path);
+  const std::string out = CalibrationPath(a.models);
+  // Which homes: each scenario on its training seeds, or on --seeds (100 and up).
+  std::vector<std::pair<scenarios::Scenario, std::vector<long long>>> homes;
+  std::string provenance = "seekbench train calibration:";
+  for (const std::string& path : a.scenarios) {
+    scenarios::Scenario s = LoadScenarioFile(path, a.overrides);
+    std::vector<long long> seeds = SeedList(a.seeds.empty() ? s.training_seeds.Text() : a.seeds);
+    if (seeds.front() < 100) {
+      throw ConfigError("--seeds: calibration is fitted on training seeds (100 and up), not " +
+                        a.seeds);
+    }
+    provenance += " " + s.name + " seeds " + std::to_string(seeds.front()) + ".." +
+                  std::to_string(seeds.back()) + ",";
+    homes.emplace_back(std::move(s), std::move(seeds));
+  }
+  for (const auto& o : a.overrides) provenance += " " + o + ",";
+  provenance += " " + std::to_string(a.views) + " views per table, code " + CodeVersion();
+
+  auto report = [&](const perception::CalibrationRecord& r, bool cached) {
+    if (a.json) {
+      Json j;
+      j["out"] = out;
+      j["cached"] = cached;
+      j["geometry"] = r.calibration.geometry;
+      j["appearance"] = r.calibration.appearance;
+      j["samples"] = r.samples;
+      j["nll_before"] = r.nll_before;
+      j["nll_after"] = r.nll_after;
+      j["ece_before"] = r.ece_before;
+      j["ece_after"] = r.ece_after;
+      std::cout << DumpJson(j) << std::endl;
+      return;
+    }
+    std::cout << (cached ? "up to date: " : "wrote ") << out << ": geometry x"
+              << Num(r.calibration.geometry, 3) << ", appearance x"
+              << Num(r.calibration.appearance, 3) << " from " << r.samples
+              << " recognized objects; NLL " << Num(r.nll_before, 3) << " -> "
+              << Num(r.nll_after, 3) << ", ECE " << Num(r.ece_before, 3) << " -> "
+              << Num(r.ece_after, 3) << "\n";
+  };
+  if (!a.force && UpToDate(out, recognizer_path, recognizer.provenance(), provenance)) {
+    report(perception::LoadCalibration(out), true);
+    return 0;
+  }
+
+  std::vector<perception::CalibrationSample> samples;
+  int total = 0, done = 0;
+  for (const auto& [s, seeds] : homes) total += static_cast<int>(seeds.size());
+  const auto progress = Progress("calibration views");
+  for (const auto& [scenario, seeds] : homes) {
+    PerceptionEvalParams p;
+    p.views_per_table = a.views;
+    p.inspect = scenario.agent.inspect;
+    // One home at a time: a seed's frames are dropped once its recognitions are kept.
+    for (long long seed : seeds) {
+      const auto views = RenderPerceptionViews(scenario, {seed}, p);
+      const PerceptionEvaluation e = EvaluatePerception(views, recognizer, p);
+      samples.insert(samples.end(), e.all.samples.begin(), e.all.samples.end());
+      progress(++done, total);
+    }
+  }
+  if (samples.empty())
+    throw std::runtime_error("train calibration: no recognized object of a known label in " +
+                             std::to_string(total) + " homes");
+  const perception::CalibrationFit fit = perception::FitCalibration(samples);
+  perception::CalibrationRecord r;
+  r.calibration = fit.calibration;
+  r.recognizer_provenance = recognizer.provenance();
+  r.provenance = provenance;
+  r.samples = fit.samples;
+  r.nll_before = fit.nll_before;
+  r.nll_after = fit.nll_after;
+  r.ece_before = perception::ExpectedCalibrationError(perception::TopOne(samples, {}));
+  r.ece_after = perception::ExpectedCalibrationError(perception::TopOne(samples, fit.calibration));
+  perception::SaveCalibration(r, out);
+  report(r, false);
+  return 0;
+}
+
+}  // namespace seekbench::eval

@@ -1,0 +1,217 @@
+#include "perception/calibration.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+
+namespace seekbench::perception {
+namespace {
+
+constexpr double kMinScale = 0.01, kMaxScale = 100.0;
+
+float At(const std::vector<float>& v, std::size_t l) { return l < v.size() ? v[l] : 0.0f; }
+
+std::size_t Labels(const std::vector<float>& g, const std::vector<float>& a) {
+  return std::max(g.size(), a.size());
+}
+
+// One sample's negative log-likelihood, and its gradient and Hessian in (c_g, c_a).
+double SampleNll(const CalibrationSample& s, const Eigen::Vector2d& c, Eigen::Vector2d* grad,
+                 Eigen::Matrix2d* hess) {
+  const std::size_t L = Labels(s.geometry, s.appearance);
+  std::vector<double> score(L);
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < L; ++l) {
+    score[l] = c[0] * At(s.geometry, l) + c[1] * At(s.appearance, l);
+    top = std::max(top, score[l]);
+  }
+  double z = 0;
+  for (std::size_t l = 0; l < L; ++l) z += std::exp(score[l] - top);
+  const double log_z = top + std::log(z);
+  const std::size_t y = static_cast<std::size_t>(s.label);
+  if (grad) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+    for (std::size_t l = 0; l < L; ++l) {
+      const double p = std::exp(score[l] - log_z);
+      const Eigen::Vector2d x(At(s.geometry, l), At(s.appearance, l));
+      mean += p * x;
+      second += p * x * x.transpose();
+    }
+    *grad += mean - Eigen::Vector2d(At(s.geometry, y), At(s.appearance, y));
+    *hess += second - mean * mean.transpose();
+  }
+  return log_z - score[y];
+}
+
+double MeanNll(const std::vector<CalibrationSample>& samples, const Eigen::Vector2d& c,
+               Eigen::Vector2d* grad = nullptr, Eigen::Matrix2d* hess = nullptr) {
+  if (grad) grad->setZero();
+  if (hess) hess->setZero();
+  double sum = 0;
+  for (const auto& s : samples) sum += SampleNll(s, c, grad, hess);
+  const double n = static_cast<double>(samples.size());
+  if (grad) *grad /= n;
+  if (hess) *hess /= n;
+  return sum / n;
+}
+
+Eigen::Vector2d Clamp(Eigen::Vector2d c) { return c.cwiseMax(kMinScale).cwiseMin(kMaxScale); }
+
+}  // namespace
+
+std::vector<double> CalibratedPosterior(const std::vector<float>& geometry,
+                                        const std::vector<float>& appearance,
+                                        const RecognizerCalibration& c) {
+  const std::size_t L = Labels(geometry, appearance);
+  std::vector<double> p(L);
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < L; ++l) {
+    p[l] = c.geometry * At(geometry, l) + c.appearance * At(appearance, l);
+    top = std::max(top, p[l]);
+  }
+  double z = 0;
+  for (double& x : p) z += x = std::exp(x - top);
+  for (double& x : p) x /= z;
+  return p;
+}
+
+std::vector<std::pair<double, bool>> TopOne(const std::vector<CalibrationSample>& samples,
+                                            const RecognizerCalibration& c) {
+  std::vector<std::pair<double, bool>> out;
+  out.reserve(samples.size());
+  for (const auto& s : samples) {
+    const std::vector<double> p = CalibratedPosterior(s.geometry, s.appearance, c);
+    if (p.empty()) continue;
+    const auto best = std::max_element(p.begin(), p.end());
+    out.emplace_back(*best, best - p.begin() == s.label);
+  }
+  return out;
+}
+
+CalibrationFit FitCalibration(const std::vector<CalibrationSample>& samples_in) {
+  std::vector<CalibrationSample> samples;
+  for (const auto& s : samples_in) {
+    if (s.label >= 0 && static_cast<std::size_t>(s.label) < Labels(s.geometry, s.appearance))
+      samples.push_back(s);
+  }
+  if (samples.empty()) throw std::invalid_argument("FitCalibration: no sample with a known label");
+  CalibrationFit fit;
+  fit.samples = static_cast<int>(samples.size());
+  Eigen::Vector2d c(1.0, 1.0);
+  fit.nll_before = MeanNll(samples, c);
+  double nll = fit.nll_before;
+  for (int it = 0; it < 50; ++it) {
+    Eigen::Vector2d g;
+    Eigen::Matrix2d h;
+    MeanNll(samples, c, &g, &h);
+    h += 1e-9 * Eigen::Matrix2d::Identity();
+    Eigen::Vector2d step = -h.ldlt().solve(g);
+    if (!step.allFinite()) step = -g;
+    // Backtracking on the projected step: the likelihood is convex, so a decrease exists.
+    double t = 1.0, next = nll;
+    Eigen::Vector2d candidate = c;
+    for (int k = 0; k < 30; ++k, t *= 0.5) {
+      candidate = Clamp(c + t * step);
+      next = MeanNll(samples, candidate);
+      if (next < nll) break;
+    }
+    fit.iterations = it + 1;
+    if (!(next < nll)) break;
+    const double gain = nll - next;
+    c = candidate;
+    nll = next;
+    if (gain < 1e-10) break;
+  }
+  fit.calibration.geometry = c[0];
+  fit.calibration.appearance = c[1];
+  fit.nll_after = nll;
+  return fit;
+}
+
+std::vector<ReliabilityBin> Reliability(const std::vector<std::pair<double, bool>>& top1,
+                                        int bins) {
+  std::vector<ReliabilityBin> out(std::max(1, bins));
+  const int n = static_cast<int>(out.size());
+  for (int b = 0; b < n; ++b) {
+    out[b].lower = static_cast<double>(b) / n;
+    out[b].upper = static_cast<double>(b + 1) / n;
+  }
+  for (const auto& [p, correct] : top1) {
+    const int b = std::clamp(static_cast<int>(p * n), 0, n - 1);
+    ++out[b].count;
+    out[b].mean_confidence += p;
+    out[b].accuracy += correct ? 1.0 : 0.0;
+  }
+  for (auto& b : out) {
+    if (b.count == 0) continue;
+    b.mean_confidence /= b.count;
+    b.accuracy /= b.count;
+  }
+  return out;
+}
+
+double ExpectedCalibrationError(const std::vector<std::pair<double, bool>>& top1, int bins) {
+  if (top1.empty()) return std::nan("");
+  double e = 0;
+  for (const auto& b : Reliability(top1, bins))
+    e += b.count * std::abs(b.accuracy - b.mean_confidence);
+  return e / static_cast<double>(top1.size());
+}
+
+void SaveCalibration(const CalibrationRecord& r, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path out(path);
+  const fs::path tmp = out.parent_path() / (".tmp." + out.filename().string());
+  {
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw std::runtime_error("cannot write " + tmp.string());
+    fs << "recognizer_provenance" << r.recognizer_provenance;
+    fs << "provenance" << r.provenance;
+    fs << "geometry_scale" << r.calibration.geometry;
+    fs << "appearance_scale" << r.calibration.appearance;
+    fs << "samples" << r.samples;
+    fs << "nll_before" << r.nll_before << "nll_after" << r.nll_after;
+    fs << "ece_before" << r.ece_before << "ece_after" << r.ece_after;
+  }
+  std::error_code ec;
+  fs::rename(tmp, out, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+}
+
+CalibrationRecord LoadCalibration(const std::string& path) {
+  CalibrationRecord r;
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": malformed calibration file (" + e.what() + ")");
+  }
+  if (!fs.isOpened()) throw std::runtime_error("cannot read calibration " + path);
+  auto need = [&](const char* key) {
+    const cv::FileNode n = fs[key];
+    if (n.empty())
+      throw std::runtime_error(path + ": malformed calibration file: key '" + key + "' missing");
+    return n;
+  };
+  need("recognizer_provenance") >> r.recognizer_provenance;
+  need("provenance") >> r.provenance;
+  need("geometry_scale") >> r.calibration.geometry;
+  need("appearance_scale") >> r.calibration.appearance;
+  need("samples") >> r.samples;
+  need("nll_before") >> r.nll_before;
+  need("nll_after") >> r.nll_after;
+  need("ece_before") >> r.ece_before;
+  need("ece_after") >> r.ece_after;
+  for (double c : {r.calibration.geometry, r.calibration.appearance}) {
+    if (!(c >= kMinScale && c <= kMaxScale))
+      throw std::runtime_error(path + ": calibration temperatures must lie in [0.01, 100]");
+  }
+  return r;
+}
+
+}  // namespace seekbench::perception
