@@ -11,4 +11,9 @@ models=models/
 "$bin" train recognizer --out "$models"  # skipped when up to date
 "$bin" train calibration --models "$models"  # skipped when up to date
 "$bin" semantics convert --out "$models/word_vectors.sbwv"  # skipped when up to date
-"$bin" run scenarios/thesis/ch9_policies.yaml --seeds 0..4 --workers "$(nproc)" --models "$models" "$@"
+# Seeds 0..4 unless the arguments name their own (run takes --seeds once).
+seeds=(--seeds 0..4)
+for arg in "$@"; do
+  case "$arg" in --seeds | --seeds=*) seeds=() ;; esac
+done
+"$bin" run scenarios/thesis/ch9_policies.yaml "${seeds[@]}" --workers "$(nproc)" --models "$models" "$@"
