@@ -2,7 +2,7 @@
 # timeline, and the one function that writes an episode's files.
 add_library(seekbench_eval_report report.cc report_html.cc plots.cc summary_format.cc
             buffer_curve.cc timeline.cc topdown.cc world_picture.cc episode_files.cc
-            stage_funnel.cc)
+            stage_funnel.cc outcomes.cc)
 add_library(seekbench::eval_report ALIAS seekbench_eval_report)
 target_link_libraries(seekbench_eval_report
   PUBLIC seekbench::eval_stats seekbench::eval_episode seekbench::eval_replay

@@ -11,6 +11,7 @@
 
 #include "core/code_version.h"
 #include "eval/report/buffer_curve.h"
+#include "eval/report/outcomes.h"
 #include "eval/report/plots.h"
 #include "eval/report/report_html.h"
 #include "eval/report/stage_funnel.h"
@@ -461,18 +462,8 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   WritePaired(os, out_dir, CompareAll(rows, suite.variants.front().scenario.policies));
   WriteAblation(os, rows);
   WriteStageFunnels(os, out_dir, suite, rows);
-  std::map<std::string, std::map<std::string, int>> reasons;
-  for (const auto& r : rows) {
-    if (r.status != RowStatus::kSuccess) ++reasons[r.policy][r.failure_reason];
-  }
-  os << "## Failures\n\n";
-  if (reasons.empty()) os << "None.\n\n";
-  for (const auto& [policy, counts] : reasons) {
-    os << "- **" << policy << "**:";
-    for (const auto& [reason, n] : counts) os << " " << reason << " x" << n << ";";
-    os << "\n";
-  }
-  os << "\n## Episodes\n\nTop-down maps: the robot's true path per query (one colour each), the "
+  WriteOutcomes(os, rows);
+  os << "## Episodes\n\nTop-down maps: the robot's true path per query (one colour each), the "
         "target as a star, numbers at the approach points in visiting order; below each, the "
         "executive's timeline.";
   std::map<std::tuple<std::string, std::string, long long>, std::pair<int, int>> episodes;

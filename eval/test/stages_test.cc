@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <vector>
 
+#include "eval/report/outcomes.h"
 #include "eval/report/stage_funnel.h"
 #include "eval/test/rows.h"
 
@@ -110,6 +112,40 @@ TEST(StageFunnelTest, CountsEachStageAndWhatHappenedOnTheWay) {
   EXPECT_EQ(f.arm_collisions, 6);
   EXPECT_EQ(f.delivered_s, std::vector<double>{80.0});
   EXPECT_EQ(FunnelOf(rows, "tsp").found, 0);
+}
+
+TEST(OutcomesTest, SuccessAndEachFailureReasonPerPolicyInOrderOfAppearance) {
+  std::vector<ResultRow> rows;
+  const char* ends[] = {"", "not_found", "", "wrong_object", "not_found"};
+  for (int q = 0; q < 5; ++q) {
+    ResultRow r = testing::TestRow("tsp", 0, q);
+    r.status = ends[q][0] ? RowStatus::kFailure : RowStatus::kSuccess;
+    r.failure_reason = ends[q];
+    rows.push_back(r);
+  }
+  ResultRow gt = testing::TestRow("ground_truth", 0, 0);
+  gt.status = RowStatus::kSuccess;
+  rows.push_back(gt);
+  const auto o = OutcomesByPolicy(rows);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].first, "tsp");
+  EXPECT_EQ(o[0].second.queries, 5);
+  EXPECT_EQ(o[0].second.successes, 2);
+  EXPECT_EQ(o[0].second.failures.at("not_found"), 2);
+  EXPECT_EQ(o[0].second.failures.at("wrong_object"), 1);
+  EXPECT_EQ(o[1].second.successes, 1);
+  EXPECT_TRUE(o[1].second.failures.empty());
+  std::ostringstream md;
+  WriteOutcomes(md, rows);
+  EXPECT_NE(md.str().find("| policy | queries | success [95% Wilson] | not_found | wrong_object |"),
+            std::string::npos)
+      << md.str();
+  EXPECT_NE(md.str().find("| tsp | 5 | 2 (0.400) ["), std::string::npos) << md.str();
+  EXPECT_NE(md.str().find("| 2 (0.400) | 1 (0.200) |"), std::string::npos) << md.str();
+  EXPECT_NE(md.str().find("| ground_truth | 1 | 1 (1.000) ["), std::string::npos) << md.str();
+  std::ostringstream none;
+  WriteOutcomes(none, {});
+  EXPECT_NE(none.str().find("None."), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,68 @@
+#include "eval/report/outcomes.h"
+
+#include <cstdio>
+#include <set>
+
+#include "eval/stats/stats.h"
+
+namespace seekbench::eval {
+namespace {
+
+std::string Fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string Share(int n, int of) { return Fixed(of > 0 ? static_cast<double>(n) / of : 0.0); }
+
+}  // namespace
+
+std::vector<std::pair<std::string, Outcomes>> OutcomesByPolicy(const std::vector<ResultRow>& rows) {
+  std::vector<std::pair<std::string, Outcomes>> out;
+  std::map<std::string, std::size_t> index;
+  for (const ResultRow& r : rows) {
+    auto [it, fresh] = index.emplace(r.policy, out.size());
+    if (fresh) out.emplace_back(r.policy, Outcomes{});
+    Outcomes& o = out[it->second].second;
+    ++o.queries;
+    if (r.status == RowStatus::kSuccess) {
+      ++o.successes;
+    } else {
+      ++o.failures[r.failure_reason.empty() ? "unknown" : r.failure_reason];
+    }
+  }
+  return out;
+}
+
+void WriteOutcomes(std::ostream& os, const std::vector<ResultRow>& rows) {
+  os << "## Outcomes\n\n";
+  const auto by_policy = OutcomesByPolicy(rows);
+  if (by_policy.empty()) {
+    os << "None.\n\n";
+    return;
+  }
+  std::set<std::string> reasons;
+  for (const auto& [policy, o] : by_policy)
+    for (const auto& [reason, n] : o.failures) reasons.insert(reason);
+  os << "How each policy's queries ended, over every variant: the count and share of queries.\n\n"
+     << "| policy | queries | success [95% Wilson] |";
+  for (const auto& reason : reasons) os << " " << reason << " |";
+  os << "\n|---|---|---|";
+  for (std::size_t i = 0; i < reasons.size(); ++i) os << "---|";
+  os << "\n";
+  for (const auto& [policy, o] : by_policy) {
+    const Interval ci = WilsonInterval(o.successes, o.queries);
+    os << "| " << policy << " | " << o.queries << " | " << o.successes << " ("
+       << Share(o.successes, o.queries) << ") [" << Fixed(ci.lo) << ", " << Fixed(ci.hi) << "] |";
+    for (const auto& reason : reasons) {
+      const auto it = o.failures.find(reason);
+      const int n = it == o.failures.end() ? 0 : it->second;
+      os << " " << n << " (" << Share(n, o.queries) << ") |";
+    }
+    os << "\n";
+  }
+  os << "\n";
+}
+
+}  // namespace seekbench::eval
