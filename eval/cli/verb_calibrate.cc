@@ -18,15 +18,20 @@
 namespace seekbench::eval {
 namespace {
 
-// Is `out` newer than this binary and `recognizer`, and fitted with `provenance` for it?
+// Was `out` fitted with `provenance` for the recognizer of `recognizer_provenance`? Both carry
+// the code version, the source's content hash; outside a git checkout (version "unknown") `out`
+// must also be newer than this binary and the recognizer file.
 bool UpToDate(const std::string& out, const std::string& recognizer,
               const std::string& recognizer_provenance, const std::string& provenance) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec || !fs::exists(out) || fs::last_write_time(out) <= fs::last_write_time(exe) ||
-      fs::last_write_time(out) < fs::last_write_time(recognizer))
-    return false;
+  if (!fs::exists(out)) return false;
+  if (std::string(CodeVersion()) == "unknown") {
+    std::error_code ec;
+    const auto exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec || fs::last_write_time(out) <= fs::last_write_time(exe) ||
+        fs::last_write_time(out) < fs::last_write_time(recognizer))
+      return false;
+  }
   try {
     const perception::CalibrationRecord old = perception::LoadCalibration(out);
     return old.provenance == provenance && old.recognizer_provenance == recognizer_provenance;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/code_version.h"
 #include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/models.h"
@@ -38,13 +39,17 @@ int TrainRecognizerVerb(const TrainArgs& a) {
                 << " labels from " << r.views() << " segmented views\n";
     }
   };
-  // Up to date: trained with the same parameters and code, after this binary was built.
+  // Up to date: trained with the same parameters and code. The code version is the source's
+  // content hash, so an equal provenance means equal code, however often the binary was
+  // relinked since; outside a git checkout (version "unknown") the file must also be newer than
+  // this binary.
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const bool newer_than_binary =
-      std::filesystem::exists(out) && !ec &&
-      std::filesystem::last_write_time(out) > std::filesystem::last_write_time(exe);
-  if (!a.force && newer_than_binary) {
+  const bool versioned = std::string(CodeVersion()) != "unknown";
+  const bool candidate = std::filesystem::exists(out) &&
+                         (versioned || (!ec && std::filesystem::last_write_time(out) >
+                                                   std::filesystem::last_write_time(exe)));
+  if (!a.force && candidate) {
     try {
       const perception::Recognizer old = perception::Recognizer::Load(out);
       if (old.provenance() == provenance) {
