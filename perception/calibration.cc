@@ -19,19 +19,28 @@ std::size_t Labels(const std::vector<float>& g, const std::vector<float>& a) {
   return std::max(g.size(), a.size());
 }
 
-// One sample's negative log-likelihood, and its gradient and Hessian in (c_g, c_a).
-double SampleNll(const CalibrationSample& s, const Eigen::Vector2d& c, Eigen::Vector2d* grad,
-                 Eigen::Matrix2d* hess) {
-  const std::size_t L = Labels(s.geometry, s.appearance);
+// Per label, c_g x geometry + c_a x appearance, and the log of their exponentials' sum.
+std::vector<double> Scores(const std::vector<float>& geometry, const std::vector<float>& appearance,
+                           double c_g, double c_a, double* log_z) {
+  const std::size_t L = Labels(geometry, appearance);
   std::vector<double> score(L);
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t l = 0; l < L; ++l) {
-    score[l] = c[0] * At(s.geometry, l) + c[1] * At(s.appearance, l);
+    score[l] = c_g * At(geometry, l) + c_a * At(appearance, l);
     top = std::max(top, score[l]);
   }
   double z = 0;
-  for (std::size_t l = 0; l < L; ++l) z += std::exp(score[l] - top);
-  const double log_z = top + std::log(z);
+  for (double x : score) z += std::exp(x - top);
+  *log_z = top + std::log(z);
+  return score;
+}
+
+// One sample's negative log-likelihood, and its gradient and Hessian in (c_g, c_a).
+double SampleNll(const CalibrationSample& s, const Eigen::Vector2d& c, Eigen::Vector2d* grad,
+                 Eigen::Matrix2d* hess) {
+  double log_z = 0;
+  const std::vector<double> score = Scores(s.geometry, s.appearance, c[0], c[1], &log_z);
+  const std::size_t L = score.size();
   const std::size_t y = static_cast<std::size_t>(s.label);
   if (grad) {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -67,16 +76,9 @@ Eigen::Vector2d Clamp(Eigen::Vector2d c) { return c.cwiseMax(kMinScale).cwiseMin
 std::vector<double> CalibratedPosterior(const std::vector<float>& geometry,
                                         const std::vector<float>& appearance,
                                         const RecognizerCalibration& c) {
-  const std::size_t L = Labels(geometry, appearance);
-  std::vector<double> p(L);
-  double top = -std::numeric_limits<double>::infinity();
-  for (std::size_t l = 0; l < L; ++l) {
-    p[l] = c.geometry * At(geometry, l) + c.appearance * At(appearance, l);
-    top = std::max(top, p[l]);
-  }
-  double z = 0;
-  for (double& x : p) z += x = std::exp(x - top);
-  for (double& x : p) x /= z;
+  double log_z = 0;
+  std::vector<double> p = Scores(geometry, appearance, c.geometry, c.appearance, &log_z);
+  for (double& x : p) x = std::exp(x - log_z);
   return p;
 }
 

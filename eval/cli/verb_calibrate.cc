@@ -1,10 +1,9 @@
 // `seekbench train calibration`.
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/code_version.h"
 #include "core/error.h"
@@ -18,26 +17,21 @@
 namespace seekbench::eval {
 namespace {
 
-// Was `out` fitted with `provenance` for the recognizer of `recognizer_provenance`? Both carry
-// the code version, the source's content hash; outside a git checkout (version "unknown") `out`
-// must also be newer than this binary and the recognizer file.
-bool UpToDate(const std::string& out, const std::string& recognizer,
-              const std::string& recognizer_provenance, const std::string& provenance) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(out)) return false;
-  if (std::string(CodeVersion()) == "unknown") {
-    std::error_code ec;
-    const auto exe = fs::read_symlink("/proc/self/exe", ec);
-    if (ec || fs::last_write_time(out) <= fs::last_write_time(exe) ||
-        fs::last_write_time(out) < fs::last_write_time(recognizer))
-      return false;
-  }
+// The calibration at `out` if it was fitted with `provenance` for the recognizer of
+// `recognizer_provenance` (ProvenanceDecides says when that is enough).
+std::optional<perception::CalibrationRecord> UpToDate(const std::string& out,
+                                                      const std::string& recognizer,
+                                                      const std::string& recognizer_provenance,
+                                                      const std::string& provenance) {
+  if (!ProvenanceDecides(out, {recognizer})) return std::nullopt;
   try {
-    const perception::CalibrationRecord old = perception::LoadCalibration(out);
-    return old.provenance == provenance && old.recognizer_provenance == recognizer_provenance;
+    perception::CalibrationRecord old = perception::LoadCalibration(out);
+    if (old.provenance == provenance && old.recognizer_provenance == recognizer_provenance)
+      return old;
   } catch (const std::exception&) {
-    return false;  // unreadable or older format: fit again
+    // unreadable or older format: fit again
   }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -85,9 +79,11 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
               << Num(r.nll_after, 3) << ", ECE " << Num(r.ece_before, 3) << " -> "
               << Num(r.ece_after, 3) << "\n";
   };
-  if (!a.force && UpToDate(out, recognizer_path, recognizer.provenance(), provenance)) {
-    report(perception::LoadCalibration(out), true);
-    return 0;
+  if (!a.force) {
+    if (const auto old = UpToDate(out, recognizer_path, recognizer.provenance(), provenance)) {
+      report(*old, true);
+      return 0;
+    }
   }
 
   std::vector<perception::CalibrationSample> samples;

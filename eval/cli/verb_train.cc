@@ -15,6 +15,18 @@
 
 namespace seekbench::eval {
 
+bool ProvenanceDecides(const std::string& out, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(out)) return false;
+  if (std::string(CodeVersion()) != "unknown") return true;
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || fs::last_write_time(out) <= fs::last_write_time(exe)) return false;
+  for (const auto& in : inputs)
+    if (fs::last_write_time(out) < fs::last_write_time(in)) return false;
+  return true;
+}
+
 int TrainRecognizerVerb(const TrainArgs& a) {
   TrainParams p;
   p.instances_per_category = a.instances;
@@ -39,17 +51,8 @@ int TrainRecognizerVerb(const TrainArgs& a) {
                 << " labels from " << r.views() << " segmented views\n";
     }
   };
-  // Up to date: trained with the same parameters and code. The code version is the source's
-  // content hash, so an equal provenance means equal code, however often the binary was
-  // relinked since; outside a git checkout (version "unknown") the file must also be newer than
-  // this binary.
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const bool versioned = std::string(CodeVersion()) != "unknown";
-  const bool candidate = std::filesystem::exists(out) &&
-                         (versioned || (!ec && std::filesystem::last_write_time(out) >
-                                                   std::filesystem::last_write_time(exe)));
-  if (!a.force && candidate) {
+  // Up to date: trained with the same parameters and code.
+  if (!a.force && ProvenanceDecides(out)) {
     try {
       const perception::Recognizer old = perception::Recognizer::Load(out);
       if (old.provenance() == provenance) {

@@ -113,6 +113,12 @@ struct TrainArgs {
 };
 int TrainRecognizerVerb(const TrainArgs& a);
 
+/// Whether an existing model file `out` is up to date when its provenance matches: always in a
+/// git checkout (the provenance names the code version, the source's content hash, however
+/// often the binary was relinked); outside one (version "unknown") only when `out` is newer
+/// than this binary and every file of `inputs`. False when `out` does not exist.
+bool ProvenanceDecides(const std::string& out, const std::vector<std::string>& inputs = {});
+
 /// `train calibration`: the recognizer's per-cue temperatures (perception/calibration.h),
 /// fitted on its recognitions of views in homes of training seeds.
 struct CalibrateArgs {
