@@ -179,6 +179,14 @@ void SaveCalibration(const CalibrationRecord& r, const std::string& path) {
     fs << "samples" << r.samples;
     fs << "nll_before" << r.nll_before << "nll_after" << r.nll_after;
     fs << "ece_before" << r.ece_before << "ece_after" << r.ece_after;
+    fs << "verify_accept" << r.calibration.verification.accept;
+    fs << "verify_reject" << r.calibration.verification.reject;
+    fs << "verify_associate_m" << r.calibration.verification.associate_m;
+    fs << "verify_eliminate" << r.calibration.verification.eliminate;
+    fs << "verify_precision_target" << r.verify_precision_target;
+    fs << "verify_miss_rate_target" << r.verify_miss_rate_target;
+    fs << "verify_decisions" << r.verify_decisions;
+    fs << "verify_precision" << r.verify_precision << "verify_recall" << r.verify_recall;
   }
   std::error_code ec;
   fs::rename(tmp, out, ec);
@@ -209,6 +217,21 @@ CalibrationRecord LoadCalibration(const std::string& path) {
   need("nll_after") >> r.nll_after;
   need("ece_before") >> r.ece_before;
   need("ece_after") >> r.ece_after;
+  need("verify_accept") >> r.calibration.verification.accept;
+  need("verify_reject") >> r.calibration.verification.reject;
+  need("verify_associate_m") >> r.calibration.verification.associate_m;
+  need("verify_eliminate") >> r.calibration.verification.eliminate;
+  need("verify_precision_target") >> r.verify_precision_target;
+  need("verify_miss_rate_target") >> r.verify_miss_rate_target;
+  need("verify_decisions") >> r.verify_decisions;
+  need("verify_precision") >> r.verify_precision;
+  need("verify_recall") >> r.verify_recall;
+  const VerificationThresholds& v = r.calibration.verification;
+  if (!(v.accept > 0 && v.accept <= 1 && v.reject >= 0 && v.reject < v.accept && v.associate_m > 0))
+    throw std::runtime_error(
+        path +
+        ": verification thresholds must satisfy 0 <= verify_reject < "
+        "verify_accept <= 1, verify_associate_m > 0, 0 < verify_eliminate <= 1");
   for (double c : {r.calibration.geometry, r.calibration.appearance}) {
     if (!(c >= kMinScale && c <= kMaxScale))
       throw std::runtime_error(path + ": calibration temperatures must lie in [0.01, 100]");

@@ -64,6 +64,12 @@ struct CalibrationRecord {
   int samples{0};
   double nll_before{0}, nll_after{0};
   double ece_before{0}, ece_after{0};
+  /// The verification thresholds' fit (verification.h, in `calibration.verification`): the
+  /// precision and the miss rate asked for, how many (visit, target) decisions it was fitted on,
+  /// and the precision and recall they reached there.
+  double verify_precision_target{0.9}, verify_miss_rate_target{0.05};
+  int verify_decisions{0};
+  double verify_precision{0}, verify_recall{0};
 };
 
 /// Writes atomically (temporary file, then rename). @throws std::runtime_error.

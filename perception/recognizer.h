@@ -55,10 +55,22 @@ struct Recognition {
   std::vector<float> geometry_score, appearance_score;
 };
 
-/// Per-cue inverse temperatures: the combined log score is c_g x geometry + c_a x appearance.
+/// Thresholds of query-aware verification (verification.h), fitted with the temperatures.
+struct VerificationThresholds {
+  double accept{0.5};       // P(the best track is the target) at least this: found
+  double reject{0.0};       // P(target on the table) below this: absent
+  double associate_m{0.1};  // clusters of two views closer than this are one object
+  /// Every table searched and none found: a best track holding at least this share of the
+  /// home's summed P(target here) is accepted (on a last visit of its table).
+  double eliminate{1.0};
+};
+
+/// Per-cue inverse temperatures: the combined log score is c_g x geometry + c_a x appearance;
+/// and how sure the fused posteriors of a visit must be to decide.
 struct RecognizerCalibration {
   double geometry{1.0};
   double appearance{1.0};
+  VerificationThresholds verification;
 };
 
 /// One training view: its label and features.

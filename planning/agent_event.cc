@@ -133,4 +133,14 @@ std::optional<EventType> ParseEventType(std::string_view name) {
   return std::nullopt;
 }
 
+std::string VerdictOf(const AgentEvent& e) {
+  if (e.type == EventType::kFound) return "found";
+  if (e.type != EventType::kMiss) return "";
+  for (const char* verdict : {"absent", "undecided"}) {
+    const std::string word = std::string(verdict) + ":";
+    if (e.detail.compare(0, word.size(), word) == 0) return verdict;
+  }
+  return "";
+}
+
 }  // namespace seekbench::planning

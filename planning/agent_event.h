@@ -73,4 +73,9 @@ struct AgentEvent {
   Eigen::Vector3d position_W{0, 0, 0};  // found: the object's estimated position
 };
 
+/// A visit's verdict (perception/verification.h) as its found or miss event says it: "found",
+/// or the miss's "absent" or "undecided"; "" for any other event or a miss without a verdict
+/// (no frame of the table).
+std::string VerdictOf(const AgentEvent& e);
+
 }  // namespace seekbench::planning

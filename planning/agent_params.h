@@ -25,13 +25,18 @@ struct AgentParams {
   double head_tolerance_rad{0.02};
   /// A look (inspect, a grasp's look, waiting for the first base scan) gives up after this.
   double look_timeout_s{15.0};
+  /// A glimpse that puts P(request on a table) at least this high diverts the robot there.
   double min_confidence{0.5};
-  /// A label with at least this posterior is written into the world model, and the query
-  /// with it makes the robot look again (or, from the last view, accept a best label).
+  /// A label with at least this posterior is written into the world model.
   double min_likely_confidence{0.1};
+  /// Verification's budget per visit of a table: at most verify_views frames, and no new view
+  /// verify_s after the visit began. Found and absent are decided by the recognizer's fitted
+  /// thresholds (perception/verification.h); undecided at the budget's end, the table is left.
+  int verify_views{2};
+  double verify_s{30.0};
   double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
-  /// When a view of a table shows something the robot cannot recognize (a partly occluded or
-  /// cut-off object), look again from the table's other free side before moving on.
+  /// While a visit is undecided (or a merged cluster may hide the request), look again from the
+  /// table's other free side before moving on.
   bool second_view{true};
   /// Correct odometry by matching base-laser scans to the map's walls and furniture, at most
   /// every match_period_s; a match that would move the estimate more than max_jump_m is
@@ -151,8 +156,9 @@ struct AgentParams {
   /// the request (word vectors), if at least this similar.
   double min_label_similarity{0.2};
   /// Every tunable with its range (core/params.h), nested structs as sections, but for what
-  /// the scenario sets in its other sections: inspect, min_confidence, min_likely_confidence
-  /// and glimpses (`perception`), remember_sightings, deliver and rank_only (`queries`),
+  /// the scenario sets in its other sections: inspect, min_confidence, min_likely_confidence,
+  /// verify_views, verify_s and glimpses (`perception`), remember_sightings, deliver and
+  /// rank_only (`queries`),
   /// semantic_buffer_images and keep_learning (`passive_learning`).
   template <class Archive>
   void Serialize(Archive* a) {

@@ -1,4 +1,4 @@
-// Inspect: aim, capture, recognize; another view where the request is only likely.
+// Inspect: aim, capture, recognize, verify; another view while undecided, within the budget.
 #include <cmath>
 #include <sstream>
 
@@ -10,10 +10,10 @@ namespace seekbench::planning {
 
 BehaviourResult Inspect::Start(AgentContext&, double t) {
   view_ = 0;
+  views_taken_ = 0;
   capturing_ = false;
-  aim_start_s_ = t;
+  aim_start_s_ = start_s_ = t;
   drive_.reset();
-  likely_.reset();
   return BehaviourResult::Running();
 }
 
@@ -81,60 +81,72 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
   const perception::TabletopResult& seg = seen.segmentation;
   std::ostringstream labels;
   labels << (seg.plane_found ? "" : "no table plane; ") << seg.objects.size() << " objects:";
-  // The request is found where it is the best label with min_confidence. Where it is only
-  // likely (best label with less, or among the top-k with min_likely_confidence), the robot
-  // looks again from the table's other side; from the last view it accepts a best label.
-  std::optional<std::pair<double, GraspTarget>> hit, likely;
-  bool unrecognized = false;
+  bool merged = false;
   const NodeId container = k.table_nodes[table_];
   for (std::size_t i = 0; i < seg.objects.size(); ++i) {
     const auto& o = seg.objects[i];
     const perception::Recognition& r = seen.recognitions[i];
     labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%"
            << (o.merged ? ", merged" : "") << ")";
-    unrecognized = unrecognized || o.merged || r.label == perception::kUnknownLabel;
+    merged = merged || o.merged;
     if (r.label != perception::kUnknownLabel && r.confidence >= p.min_likely_confidence) {
       k.graph.Observe(r.label, o.centroid_W, r.confidence, container, t);
-    }
-    const GraspTarget target =
-        GraspTarget::Of(o, seg.plane_height_m, X_WC.translation(), p.grasp.voxel_m);
-    if (r.label == query && r.confidence >= p.min_confidence &&
-        (!hit || r.confidence > hit->first)) {
-      hit = std::make_pair(r.confidence, target);
-    }
-    for (std::size_t j = 0; j < r.top_k.size(); ++j) {
-      const auto& [label, posterior] = r.top_k[j];
-      if (label != query || posterior < p.min_likely_confidence) continue;
-      // A best label counts at the last view; a runner-up only earns another look.
-      const double score = j == 0 ? posterior : -posterior;
-      if (!likely || score > likely->first) likely = std::make_pair(score, target);
     }
   }
   ctx.Log(t, EventType::kInspected, table_, labels.str());
   capturing_ = false;
   if (ctx.learning) return BehaviourResult::Succeeded("inspected");
-  if (likely && (!likely_ || likely->first > likely_->first)) likely_ = likely;
-  const bool another_view = p.second_view && view_ + 1 < k.views[table_].size();
-  if (!hit && !another_view && likely_ && likely_->first > 0) hit = likely_;
-  if (hit) {
-    ctx.Log(t, EventType::kFound, table_, query, hit->second.centroid_W);
-    k.found = hit->second;
-    k.found_node =
-        k.graph.Observe(query, hit->second.centroid_W, std::abs(hit->first), container, t);
+  ++views_taken_;
+
+  // The one question: is the request on this table, and which cluster is it (verification.h),
+  // over every view of the table since the request (glimpses included).
+  TableSightings& s = See(ctx, table_, seen, X_WC.translation());
+  const int target = TargetLabel(ctx);
+  const perception::VerificationThresholds& thresholds = ctx.recognizer.calibration().verification;
+  perception::Verdict verdict =
+      target < 0 ? perception::Verdict::kAbsent : s.evidence.Decide(target, thresholds);
+  std::string belief = Belief(ctx, s);
+  // Back by elimination (every table searched): its best track is accepted by its share.
+  if (verdict != perception::Verdict::kFound && s.revisit &&
+      EliminationShare(ctx, table_) >= thresholds.eliminate) {
+    verdict = perception::Verdict::kFound;
+    belief += ", by elimination " +
+              std::to_string(std::lround(100 * EliminationShare(ctx, table_))) + "%";
+  }
+  if (verdict == perception::Verdict::kFound) {
+    const int best = s.evidence.BestTrack(target);
+    const GraspTarget& hit = s.objects[best];
+    ctx.Log(t, EventType::kFound, table_, query + ": " + belief, hit.centroid_W);
+    k.found = hit;
+    k.found_node = k.graph.Observe(query, hit.centroid_W,
+                                   s.evidence.TargetProbability(best, target), container, t);
     k.graph.mutable_node(k.found_node).verified = true;
     return BehaviourResult::Succeeded("found");
   }
-  if (another_view && (unrecognized || likely)) {
+  // Undecided, or absent but for a merged cluster that may hide it: another view, within the
+  // scenario's budget.
+  const bool another_view = p.second_view && view_ + 1 < k.views[table_].size() &&
+                            views_taken_ < p.verify_views && t - start_s_ < p.verify_s;
+  const bool unsure = verdict == perception::Verdict::kUndecided ||
+                      (verdict == perception::Verdict::kAbsent && merged);
+  if (another_view && unsure) {
     ++view_;
-    ctx.Log(t, EventType::kVerify, table_,
-            likely ? query + " is likely here: looking again" : "an object was not recognized");
+    ctx.Log(
+        t, EventType::kVerify, table_,
+        belief +
+            (verdict == perception::Verdict::kUndecided ? ": undecided" : ": a cluster is merged") +
+            ", looking from another side");
     drive_ = std::make_unique<Navigate>(
         Navigate::Goal{k.views[table_][view_], Navigate::Purpose::kSecondView, table_});
     if (drive_->Start(ctx, t).running()) return BehaviourResult::Running();
     drive_.reset();
   }
-  ctx.Log(t, EventType::kMiss, table_);
+  ctx.Log(t, EventType::kMiss, table_,
+          std::string(target < 0 ? "a label the recognizer does not know"
+                                 : perception::VerdictName(verdict)) +
+              ": " + belief);
   k.graph.mutable_node(container).searched = true;
+  s.visited = true;
   // Sightings of the request here were not good enough to accept: the planner must not come
   // back.
   for (NodeId o : k.graph.Nodes(NodeKind::kObject)) {

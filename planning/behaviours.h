@@ -88,12 +88,11 @@ class Inspect : public Behaviour {
   BehaviourResult Perceive(AgentContext& ctx, const Observation& obs);
 
   int table_;
-  std::size_t view_{0};
+  std::size_t view_{0};  // index into the table's views
+  int views_taken_{0};   // frames inspected in this visit
   bool capturing_{false};
-  double aim_start_s_{0};
+  double aim_start_s_{0}, start_s_{0};
   std::unique_ptr<Navigate> drive_;  // to another view
-  /// The best likely sighting over this visit's views: a score (> 0 for a best label) and where.
-  std::optional<std::pair<double, GraspTarget>> likely_;
 };
 
 /// Joint and gripper targets reached one after another by linear interpolation.

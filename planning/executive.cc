@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planning/updaters.h"
+
 namespace seekbench::planning {
 namespace {
 
@@ -134,6 +136,7 @@ void Executive::StartQuery() {
   g.RemoveEdgesFrom(EdgeKind::kAt, k.robot);
   k.found.reset();
   k.found_node = NodeId{};
+  k.sightings.clear();
   k.hold_lost_since_s = -1.0;
   k.slipped.clear();
   k.held_box.reset();
@@ -233,6 +236,7 @@ bool Executive::Decide(double t) {
       continue;
     }
     if (plan.status == TaskPlanStatus::kExhausted) {
+      if (ReviewByElimination(*ctx_, t)) continue;
       state_ = QueryState::kNotFound;
       std::string detail = k.map.complete ? "all reachable tables inspected"
                                           : "all reachable tables inspected; no frontier left";

@@ -18,6 +18,7 @@
 #include "perception/query.h"
 #include "perception/semantic_memory.h"
 #include "perception/tabletop.h"
+#include "perception/verification.h"
 #include "perception/word_vectors.h"
 #include "planning/agent_params.h"
 #include "planning/grasp_planner.h"
@@ -48,6 +49,16 @@ struct Caller {
 struct HeldBox {
   Eigen::Isometry3d X_GO{Eigen::Isometry3d::Identity()};
   Eigen::Vector3d half_m{0, 0, 0};
+};
+
+/// What query-aware verification (perception/verification.h) has gathered on one table for the
+/// current request: the evidence fused over its views (glimpses included), and per track the
+/// object as its latest view segmented it.
+struct TableSightings {
+  perception::TableEvidence evidence;
+  std::vector<GraspTarget> objects;  // per track of `evidence`
+  bool visited{false};               // a visit ended here, absent or undecided
+  bool revisit{false};               // the table is visited again by elimination
 };
 
 struct Knowledge {
@@ -99,8 +110,9 @@ struct Knowledge {
 
   // The request and what was found for it.
   Request request;
-  std::optional<GraspTarget> found;  // the object accepted for the request, as perceived
-  NodeId found_node;                 // its object node
+  std::vector<TableSightings> sightings;  // per table seen since the request (grown as seen)
+  std::optional<GraspTarget> found;       // the object accepted for the request, as perceived
+  NodeId found_node;                      // its object node
 
   // The PLSA.
   perception::SemanticMemory memory{nullptr, 0, 1};

@@ -184,13 +184,89 @@ std::vector<int> GlimpseTables(const AgentContext& ctx, const Observation& obs, 
   return out;
 }
 
+int TargetLabel(const AgentContext& ctx) {
+  const std::vector<std::string>& labels = ctx.recognizer.labels();  // sorted
+  const auto it = std::lower_bound(labels.begin(), labels.end(), ctx.k.request.label);
+  return it != labels.end() && *it == ctx.k.request.label ? static_cast<int>(it - labels.begin())
+                                                          : -1;
+}
+
+TableSightings& See(AgentContext& ctx, int table, const perception::Inspection& view,
+                    const Eigen::Vector3d& camera_W) {
+  Knowledge& k = ctx.k;
+  const perception::VerificationThresholds& v = ctx.recognizer.calibration().verification;
+  while (k.sightings.size() <= static_cast<std::size_t>(table)) {
+    k.sightings.push_back(
+        {perception::TableEvidence(static_cast<int>(ctx.recognizer.labels().size()), v.associate_m),
+         {}});
+  }
+  TableSightings& s = k.sightings[table];
+  const auto& objects = view.segmentation.objects;
+  std::vector<Eigen::Vector3d> centroids;
+  for (const auto& o : objects) centroids.push_back(o.centroid_W);
+  const std::vector<int> track_of =
+      s.evidence.AddView(perception::EvidenceOf(centroids, view.recognitions, ctx.recognizer));
+  s.objects.resize(s.evidence.tracks().size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    s.objects[track_of[i]] = GraspTarget::Of(objects[i], view.segmentation.plane_height_m, camera_W,
+                                             ctx.params.grasp.voxel_m);
+  }
+  return s;
+}
+
+std::string Belief(const AgentContext& ctx, const TableSightings& s) {
+  const int target = TargetLabel(ctx);
+  const int best = s.evidence.BestTrack(target);
+  std::ostringstream out;
+  out << "P(" << ctx.k.request.label << " here) "
+      << std::lround(100 * s.evidence.OnTableProbability(target)) << "%, best cluster "
+      << (best < 0 ? 0 : std::lround(100 * s.evidence.TargetProbability(best, target))) << "%, "
+      << s.evidence.views() << (s.evidence.views() == 1 ? " view" : " views");
+  return out.str();
+}
+
+double EliminationShare(const AgentContext& ctx, int table) {
+  const int target = TargetLabel(ctx);
+  const auto& all = ctx.k.sightings;
+  if (target < 0 || table < 0 || table >= static_cast<int>(all.size())) return 0.0;
+  double sum = 0;
+  for (const TableSightings& s : all) sum += s.evidence.OnTableProbability(target);
+  const perception::TableEvidence& e = all[table].evidence;
+  const int best = e.BestTrack(target);
+  return best < 0 || sum <= 0 ? 0.0 : e.TargetProbability(best, target) / sum;
+}
+
+bool ReviewByElimination(AgentContext& ctx, double t) {
+  Knowledge& k = ctx.k;
+  int pick = -1;
+  double pick_share = 0;
+  for (int i = 0; i < static_cast<int>(k.sightings.size()); ++i) {
+    const TableSightings& s = k.sightings[i];
+    if (!s.visited || s.revisit || k.graph.node(k.table_nodes[i]).unreachable) continue;
+    const double share = EliminationShare(ctx, i);
+    if (share > pick_share) pick_share = share, pick = i;
+  }
+  if (pick < 0 || pick_share < ctx.recognizer.calibration().verification.eliminate) return false;
+  k.sightings[pick].revisit = true;
+  k.graph.mutable_node(k.table_nodes[pick]).searched = false;
+  k.graph.RemoveEdgesFrom(EdgeKind::kBelievedAt, k.sought);
+  k.graph.SetEdge(EdgeKind::kBelievedAt, k.sought, k.table_nodes[pick], pick_share, t);
+  ++k.revision;
+  ctx.Log(t, EventType::kVerify, pick,
+          "every table searched: by elimination " + std::to_string(std::lround(100 * pick_share)) +
+              "% of the belief in " + k.request.label + " is here (" +
+              Belief(ctx, k.sightings[pick]) + "): looking again");
+  return true;
+}
+
 bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, double t, int current,
              const std::string& while_doing) {
   Knowledge& k = ctx.k;
   const AgentParams& p = ctx.params;
   k.intrinsics = obs.rgbd->intrinsics;
   const Eigen::Isometry3d X_WC = pose.ToIsometry() * obs.rgbd->X_BC;
-  std::optional<std::pair<double, int>> seen;  // (confidence, table) of the request
+  const int target = TargetLabel(ctx);
+  std::optional<std::pair<double, int>> seen;  // (P(request here), table)
   for (int i : k.Candidates()) {
     if ((i == current && !ctx.learning) || t - k.last_glimpse_s[i] < p.glimpse_period_s) continue;
     const perception::TableRegion region = k.RegionOf(i);
@@ -201,11 +277,13 @@ bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, doubl
     Learn(ctx, i, v, t);
     std::ostringstream labels;
     labels << v.segmentation.objects.size() << " objects:";
-    for (const perception::Recognition& r : v.recognitions) {
+    for (const perception::Recognition& r : v.recognitions)
       labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
-      if (!ctx.learning && r.label == k.request.label && r.confidence >= p.min_confidence &&
-          (!seen || r.confidence > seen->first))
-        seen = std::make_pair(r.confidence, i);
+    if (!ctx.learning) {
+      const TableSightings& s = See(ctx, i, v, X_WC.translation());
+      labels << "; " << Belief(ctx, s);
+      const double here = s.evidence.OnTableProbability(target);
+      if (here >= p.min_confidence && (!seen || here > seen->first)) seen = std::make_pair(here, i);
     }
     ctx.Log(t, EventType::kGlimpse, i, labels.str());
   }
@@ -213,7 +291,7 @@ bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, doubl
   // The table where the request was seen is where the object is believed now.
   ctx.Log(t, EventType::kDivert, seen->second,
           "saw " + k.request.label + " (" + std::to_string(std::lround(100 * seen->first)) +
-              "%) while " + while_doing);
+              "% here) while " + while_doing);
   k.graph.RemoveEdgesFrom(EdgeKind::kBelievedAt, k.sought);
   k.graph.SetEdge(EdgeKind::kBelievedAt, k.sought, k.table_nodes[seen->second], seen->first, t);
   ++k.revision;

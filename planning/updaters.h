@@ -51,13 +51,36 @@ bool FindTables(AgentContext& ctx, const Observation& obs, const Pose2& pose, do
 /// attention had it in view and the table's last picture is learn_period_s old.
 void Learn(AgentContext& ctx, int table, const perception::Inspection& view, double t);
 
+/// The request's label as an index into the recognizer's labels; -1 if it knows no such label.
+int TargetLabel(const AgentContext& ctx);
+
+/// Adds one view of `table` (its inspection, from a camera at camera_W) to the table's
+/// sightings for the current request: the clusters' calibrated posteriors to the tracks'
+/// evidence, each cluster as a grasp target to its track.
+TableSightings& See(AgentContext& ctx, int table, const perception::Inspection& view,
+                    const Eigen::Vector3d& camera_W);
+
+/// By elimination: the request was asked for, so it is on some table. Of the summed
+/// P(request here) over every sighted table, the share of `table`'s best track.
+double EliminationShare(const AgentContext& ctx, int table);
+
+/// Once every table is searched: the visited table with the largest elimination share, if that
+/// reaches the recognizer's `eliminate` threshold and it was not revisited yet, becomes a candidate
+/// again and the belief (logged as a verify), to be visited once more (Inspect accepts its best
+/// track then by that share). True if so.
+bool ReviewByElimination(AgentContext& ctx, double t);
+
+/// "P(label here) 73%, best cluster 71%, 2 views": the table's belief in the request.
+std::string Belief(const AgentContext& ctx, const TableSightings& s);
+
 /// Candidate tables other than `current` (unless learning) that the head camera sees from
 /// `pose` and were not glimpsed within glimpse_period_s.
 std::vector<int> GlimpseTables(const AgentContext& ctx, const Observation& obs, const Pose2& pose,
                                double t, int current);
-/// Inspects the glimpsed tables in obs' frame, teaching the PLSA. Where the request is seen (not
-/// while learning), its table becomes the belief (logged as a divert `while` doing something)
-/// and the knowledge's revision moves, so that the executive replans. True if so.
+/// Inspects the glimpsed tables in obs' frame, teaching the PLSA and (not while learning) adding
+/// to their sightings. Where P(request on the table) reaches min_confidence, the table becomes
+/// the belief (logged as a divert `while` doing something) and the knowledge's revision moves,
+/// so that the executive replans. True if so.
 bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, double t, int current,
              const std::string& while_doing);
 

@@ -260,8 +260,9 @@ int main(int argc, char** argv) {
   CalibrateArgs calibrate;
   auto* train_calibration = train_cmd->add_subcommand(
       "calibration",
-      "The recognizer's posterior calibration (one temperature per cue, maximum likelihood) on "
-      "its recognitions of views around every table of training-seed homes; written beside the "
+      "The recognizer's posterior calibration (one temperature per cue, maximum likelihood) and "
+      "the query-aware verification's accept and reject thresholds (for --precision), on its "
+      "recognitions of views around every table of training-seed homes; written beside the "
       "recognizer and required by every verb that loads it; skipped when up to date");
   train_calibration->add_option("--models", calibrate.models, "Models folder (or recognizer file)")
       ->capture_default_str();
@@ -277,6 +278,18 @@ int main(int argc, char** argv) {
   train_calibration->add_option("--views", calibrate.views, "Views per table")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  train_calibration
+      ->add_option("--precision", calibrate.precision,
+                   "Precision the verification thresholds are fitted for (found decisions that "
+                   "are the right object)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 0.9999));
+  train_calibration
+      ->add_option("--miss-rate", calibrate.miss_rate,
+                   "Share of the visits of a table holding the target that verification may "
+                   "decide absent")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   train_calibration->add_flag("--force", calibrate.force, "Fit even if the file is up to date");
   train_calibration->add_flag("--json", calibrate.json, "Print the fit as JSON");
 

@@ -55,8 +55,11 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
     homes.emplace_back(std::move(s), std::move(seeds));
   }
   for (const auto& o : a.overrides) provenance += " " + o + ",";
-  provenance += " " + std::to_string(a.views) + " views per table, code " + CodeVersion();
+  provenance += " " + std::to_string(a.views) + " views per table, precision " +
+                Num(a.precision, 4) + ", miss rate " + Num(a.miss_rate, 4) + ", code " +
+                CodeVersion();
 
+  std::vector<perception::VerificationPoint> curve;  // of a fit made now
   auto report = [&](const perception::CalibrationRecord& r, bool cached) {
     if (a.json) {
       Json j;
@@ -69,6 +72,21 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
       j["nll_after"] = r.nll_after;
       j["ece_before"] = r.ece_before;
       j["ece_after"] = r.ece_after;
+      j["verify_accept"] = r.calibration.verification.accept;
+      j["verify_reject"] = r.calibration.verification.reject;
+      j["verify_eliminate"] = r.calibration.verification.eliminate;
+      j["verify_precision_target"] = r.verify_precision_target;
+      j["verify_miss_rate_target"] = r.verify_miss_rate_target;
+      j["verify_decisions"] = r.verify_decisions;
+      j["verify_precision"] = r.verify_precision;
+      j["verify_recall"] = r.verify_recall;
+      Json points = Json::array();
+      for (const auto& p : curve)
+        points.push_back({{"accept", p.accept},
+                          {"precision", p.precision},
+                          {"recall", p.recall},
+                          {"found", p.found}});
+      if (!cached) j["verify_curve"] = points;
       std::cout << DumpJson(j) << std::endl;
       return;
     }
@@ -77,7 +95,14 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
               << Num(r.calibration.appearance, 3) << " from " << r.samples
               << " recognized objects; NLL " << Num(r.nll_before, 3) << " -> "
               << Num(r.nll_after, 3) << ", ECE " << Num(r.ece_before, 3) << " -> "
-              << Num(r.ece_after, 3) << "\n";
+              << Num(r.ece_after, 3)
+              << "; verification accepts at P >= " << Num(r.calibration.verification.accept, 4)
+              << ", rejects a table at P < " << Num(r.calibration.verification.reject, 4)
+              << ", accepts by elimination at a share >= "
+              << Num(r.calibration.verification.eliminate, 4) << " (precision "
+              << Num(r.verify_precision, 3) << " for " << Num(r.verify_precision_target, 3)
+              << ", recall " << Num(r.verify_recall, 3) << " over " << r.verify_decisions
+              << " visit decisions)\n";
   };
   if (!a.force) {
     if (const auto old = UpToDate(out, recognizer_path, recognizer.provenance(), provenance)) {
@@ -87,6 +112,7 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
   }
 
   std::vector<perception::CalibrationSample> samples;
+  std::vector<ClusterView> near_views;
   int total = 0, done = 0;
   for (const auto& [s, seeds] : homes) total += static_cast<int>(seeds.size());
   const auto progress = Progress("calibration views");
@@ -99,6 +125,7 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
       const auto views = RenderPerceptionViews(scenario, {seed}, p);
       const PerceptionEvaluation e = EvaluatePerception(views, recognizer, p);
       samples.insert(samples.end(), e.all.samples.begin(), e.all.samples.end());
+      near_views.insert(near_views.end(), e.near_views.begin(), e.near_views.end());
       progress(++done, total);
     }
   }
@@ -115,6 +142,16 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
   r.nll_after = fit.nll_after;
   r.ece_before = perception::ExpectedCalibrationError(perception::TopOne(samples, {}));
   r.ece_after = perception::ExpectedCalibrationError(perception::TopOne(samples, fit.calibration));
+  const perception::VerificationFit v =
+      perception::FitVerification(VisitSamples(near_views, fit.calibration), a.precision,
+                                  a.miss_rate, perception::VerificationThresholds{}.associate_m);
+  r.calibration.verification = v.thresholds;
+  curve = v.curve;
+  r.verify_precision_target = a.precision;
+  r.verify_miss_rate_target = a.miss_rate;
+  r.verify_decisions = v.decisions;
+  r.verify_precision = v.precision();
+  r.verify_recall = v.recall();
   perception::SaveCalibration(r, out);
   report(r, false);
   return 0;

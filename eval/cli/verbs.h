@@ -128,6 +128,8 @@ struct CalibrateArgs {
   std::vector<std::string> overrides;  // applied to every scenario
   std::string seeds;                   // default: each scenario's training_seeds
   int views{4};                        // per table
+  double precision{0.9};               // of verification's found decisions
+  double miss_rate{0.05};              // of present targets' visits decided absent
   bool force{false};
   bool json{false};
 };

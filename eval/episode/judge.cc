@@ -153,6 +153,10 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
         inspection_s += ev.stamp_s - arrived_at;
         arrived_at = -1.0;
       }
+      if (ev.type == planning::EventType::kInspected) ++r.views_taken;
+      if ((ev.type == planning::EventType::kMiss || ev.type == planning::EventType::kFound) &&
+          ev.table >= 0 && ev.table == q.target_table)
+        r.decision = planning::VerdictOf(ev);
       if (ev.type == planning::EventType::kFound) {
         reported = ev.position_W;
         double distance_m = 0.0;
@@ -167,6 +171,7 @@ std::vector<ResultRow> Score(const EpisodeTrace& trace, const JudgeParams& param
       if (ev.type == planning::EventType::kUnreachable && ev.table == q.target_table)
         target_unreachable = true;
     }
+    r.verification_s = inspection_s;
     if (q.outcome == "ranked") {
       // Rank only: the first table the policy named is the one scored.
       for (std::size_t e = q.first_event; e < q.end_event; ++e) {

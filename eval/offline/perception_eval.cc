@@ -154,6 +154,11 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
   using Clock = std::chrono::steady_clock;
   PerceptionEvaluation out;
   const std::vector<std::string>& labels = recognizer.labels();  // sorted
+  auto LabelIndex = [&](const std::string& category) {
+    const auto known = std::lower_bound(labels.begin(), labels.end(), category);
+    return known != labels.end() && *known == category ? static_cast<int>(known - labels.begin())
+                                                       : -1;
+  };
   for (const PerceptionView& view : views) {
     PerceptionFigures* figs[2] = {&out.all,
                                   view.distance_m <= params.near_distance_m ? &out.near : nullptr};
@@ -226,10 +231,33 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
       return static_cast<double>(it->second) / uni;
     };
     int matched_clusters = 0;
+    ClusterView cv;
+    cv.seed = view.seed;
+    cv.table = view.table;
     for (std::size_t c = 0; c < clusters.size(); ++c) {
       double best = 0;
-      for (const auto& [k, n] : overlap[c]) best = std::max(best, iou(c, k));
+      int most = -1;  // the object with most of the cluster's points
+      for (const auto& [k, n] : overlap[c]) {
+        best = std::max(best, iou(c, k));
+        if (most < 0 || n > overlap[c][most] || (n == overlap[c][most] && k < most)) most = k;
+      }
       matched_clusters += best >= params.match_iou;
+      // Whose cluster it is, as the judge would tell from a grasp of its centroid: the object
+      // with most of its points, if that is most of them.
+      cv.centroids_W.push_back(clusters[c].centroid_W);
+      cv.clusters.push_back({rec[c].geometry_score, rec[c].appearance_score,
+                             most >= 0 && 2 * overlap[c][most] >= clusters[c].num_points
+                                 ? LabelIndex(view.objects[most].category)
+                                 : -1});
+    }
+    if (figs[1]) {
+      for (const auto& o : view.objects) {
+        const int l = LabelIndex(o.category);
+        if (l >= 0 &&
+            std::find(cv.home_labels.begin(), cv.home_labels.end(), l) == cv.home_labels.end())
+          cv.home_labels.push_back(l);
+      }
+      out.near_views.push_back(std::move(cv));
     }
     each([&](PerceptionFigures& g) {
       g.clusters += static_cast<int>(clusters.size());
@@ -263,10 +291,8 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
               perception::CalibratedPosterior(r.geometry_score, r.appearance_score, {});
           const int top = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
           g.raw_top1_confidence.emplace_back(p[top], labels[top] == obj.category);
-          const auto known = std::lower_bound(labels.begin(), labels.end(), obj.category);
-          if (known != labels.end() && *known == obj.category)
-            g.samples.push_back(
-                {r.geometry_score, r.appearance_score, static_cast<int>(known - labels.begin())});
+          if (const int l = LabelIndex(obj.category); l >= 0)
+            g.samples.push_back({r.geometry_score, r.appearance_score, l});
         } else {
           g.raw_top1_confidence.emplace_back(0.0, false);
         }
@@ -274,6 +300,30 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
       });
     }
   }
+  return out;
+}
+
+std::vector<perception::VisitSample> VisitSamples(const std::vector<ClusterView>& views,
+                                                  const perception::RecognizerCalibration& c) {
+  std::map<std::pair<long long, int>, perception::VisitSample> visits;  // by (seed, table)
+  for (const ClusterView& v : views) {
+    perception::VisitSample& s = visits[{v.seed, v.table}];
+    s.home = v.seed;
+    s.targets = v.home_labels;
+    std::vector<perception::ClusterEvidence> evidence(v.clusters.size());
+    std::vector<int> truth(v.clusters.size());
+    for (std::size_t i = 0; i < v.clusters.size(); ++i) {
+      const perception::CalibrationSample& k = v.clusters[i];
+      evidence[i].centroid_W = v.centroids_W[i];
+      if (!k.geometry.empty() || !k.appearance.empty())
+        evidence[i].posterior = perception::CalibratedPosterior(k.geometry, k.appearance, c);
+      truth[i] = k.label;
+    }
+    s.views.push_back(std::move(evidence));
+    s.truth.push_back(std::move(truth));
+  }
+  std::vector<perception::VisitSample> out;
+  for (auto& [key, s] : visits) out.push_back(std::move(s));
   return out;
 }
 

@@ -21,6 +21,7 @@
 #include "perception/inspect.h"
 #include "perception/recognizer.h"
 #include "perception/table_detection.h"
+#include "perception/verification.h"
 #include "scenarios/scenario.h"
 
 namespace seekbench::eval {
@@ -91,9 +92,27 @@ struct PerceptionFigures {
   double raw_ece() const;  // the same, uncalibrated
 };
 
+/// The clusters of one near view with their cue scores and ground truth: what verification's
+/// thresholds are fitted on (`train calibration`).
+struct ClusterView {
+  long long seed{0};
+  int table{-1};
+  std::vector<Eigen::Vector3d> centroids_W;
+  /// Per cluster: its cue scores, labelled with the label index of the object that has most of
+  /// its points if that is at least half of them, else -1.
+  std::vector<perception::CalibrationSample> clusters;
+  std::vector<int> home_labels;  // label indices of the home's objects the recognizer knows
+};
+
 struct PerceptionEvaluation {
   PerceptionFigures near, all;  // views within near_distance_m, and every view
+  std::vector<ClusterView> near_views;
 };
+
+/// One visit per (seed, table) of `views`, its views in order, its clusters' posteriors under
+/// calibration `c`, its targets the home's labels.
+std::vector<perception::VisitSample> VisitSamples(const std::vector<ClusterView>& views,
+                                                  const perception::RecognizerCalibration& c);
 
 PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views,
                                         const perception::Recognizer& recognizer,

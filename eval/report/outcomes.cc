@@ -65,4 +65,47 @@ void WriteOutcomes(std::ostream& os, const std::vector<ResultRow>& rows) {
   os << "\n";
 }
 
+std::vector<std::pair<std::string, VerificationOutcomes>> VerificationByPolicy(
+    const std::vector<ResultRow>& rows) {
+  std::vector<std::pair<std::string, VerificationOutcomes>> out;
+  std::map<std::string, std::size_t> index;
+  for (const ResultRow& r : rows) {
+    auto [it, fresh] = index.emplace(r.policy, out.size());
+    if (fresh) out.emplace_back(r.policy, VerificationOutcomes{});
+    VerificationOutcomes& v = out[it->second].second;
+    ++v.queries;
+    v.visits += r.containers_visited;
+    v.views += r.views_taken;
+    v.seconds += r.verification_s;
+    ++v.decisions[r.decision];
+  }
+  return out;
+}
+
+void WriteVerification(std::ostream& os, const std::vector<ResultRow>& rows) {
+  os << "## Verification\n\n";
+  const auto by_policy = VerificationByPolicy(rows);
+  if (by_policy.empty()) {
+    os << "None.\n\n";
+    return;
+  }
+  os << "Per table visit, the frames inspected and the sim seconds from arrival to the verdict "
+        "(other views' drives included); and the verdict of the last visit of the target's "
+        "table, per query (never: not visited, or no verdict).\n\n"
+     << "| policy | visits | views per visit | verification s per visit | found | absent | "
+        "undecided | never |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [policy, v] : by_policy) {
+    auto count = [&](const char* d) {
+      const auto it = v.decisions.find(d);
+      const int n = it == v.decisions.end() ? 0 : it->second;
+      return std::to_string(n) + " (" + Share(n, v.queries) + ")";
+    };
+    os << "| " << policy << " | " << v.visits << " | "
+       << (v.visits ? Fixed(static_cast<double>(v.views) / v.visits) : "-") << " | "
+       << (v.visits ? Fixed(v.seconds / v.visits) : "-") << " | " << count("found") << " | "
+       << count("absent") << " | " << count("undecided") << " | " << count("") << " |\n";
+  }
+  os << "\n";
+}
+
 }  // namespace seekbench::eval

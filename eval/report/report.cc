@@ -463,6 +463,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   WriteAblation(os, rows);
   WriteStageFunnels(os, out_dir, suite, rows);
   WriteOutcomes(os, rows);
+  WriteVerification(os, rows);
   os << "## Episodes\n\nTop-down maps: the robot's true path per query (one colour each), the "
         "target as a star, numbers at the approach points in visiting order; below each, the "
         "executive's timeline.";

@@ -36,7 +36,8 @@ std::string RowDigest(const ResultRow& r) {
      << r.uncarried_s;
   for (const auto& stage : {r.found_s, r.picked_s, r.carried_s, r.delivered_s})
     os << '|' << (stage ? *stage : -1.0);
-  os << '|' << r.grasp_attempts << '|' << r.drops << '|' << r.arm_collisions;
+  os << '|' << r.grasp_attempts << '|' << r.drops << '|' << r.arm_collisions << '|' << r.views_taken
+     << '|' << r.verification_s << '|' << r.decision;
   const std::string s = os.str();
   return Hex(Fnv1a64(s.data(), s.size()));
 }

@@ -58,7 +58,10 @@ std::vector<std::pair<const char*, Cell>> Cells(const ResultRow& r) {
           {"delivered_s", Number(r.delivered_s)},
           {"grasp_attempts", Number(static_cast<long long>(r.grasp_attempts))},
           {"drops", Number(static_cast<long long>(r.drops))},
-          {"arm_collisions", Number(static_cast<long long>(r.arm_collisions))}};
+          {"arm_collisions", Number(static_cast<long long>(r.arm_collisions))},
+          {"views_taken", Number(static_cast<long long>(r.views_taken))},
+          {"verification_s", Number(r.verification_s)},
+          {"decision", Text(r.decision)}};
 }
 
 // A cell as CSV writes it: a text as it is, a number in JSON's form, null as nothing.

@@ -78,6 +78,13 @@ struct ResultRow {
   int grasp_attempts{0};  // arm grasps that closed the fingers
   int drops{0};           // the target out of the hand after a pick
   int arm_collisions{0};  // contacts begun between the arm and anything but the target
+  /// Verification (perception/verification.h): the frames the robot inspected tables with
+  /// (glimpses aside), the sim time its visits took from arrival to their verdict (other
+  /// views' drives included), and the verdict of its last visit of the target's table:
+  /// "found", "absent", "undecided", or "" (not visited, or no verdict).
+  int views_taken{0};
+  double verification_s{0.0};
+  std::string decision;
 };
 
 }  // namespace seekbench::eval

@@ -72,6 +72,9 @@ CREATE TABLE IF NOT EXISTS results (
   grasp_attempts INTEGER NOT NULL DEFAULT 0,
   drops INTEGER NOT NULL DEFAULT 0,
   arm_collisions INTEGER NOT NULL DEFAULT 0,
+  views_taken INTEGER NOT NULL DEFAULT 0,
+  verification_s REAL NOT NULL DEFAULT 0,
+  decision TEXT NOT NULL DEFAULT '',
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   PRIMARY KEY (suite, scenario_hash, seed, policy, query_index, code_version)
 );
@@ -93,10 +96,11 @@ constexpr const char* kInsertRowSql =
     "trajectory_hash, spl, collisions, localization_error_m, localization_error_max_m, replans, "
     "request, target_table, semantic_scores, fallback, variant, params, reported_object, "
     "reported_distance_m, target_offset_m, uncarried_objects, uncarried_s, found_s, picked_s, "
-    "carried_s, delivered_s, grasp_attempts, drops, arm_collisions) "
+    "carried_s, delivered_s, grasp_attempts, drops, arm_collisions, views_taken, verification_s, "
+    "decision) "
     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
     "?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35, ?36, "
-    "?37, ?38, ?39, ?40, ?41)";
+    "?37, ?38, ?39, ?40, ?41, ?42, ?43, ?44)";
 
 // Columns added after the first schema, with their definitions: a store written by an older
 // seekbench gains them on open (older rows read NULL or 0).
@@ -124,6 +128,9 @@ constexpr std::pair<const char*, const char*> kAddedColumns[] = {
     {"grasp_attempts", "INTEGER NOT NULL DEFAULT 0"},
     {"drops", "INTEGER NOT NULL DEFAULT 0"},
     {"arm_collisions", "INTEGER NOT NULL DEFAULT 0"},
+    {"views_taken", "INTEGER NOT NULL DEFAULT 0"},
+    {"verification_s", "REAL NOT NULL DEFAULT 0"},
+    {"decision", "TEXT NOT NULL DEFAULT ''"},
 };
 constexpr std::pair<const char*, const char*> kAddedEpisodeColumns[] = {
     {"variant", "TEXT NOT NULL DEFAULT ''"},
@@ -142,7 +149,8 @@ constexpr const char* kSelectRowsSql =
     "localization_error_m, localization_error_max_m, replans, request, target_table, "
     "semantic_scores, fallback, variant, params, reported_object, reported_distance_m, "
     "target_offset_m, uncarried_objects, uncarried_s, found_s, picked_s, carried_s, "
-    "delivered_s, grasp_attempts, drops, arm_collisions FROM results ";
+    "delivered_s, grasp_attempts, drops, arm_collisions, views_taken, verification_s, decision "
+    "FROM results ";
 constexpr const char* kRowsOrderSql =
     " ORDER BY suite, variant, policy, seed, query_index, scenario_hash, code_version";
 
@@ -441,6 +449,9 @@ void ResultStore::WriteEpisode(const EpisodeRecord& episode, const std::vector<R
       insert_row.Bind(39, row.grasp_attempts);
       insert_row.Bind(40, row.drops);
       insert_row.Bind(41, row.arm_collisions);
+      insert_row.Bind(42, row.views_taken);
+      insert_row.Bind(43, row.verification_s);
+      insert_row.Bind(44, row.decision);
       insert_row.Run();
     }
   }  // Statements are finalized before COMMIT.
@@ -521,6 +532,9 @@ std::vector<ResultRow> ResultStore::SelectRows(const std::string& where,
     row.grasp_attempts = query.Int(38);
     row.drops = query.Int(39);
     row.arm_collisions = query.Int(40);
+    row.views_taken = query.Int(41);
+    row.verification_s = query.Double(42);
+    row.decision = query.Text(43);
     rows.push_back(std::move(row));
   }
   return rows;

@@ -61,6 +61,9 @@ std::string RowsToYaml(const std::vector<ResultRow>& rows, const std::string& ep
     e << YAML::Key << "grasp_attempts" << YAML::Value << r.grasp_attempts;
     e << YAML::Key << "drops" << YAML::Value << r.drops;
     e << YAML::Key << "arm_collisions" << YAML::Value << r.arm_collisions;
+    e << YAML::Key << "views_taken" << YAML::Value << r.views_taken;
+    e << YAML::Key << "verification_s" << YAML::Value << r.verification_s;
+    e << YAML::Key << "decision" << YAML::Value << r.decision;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
@@ -118,6 +121,9 @@ std::vector<ResultRow> RowsFromYaml(const std::string& yaml, std::string* episod
       r.grasp_attempts = n["grasp_attempts"].as<int>(0);
       r.drops = n["drops"].as<int>(0);
       r.arm_collisions = n["arm_collisions"].as<int>(0);
+      r.views_taken = n["views_taken"].as<int>(0);
+      r.verification_s = n["verification_s"].as<double>(0.0);
+      r.decision = n["decision"].as<std::string>("");
       rows.push_back(r);
     }
   } catch (const YAML::Exception& e) {

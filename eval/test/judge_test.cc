@@ -58,12 +58,30 @@ TEST(JudgeTest, ScoresArrivalTimeWithoutInspectionAndPath) {
   EXPECT_FALSE(r.first_correct);
   ASSERT_TRUE(r.time_to_container_s.has_value());
   EXPECT_NEAR(*r.time_to_container_s, 10.0 - 2.0, 1e-9);  // the 2 s at table A excluded
+  // Verification: two frames, 2 s at A and 1 s at B, and B (the target's table) found.
+  EXPECT_EQ(r.views_taken, 2);
+  EXPECT_NEAR(r.verification_s, 3.0, 1e-9);
+  EXPECT_EQ(r.decision, "found");
   EXPECT_NEAR(r.path_length_m, 5.0, 1e-6);
   EXPECT_EQ(r.containers_visited, 2);
   EXPECT_EQ(r.privileges, "ground_truth_container");
   JudgeParams keep;
   keep.exclude_inspection_time = false;
   EXPECT_NEAR(*Score(Trace({5.05, 0.0, 0.8}), keep)[0].time_to_container_s, 10.0, 1e-9);
+}
+
+TEST(JudgeTest, TheTargetTablesVerdictIsItsLastVisits) {
+  EpisodeTrace t = Trace({5.05, 0.0, 0.8});
+  using T = planning::EventType;
+  // B judged undecided, then A found the wrong thing.
+  t.events[6] = {11.0, T::kMiss, 1, "undecided: P(mug here) 40%", {}};
+  t.events.push_back({12.0, T::kFound, 0, "mug", {0, 0, 0.8}});
+  t.queries[0].end_event = t.events.size();
+  EXPECT_EQ(Score(t, JudgeParams{})[0].decision, "undecided");
+  t.events[6].detail = "absent: P(mug here) 1%";
+  EXPECT_EQ(Score(t, JudgeParams{})[0].decision, "absent");
+  t.events[6].detail = "no frame of the table within 15 s";
+  EXPECT_EQ(Score(t, JudgeParams{})[0].decision, "");
 }
 
 TEST(JudgeTest, WrongPositionIsAFailure) {

@@ -80,6 +80,9 @@ ResultRow MakeRow(const EpisodeRecord& ep, int query_index) {
   row.grasp_attempts = query_index;
   row.drops = query_index / 2;
   row.arm_collisions = 3 * query_index;
+  row.views_taken = 2 + query_index;
+  row.verification_s = 6.5;
+  row.decision = query_index % 2 ? "absent" : "found";
   return row;
 }
 
@@ -116,6 +119,9 @@ void ExpectRowEq(const ResultRow& a, const ResultRow& b) {
   EXPECT_EQ(a.grasp_attempts, b.grasp_attempts);
   EXPECT_EQ(a.drops, b.drops);
   EXPECT_EQ(a.arm_collisions, b.arm_collisions);
+  EXPECT_EQ(a.views_taken, b.views_taken);
+  EXPECT_EQ(a.verification_s, b.verification_s);
+  EXPECT_EQ(a.decision, b.decision);
 }
 
 // Each test gets its own database file, removed before and after.

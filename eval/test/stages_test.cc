@@ -148,5 +148,33 @@ TEST(OutcomesTest, SuccessAndEachFailureReasonPerPolicyInOrderOfAppearance) {
   EXPECT_NE(none.str().find("None."), std::string::npos);
 }
 
+TEST(OutcomesTest, VerificationPerVisitAndTheTargetTablesVerdicts) {
+  std::vector<ResultRow> rows;
+  const char* decisions[] = {"found", "found", "absent", "undecided", ""};
+  for (int q = 0; q < 5; ++q) {
+    ResultRow r = testing::TestRow("plsa", 0, q);
+    r.containers_visited = 2;
+    r.views_taken = 3;
+    r.verification_s = 8.0;
+    r.decision = decisions[q];
+    rows.push_back(r);
+  }
+  const auto v = VerificationByPolicy(rows);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].second.visits, 10);
+  EXPECT_EQ(v[0].second.views, 15);
+  EXPECT_EQ(v[0].second.decisions.at("found"), 2);
+  EXPECT_EQ(v[0].second.decisions.at(""), 1);
+  std::ostringstream md;
+  WriteVerification(md, rows);
+  EXPECT_NE(md.str().find("| plsa | 10 | 1.500 | 4.000 | 2 (0.400) | 1 (0.200) | 1 (0.200) | 1 "
+                          "(0.200) |"),
+            std::string::npos)
+      << md.str();
+  std::ostringstream none;
+  WriteVerification(none, {});
+  EXPECT_NE(none.str().find("None."), std::string::npos);
+}
+
 }  // namespace
 }  // namespace seekbench::eval

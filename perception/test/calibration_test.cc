@@ -30,7 +30,7 @@ std::vector<CalibrationSample> Drawn(const RecognizerCalibration& truth, int n, 
 
 TEST(CalibrationTest, RecoversTheTemperaturesThatDrewTheLabels) {
   Rng rng(3);
-  const auto samples = Drawn({2.0, 0.5}, 4000, &rng);
+  const auto samples = Drawn({2.0, 0.5, {}}, 4000, &rng);
   const CalibrationFit fit = FitCalibration(samples);
   EXPECT_NEAR(fit.calibration.geometry, 2.0, 0.12);
   EXPECT_NEAR(fit.calibration.appearance, 0.5, 0.08);
@@ -47,7 +47,7 @@ TEST(CalibrationTest, RecoversTheTemperaturesThatDrewTheLabels) {
     return out;
   };
   EXPECT_LT(ExpectedCalibrationError(top1(fit.calibration)), 0.03);
-  EXPECT_GT(ExpectedCalibrationError(top1({1.0, 0.25})), 0.1);
+  EXPECT_GT(ExpectedCalibrationError(top1({1.0, 0.25, {}})), 0.1);
 }
 
 TEST(CalibrationTest, SamplesWithoutAKnownLabelAreRefused) {
@@ -80,7 +80,7 @@ TEST(CalibrationTest, RecordRoundTripsAndAMissingKeyIsNamed) {
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "c.yml").string();
   CalibrationRecord r;
-  r.calibration = {3.25, 0.75};
+  r.calibration = {3.25, 0.75, {0.97, 0.02, 0.1, 0.9}};
   r.recognizer_provenance = "rec v1";
   r.provenance = "fit v1";
   r.samples = 12;
@@ -92,6 +92,10 @@ TEST(CalibrationTest, RecordRoundTripsAndAMissingKeyIsNamed) {
   const CalibrationRecord back = LoadCalibration(path);
   EXPECT_EQ(back.calibration.geometry, 3.25);
   EXPECT_EQ(back.calibration.appearance, 0.75);
+  EXPECT_EQ(back.calibration.verification.accept, 0.97);
+  EXPECT_EQ(back.calibration.verification.reject, 0.02);
+  EXPECT_EQ(back.calibration.verification.associate_m, 0.1);
+  EXPECT_EQ(back.calibration.verification.eliminate, 0.9);
   EXPECT_EQ(back.recognizer_provenance, "rec v1");
   EXPECT_EQ(back.samples, 12);
   EXPECT_FALSE(std::filesystem::exists(dir / ".tmp.c.yml"));
@@ -103,6 +107,10 @@ TEST(CalibrationTest, RecordRoundTripsAndAMissingKeyIsNamed) {
     EXPECT_NE(std::string(e.what()).find("'provenance' missing"), std::string::npos) << e.what();
   }
   EXPECT_THROW(LoadCalibration((dir / "none.yml").string()), std::runtime_error);
+  // Thresholds that cannot decide are refused.
+  r.calibration.verification = {0.5, 0.6, 0.1, 0.9};
+  SaveCalibration(r, path);
+  EXPECT_THROW(LoadCalibration(path), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 
@@ -110,9 +118,9 @@ TEST(CalibrationTest, TheHotterCueDecides) {
   CalibrationSample s;
   s.geometry = {0.0f, -1.0f, -2.0f};
   s.appearance = {-1.0f, 0.0f, -1.0f};
-  const auto flat = CalibratedPosterior(s.geometry, s.appearance, {1.0, 1.0});
+  const auto flat = CalibratedPosterior(s.geometry, s.appearance, {1.0, 1.0, {}});
   EXPECT_NEAR(flat[0], flat[1], 1e-12);  // the cues disagree, equally weighted
-  const auto geometric = CalibratedPosterior(s.geometry, s.appearance, {3.0, 1.0});
+  const auto geometric = CalibratedPosterior(s.geometry, s.appearance, {3.0, 1.0, {}});
   EXPECT_GT(geometric[0], 0.8);
 }
 
