@@ -32,7 +32,25 @@ std::vector<ClusterEvidence> EvidenceOf(const std::vector<Eigen::Vector3d>& cent
   for (std::size_t i = 0; i < recognitions.size(); ++i) {
     out[i].centroid_W = centroids_W[i];
     const Recognition& r = recognitions[i];
-    if (r.geometry_score.empty() && r.appearance_score.empty()) continue;
+    const std::vector<std::string>& labels = recognizer.labels();  // sorted
+    if (r.geometry_score.empty() && r.appearance_score.empty()) {
+      // No cue scores (a recognition from elsewhere, e.g. privileged): its top-k as they are,
+      // the rest of the mass spread over the other labels.
+      if (r.top_k.empty() || labels.empty()) continue;
+      std::vector<double> p(labels.size(), -1.0);
+      double mass = 0;
+      for (const auto& [label, posterior] : r.top_k) {
+        const auto it = std::lower_bound(labels.begin(), labels.end(), label);
+        if (it == labels.end() || *it != label) continue;
+        p[it - labels.begin()] = posterior;
+        mass += posterior;
+      }
+      const auto rest = std::count(p.begin(), p.end(), -1.0);
+      for (double& x : p)
+        if (x < 0) x = rest > 0 ? std::max(0.0, 1.0 - mass) / rest : 0.0;
+      out[i].posterior = std::move(p);
+      continue;
+    }
     out[i].posterior =
         CalibratedPosterior(r.geometry_score, r.appearance_score, recognizer.calibration());
     if (out[i].posterior.size() != recognizer.labels().size())

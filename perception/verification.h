@@ -27,7 +27,9 @@ struct ClusterEvidence {
   std::vector<double> posterior;
 };
 
-/// Clusters' evidence from a recognizer's output, in the same order.
+/// Clusters' evidence from a recognizer's output, in the same order: the calibrated posterior
+/// of each cluster's cue scores; a recognition without cue scores gives its top-k posteriors,
+/// the rest of the mass spread evenly over the other labels (none without a top-k).
 std::vector<ClusterEvidence> EvidenceOf(const std::vector<Eigen::Vector3d>& centroids_W,
                                         const std::vector<Recognition>& recognitions,
                                         const Recognizer& recognizer);

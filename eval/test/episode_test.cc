@@ -188,20 +188,24 @@ TEST(EpisodeTest, GroundTruthGoesFirstToTheRightTableAndIsFlagged) {
   // AQueryGlimpsedWhileDrivingIsADivertThatEndsFound.)
   scenarios::Scenario s = Small();
   s.agent.glimpses = false;
-  const EpisodeTrace t = RunEpisode(s, 1, "ground_truth", models);
-  const auto rows = Score(t, {});
-  ASSERT_EQ(rows.size(), 2u);
   // The tests' tiny recognizer (2 x 3 views a category at 320 x 240) misses some objects,
-  // so only queries it recognizes must end at the first table.
+  // so only queries it recognizes must end at the first table; two homes, four queries.
+  std::vector<ResultRow> rows;
+  for (long long seed : {1, 3}) {
+    const auto some = Score(RunEpisode(s, seed, "ground_truth", models), {});
+    ASSERT_EQ(some.size(), 2u);
+    rows.insert(rows.end(), some.begin(), some.end());
+  }
   int successes = 0;
   for (const auto& r : rows) {
-    EXPECT_TRUE(r.first_correct);
+    EXPECT_TRUE(r.first_correct) << r.seed << " q" << r.query_index << " " << r.failure_reason;
     EXPECT_EQ(r.privileges, "ground_truth_container");
     if (r.status != RowStatus::kSuccess) continue;
     ++successes;
     EXPECT_EQ(r.containers_visited, 1);
   }
-  EXPECT_GE(successes, 1);
+  EXPECT_GE(successes, 1) << rows[0].failure_reason << " " << rows[1].failure_reason << " "
+                          << rows[2].failure_reason << " " << rows[3].failure_reason;
 }
 
 TEST(EpisodeTest, ModulesSwappedForGroundTruthAreRecordedAndDoTheirPart) {
