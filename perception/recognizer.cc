@@ -92,6 +92,12 @@ const std::vector<std::string>& Recognizer::labels() const {
   static const std::vector<std::string> kNone;
   return impl_ ? impl_->labels : kNone;
 }
+
+int Recognizer::LabelIndex(const std::string& label) const {
+  const std::vector<std::string>& all = labels();
+  const auto it = std::lower_bound(all.begin(), all.end(), label);
+  return it != all.end() && *it == label ? static_cast<int>(it - all.begin()) : -1;
+}
 const std::string& Recognizer::provenance() const {
   static const std::string kNone;
   return impl_ ? impl_->provenance : kNone;

@@ -110,7 +110,9 @@ class Recognizer {
   const RecognizerCalibration& calibration() const { return calibration_; }
 
   bool empty() const;
-  const std::vector<std::string>& labels() const;
+  const std::vector<std::string>& labels() const;  // sorted
+  /// The index of `label` in labels(), or -1 if the recognizer does not know it.
+  int LabelIndex(const std::string& label) const;
   const std::string& provenance() const;
   const FeatureParams& feature_params() const;
   int views() const;

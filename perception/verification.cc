@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -28,21 +29,21 @@ std::vector<ClusterEvidence> EvidenceOf(const std::vector<Eigen::Vector3d>& cent
                                         const Recognizer& recognizer) {
   if (centroids_W.size() != recognitions.size())
     throw std::invalid_argument("EvidenceOf: one centroid per recognition");
+  const std::size_t labels = recognizer.labels().size();
   std::vector<ClusterEvidence> out(recognitions.size());
   for (std::size_t i = 0; i < recognitions.size(); ++i) {
     out[i].centroid_W = centroids_W[i];
     const Recognition& r = recognitions[i];
-    const std::vector<std::string>& labels = recognizer.labels();  // sorted
     if (r.geometry_score.empty() && r.appearance_score.empty()) {
       // No cue scores (a recognition from elsewhere, e.g. privileged): its top-k as they are,
       // the rest of the mass spread over the other labels.
-      if (r.top_k.empty() || labels.empty()) continue;
-      std::vector<double> p(labels.size(), -1.0);
+      if (r.top_k.empty() || labels == 0) continue;
+      std::vector<double> p(labels, -1.0);
       double mass = 0;
       for (const auto& [label, posterior] : r.top_k) {
-        const auto it = std::lower_bound(labels.begin(), labels.end(), label);
-        if (it == labels.end() || *it != label) continue;
-        p[it - labels.begin()] = posterior;
+        const int l = recognizer.LabelIndex(label);
+        if (l < 0) continue;
+        p[l] = posterior;
         mass += posterior;
       }
       const auto rest = std::count(p.begin(), p.end(), -1.0);
@@ -53,7 +54,7 @@ std::vector<ClusterEvidence> EvidenceOf(const std::vector<Eigen::Vector3d>& cent
     }
     out[i].posterior =
         CalibratedPosterior(r.geometry_score, r.appearance_score, recognizer.calibration());
-    if (out[i].posterior.size() != recognizer.labels().size())
+    if (out[i].posterior.size() != labels)
       throw std::logic_error("EvidenceOf: a posterior over other labels than the recognizer's");
   }
   return out;
@@ -154,73 +155,51 @@ int LabelsOf(const VisitSample& s) {
   return 0;
 }
 
-// Per (home, target) that no visit found: (best elimination share, its track is the target).
-std::vector<std::pair<double, bool>> EliminationCases(
-    const std::vector<VisitSample>& samples, const VerificationThresholds& t,
-    const std::map<std::pair<long long, int>, bool>& found) {
-  std::map<std::pair<long long, int>, std::vector<std::pair<double, double>>> per_pair;
-  std::map<std::pair<long long, int>, std::vector<bool>> right;
-  for (const VisitSample& s : samples) {
-    for (int target : s.targets) {
-      const auto key = std::make_pair(s.home, target);
-      if (found.count(key) && found.at(key)) continue;
-      TableEvidence e(LabelsOf(s), t.associate_m);
-      std::vector<int> track_truth;
-      for (std::size_t v = 0; v < s.views.size(); ++v) {
-        const std::vector<int> track_of = e.AddView(s.views[v]);
-        track_truth.resize(e.tracks().size(), -1);
-        for (std::size_t c = 0; c < track_of.size(); ++c) track_truth[track_of[c]] = s.truth[v][c];
-      }
-      const int best = e.BestTrack(target);
-      per_pair[key].emplace_back(best < 0 ? 0.0 : e.TargetProbability(best, target),
-                                 e.OnTableProbability(target));
-      right[key].push_back(best >= 0 && track_truth[best] == target);
-    }
+// A visit of `s` replayed view by view, each track with the true label of its latest cluster.
+struct Replay {
+  Replay(const VisitSample& s, double associate_m) : s(s), evidence(LabelsOf(s), associate_m) {}
+  void Add(std::size_t v) {
+    const std::vector<int> track_of = evidence.AddView(s.views[v]);
+    truth.resize(evidence.tracks().size(), -1);
+    for (std::size_t c = 0; c < track_of.size(); ++c) truth[track_of[c]] = s.truth[v][c];
   }
-  std::vector<std::pair<double, bool>> out;
-  for (const auto& [key, visits] : per_pair) {
-    double sum = 0, best_p = 0;
-    int best = -1;
-    for (std::size_t i = 0; i < visits.size(); ++i) {
-      sum += visits[i].second;
-      if (visits[i].first > best_p) best_p = visits[i].first, best = static_cast<int>(i);
-    }
-    if (best < 0 || sum <= 0) continue;
-    out.emplace_back(best_p / sum, right.at(key)[best]);
+  // The best track for `target` is the target.
+  bool Right(int target) const {
+    const int best = evidence.BestTrack(target);
+    return best >= 0 && truth[best] == target;
   }
-  return out;
-}
+  const VisitSample& s;
+  TableEvidence evidence;
+  std::vector<int> truth;  // per track
+};
 
-}  // namespace
+using HomeTarget = std::pair<long long, int>;
 
-VerificationFit EvaluateVerification(const std::vector<VisitSample>& samples,
-                                     const VerificationThresholds& t) {
+// Every (visit, target) decided with `t`, as EvaluateVerification counts them; and, if asked,
+// the (home, target) pairs some visit found.
+VerificationFit DecideVisits(const std::vector<VisitSample>& samples,
+                             const VerificationThresholds& t, std::set<HomeTarget>* found) {
   VerificationFit fit;
   fit.thresholds = t;
-  std::map<std::pair<long long, int>, bool> found;  // (home, target): some visit found it
   for (const VisitSample& s : samples) {
     if (s.views.size() != s.truth.size())
       throw std::invalid_argument("EvaluateVerification: one truth list per view");
-    const int labels = LabelsOf(s);
     for (int target : s.targets) {
       bool present = false;
       for (const auto& v : s.truth) present = present || std::count(v.begin(), v.end(), target);
-      TableEvidence e(labels, t.associate_m);
-      std::vector<int> track_truth;
+      Replay r(s, t.associate_m);
       Verdict verdict = Verdict::kUndecided;
       for (std::size_t v = 0; v < s.views.size() && verdict == Verdict::kUndecided; ++v) {
-        const std::vector<int> track_of = e.AddView(s.views[v]);
-        track_truth.resize(e.tracks().size(), -1);
-        for (std::size_t c = 0; c < track_of.size(); ++c) track_truth[track_of[c]] = s.truth[v][c];
-        verdict = e.Decide(target, t);
+        r.Add(v);
+        verdict = r.evidence.Decide(target, t);
       }
       ++fit.decisions;
       fit.present += present;
       switch (verdict) {
         case Verdict::kFound:
           ++fit.found;
-          fit.found_right += track_truth[e.BestTrack(target)] == target;
-          found[{s.home, target}] = true;
+          fit.found_right += r.Right(target);
+          if (found) found->insert({s.home, target});
           break;
         case Verdict::kAbsent:
           ++fit.absent;
@@ -232,12 +211,61 @@ VerificationFit EvaluateVerification(const std::vector<VisitSample>& samples,
       }
     }
   }
-  for (const auto& [share, right] : EliminationCases(samples, t, found)) {
-    ++fit.elimination_pairs;
-    if (share < t.eliminate) continue;
-    ++fit.eliminated;
-    fit.eliminated_right += right;
+  return fit;
+}
+
+// Per (home, target) that no visit found: (best elimination share over the home's visits,
+// every view fused; its track is the target).
+std::vector<std::pair<double, bool>> EliminationCases(const std::vector<VisitSample>& samples,
+                                                      double associate_m,
+                                                      const std::set<HomeTarget>& found) {
+  struct Visit {
+    double best{0}, here{0};
+    bool right{false};
+  };
+  std::map<HomeTarget, std::vector<Visit>> per_pair;
+  for (const VisitSample& s : samples) {
+    for (int target : s.targets) {
+      const HomeTarget key{s.home, target};
+      if (found.count(key)) continue;
+      Replay r(s, associate_m);
+      for (std::size_t v = 0; v < s.views.size(); ++v) r.Add(v);
+      const int best = r.evidence.BestTrack(target);
+      per_pair[key].push_back({best < 0 ? 0.0 : r.evidence.TargetProbability(best, target),
+                               r.evidence.OnTableProbability(target), r.Right(target)});
+    }
   }
+  std::vector<std::pair<double, bool>> out;
+  for (const auto& [key, visits] : per_pair) {
+    double sum = 0;
+    const Visit* best = nullptr;
+    for (const Visit& v : visits) {
+      sum += v.here;
+      if (v.best > (best ? best->best : 0.0)) best = &v;
+    }
+    if (!best || sum <= 0) continue;
+    out.emplace_back(best->best / sum, best->right);
+  }
+  return out;
+}
+
+void CountEliminations(const std::vector<std::pair<double, bool>>& cases, VerificationFit* fit) {
+  fit->elimination_pairs = static_cast<int>(cases.size());
+  fit->eliminated = fit->eliminated_right = 0;
+  for (const auto& [share, right] : cases) {
+    if (share < fit->thresholds.eliminate) continue;
+    ++fit->eliminated;
+    fit->eliminated_right += right;
+  }
+}
+
+}  // namespace
+
+VerificationFit EvaluateVerification(const std::vector<VisitSample>& samples,
+                                     const VerificationThresholds& t) {
+  std::set<HomeTarget> found;
+  VerificationFit fit = DecideVisits(samples, t, &found);
+  CountEliminations(EliminationCases(samples, t.associate_m, found), &fit);
   return fit;
 }
 
@@ -254,7 +282,7 @@ VerificationFit FitVerification(const std::vector<VisitSample>& samples, double 
   std::vector<VerificationFit> tried;
   std::vector<VerificationPoint> curve;
   for (double a : accepts) {
-    tried.push_back(EvaluateVerification(samples, {a, 0.0, associate_m}));
+    tried.push_back(DecideVisits(samples, {a, 0.0, associate_m}, nullptr));
     const VerificationFit& f = tried.back();
     if (f.present == 0) throw std::invalid_argument("FitVerification: no target on any table");
     curve.push_back({a, f.precision(), f.recall(), f.found});
@@ -271,15 +299,20 @@ VerificationFit FitVerification(const std::vector<VisitSample>& samples, double 
                                        0.07,  0.1,   0.15,  0.2,  0.3,  0.4,  0.5};
   for (double r : rejects) {
     if (r >= fit.thresholds.accept) break;
-    VerificationFit f = EvaluateVerification(samples, {fit.thresholds.accept, r, associate_m});
+    VerificationFit f = DecideVisits(samples, {fit.thresholds.accept, r, associate_m}, nullptr);
     if (f.absent_wrong > miss_rate * f.present) break;
     fit = f;
   }
-  // From the strictest elimination share down, while its acceptances keep the precision.
+  // The fitted thresholds' decisions once more, for which pairs some visit found; then, from
+  // the strictest elimination share down, while its acceptances keep the precision.
+  std::set<HomeTarget> found;
+  fit = DecideVisits(samples, fit.thresholds, &found);
+  const auto cases = EliminationCases(samples, associate_m, found);
+  CountEliminations(cases, &fit);
   for (double a : accepts) {
-    VerificationThresholds t = fit.thresholds;
-    t.eliminate = a;
-    const VerificationFit f = EvaluateVerification(samples, t);
+    VerificationFit f = fit;
+    f.thresholds.eliminate = a;
+    CountEliminations(cases, &f);
     if (f.eliminated > 0 && f.eliminated_right < precision * f.eliminated) break;
     fit = f;
   }

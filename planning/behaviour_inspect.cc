@@ -107,11 +107,12 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
       target < 0 ? perception::Verdict::kAbsent : s.evidence.Decide(target, thresholds);
   std::string belief = Belief(ctx, s);
   // Back by elimination (every table searched): its best track is accepted by its share.
-  if (verdict != perception::Verdict::kFound && s.revisit &&
-      EliminationShare(ctx, table_) >= thresholds.eliminate) {
-    verdict = perception::Verdict::kFound;
-    belief += ", by elimination " +
-              std::to_string(std::lround(100 * EliminationShare(ctx, table_))) + "%";
+  if (verdict != perception::Verdict::kFound && s.revisit) {
+    const double share = EliminationShare(ctx, table_);
+    if (share >= thresholds.eliminate) {
+      verdict = perception::Verdict::kFound;
+      belief += ", by elimination " + std::to_string(std::lround(100 * share)) + "%";
+    }
   }
   if (verdict == perception::Verdict::kFound) {
     const int best = s.evidence.BestTrack(target);

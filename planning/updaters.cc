@@ -184,12 +184,7 @@ std::vector<int> GlimpseTables(const AgentContext& ctx, const Observation& obs, 
   return out;
 }
 
-int TargetLabel(const AgentContext& ctx) {
-  const std::vector<std::string>& labels = ctx.recognizer.labels();  // sorted
-  const auto it = std::lower_bound(labels.begin(), labels.end(), ctx.k.request.label);
-  return it != labels.end() && *it == ctx.k.request.label ? static_cast<int>(it - labels.begin())
-                                                          : -1;
-}
+int TargetLabel(const AgentContext& ctx) { return ctx.recognizer.LabelIndex(ctx.k.request.label); }
 
 TableSightings& See(AgentContext& ctx, int table, const perception::Inspection& view,
                     const Eigen::Vector3d& camera_W) {

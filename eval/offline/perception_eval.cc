@@ -154,11 +154,7 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
   using Clock = std::chrono::steady_clock;
   PerceptionEvaluation out;
   const std::vector<std::string>& labels = recognizer.labels();  // sorted
-  auto LabelIndex = [&](const std::string& category) {
-    const auto known = std::lower_bound(labels.begin(), labels.end(), category);
-    return known != labels.end() && *known == category ? static_cast<int>(known - labels.begin())
-                                                       : -1;
-  };
+  auto LabelIndex = [&](const std::string& category) { return recognizer.LabelIndex(category); };
   for (const PerceptionView& view : views) {
     PerceptionFigures* figs[2] = {&out.all,
                                   view.distance_m <= params.near_distance_m ? &out.near : nullptr};

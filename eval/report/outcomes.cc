@@ -16,23 +16,30 @@ std::string Fixed(double v) {
 
 std::string Share(int n, int of) { return Fixed(of > 0 ? static_cast<double>(n) / of : 0.0); }
 
-}  // namespace
-
-std::vector<std::pair<std::string, Outcomes>> OutcomesByPolicy(const std::vector<ResultRow>& rows) {
-  std::vector<std::pair<std::string, Outcomes>> out;
+// Per policy, in the order the policies first appear in `rows`: `add(row, &summary)` each row.
+template <class Summary, class Add>
+std::vector<std::pair<std::string, Summary>> ByPolicy(const std::vector<ResultRow>& rows, Add add) {
+  std::vector<std::pair<std::string, Summary>> out;
   std::map<std::string, std::size_t> index;
   for (const ResultRow& r : rows) {
     auto [it, fresh] = index.emplace(r.policy, out.size());
-    if (fresh) out.emplace_back(r.policy, Outcomes{});
-    Outcomes& o = out[it->second].second;
-    ++o.queries;
-    if (r.status == RowStatus::kSuccess) {
-      ++o.successes;
-    } else {
-      ++o.failures[r.failure_reason.empty() ? "unknown" : r.failure_reason];
-    }
+    if (fresh) out.emplace_back(r.policy, Summary{});
+    add(r, &out[it->second].second);
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, Outcomes>> OutcomesByPolicy(const std::vector<ResultRow>& rows) {
+  return ByPolicy<Outcomes>(rows, [](const ResultRow& r, Outcomes* o) {
+    ++o->queries;
+    if (r.status == RowStatus::kSuccess) {
+      ++o->successes;
+    } else {
+      ++o->failures[r.failure_reason.empty() ? "unknown" : r.failure_reason];
+    }
+  });
 }
 
 void WriteOutcomes(std::ostream& os, const std::vector<ResultRow>& rows) {
@@ -67,19 +74,13 @@ void WriteOutcomes(std::ostream& os, const std::vector<ResultRow>& rows) {
 
 std::vector<std::pair<std::string, VerificationOutcomes>> VerificationByPolicy(
     const std::vector<ResultRow>& rows) {
-  std::vector<std::pair<std::string, VerificationOutcomes>> out;
-  std::map<std::string, std::size_t> index;
-  for (const ResultRow& r : rows) {
-    auto [it, fresh] = index.emplace(r.policy, out.size());
-    if (fresh) out.emplace_back(r.policy, VerificationOutcomes{});
-    VerificationOutcomes& v = out[it->second].second;
-    ++v.queries;
-    v.visits += r.containers_visited;
-    v.views += r.views_taken;
-    v.seconds += r.verification_s;
-    ++v.decisions[r.decision];
-  }
-  return out;
+  return ByPolicy<VerificationOutcomes>(rows, [](const ResultRow& r, VerificationOutcomes* v) {
+    ++v->queries;
+    v->visits += r.containers_visited;
+    v->views += r.views_taken;
+    v->seconds += r.verification_s;
+    ++v->decisions[r.decision];
+  });
 }
 
 void WriteVerification(std::ostream& os, const std::vector<ResultRow>& rows) {
