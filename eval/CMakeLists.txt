@@ -24,7 +24,8 @@ gtest_discover_tests(eval_test PROPERTIES LABELS unit)
 set(SEEKBENCH_TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_recognizer.yml.gz)
 add_test(NAME train_test_recognizer
          COMMAND seekbench train recognizer --instances 2 --views 3 --width 320 --height 240
-                 --out ${SEEKBENCH_TEST_MODELS})
+                 --home-seeds 120..121 --home-views 2 --out ${SEEKBENCH_TEST_MODELS}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(train_test_recognizer PROPERTIES FIXTURES_SETUP test_models
                      LABELS integration)
 # Its calibration, beside it (test_recognizer.calibration.yml), on two training homes of the

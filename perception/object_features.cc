@@ -16,6 +16,7 @@ namespace {
 
 constexpr int kHueBins = 12, kSatBins = 4, kGrayBins = 4;
 constexpr int kColorLength = kHueBins * kSatBins + kGrayBins;
+static_assert(kColorLength == kColourBins);
 
 cv::HOGDescriptor Hog(const FeatureParams& p) {
   const int cell = std::max(4, p.crop_px / 6);

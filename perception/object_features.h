@@ -35,7 +35,9 @@ ObjectFeatures ComputeFeatures(const PointCloud& cloud_W, const ObjectCandidate&
                                const Eigen::Vector3d& viewpoint_W, const RgbImage& rgb,
                                const FeatureParams& params);
 
-/// The length of the appearance vector for these parameters.
+/// The length of the appearance vector for these parameters: the colour histogram's
+/// kColourBins, then the HOG.
 int AppearanceLength(const FeatureParams& params);
+inline constexpr int kColourBins = 12 * 4 + 4;  // hue x saturation, then grey levels
 
 }  // namespace seekbench::perception

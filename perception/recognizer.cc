@@ -26,11 +26,13 @@ struct Recognizer::Impl {
   std::vector<std::string> labels;  // sorted
   FeatureParams features;
   std::string provenance;
+  std::vector<std::string> training_homes;
   cv::Mat vfh;         // views x kVfhBins, CV_32F
   cv::Mat log_extent;  // views x 3, CV_32F
   std::vector<int> view_label;
   double vfh_scale{1}, extent_scale{1};  // median nearest-other-view distances
-  cv::Ptr<cv::ml::RTrees> forest;
+  cv::Ptr<cv::ml::RTrees> forest;        // appearance: log extents, colour histogram
+  cv::Ptr<cv::ml::RTrees> shape_forest;  // geometry: log extents, VFH, HOG
   cv::Mat descriptor;        // views x (kVfhBins + 3): the scaled VFH and weighted log extents
   int appearance_length{0};  // AppearanceLength(features), fixed once the features are
   std::unique_ptr<flann::Index<flann::L2<float>>> index;
@@ -62,6 +64,59 @@ namespace {
 
 Eigen::Vector3f LogExtent(const Eigen::Vector3d& e) {
   return e.cwiseMax(0.005).array().log().cast<float>();
+}
+
+// The forests' inputs: the log extents, then the VFH and the HOG (geometry) or the colour
+// histogram (appearance).
+cv::Mat GeometryRow(const Eigen::Vector3f& log_extent, const std::vector<float>& vfh,
+                    const std::vector<float>& appearance) {
+  cv::Mat row(1, 3 + kVfhBins + static_cast<int>(appearance.size()) - kColourBins, CV_32F);
+  float* out = row.ptr<float>();
+  out = std::copy(log_extent.data(), log_extent.data() + 3, out);
+  out = std::copy(vfh.begin(), vfh.end(), out);
+  std::copy(appearance.begin() + kColourBins, appearance.end(), out);
+  return row;
+}
+
+cv::Mat AppearanceRow(const Eigen::Vector3f& log_extent, const std::vector<float>& appearance) {
+  cv::Mat row(1, 3 + kColourBins, CV_32F);
+  float* out = row.ptr<float>();
+  out = std::copy(log_extent.data(), log_extent.data() + 3, out);
+  std::copy(appearance.begin(), appearance.begin() + kColourBins, out);
+  return row;
+}
+
+cv::Ptr<cv::ml::RTrees> TrainForest(const cv::Mat& rows, const cv::Mat& responses,
+                                    const RandomForestParams& rf, double variables) {
+  cv::Ptr<cv::ml::RTrees> forest = cv::ml::RTrees::create();
+  forest->setMaxDepth(rf.max_depth);
+  forest->setMinSampleCount(2);
+  forest->setActiveVarCount(std::max(1, static_cast<int>(std::lround(variables * rows.cols))));
+  forest->setCalculateVarImportance(false);
+  forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, rf.trees, 0));
+  forest->train(cv::ml::TrainData::create(rows, cv::ml::ROW_SAMPLE, responses));
+  return forest;
+}
+
+// Per label, the log of the forest's (smoothed) vote share; its best label in *best.
+std::vector<float> ForestScores(const cv::ml::RTrees& forest, const cv::Mat& row, int labels,
+                                double weight, int* best) {
+  cv::Mat votes;
+  forest.getVotes(row, votes, 0);
+  // Row 0 holds the class ids, row 1 the votes.
+  std::vector<double> count(labels, 0.0);
+  double total = 0;
+  for (int c = 0; c < votes.cols; ++c) {
+    const int l = votes.at<int>(0, c);
+    if (l >= 0 && l < labels) count[l] = votes.at<int>(1, c), total += count[l];
+  }
+  std::vector<float> score(labels);
+  *best = 0;
+  for (int l = 0; l < labels; ++l) {
+    score[l] = static_cast<float>(weight * std::log((count[l] + 0.5) / (total + 0.5 * labels)));
+    if (count[l] > count[*best]) *best = l;
+  }
+  return score;
 }
 
 // Median over views of the distance to the nearest other view of the same label.
@@ -102,6 +157,11 @@ const std::string& Recognizer::provenance() const {
   static const std::string kNone;
   return impl_ ? impl_->provenance : kNone;
 }
+const std::vector<std::string>& Recognizer::training_homes() const {
+  static const std::vector<std::string> kNone;
+  return impl_ ? impl_->training_homes : kNone;
+}
+
 const FeatureParams& Recognizer::feature_params() const {
   static const FeatureParams kDefault;
   return impl_ ? impl_->features : kDefault;
@@ -109,11 +169,13 @@ const FeatureParams& Recognizer::feature_params() const {
 int Recognizer::views() const { return impl_ ? impl_->vfh.rows : 0; }
 
 Recognizer Recognizer::Train(const std::vector<LabelledView>& views, const FeatureParams& fp,
-                             const RandomForestParams& rf, std::string provenance) {
+                             const RandomForestParams& rf, std::string provenance,
+                             std::vector<std::string> training_homes) {
   const int app_len = AppearanceLength(fp);
   auto impl = std::make_shared<Impl>();
   impl->features = fp;
   impl->provenance = std::move(provenance);
+  impl->training_homes = std::move(training_homes);
   std::vector<const LabelledView*> usable;
   for (const auto& v : views) {
     if (static_cast<int>(v.features.vfh.size()) == kVfhBins &&
@@ -127,7 +189,7 @@ Recognizer Recognizer::Train(const std::vector<LabelledView>& views, const Featu
   const int n = static_cast<int>(usable.size());
   impl->vfh = cv::Mat(n, kVfhBins, CV_32F);
   impl->log_extent = cv::Mat(n, 3, CV_32F);
-  cv::Mat app(n, app_len, CV_32F), responses(n, 1, CV_32S);
+  cv::Mat geometry, appearance, responses(n, 1, CV_32S);
   for (int i = 0; i < n; ++i) {
     const auto& f = usable[i]->features;
     const int l = static_cast<int>(
@@ -138,18 +200,15 @@ Recognizer Recognizer::Train(const std::vector<LabelledView>& views, const Featu
     std::copy(f.vfh.begin(), f.vfh.end(), impl->vfh.ptr<float>(i));
     const Eigen::Vector3f le = LogExtent(f.extent_m);
     std::copy(le.data(), le.data() + 3, impl->log_extent.ptr<float>(i));
-    std::copy(f.appearance.begin(), f.appearance.end(), app.ptr<float>(i));
+    geometry.push_back(GeometryRow(le, f.vfh, f.appearance));
+    appearance.push_back(AppearanceRow(le, f.appearance));
   }
   impl->vfh_scale = MedianSameLabelDistance(impl->vfh, impl->view_label);
   impl->extent_scale = MedianSameLabelDistance(impl->log_extent, impl->view_label);
   impl->BuildIndex();
   cv::setRNGSeed(static_cast<int>(rf.seed & 0x7fffffff));
-  impl->forest = cv::ml::RTrees::create();
-  impl->forest->setMaxDepth(rf.max_depth);
-  impl->forest->setMinSampleCount(2);
-  impl->forest->setCalculateVarImportance(false);
-  impl->forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, rf.trees, 0));
-  impl->forest->train(cv::ml::TrainData::create(app, cv::ml::ROW_SAMPLE, responses));
+  impl->forest = TrainForest(appearance, responses, rf, rf.appearance_variables);
+  impl->shape_forest = TrainForest(geometry, responses, rf, rf.geometry_variables);
   Recognizer r;
   r.impl_ = std::move(impl);
   return r;
@@ -166,6 +225,7 @@ void Recognizer::Save(const std::string& path) const {
     if (!fs.isOpened()) throw std::runtime_error("cannot write " + tmp.string());
     fs << "provenance" << impl_->provenance;
     fs << "labels" << impl_->labels;
+    fs << "training_homes" << impl_->training_homes;
     fs << "normal_radius_m" << impl_->features.normal_radius_m;
     fs << "voxel_m" << impl_->features.voxel_m;
     fs << "crop_px" << impl_->features.crop_px;
@@ -178,6 +238,10 @@ void Recognizer::Save(const std::string& path) const {
     fs << "forest"
        << "{";
     impl_->forest->write(fs);
+    fs << "}";
+    fs << "shape_forest"
+       << "{";
+    impl_->shape_forest->write(fs);
     fs << "}";
   }
   std::error_code ec;
@@ -196,6 +260,7 @@ Recognizer Recognizer::Load(const std::string& path) {
     if (!fs.isOpened()) throw std::runtime_error("cannot open");
     fs["provenance"] >> impl->provenance;
     fs["labels"] >> impl->labels;
+    if (!fs["training_homes"].empty()) fs["training_homes"] >> impl->training_homes;
     fs["normal_radius_m"] >> impl->features.normal_radius_m;
     fs["voxel_m"] >> impl->features.voxel_m;
     fs["crop_px"] >> impl->features.crop_px;
@@ -207,15 +272,18 @@ Recognizer Recognizer::Load(const std::string& path) {
     fs["extent_scale"] >> impl->extent_scale;
     impl->forest = cv::ml::RTrees::create();
     impl->forest->read(fs["forest"]);
+    impl->shape_forest = cv::ml::RTrees::create();
+    impl->shape_forest->read(fs["shape_forest"]);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": malformed recognizer file (" + e.what() + ")");
   }
   if (impl->labels.empty() || impl->vfh.cols != kVfhBins || impl->vfh.type() != CV_32F ||
       impl->log_extent.rows != impl->vfh.rows ||
-      static_cast<int>(impl->view_label.size()) != impl->vfh.rows || !impl->forest->isTrained()) {
+      static_cast<int>(impl->view_label.size()) != impl->vfh.rows || !impl->forest->isTrained() ||
+      !impl->shape_forest->isTrained()) {
     throw std::runtime_error(path +
                              ": malformed recognizer file (keys provenance, labels, vfh, "
-                             "log_extent, view_label, forest expected)");
+                             "log_extent, view_label, forest, shape_forest expected)");
   }
   impl->BuildIndex();
   Recognizer r;
@@ -237,9 +305,10 @@ Recognition Recognizer::Recognize(const ObjectFeatures& f, const RecognizerParam
     r.label = kUnknownLabel;
     return r;
   }
+  const Eigen::Vector3f le = LogExtent(f.extent_m);
   if (geometry) {
+    // The kd-tree: unknown when far from every view; the geometric cue itself without a crop.
     const int k = std::min(p.neighbours, m.vfh.rows);
-    const Eigen::Vector3f le = LogExtent(f.extent_m);
     std::vector<float> query = m.Descriptor(f.vfh.data(), le.data());
     flann::Matrix<float> q(query.data(), 1, kVfhBins + 3);
     std::vector<int> idx(k);
@@ -258,41 +327,31 @@ Recognition Recognizer::Recognize(const ObjectFeatures& f, const RecognizerParam
       r.label = kUnknownLabel;
       return r;
     }
-    // Labels without a neighbour count as one temperature beyond the worst neighbour.
-    double dmax = dmin;
-    for (double d : best)
-      if (std::isfinite(d)) dmax = std::max(dmax, d);
     int gbest = 0;
-    r.geometry_score.resize(L);
-    for (int l = 0; l < L; ++l) {
-      const double d = std::isfinite(best[l]) ? best[l] : dmax + p.geometry_temperature;
-      const double s = p.geometry_weight * (-(d - dmin) / p.geometry_temperature);
-      r.geometry_score[l] = static_cast<float>(s);
-      log_p[l] += calibration_.geometry * s;
-      if (best[l] < best[gbest]) gbest = l;
+    if (static_cast<int>(f.appearance.size()) == m.appearance_length) {
+      r.geometry_score = ForestScores(*m.shape_forest, GeometryRow(le, f.vfh, f.appearance), L,
+                                      p.geometry_weight, &gbest);
+    } else {
+      // Labels without a neighbour count as one temperature beyond the worst neighbour.
+      double dmax = dmin;
+      for (double d : best)
+        if (std::isfinite(d)) dmax = std::max(dmax, d);
+      r.geometry_score.resize(L);
+      for (int l = 0; l < L; ++l) {
+        const double d = std::isfinite(best[l]) ? best[l] : dmax + p.geometry_temperature;
+        r.geometry_score[l] =
+            static_cast<float>(p.geometry_weight * (-(d - dmin) / p.geometry_temperature));
+        if (best[l] < best[gbest]) gbest = l;
+      }
     }
+    for (int l = 0; l < L; ++l) log_p[l] += calibration_.geometry * r.geometry_score[l];
     r.geometry_label = m.labels[gbest];
   }
   if (appearance) {
-    cv::Mat sample(1, static_cast<int>(f.appearance.size()), CV_32F,
-                   const_cast<float*>(f.appearance.data()));
-    cv::Mat votes;
-    m.forest->getVotes(sample, votes, 0);
-    // Row 0 holds the class ids, row 1 the votes.
-    std::vector<double> count(L, 0.0);
-    double total = 0;
-    for (int c = 0; c < votes.cols; ++c) {
-      const int l = votes.at<int>(0, c);
-      if (l >= 0 && l < L) count[l] = votes.at<int>(1, c), total += count[l];
-    }
     int abest = 0;
-    r.appearance_score.resize(L);
-    for (int l = 0; l < L; ++l) {
-      const double s = p.appearance_weight * std::log((count[l] + 0.5) / (total + 0.5 * L));
-      r.appearance_score[l] = static_cast<float>(s);
-      log_p[l] += calibration_.appearance * s;
-      if (count[l] > count[abest]) abest = l;
-    }
+    r.appearance_score =
+        ForestScores(*m.forest, AppearanceRow(le, f.appearance), L, p.appearance_weight, &abest);
+    for (int l = 0; l < L; ++l) log_p[l] += calibration_.appearance * r.appearance_score[l];
     r.appearance_label = m.labels[abest];
   }
   const double top = *std::max_element(log_p.begin(), log_p.end());

@@ -1,10 +1,13 @@
 #pragma once
-/// Recognition of segmented object candidates, trained offline on rendered views of every
-/// catalog object (`seekbench train recognizer`) and loaded here as plain data (DESIGN.md,
-/// agent boundary). Two cues, combined:
-/// - geometry: the VFH of the view with its metric extents, matched with a FLANN kd-tree
-///   against the views of the database (thesis ch. 8 sec. V-B);
-/// - appearance: a random forest (OpenCV ml::RTrees) over the crop's colour histogram and HOG.
+/// Recognition of segmented object candidates, trained offline on rendered views of catalog
+/// objects alone and of objects among neighbours in training-seed homes (`seekbench train
+/// recognizer`), and loaded here as plain data (DESIGN.md, agent boundary). Two cues, each a
+/// random forest (OpenCV ml::RTrees) whose votes give a log score per label:
+/// - geometry: the view's VFH, its metric extents and the HOG of its masked crop (the 3D shape
+///   and the outline). Without an image crop, the VFH and the extents are matched with a FLANN
+///   kd-tree against the views of the database instead (thesis ch. 8 sec. V-B); the kd-tree
+///   also tells unknown candidates (far from every view) in either case;
+/// - appearance: the crop's colour histogram with the extents.
 /// Per label, log P = c_g w_g log P_geometry + c_a w_a log P_appearance, normalized; the top-k
 /// labels are kept, since semantically close confusions (mug for cup) matter later. c_g and c_a
 /// are the calibration (perception/calibration.h), fitted on views in homes; 1 and 1 untrained.
@@ -83,6 +86,10 @@ struct RandomForestParams {
   int trees{100};
   int max_depth{20};
   std::uint64_t seed{1};
+  /// The share of the inputs each split draws from, per forest (OpenCV's active variables):
+  /// chosen by the calibrated likelihood on training-seed homes.
+  double geometry_variables{0.1};    // of 3 + 308 + the HOG's
+  double appearance_variables{0.3};  // of 3 + kColourBins
 };
 
 class Recognizer {
@@ -92,10 +99,13 @@ class Recognizer {
   Recognizer(const Recognizer&);
   Recognizer& operator=(const Recognizer&);
 
-  /// Builds the VFH database and trains the appearance forest. Views without a VFH or an
-  /// appearance vector are skipped. @throws std::invalid_argument if none is usable.
+  /// Builds the VFH database and trains both forests. Views without a VFH or an appearance
+  /// vector are skipped. @throws std::invalid_argument if none is usable.
+  /// @param training_homes the homes whose views are among `views`, as their trainer names them
+  ///   (kept so that nothing is calibrated or evaluated on them).
   static Recognizer Train(const std::vector<LabelledView>& views, const FeatureParams& features,
-                          const RandomForestParams& forest, std::string provenance);
+                          const RandomForestParams& forest, std::string provenance,
+                          std::vector<std::string> training_homes = {});
   /// @throws std::runtime_error naming the file on a missing or malformed file.
   static Recognizer Load(const std::string& path);
   /// Writes atomically (temporary file, then rename; `.gz` compresses).
@@ -114,6 +124,7 @@ class Recognizer {
   /// The index of `label` in labels(), or -1 if the recognizer does not know it.
   int LabelIndex(const std::string& label) const;
   const std::string& provenance() const;
+  const std::vector<std::string>& training_homes() const;
   const FeatureParams& feature_params() const;
   int views() const;
 

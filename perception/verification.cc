@@ -75,15 +75,25 @@ const char* VerdictName(Verdict v) {
 TableEvidence::TableEvidence(int labels, double associate_m)
     : labels_(labels), associate_m_(associate_m) {}
 
-std::vector<int> TableEvidence::AddView(const std::vector<ClusterEvidence>& clusters) {
+std::vector<int> TableEvidence::AddView(const std::vector<ClusterEvidence>& clusters, bool close) {
   ++views_;
-  // Pairs within reach, nearest first; each cluster and each existing track taken once.
+  // Pairs within reach whose labels do not argue for two objects, nearest first; each cluster
+  // and each existing track taken once.
   std::vector<std::tuple<double, int, int>> pairs;  // (distance, cluster, track)
   const int old_tracks = static_cast<int>(tracks_.size());
   for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
     for (int t = 0; t < old_tracks; ++t) {
       const double d = (clusters[c].centroid_W - tracks_[t].centroid_W).norm();
-      if (d <= associate_m_) pairs.emplace_back(d, c, t);
+      if (d > associate_m_) continue;
+      const std::vector<double>& q = clusters[c].posterior;
+      const std::vector<double>& log_p = tracks_[t].log_posterior;
+      if (!q.empty() && static_cast<int>(q.size()) == labels_ && !log_p.empty()) {
+        const double z = LogSumExp(log_p);
+        double same = 0;
+        for (int l = 0; l < labels_; ++l) same += std::exp(log_p[l] - z) * q[l];
+        if (labels_ * same < 1.0) continue;
+      }
+      pairs.emplace_back(d, c, t);
     }
   }
   std::sort(pairs.begin(), pairs.end());
@@ -103,6 +113,7 @@ std::vector<int> TableEvidence::AddView(const std::vector<ClusterEvidence>& clus
     const ClusterEvidence& e = clusters[c];
     t.centroid_W = e.centroid_W;
     ++t.views;
+    t.close_views += close;
     if (e.posterior.empty()) continue;
     if (static_cast<int>(e.posterior.size()) != labels_)
       throw std::invalid_argument("TableEvidence: a posterior over another number of labels");
@@ -123,7 +134,7 @@ int TableEvidence::BestTrack(int target) const {
   int best = -1;
   double best_p = -1;
   for (int i = 0; i < static_cast<int>(tracks_.size()); ++i) {
-    if (tracks_[i].log_posterior.empty()) continue;
+    if (tracks_[i].log_posterior.empty() || tracks_[i].close_views == 0) continue;
     const double p = TargetProbability(i, target);
     if (p > best_p) best_p = p, best = i;
   }

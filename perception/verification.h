@@ -2,9 +2,11 @@
 /// Query-aware verification of one table: "is the target on this table, and which cluster is
 /// it". Every view of the table (the close views of a visit and glimpses in passing) adds its
 /// clusters' calibrated posteriors (calibration.h); clusters are tracked across views by their
-/// centroids, and each track's posterior over labels is the normalized product of its views'
-/// posteriors (Bayes with the recognizer's uniform training prior, views taken as independent).
-/// The table's P(target here) = 1 - prod over tracks (1 - P(track is the target)).
+/// centroids where their labels do not argue for two objects, and each track's posterior over
+/// labels is the normalized product of its views' posteriors (Bayes with the recognizer's
+/// uniform training prior, views taken as independent). The table's P(target here) =
+/// 1 - prod over tracks (1 - P(track is the target)). Only a track a close view saw is found:
+/// glimpses from afar point the robot to a table, they do not decide.
 ///
 /// The thresholds a decision needs are fitted on visits of training homes for a stated
 /// precision (FitVerification, `seekbench train calibration`): views are not independent, so
@@ -44,20 +46,25 @@ class TableEvidence {
     Eigen::Vector3d centroid_W{0, 0, 0};  // of the latest view that saw it
     std::vector<double> log_posterior;    // summed over its views' posteriors; empty: unscored
     int views{0};
+    int close_views{0};  // of which close views (AddView's `close`)
   };
 
   /// @param associate_m clusters of two views closer than this are one object.
   explicit TableEvidence(int labels = 0, double associate_m = 0.1);
 
   /// Adds one view's clusters: each is associated, nearest first and one to one, with the
-  /// nearest track within associate_m, or starts a new track. Returns each cluster's track.
-  std::vector<int> AddView(const std::vector<ClusterEvidence>& clusters);
+  /// nearest track within associate_m, or starts a new track. A scored cluster and a scored
+  /// track are not associated where their labels favour two objects: with L labels and the
+  /// uniform prior, the Bayes factor of one object over two, L x sum_l P_track(l) P_cluster(l),
+  /// is below 1. Returns each cluster's track.
+  /// @param close a view the robot took to inspect the table, not a glimpse in passing.
+  std::vector<int> AddView(const std::vector<ClusterEvidence>& clusters, bool close = true);
 
   int views() const { return views_; }
   const std::vector<Track>& tracks() const { return tracks_; }
   /// P(track i is the target) for target label index `target` (0 for an unscored track).
   double TargetProbability(int track, int target) const;
-  /// The track most likely the target, or -1 without a scored track.
+  /// The track a close view saw that is most likely the target, or -1 without a scored one.
   int BestTrack(int target) const;
   /// P(the target is on the table).
   double OnTableProbability(int target) const;

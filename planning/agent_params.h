@@ -32,12 +32,15 @@ struct AgentParams {
   /// Verification's budget per visit of a table: at most verify_views frames, and no new view
   /// verify_s after the visit began. Found and absent are decided by the recognizer's fitted
   /// thresholds (perception/verification.h); undecided at the budget's end, the table is left.
-  int verify_views{2};
+  int verify_views{3};
   double verify_s{30.0};
   double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
   /// While a visit is undecided (or a merged cluster may hide the request), look again from the
-  /// table's other free side before moving on.
+  /// table's other free side before moving on; then, while the best cluster for the request
+  /// holds at least min_likely_confidence, closer at it: from closer_distance_m off the edge
+  /// nearest it, the head aimed at it.
   bool second_view{true};
+  double closer_distance_m{0.45};  // table edge to the robot's centre
   /// Correct odometry by matching base-laser scans to the map's walls and furniture, at most
   /// every match_period_s; a match that would move the estimate more than max_jump_m is
   /// distrusted.
@@ -171,6 +174,7 @@ struct AgentParams {
     a->Visit("look_timeout_s", &look_timeout_s, 0.5, 150.0);
     a->Visit("nav_timeout_factor", &nav_timeout_factor, 1.0, 30.0);
     a->Visit("second_view", &second_view);
+    a->Visit("closer_distance_m", &closer_distance_m, 0.3, 7.5);
     a->Visit("localize", &localize);
     a->Section("scan_match", &scan_match);
     a->Visit("match_period_s", &match_period_s, 0.0, 5.0);

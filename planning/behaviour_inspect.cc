@@ -4,6 +4,7 @@
 
 #include "perception/inspect.h"
 #include "planning/behaviours.h"
+#include "planning/table_views.h"
 #include "planning/updaters.h"
 
 namespace seekbench::planning {
@@ -12,6 +13,7 @@ BehaviourResult Inspect::Start(AgentContext&, double t) {
   view_ = 0;
   views_taken_ = 0;
   capturing_ = false;
+  aim_W_.reset();
   aim_start_s_ = start_s_ = t;
   drive_.reset();
   return BehaviourResult::Running();
@@ -50,9 +52,11 @@ BehaviourResult Inspect::Tick(AgentContext& ctx, const Observation& obs, double 
     }
     return Perceive(ctx, obs);
   }
-  // Aim the head at the table's centre; the frame once it has settled.
+  // Aim the head at the table's centre (or the cluster of a closer look); the frame once it has
+  // settled.
   const MapTable& table = k.map.tables[table_];
-  const Eigen::Vector3d target_W(table.pose.x_m, table.pose.y_m, table.height_m);
+  const Eigen::Vector3d target_W =
+      aim_W_.value_or(Eigen::Vector3d(table.pose.x_m, table.pose.y_m, table.height_m));
   const Eigen::Vector3d target_B = k.estimate.ToIsometry().inverse() * target_W;
   const auto [pan, tilt] = robots::HeadLookAt(ctx.robot, target_B);
   k.head_pan_rad = pan;
@@ -125,20 +129,36 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
     return BehaviourResult::Succeeded("found");
   }
   // Undecided, or absent but for a merged cluster that may hide it: another view, within the
-  // scenario's budget.
-  const bool another_view = p.second_view && view_ + 1 < k.views[table_].size() &&
-                            views_taken_ < p.verify_views && t - start_s_ < p.verify_s;
+  // scenario's budget: the table's other free side, then closer at the best cluster.
+  const bool budget = views_taken_ < p.verify_views && t - start_s_ < p.verify_s;
   const bool unsure = verdict == perception::Verdict::kUndecided ||
                       (verdict == perception::Verdict::kAbsent && merged);
-  if (another_view && unsure) {
+  std::optional<Navigate::Goal> next;
+  std::string why;
+  if (budget && unsure && p.second_view && view_ + 1 < k.views[table_].size()) {
     ++view_;
+    next = Navigate::Goal{k.views[table_][view_], Navigate::Purpose::kSecondView, table_};
+    why = "looking from another side";
+  } else if (budget && unsure && p.second_view && !aim_W_) {
+    const int best = target < 0 ? -1 : s.evidence.BestTrack(target);
+    const double p_best = best < 0 ? 0.0 : s.evidence.TargetProbability(best, target);
+    if (p_best >= p.min_likely_confidence) {
+      const Eigen::Vector3d& at = s.objects[best].centroid_W;
+      if (const auto pose =
+              CloserView(k.grid, k.map.tables[table_], at.head<2>(), p.closer_distance_m)) {
+        aim_W_ = at;
+        next = Navigate::Goal{*pose, Navigate::Purpose::kSecondView, table_};
+        why = "looking closer at the best cluster";
+      }
+    }
+  }
+  if (next) {
     ctx.Log(
         t, EventType::kVerify, table_,
         belief +
             (verdict == perception::Verdict::kUndecided ? ": undecided" : ": a cluster is merged") +
-            ", looking from another side");
-    drive_ = std::make_unique<Navigate>(
-        Navigate::Goal{k.views[table_][view_], Navigate::Purpose::kSecondView, table_});
+            ", " + why);
+    drive_ = std::make_unique<Navigate>(*next);
     if (drive_->Start(ctx, t).running()) return BehaviourResult::Running();
     drive_.reset();
   }

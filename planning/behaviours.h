@@ -91,6 +91,8 @@ class Inspect : public Behaviour {
   std::size_t view_{0};  // index into the table's views
   int views_taken_{0};   // frames inspected in this visit
   bool capturing_{false};
+  /// Where the head aims: the table's centre, or the cluster a closer look is for.
+  std::optional<Eigen::Vector3d> aim_W_;
   double aim_start_s_{0}, start_s_{0};
   std::unique_ptr<Navigate> drive_;  // to another view
 };

@@ -1,8 +1,10 @@
 #include "planning/table_views.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "core/geometry2d.h"
 
@@ -78,6 +80,33 @@ std::vector<Pose2> TableViews(const PriorMap& map, const OccupancyGrid& grid, co
   }
   if (second) views.push_back(*second);
   return views;
+}
+
+std::optional<Pose2> CloserView(const OccupancyGrid& grid, const MapTable& t,
+                                const Eigen::Vector2d& point_W, double distance_m) {
+  const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
+  const Eigen::Vector2d along(c, s), across(-s, c);
+  const Eigen::Vector2d local(along.dot(point_W - t.pose.position()),
+                              across.dot(point_W - t.pose.position()));
+  const double hl = 0.5 * t.length_m, hw = 0.5 * t.width_m;
+  // Sides as (outward normal, the point's distance to that edge, its offset along it).
+  std::vector<std::tuple<double, Eigen::Vector2d, Eigen::Vector2d>> sides = {
+      {hw - local.y(), across, t.pose.position() + across * hw + along * local.x()},
+      {hw + local.y(), -across, t.pose.position() - across * hw + along * local.x()},
+      {hl - local.x(), along, t.pose.position() + along * hl + across * local.y()},
+      {hl + local.x(), -along, t.pose.position() - along * hl + across * local.y()}};
+  std::sort(sides.begin(), sides.end(),
+            [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+  for (const auto& [gap, n, edge] : sides) {
+    const Eigen::Vector2d tangent(-n.y(), n.x());
+    for (double aside : {0.0, 0.15, -0.15}) {
+      const Eigen::Vector2d p = edge + n * distance_m + tangent * aside;
+      if (!grid.Comfortable(grid.ToCell(p)) || !SeesTable(grid, p, t)) continue;
+      const Eigen::Vector2d to = point_W - p;
+      return Pose2{p.x(), p.y(), std::atan2(to.y(), to.x())};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace seekbench::planning

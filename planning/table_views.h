@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/types.h"
@@ -17,6 +18,12 @@ namespace seekbench::planning {
 /// any. Empty if no side is free. `approach_distance_m`: table edge to the robot's centre.
 std::vector<Pose2> TableViews(const PriorMap& map, const OccupancyGrid& grid, const MapTable& t,
                               double approach_distance_m);
+
+/// A closer look at `point_W` on table t: from `distance_m` off the edge nearest it (then the
+/// others, nearest first), across from it or up to 15 cm aside, facing it; nullopt if no such
+/// spot is free or sees the table.
+std::optional<Pose2> CloserView(const OccupancyGrid& grid, const MapTable& t,
+                                const Eigen::Vector2d& point_W, double distance_m);
 
 /// The corners of table t's top, counter-clockwise.
 std::array<Eigen::Vector2d, 4> TableCorners(const MapTable& t);

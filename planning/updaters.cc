@@ -187,7 +187,7 @@ std::vector<int> GlimpseTables(const AgentContext& ctx, const Observation& obs, 
 int TargetLabel(const AgentContext& ctx) { return ctx.recognizer.LabelIndex(ctx.k.request.label); }
 
 TableSightings& See(AgentContext& ctx, int table, const perception::Inspection& view,
-                    const Eigen::Vector3d& camera_W) {
+                    const Eigen::Vector3d& camera_W, bool close) {
   Knowledge& k = ctx.k;
   const perception::VerificationThresholds& v = ctx.recognizer.calibration().verification;
   while (k.sightings.size() <= static_cast<std::size_t>(table)) {
@@ -199,8 +199,8 @@ TableSightings& See(AgentContext& ctx, int table, const perception::Inspection& 
   const auto& objects = view.segmentation.objects;
   std::vector<Eigen::Vector3d> centroids;
   for (const auto& o : objects) centroids.push_back(o.centroid_W);
-  const std::vector<int> track_of =
-      s.evidence.AddView(perception::EvidenceOf(centroids, view.recognitions, ctx.recognizer));
+  const std::vector<int> track_of = s.evidence.AddView(
+      perception::EvidenceOf(centroids, view.recognitions, ctx.recognizer), close);
   s.objects.resize(s.evidence.tracks().size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     s.objects[track_of[i]] = GraspTarget::Of(objects[i], view.segmentation.plane_height_m, camera_W,
@@ -275,7 +275,7 @@ bool Glimpse(AgentContext& ctx, const Observation& obs, const Pose2& pose, doubl
     for (const perception::Recognition& r : v.recognitions)
       labels << " " << r.label << "(" << std::lround(100 * r.confidence) << "%)";
     if (!ctx.learning) {
-      const TableSightings& s = See(ctx, i, v, X_WC.translation());
+      const TableSightings& s = See(ctx, i, v, X_WC.translation(), false);
       labels << "; " << Belief(ctx, s);
       const double here = s.evidence.OnTableProbability(target);
       if (here >= p.min_confidence && (!seen || here > seen->first)) seen = std::make_pair(here, i);

@@ -56,9 +56,10 @@ int TargetLabel(const AgentContext& ctx);
 
 /// Adds one view of `table` (its inspection, from a camera at camera_W) to the table's
 /// sightings for the current request: the clusters' calibrated posteriors to the tracks'
-/// evidence, each cluster as a grasp target to its track.
+/// evidence, each cluster as a grasp target to its track. `close`: a view taken to inspect the
+/// table (only those find the request), not a glimpse in passing.
 TableSightings& See(AgentContext& ctx, int table, const perception::Inspection& view,
-                    const Eigen::Vector3d& camera_W);
+                    const Eigen::Vector3d& camera_W, bool close = true);
 
 /// By elimination: the request was asked for, so it is on some table. Of the summed
 /// P(request here) over every sighted table, the share of `table`'s best track.

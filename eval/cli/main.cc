@@ -233,8 +233,8 @@ int main(int argc, char** argv) {
   auto* train_recognizer = train_cmd->add_subcommand(
       "recognizer",
       "The recognizer (VFH database + appearance forest) from the agent's own attention and "
-      "segmentation on seeded renders of every catalog category; skipped when the file was "
-      "trained with the same parameters and code");
+      "segmentation on seeded renders of every catalog category and of homes of training "
+      "seeds; skipped when the file was trained with the same parameters and code");
   train_recognizer->add_option("--out", train.out, "Output folder (or .yml.gz file)")
       ->capture_default_str();
   train_recognizer->add_option("--instances", train.instances, "Instances per category")
@@ -255,6 +255,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   train_recognizer->add_option("--categories", train.categories,
                                "Comma-separated catalog categories (default: all)");
+  train_recognizer
+      ->add_option("--home", train.homes,
+                   "Scenario whose homes add views of their objects among neighbours "
+                   "(repeatable), rendered at --width x --height")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  train_recognizer
+      ->add_option("--home-seeds", train.home_seeds,
+                   "Seed range of those homes, 100 and up, apart from the calibration's")
+      ->capture_default_str();
+  train_recognizer->add_option("--home-views", train.home_views, "Views per table of a home")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  train_recognizer->add_flag("--no-homes", train.no_homes, "Train on the catalog's views alone");
   train_recognizer->add_flag("--force", train.force, "Train even if the file is up to date");
   train_recognizer->add_flag("--json", train.json, "Print what was written as JSON");
   CalibrateArgs calibrate;

@@ -50,6 +50,7 @@ int TrainCalibrationVerb(const CalibrateArgs& a) {
       throw ConfigError("--seeds: calibration is fitted on training seeds (100 and up), not " +
                         a.seeds);
     }
+    RefuseTrainingHomes(recognizer, s.name, seeds, "train calibration");
     provenance += " " + s.name + " seeds " + std::to_string(seeds.front()) + ".." +
                   std::to_string(seeds.back()) + ",";
     homes.emplace_back(std::move(s), std::move(seeds));

@@ -59,6 +59,7 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   p.inspect = scenario.agent.inspect;
   if (a.no_attention) p.inspect.use_attention = false;
   const std::vector<long long> seeds = SeedList(a.seeds);
+  RefuseTrainingHomes(recognizer, scenario.name, seeds, "eval perception");
   const auto views = RenderPerceptionViews(scenario, seeds, p, Progress("rendering views"));
   const PerceptionEvaluation e = EvaluatePerception(views, recognizer, p);
   const std::string out = a.out.empty() ? "out/perception_" + scenario.name : a.out;

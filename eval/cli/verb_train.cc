@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "core/code_version.h"
+#include "core/error.h"
 #include "core/json.h"
 #include "eval/cli/verbs.h"
+#include "eval/episode/load.h"
 #include "eval/episode/models.h"
 #include "eval/offline/train_recognizer.h"
 
@@ -36,6 +38,17 @@ int TrainRecognizerVerb(const TrainArgs& a) {
   p.camera_height = a.height;
   p.render_backend = a.backend;
   p.categories = CommaList(a.categories);
+  if (!a.no_homes) {
+    const std::vector<long long> seeds = SeedList(a.home_seeds, "--home-seeds");
+    if (seeds.front() < 100)
+      throw ConfigError("--home-seeds: homes are trained on at seeds 100 and up, not " +
+                        a.home_seeds);
+    p.home_views_per_table = a.home_views;
+    const std::vector<std::string> camera = {"robot.camera.width=" + std::to_string(a.width),
+                                             "robot.camera.height=" + std::to_string(a.height)};
+    for (const std::string& path : a.homes)
+      p.homes.push_back({LoadScenarioFile(path, camera), seeds});
+  }
   const std::string out = RecognizerPath(a.out);
   const std::string provenance = TrainProvenance(p);
   auto report = [&](const perception::Recognizer& r, bool cached) {

@@ -109,6 +109,13 @@ struct TrainArgs {
   unsigned long long seed{12345};
   int width{640}, height{480};
   std::string backend{"osmesa"};
+  /// Scenarios whose homes of `home_seeds` add views (no_homes: the catalog alone).
+  std::vector<std::string> homes{"scenarios/thesis/ch9_policies.yaml",
+                                 "scenarios/thesis/ch8_apartment.yaml",
+                                 "scenarios/procedural/homes.yaml"};
+  std::string home_seeds{"120..149"};
+  int home_views{4};  // per table
+  bool no_homes{false};
   bool json{false};
 };
 int TrainRecognizerVerb(const TrainArgs& a);

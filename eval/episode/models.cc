@@ -1,9 +1,11 @@
 #include "eval/episode/models.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "core/code_version.h"
+#include "core/error.h"
 #include "perception/calibration.h"
 
 namespace seekbench::eval {
@@ -62,6 +64,19 @@ perception::Recognizer LoadRecognizer(const std::string& folder_or_file) {
   }
   r.set_calibration(c.calibration);
   return r;
+}
+
+void RefuseTrainingHomes(const perception::Recognizer& recognizer, const std::string& scenario_name,
+                         const std::vector<long long>& seeds, const std::string& what) {
+  const auto& trained = recognizer.training_homes();
+  for (long long seed : seeds) {
+    if (std::find(trained.begin(), trained.end(), scenario_name + " " + std::to_string(seed)) !=
+        trained.end()) {
+      throw ConfigError(what + ": " + scenario_name + " seed " + std::to_string(seed) +
+                        " is a home the recognizer was trained on (" + recognizer.provenance() +
+                        "); use other seeds, or train the recognizer on other --home-seeds");
+    }
+  }
 }
 
 }  // namespace seekbench::eval

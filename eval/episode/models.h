@@ -2,6 +2,7 @@
 /// Where a models folder keeps the agent's learned models, and loading them.
 
 #include <string>
+#include <vector>
 
 #include "perception/recognizer.h"
 
@@ -24,5 +25,10 @@ std::string CalibrationPath(const std::string& folder_or_file);
 /// a recognizer trained by another code version (its provenance's "code" is not CodeVersion()),
 /// or a calibration fitted for another recognizer, naming the `seekbench train` command to run.
 perception::Recognizer LoadRecognizer(const std::string& folder_or_file);
+
+/// @throws ConfigError naming `what` and the first seed of `scenario_name` that is one of the
+/// homes `recognizer` was trained on: a fit or a figure there would flatter it.
+void RefuseTrainingHomes(const perception::Recognizer& recognizer, const std::string& scenario_name,
+                         const std::vector<long long>& seeds, const std::string& what);
 
 }  // namespace seekbench::eval

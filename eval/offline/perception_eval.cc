@@ -148,6 +148,54 @@ std::vector<PerceptionView> RenderPerceptionViews(const scenarios::Scenario& sce
   return views;
 }
 
+ViewMatch MatchView(const PerceptionView& view, const perception::SegmentedView& sv,
+                    int min_visible_points) {
+  const auto& cloud = sv.cloud;
+  const auto& clusters = sv.segmentation.objects;
+  std::map<int, int> true_points;  // object -> points in the cloud
+  std::vector<int> point_object(cloud.points.size(), -1);
+  for (std::size_t i = 0; i < cloud.pixels.size(); ++i) {
+    const int k = view.pixel_object[cloud.pixels[i]];
+    if (k >= 0 && view.objects[k].table == view.table) {
+      point_object[i] = k;
+      ++true_points[k];
+    }
+  }
+  // Points of each object in each cluster.
+  std::vector<std::map<int, int>> overlap(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    for (int i : clusters[c].point_indices)
+      if (point_object[i] >= 0) ++overlap[c][point_object[i]];
+  auto iou = [&](std::size_t c, int k) {
+    const auto it = overlap[c].find(k);
+    if (it == overlap[c].end()) return 0.0;
+    const int uni = clusters[c].num_points + true_points[k] - it->second;
+    return static_cast<double>(it->second) / uni;
+  };
+  ViewMatch out;
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    double best = 0;
+    int most = -1;  // the object with most of the cluster's points (the lowest index on a tie)
+    for (const auto& [k, n] : overlap[c]) {
+      best = std::max(best, iou(c, k));
+      if (most < 0 || n > overlap[c][most]) most = k;
+    }
+    out.cluster_iou.push_back(best);
+    out.cluster_owner.push_back(most >= 0 && 2 * overlap[c][most] >= clusters[c].num_points ? most
+                                                                                            : -1);
+  }
+  for (const auto& [k, n] : true_points) {
+    if (n < min_visible_points) continue;
+    ViewMatch::Object m{k, -1, 0.0};
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      const double x = iou(c, k);
+      if (x > m.iou) m.iou = x, m.cluster = static_cast<int>(c);
+    }
+    out.objects.push_back(m);
+  }
+  return out;
+}
+
 PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views,
                                         const perception::Recognizer& recognizer,
                                         const PerceptionEvalParams& params) {
@@ -204,47 +252,18 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
     });
 
     // Segmentation against the true points of each object on the viewed table.
-    const auto& cloud = sv.cloud;
-    std::unordered_map<int, int> true_points;  // object -> points in the cloud
-    std::vector<int> point_object(cloud.points.size(), -1);
-    for (std::size_t i = 0; i < cloud.pixels.size(); ++i) {
-      const int k = view.pixel_object[cloud.pixels[i]];
-      if (k >= 0 && view.objects[k].table == view.table) {
-        point_object[i] = k;
-        ++true_points[k];
-      }
-    }
+    const ViewMatch match = MatchView(view, sv, params.min_visible_points);
     const auto& clusters = sv.segmentation.objects;
-    // IoU of each (cluster, object) pair that overlaps.
-    std::vector<std::unordered_map<int, int>> overlap(clusters.size());
-    for (std::size_t c = 0; c < clusters.size(); ++c)
-      for (int i : clusters[c].point_indices)
-        if (point_object[i] >= 0) ++overlap[c][point_object[i]];
-    auto iou = [&](std::size_t c, int k) {
-      const auto it = overlap[c].find(k);
-      if (it == overlap[c].end()) return 0.0;
-      const int uni = clusters[c].num_points + true_points[k] - it->second;
-      return static_cast<double>(it->second) / uni;
-    };
     int matched_clusters = 0;
     ClusterView cv;
     cv.seed = view.seed;
     cv.table = view.table;
     for (std::size_t c = 0; c < clusters.size(); ++c) {
-      double best = 0;
-      int most = -1;  // the object with most of the cluster's points
-      for (const auto& [k, n] : overlap[c]) {
-        best = std::max(best, iou(c, k));
-        if (most < 0 || n > overlap[c][most] || (n == overlap[c][most] && k < most)) most = k;
-      }
-      matched_clusters += best >= params.match_iou;
-      // Whose cluster it is, as the judge would tell from a grasp of its centroid: the object
-      // with most of its points, if that is most of them.
+      matched_clusters += match.cluster_iou[c] >= params.match_iou;
+      const int owner = match.cluster_owner[c];
       cv.centroids_W.push_back(clusters[c].centroid_W);
       cv.clusters.push_back({rec[c].geometry_score, rec[c].appearance_score,
-                             most >= 0 && 2 * overlap[c][most] >= clusters[c].num_points
-                                 ? LabelIndex(view.objects[most].category)
-                                 : -1});
+                             owner >= 0 ? LabelIndex(view.objects[owner].category) : -1});
     }
     if (figs[1]) {
       for (const auto& o : view.objects) {
@@ -259,22 +278,15 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
       g.clusters += static_cast<int>(clusters.size());
       g.clusters_matched += matched_clusters;
     });
-    for (const auto& [k, n] : true_points) {
-      if (n < params.min_visible_points) continue;
-      double best = 0;
-      int best_c = -1;
-      for (std::size_t c = 0; c < clusters.size(); ++c) {
-        const double x = iou(c, k);
-        if (x > best) best = x, best_c = static_cast<int>(c);
-      }
-      const bool segmented = best >= params.match_iou;
-      const auto& obj = view.objects[k];
+    for (const ViewMatch::Object& m : match.objects) {
+      const bool segmented = m.iou >= params.match_iou;
+      const auto& obj = view.objects[m.object];
       each([&](PerceptionFigures& g) {
         ++g.objects_visible;
-        g.iou_sum += best;
+        g.iou_sum += m.iou;
         if (!segmented) return;
         ++g.objects_segmented;
-        const perception::Recognition& r = rec[best_c];
+        const perception::Recognition& r = rec[m.cluster];
         ++g.recognized;
         g.top1 += r.label == obj.category;
         bool in3 = false;
@@ -292,7 +304,7 @@ PerceptionEvaluation EvaluatePerception(const std::vector<PerceptionView>& views
         } else {
           g.raw_top1_confidence.emplace_back(0.0, false);
         }
-        g.position_error_m.push_back((clusters[best_c].centroid_W - obj.centre_W).norm());
+        g.position_error_m.push_back((clusters[m.cluster].centroid_W - obj.centre_W).norm());
       });
     }
   }

@@ -104,6 +104,26 @@ struct ClusterView {
   std::vector<int> home_labels;  // label indices of the home's objects the recognizer knows
 };
 
+/// How the clusters of one view meet the true objects of its table.
+struct ViewMatch {
+  /// Per cluster: whose it is, as the judge would tell from a grasp of its centroid (the
+  /// object holding most of its points, if that is at least half of them; else -1), and its
+  /// best IoU with any object.
+  std::vector<int> cluster_owner;
+  std::vector<double> cluster_iou;
+  /// Per object of the viewed table with at least `min_visible_points` points in the view, in
+  /// index order: the cluster of best IoU with it (-1: none overlaps) and that IoU.
+  struct Object {
+    int object{-1};
+    int cluster{-1};
+    double iou{0};
+  };
+  std::vector<Object> objects;
+};
+
+ViewMatch MatchView(const PerceptionView& view, const perception::SegmentedView& segmented,
+                    int min_visible_points);
+
 struct PerceptionEvaluation {
   PerceptionFigures near, all;  // views within near_distance_m, and every view
   std::vector<ClusterView> near_views;

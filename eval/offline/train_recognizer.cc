@@ -1,10 +1,12 @@
 #include "eval/offline/train_recognizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "core/code_version.h"
+#include "eval/offline/perception_eval.h"
 #include "eval/offline/staged_view.h"
 #include "perception/cloud.h"
 #include "robots/shelly.h"
@@ -15,6 +17,49 @@
 #include "sim/world.h"
 
 namespace seekbench::eval {
+namespace {
+
+std::string HomesProvenance(const TrainParams& p) {
+  if (p.homes.empty()) return "";
+  std::string out = ", homes";
+  for (const auto& h : p.homes) {
+    out += " " + h.scenario.name + " (" + ScenarioHash(h.scenario).substr(0, 12) + ") seeds";
+    // Runs of consecutive seeds as a..b.
+    for (std::size_t i = 0; i < h.seeds.size();) {
+      std::size_t j = i;
+      while (j + 1 < h.seeds.size() && h.seeds[j + 1] == h.seeds[j] + 1) ++j;
+      out += " " + std::to_string(h.seeds[i]) + (j > i ? ".." + std::to_string(h.seeds[j]) : "");
+      i = j + 1;
+    }
+  }
+  return out + ", " + std::to_string(p.home_views_per_table) + " views per table";
+}
+
+// The views of the homes' objects: per rendered view around a table, each object's best
+// cluster if it matches (IoU >= 0.5), labelled with the object's category.
+void AddHomeViews(const TrainParams& params, const TrainParams::Homes& homes, long long seed,
+                  std::vector<perception::LabelledView>* views) {
+  PerceptionEvalParams p;
+  p.views_per_table = params.home_views_per_table;
+  p.inspect = homes.scenario.agent.inspect;
+  for (const PerceptionView& view : RenderPerceptionViews(homes.scenario, {seed}, p)) {
+    const perception::SegmentedView sv =
+        perception::SegmentView(view.frame, view.X_WC, view.region, p.inspect);
+    for (const ViewMatch::Object& m : MatchView(view, sv, p.min_visible_points).objects) {
+      const std::string& label = view.objects[m.object].category;
+      if (m.iou < p.match_iou || (!params.categories.empty() &&
+                                  std::find(params.categories.begin(), params.categories.end(),
+                                            label) == params.categories.end()))
+        continue;
+      perception::ObjectFeatures f =
+          perception::ComputeFeatures(sv.cloud, sv.segmentation.objects[m.cluster],
+                                      view.X_WC.translation(), view.frame.rgb, params.features);
+      if (!f.vfh.empty() && !f.appearance.empty()) views->push_back({label, std::move(f)});
+    }
+  }
+}
+
+}  // namespace
 
 std::string TrainProvenance(const TrainParams& p) {
   std::string cats;
@@ -23,7 +68,14 @@ std::string TrainProvenance(const TrainParams& p) {
          std::to_string(p.instances_per_category) + " instances x " +
          std::to_string(p.views_per_instance) + " views, " + std::to_string(p.camera_width) + "x" +
          std::to_string(p.camera_height) + ", categories " + (cats.empty() ? "all" : cats) +
-         ", code " + std::string(CodeVersion());
+         HomesProvenance(p) + ", code " + std::string(CodeVersion());
+}
+
+std::vector<std::string> TrainingHomeNames(const TrainParams& p) {
+  std::vector<std::string> out;
+  for (const auto& h : p.homes)
+    for (long long seed : h.seeds) out.push_back(h.scenario.name + " " + std::to_string(seed));
+  return out;
 }
 
 perception::Recognizer TrainRecognizer(
@@ -37,8 +89,16 @@ perception::Recognizer TrainRecognizer(
   } else {
     for (const auto& c : params.categories) models.push_back(&scenes::FindCategory(c));
   }
+  for (const auto& h : params.homes)
+    for (long long seed : h.seeds)
+      if (seed < 100)
+        throw std::invalid_argument("training homes: seed " + std::to_string(seed) + " of " +
+                                    h.scenario.name +
+                                    " is an evaluation seed (train on seeds 100 and up)");
   std::vector<perception::LabelledView> views;
   int done = 0;
+  int total = static_cast<int>(models.size());
+  for (const auto& h : params.homes) total += static_cast<int>(h.seeds.size());
   for (const auto* model : models) {
     Rng rng = root.Child(model->name);
     int segmented_total = 0;
@@ -93,10 +153,16 @@ perception::Recognizer TrainRecognizer(
     }
     if (segmented_total == 0)
       throw std::runtime_error("training: no view of " + model->name + " segmented");
-    if (progress) progress(++done, static_cast<int>(models.size()), model->name);
+    if (progress) progress(++done, total, model->name);
+  }
+  for (const auto& h : params.homes) {
+    for (long long seed : h.seeds) {
+      AddHomeViews(params, h, seed, &views);
+      if (progress) progress(++done, total, h.scenario.name + " seed " + std::to_string(seed));
+    }
   }
   return perception::Recognizer::Train(views, params.features, params.forest,
-                                       TrainProvenance(params));
+                                       TrainProvenance(params), TrainingHomeNames(params));
 }
 
 }  // namespace seekbench::eval

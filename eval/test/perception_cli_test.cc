@@ -24,7 +24,8 @@ using testing::Slurp;
 TEST(PerceptionCliTest, TrainingIsReproducibleAndCached) {
   const std::string dir = ::testing::TempDir() + "/pcli_train";
   fs::remove_all(dir);
-  const std::string common = "train recognizer --instances 1 --views 2 --width 320 --height 240 ";
+  const std::string common =
+      "train recognizer --instances 1 --views 2 --width 320 --height 240 --no-homes ";
   const std::string args = common + "--categories mug,book ";
   const Result a = RunCli(args + "--out " + dir + "/a/");
   ASSERT_EQ(a.code, 0) << a.err;
@@ -40,6 +41,47 @@ TEST(PerceptionCliTest, TrainingIsReproducibleAndCached) {
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.err.find("nosuch"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir + "/x/recognizer.yml.gz"));
+}
+
+TEST(PerceptionCliTest, HomesTrainedOnAreKeptOutOfCalibrationAndEvaluation) {
+  const std::string dir = ::testing::TempDir() + "/pcli_homes";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = dir + "/homes.yaml";
+  std::ofstream(scenario) << "name: pcli_homes\n";
+  const std::string train =
+      "train recognizer --instances 1 --views 1 --width 320 --height 240 "
+      "--home " +
+      scenario + " --home-views 1 --json ";
+  // Evaluation seeds are refused; nothing is written.
+  const Result eval_seeds = RunCli(train + "--home-seeds 99..100 --out " + dir + "/bad/");
+  EXPECT_EQ(eval_seeds.code, 2) << eval_seeds.err;
+  EXPECT_NE(eval_seeds.err.find("--home-seeds"), std::string::npos) << eval_seeds.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad/recognizer.yml.gz"));
+  // One home of a training seed adds its objects' views to the catalog's one per category.
+  const Result a = RunCli(train + "--home-seeds 120 --out " + dir + "/m/");
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_GT(j["views"].get<int>(), j["labels"].get<int>()) << a.out;
+  // That home is neither calibrated nor evaluated on: either would flatter the recognizer.
+  const Result fit = RunCli("train calibration --models " + dir + "/m/ --scenario " + scenario +
+                            " --seeds 119..120 --views 1 robot.camera.width=320 "
+                            "robot.camera.height=240");
+  EXPECT_EQ(fit.code, 2) << fit.err;
+  EXPECT_NE(fit.err.find("pcli_homes seed 120 is a home the recognizer was trained on"),
+            std::string::npos)
+      << fit.err;
+  EXPECT_FALSE(fs::exists(dir + "/m/recognizer.calibration.yml"));
+  const Result other = RunCli("train calibration --models " + dir + "/m/ --scenario " + scenario +
+                              " --seeds 121 --views 1 robot.camera.width=320 "
+                              "robot.camera.height=240");
+  ASSERT_EQ(other.code, 0) << other.err;
+  const Result e = RunCli("eval perception " + scenario + " --seeds 120 --views 1 --models " + dir +
+                          "/m/ --out " + dir +
+                          "/eval robot.camera.width=320 "
+                          "robot.camera.height=240");
+  EXPECT_EQ(e.code, 2) << e.err;
+  EXPECT_NE(e.err.find("eval perception: pcli_homes seed 120"), std::string::npos) << e.err;
 }
 
 TEST(PerceptionCliTest, CalibrationIsFittedOnTrainingHomesCachedAndRequired) {

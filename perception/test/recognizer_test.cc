@@ -56,6 +56,14 @@ TEST(RecognizerTest, CombinesBothCuesAndKeepsTopK) {
   ObjectFeatures no_vfh = Sample(2, &rng);
   no_vfh.vfh.clear();
   EXPECT_EQ(rec.Recognize(no_vfh, RecognizerParams{}).label, "box");
+  // Without a crop, the kd-tree's distances score the geometry: the nearest label scores 0.
+  ObjectFeatures no_crop = Sample(1, &rng);
+  no_crop.appearance.clear();
+  const Recognition g = rec.Recognize(no_crop, RecognizerParams{});
+  EXPECT_EQ(g.label, "bowl");
+  EXPECT_TRUE(g.appearance_score.empty());
+  ASSERT_EQ(g.geometry_score.size(), 3u);
+  EXPECT_EQ(*std::max_element(g.geometry_score.begin(), g.geometry_score.end()), 0.0f);
   EXPECT_EQ(rec.Recognize(ObjectFeatures{}, RecognizerParams{}).label, kUnknownLabel);
   // Far from every view in size: unknown.
   ObjectFeatures huge = Sample(0, &rng);
@@ -95,7 +103,8 @@ TEST(RecognizerTest, ItsCalibrationScalesEachCueOfThePosterior) {
 TEST(RecognizerTest, TrainingIsDeterministicAndSurvivesSaveAndLoad) {
   Rng a(9), b(9);
   const auto views = Views(&a);
-  const Recognizer r1 = Recognizer::Train(views, FeatureParams{}, {20, 10, 3}, "p");
+  const Recognizer r1 =
+      Recognizer::Train(views, FeatureParams{}, {20, 10, 3}, "p", {"flat 120", "flat 121"});
   const Recognizer r2 = Recognizer::Train(Views(&b), FeatureParams{}, {20, 10, 3}, "p");
   const auto dir = std::filesystem::temp_directory_path() / "seekbench_recognizer_test";
   std::filesystem::create_directories(dir);
@@ -103,6 +112,7 @@ TEST(RecognizerTest, TrainingIsDeterministicAndSurvivesSaveAndLoad) {
   r1.Save(path);
   const Recognizer back = Recognizer::Load(path);
   EXPECT_EQ(back.provenance(), "p");
+  EXPECT_EQ(back.training_homes(), (std::vector<std::string>{"flat 120", "flat 121"}));
   EXPECT_EQ(back.labels(), r1.labels());
   Rng q(11);
   for (int i = 0; i < 6; ++i) {

@@ -49,6 +49,31 @@ TEST(TableEvidenceTest, AssociatesNearestFirstAndOneToOne) {
   EXPECT_EQ(e.tracks().size(), 3u);
 }
 
+TEST(TableEvidenceTest, LabelsThatArgueForTwoObjectsKeepTheirTracksApart) {
+  TableEvidence e(4, 0.1);
+  e.AddView({At(0.0, {0.97, 0.01, 0.01, 0.01})});
+  // 5 cm away, but sure it is another label: 4 x (0.97 x 0.02 + 3 x 0.01 x 0.327) < 1.
+  const std::vector<int> other = e.AddView({At(0.05, {0.02, 0.76, 0.11, 0.11})});
+  EXPECT_EQ(other, std::vector<int>{1});
+  // Unsure, or agreeing, it is the same object: 4 x (0.97 x 0.4 + ...) >= 1.
+  const std::vector<int> same = e.AddView({At(0.01, {0.4, 0.2, 0.2, 0.2})});
+  EXPECT_EQ(same, std::vector<int>{0});
+  EXPECT_EQ(e.tracks()[0].views, 2);
+}
+
+TEST(TableEvidenceTest, OnlyACloseViewFinds) {
+  const VerificationThresholds t{0.9, 0.05, 0.1, 1.0};
+  TableEvidence e(2, 0.1);
+  e.AddView({At(0.0, {0.95, 0.05})}, /*close=*/false);  // a glimpse in passing
+  EXPECT_NEAR(e.OnTableProbability(0), 0.95, 1e-12);
+  EXPECT_EQ(e.BestTrack(0), -1);
+  EXPECT_EQ(e.Decide(0, t), Verdict::kUndecided);
+  e.AddView({At(0.02, {0.9, 0.1})});
+  EXPECT_EQ(e.BestTrack(0), 0);
+  EXPECT_EQ(e.tracks()[0].close_views, 1);
+  EXPECT_EQ(e.Decide(0, t), Verdict::kFound);
+}
+
 TEST(TableEvidenceTest, DecidesFoundAbsentOrUndecided) {
   const VerificationThresholds t{0.9, 0.05, 0.1, 1.0};
   TableEvidence e(3, 0.1);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "planning/table_views.h"
 #include "planning/test/test_map.h"
 
 namespace seekbench::planning {
@@ -39,6 +40,30 @@ TEST(AgentTest, ViewsFaceTheTableFromFreeSides) {
   // Table A stands 0.5 m from the wall at y = 4: it is seen from the south, then an end.
   EXPECT_LT(agent.ApproachPose(0).y_m, map.tables[0].pose.y_m);
   EXPECT_NEAR(agent.Views(0)[1].y_m, map.tables[0].pose.y_m, 1e-9);
+}
+
+TEST(AgentTest, ACloserLookComesFromTheFreeEdgeNearestTheCluster) {
+  const PriorMap map = testing::TwoRoomMap();
+  const OccupancyGrid grid(map, GridParams{});
+  const MapTable& a = map.tables[0];  // 1.2 x 0.6 m at (2, 3.2), 0.5 m from the wall at y = 4
+  // A cluster near the south edge: seen from 0.45 m south of it, facing it.
+  const Eigen::Vector2d south(1.8, 2.95);
+  const auto from_south = CloserView(grid, a, south, 0.45);
+  ASSERT_TRUE(from_south.has_value());
+  EXPECT_NEAR(from_south->x_m, 1.8, 1e-9);
+  EXPECT_NEAR(from_south->y_m, a.pose.y_m - 0.5 * a.width_m - 0.45, 1e-9);
+  EXPECT_NEAR(from_south->yaw_rad, M_PI / 2, 1e-9);
+  // Near the north edge, whose side the wall leaves no room on: another edge, still free and
+  // facing the cluster.
+  const Eigen::Vector2d north(2.4, 3.45);
+  const auto other = CloserView(grid, a, north, 0.45);
+  ASSERT_TRUE(other.has_value());
+  EXPECT_TRUE(grid.Comfortable(grid.ToCell(other->position())));
+  EXPECT_LT(other->y_m, 3.5);
+  const Eigen::Vector2d to = north - other->position();
+  EXPECT_NEAR(WrapAngle(std::atan2(to.y(), to.x()) - other->yaw_rad), 0.0, 1e-9);
+  // Closer than the robot fits: nowhere.
+  EXPECT_FALSE(CloserView(grid, a, south, 0.05).has_value());
 }
 
 TEST(AgentTest, QueryForAnUnknownLabelIsLoggedAndSearched) {
