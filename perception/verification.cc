@@ -81,16 +81,21 @@ std::vector<int> TableEvidence::AddView(const std::vector<ClusterEvidence>& clus
   // and each existing track taken once.
   std::vector<std::tuple<double, int, int>> pairs;  // (distance, cluster, track)
   const int old_tracks = static_cast<int>(tracks_.size());
+  std::vector<std::vector<double>> track_p(old_tracks);  // each scored track's posterior
+  for (int t = 0; t < old_tracks; ++t) {
+    const std::vector<double>& log_p = tracks_[t].log_posterior;
+    if (log_p.empty()) continue;
+    const double z = LogSumExp(log_p);
+    for (double x : log_p) track_p[t].push_back(std::exp(x - z));
+  }
   for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
     for (int t = 0; t < old_tracks; ++t) {
       const double d = (clusters[c].centroid_W - tracks_[t].centroid_W).norm();
       if (d > associate_m_) continue;
       const std::vector<double>& q = clusters[c].posterior;
-      const std::vector<double>& log_p = tracks_[t].log_posterior;
-      if (!q.empty() && static_cast<int>(q.size()) == labels_ && !log_p.empty()) {
-        const double z = LogSumExp(log_p);
+      if (!q.empty() && q.size() == track_p[t].size()) {
         double same = 0;
-        for (int l = 0; l < labels_; ++l) same += std::exp(log_p[l] - z) * q[l];
+        for (int l = 0; l < labels_; ++l) same += track_p[t][l] * q[l];
         if (labels_ * same < 1.0) continue;
       }
       pairs.emplace_back(d, c, t);

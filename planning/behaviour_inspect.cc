@@ -130,16 +130,17 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
   }
   // Undecided, or absent but for a merged cluster that may hide it: another view, within the
   // scenario's budget: the table's other free side, then closer at the best cluster.
-  const bool budget = views_taken_ < p.verify_views && t - start_s_ < p.verify_s;
   const bool unsure = verdict == perception::Verdict::kUndecided ||
                       (verdict == perception::Verdict::kAbsent && merged);
+  const bool look_again =
+      unsure && p.second_view && views_taken_ < p.verify_views && t - start_s_ < p.verify_s;
   std::optional<Navigate::Goal> next;
   std::string why;
-  if (budget && unsure && p.second_view && view_ + 1 < k.views[table_].size()) {
+  if (look_again && view_ + 1 < k.views[table_].size()) {
     ++view_;
     next = Navigate::Goal{k.views[table_][view_], Navigate::Purpose::kSecondView, table_};
     why = "looking from another side";
-  } else if (budget && unsure && p.second_view && !aim_W_) {
+  } else if (look_again && !aim_W_) {
     const int best = target < 0 ? -1 : s.evidence.BestTrack(target);
     const double p_best = best < 0 ? 0.0 : s.evidence.TargetProbability(best, target);
     if (p_best >= p.min_likely_confidence) {

@@ -66,11 +66,15 @@ perception::Recognizer LoadRecognizer(const std::string& folder_or_file) {
   return r;
 }
 
+std::string TrainingHomeName(const std::string& scenario_name, long long seed) {
+  return scenario_name + " " + std::to_string(seed);
+}
+
 void RefuseTrainingHomes(const perception::Recognizer& recognizer, const std::string& scenario_name,
                          const std::vector<long long>& seeds, const std::string& what) {
   const auto& trained = recognizer.training_homes();
   for (long long seed : seeds) {
-    if (std::find(trained.begin(), trained.end(), scenario_name + " " + std::to_string(seed)) !=
+    if (std::find(trained.begin(), trained.end(), TrainingHomeName(scenario_name, seed)) !=
         trained.end()) {
       throw ConfigError(what + ": " + scenario_name + " seed " + std::to_string(seed) +
                         " is a home the recognizer was trained on (" + recognizer.provenance() +

@@ -26,6 +26,9 @@ std::string CalibrationPath(const std::string& folder_or_file);
 /// or a calibration fitted for another recognizer, naming the `seekbench train` command to run.
 perception::Recognizer LoadRecognizer(const std::string& folder_or_file);
 
+/// How a recognizer names a home it was trained on (Recognizer::training_homes).
+std::string TrainingHomeName(const std::string& scenario_name, long long seed);
+
 /// @throws ConfigError naming `what` and the first seed of `scenario_name` that is one of the
 /// homes `recognizer` was trained on: a fit or a figure there would flatter it.
 void RefuseTrainingHomes(const perception::Recognizer& recognizer, const std::string& scenario_name,

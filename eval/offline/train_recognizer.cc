@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/code_version.h"
+#include "eval/episode/models.h"
 #include "eval/offline/perception_eval.h"
 #include "eval/offline/staged_view.h"
 #include "perception/cloud.h"
@@ -74,7 +75,7 @@ std::string TrainProvenance(const TrainParams& p) {
 std::vector<std::string> TrainingHomeNames(const TrainParams& p) {
   std::vector<std::string> out;
   for (const auto& h : p.homes)
-    for (long long seed : h.seeds) out.push_back(h.scenario.name + " " + std::to_string(seed));
+    for (long long seed : h.seeds) out.push_back(TrainingHomeName(h.scenario.name, seed));
   return out;
 }
 

@@ -41,7 +41,7 @@ struct TrainParams {
   int home_views_per_table{4};
 };
 
-/// The homes of `params` as the recognizer records them: "<scenario name> <seed>" each.
+/// The homes of `params` as the recognizer records them (TrainingHomeName).
 std::vector<std::string> TrainingHomeNames(const TrainParams& params);
 
 /// The provenance string a recognizer trained with `params` carries: a cache key.
