@@ -29,18 +29,27 @@ struct AgentParams {
   double min_confidence{0.5};
   /// A label with at least this posterior is written into the world model.
   double min_likely_confidence{0.1};
-  /// Verification's budget per visit of a table: at most verify_views frames, and no new view
-  /// verify_s after the visit began. Found and absent are decided by the recognizer's fitted
-  /// thresholds (perception/verification.h); undecided at the budget's end, the table is left.
+  /// Verification's budget per visit of a table: at most verify_views places looked from, and no
+  /// new view verify_s after the visit began. Found and absent are decided by the recognizer's
+  /// fitted thresholds (perception/verification.h); undecided at the budget's end, the table is
+  /// left.
   int verify_views{3};
   double verify_s{30.0};
+  /// A table one frame does not hold from side to side (sweep_margin_px inside the image) is
+  /// seen in up to sweep_frames frames, the head panned across it (planning/table_views.h); they
+  /// count as one of verify_views.
+  int sweep_frames{3};
+  double sweep_margin_px{16.0};
   double nav_timeout_factor{3.0};  // give up on a table after this x the expected drive time
   /// While a visit is undecided (or a merged cluster may hide the request), look again from the
   /// table's other free side before moving on; then, while the best cluster for the request
   /// holds at least min_likely_confidence, closer at it: from closer_distance_m off the edge
-  /// nearest it, the head aimed at it.
+  /// nearest it, the head aimed at it. So close, the head looks down so steeply that the arm,
+  /// parked ahead of the torso, would hide the cluster: the robot turns to have it
+  /// closer_bearing_rad to its left, and the head pans to it.
   bool second_view{true};
   double closer_distance_m{0.45};  // table edge to the robot's centre
+  double closer_bearing_rad{M_PI / 2};
   /// Correct odometry by matching base-laser scans to the map's walls and furniture, at most
   /// every match_period_s; a match that would move the estimate more than max_jump_m is
   /// distrusted.
@@ -175,6 +184,8 @@ struct AgentParams {
     a->Visit("nav_timeout_factor", &nav_timeout_factor, 1.0, 30.0);
     a->Visit("second_view", &second_view);
     a->Visit("closer_distance_m", &closer_distance_m, 0.3, 7.5);
+    a->Visit("closer_bearing_rad", &closer_bearing_rad, -2.6, 2.6);
+    a->Visit("sweep_margin_px", &sweep_margin_px, 0.0, 200.0);
     a->Visit("localize", &localize);
     a->Section("scan_match", &scan_match);
     a->Visit("match_period_s", &match_period_s, 0.0, 5.0);

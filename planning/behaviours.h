@@ -84,14 +84,20 @@ class Inspect : public Behaviour {
   void Abandon(AgentContext& ctx) override;
 
  private:
-  /// What the frame shows; Running while another view is on its way.
+  /// What the frame shows; Running while another frame or view is on its way.
   BehaviourResult Perceive(AgentContext& ctx, const Observation& obs);
+  /// The visit ends without the request found: `why` goes into the miss event.
+  BehaviourResult Leave(AgentContext& ctx, double t, const std::string& why);
 
   int table_;
   std::size_t view_{0};  // index into the table's views
   int views_taken_{0};   // frames inspected in this visit
+  int standpoints_{0};   // places looked from in this visit (a sweep's frames share one)
   bool capturing_{false};
-  /// Where the head aims: the table's centre, or the cluster a closer look is for.
+  /// Where the head aims: the table's centre, or across it (TableSweep) when one frame does not
+  /// hold it, or the cluster a closer look is for.
+  std::vector<Eigen::Vector3d> sweep_;
+  std::size_t sweep_frame_{0};
   std::optional<Eigen::Vector3d> aim_W_;
   double aim_start_s_{0}, start_s_{0};
   std::unique_ptr<Navigate> drive_;  // to another view

@@ -82,8 +82,60 @@ std::vector<Pose2> TableViews(const PriorMap& map, const OccupancyGrid& grid, co
   return views;
 }
 
+std::vector<Eigen::Vector3d> TableSweep(const MapTable& t, const Eigen::Isometry3d& X_WB,
+                                        const robots::ShellyParams& robot,
+                                        const CameraIntrinsics& K, int max_frames,
+                                        double margin_px) {
+  const Eigen::Vector3d centre(t.pose.x_m, t.pose.y_m, t.height_m);
+  const Eigen::Vector3d along(std::cos(t.pose.yaw_rad), std::sin(t.pose.yaw_rad), 0.0),
+      across(-along.y(), along.x(), 0.0);
+  // Does the frame aimed at `aim` hold the top's stretch [a, b] along its long axis, side to
+  // side? Its corners must project in front of the camera, within the image's width.
+  const auto holds = [&](const Eigen::Vector3d& aim, double a, double b) {
+    const Eigen::Vector3d aim_B = X_WB.inverse() * aim;
+    const auto [pan, tilt] = robots::HeadLookAt(robot, aim_B);
+    const Eigen::Isometry3d X_CW = (X_WB * robots::HeadCameraInBase(robot, pan, tilt)).inverse();
+    for (double s : {a, b}) {
+      for (double w : {-0.5 * t.width_m, 0.5 * t.width_m}) {
+        const Eigen::Vector3d p_C = X_CW * (centre + s * along + w * across);
+        if (p_C.z() <= 0.0) return false;
+        const double u = K.cx + K.fx * p_C.x() / p_C.z();
+        if (u < margin_px || u > K.width - margin_px) return false;
+      }
+    }
+    return true;
+  };
+  const int most = std::max(1, max_frames);
+  std::vector<Eigen::Vector3d> aims;
+  for (int n = 1; n <= most; ++n) {
+    aims.clear();
+    bool all = true;
+    const double share = t.length_m / n;
+    for (int i = 0; i < n; ++i) {
+      const double a = -0.5 * t.length_m + i * share;
+      aims.push_back(centre + (a + 0.5 * share) * along);
+      all = all && holds(aims.back(), a, a + share);
+    }
+    if (all) break;
+  }
+  return aims;
+}
+
+std::size_t SweepFrameOf(const MapTable& t, const std::vector<Eigen::Vector3d>& sweep,
+                         const Eigen::Vector3d& point_W) {
+  const Eigen::Vector2d along(std::cos(t.pose.yaw_rad), std::sin(t.pose.yaw_rad));
+  const double s = along.dot(point_W.head<2>() - t.pose.position());
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < sweep.size(); ++i) {
+    const double d = std::abs(along.dot(sweep[i].head<2>() - t.pose.position()) - s);
+    if (d < std::abs(along.dot(sweep[best].head<2>() - t.pose.position()) - s)) best = i;
+  }
+  return best;
+}
+
 std::optional<Pose2> CloserView(const OccupancyGrid& grid, const MapTable& t,
-                                const Eigen::Vector2d& point_W, double distance_m) {
+                                const Eigen::Vector2d& point_W, double distance_m,
+                                double bearing_rad) {
   const double c = std::cos(t.pose.yaw_rad), s = std::sin(t.pose.yaw_rad);
   const Eigen::Vector2d along(c, s), across(-s, c);
   const Eigen::Vector2d local(along.dot(point_W - t.pose.position()),
@@ -103,7 +155,7 @@ std::optional<Pose2> CloserView(const OccupancyGrid& grid, const MapTable& t,
       const Eigen::Vector2d p = edge + n * distance_m + tangent * aside;
       if (!grid.Comfortable(grid.ToCell(p)) || !SeesTable(grid, p, t)) continue;
       const Eigen::Vector2d to = point_W - p;
-      return Pose2{p.x(), p.y(), std::atan2(to.y(), to.x())};
+      return Pose2{p.x(), p.y(), WrapAngle(std::atan2(to.y(), to.x()) - bearing_rad)};
     }
   }
   return std::nullopt;

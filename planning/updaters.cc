@@ -233,6 +233,9 @@ double EliminationShare(const AgentContext& ctx, int table) {
 
 bool ReviewByElimination(AgentContext& ctx, double t) {
   Knowledge& k = ctx.k;
+  for (NodeId table : k.table_nodes) {
+    if (k.graph.node(table).unreachable) return false;
+  }
   int pick = -1;
   double pick_share = 0;
   for (int i = 0; i < static_cast<int>(k.sightings.size()); ++i) {

@@ -68,7 +68,8 @@ double EliminationShare(const AgentContext& ctx, int table);
 /// Once every table is searched: the visited table with the largest elimination share, if that
 /// reaches the recognizer's `eliminate` threshold and it was not revisited yet, becomes a candidate
 /// again and the belief (logged as a verify), to be visited once more (Inspect accepts its best
-/// track then by that share). True if so.
+/// track then by that share). True if so. Never while a table is out of reach: the request may
+/// stand there, and the share's premise fails.
 bool ReviewByElimination(AgentContext& ctx, double t);
 
 /// "P(label here) 73%, best cluster 71%, 2 views": the table's belief in the request.

@@ -184,7 +184,8 @@ struct PerceptionSection {
                "geometry_weight + appearance_weight > 0");
     a->Visit("min_confidence", &agent->min_confidence, 0.0, 1.0);
     a->Visit("min_likely_confidence", &agent->min_likely_confidence, 0.0, 1.0);
-    a->Visit("verify_views", &agent->verify_views, 1, 20);  // frames per visit of a table
+    a->Visit("verify_views", &agent->verify_views, 1, 20);  // places looked from per visit
+    a->Visit("sweep_frames", &agent->sweep_frames, 1, 8);   // frames across a long table
     a->Visit("verify_s", &agent->verify_s, 0.0, 600.0);     // no new view this long into a visit
     a->Visit("glimpses", &agent->glimpses);  // look at tables seen while driving; divert
   }

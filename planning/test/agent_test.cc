@@ -66,6 +66,57 @@ TEST(AgentTest, ACloserLookComesFromTheFreeEdgeNearestTheCluster) {
   EXPECT_FALSE(CloserView(grid, a, south, 0.05).has_value());
 }
 
+TEST(AgentTest, ACloserLookTurnsTheArmOutOfTheWay) {
+  const PriorMap map = testing::TwoRoomMap();
+  const OccupancyGrid grid(map, GridParams{});
+  const Eigen::Vector2d south(1.8, 2.95);
+  const auto pose = CloserView(grid, map.tables[0], south, 0.45, M_PI / 2);
+  ASSERT_TRUE(pose.has_value());
+  // Same spot as facing it, the cluster a quarter turn to the robot's left.
+  EXPECT_NEAR(pose->x_m, 1.8, 1e-9);
+  EXPECT_NEAR(pose->yaw_rad, 0.0, 1e-9);
+  const Eigen::Vector2d to = south - pose->position();
+  EXPECT_NEAR(WrapAngle(std::atan2(to.y(), to.x()) - pose->yaw_rad), M_PI / 2, 1e-9);
+}
+
+TEST(AgentTest, TheHeadPansAcrossATableOneFrameDoesNotHold) {
+  const robots::ShellyParams robot;
+  const CameraIntrinsics K = CameraIntrinsics::FromFovy(640, 480, robot.camera_fovy_rad);
+  // The robot 0.75 m off a long edge, facing the table's centre at the origin.
+  const auto from_south = [](const MapTable& t) {
+    return Pose2{0.0, -(0.5 * t.width_m + 0.75), M_PI / 2}.ToIsometry();
+  };
+  const MapTable side_table{"S", 0, Pose2{0, 0, 0}, 0.6, 0.45, 0.6};
+  const auto one = TableSweep(side_table, from_south(side_table), robot, K, 3, 16);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_TRUE(one[0].isApprox(Eigen::Vector3d(0, 0, 0.6)));
+
+  const MapTable counter{"C", 0, Pose2{0, 0, 0}, 2.4, 0.6, 0.9};
+  const auto sweep = TableSweep(counter, from_south(counter), robot, K, 3, 16);
+  ASSERT_GE(sweep.size(), 2u);
+  // Evenly along the long axis, at the top's height, symmetric about the centre.
+  for (const Eigen::Vector3d& aim : sweep) {
+    EXPECT_NEAR(aim.y(), 0.0, 1e-12);
+    EXPECT_NEAR(aim.z(), 0.9, 1e-12);
+  }
+  EXPECT_NEAR(sweep.front().x(), -sweep.back().x(), 1e-12);
+  EXPECT_NEAR(sweep.back().x() - sweep.front().x(), 2.4 * (1.0 - 1.0 / sweep.size()), 1e-12);
+  // Allowed one frame only, the centre (the ends out of view).
+  const auto capped = TableSweep(counter, from_south(counter), robot, K, 1, 16);
+  ASSERT_EQ(capped.size(), 1u);
+  EXPECT_TRUE(capped[0].isApprox(Eigen::Vector3d(0, 0, 0.9)));
+  // Each frame speaks for the stretch around its aim; the end frames for what overhangs.
+  const Eigen::Vector3d left_end(-1.3, 0.1, 0.95), right_end(1.3, -0.1, 0.95);
+  EXPECT_EQ(SweepFrameOf(counter, sweep, left_end), 0u);
+  EXPECT_EQ(SweepFrameOf(counter, sweep, right_end), sweep.size() - 1);
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    EXPECT_EQ(SweepFrameOf(counter, sweep, sweep[i] + Eigen::Vector3d(0.05, 0.2, 0.1)), i);
+  }
+  // The same counter seen end-on: its width fits, one frame.
+  const Eigen::Isometry3d from_end = Pose2{-(1.2 + 0.75), 0.0, 0.0}.ToIsometry();
+  EXPECT_EQ(TableSweep(counter, from_end, robot, K, 3, 16).size(), 1u);
+}
+
 TEST(AgentTest, QueryForAnUnknownLabelIsLoggedAndSearched) {
   Agent agent = MakeAgent();
   agent.StartQuery("unicorn", 0.0);
