@@ -33,7 +33,6 @@ void KeepStretch(const MapTable& t, const std::vector<Eigen::Vector3d>& sweep, s
 BehaviourResult Inspect::Start(AgentContext&, double t) {
   view_ = 0;
   views_taken_ = 0;
-  standpoints_ = 1;
   capturing_ = false;
   sweep_.clear();
   sweep_frame_ = 0;
@@ -65,7 +64,6 @@ BehaviourResult Inspect::Tick(AgentContext& ctx, const Observation& obs, double 
       drive_.reset();
       capturing_ = false;
       aim_start_s_ = t;
-      ++standpoints_;
     }
     return BehaviourResult::Running();
   }
@@ -185,8 +183,11 @@ BehaviourResult Inspect::Perceive(AgentContext& ctx, const Observation& obs) {
   // scenario's budget: the table's other free side, then closer at the best cluster.
   const bool unsure = verdict == perception::Verdict::kUndecided ||
                       (verdict == perception::Verdict::kAbsent && merged);
+  // Places looked from so far: the approach, the other sides taken, a closer look (a sweep's
+  // frames share one).
+  const int places = static_cast<int>(view_) + 1 + (aim_W_ ? 1 : 0);
   const bool look_again =
-      unsure && p.second_view && standpoints_ < p.verify_views && t - start_s_ < p.verify_s;
+      unsure && p.second_view && places < p.verify_views && t - start_s_ < p.verify_s;
   std::optional<Navigate::Goal> next;
   std::string why;
   if (look_again && view_ + 1 < k.views[table_].size()) {

@@ -92,7 +92,6 @@ class Inspect : public Behaviour {
   int table_;
   std::size_t view_{0};  // index into the table's views
   int views_taken_{0};   // frames inspected in this visit
-  int standpoints_{0};   // places looked from in this visit (a sweep's frames share one)
   bool capturing_{false};
   /// Where the head aims: the table's centre, or across it (TableSweep) when one frame does not
   /// hold it, or the cluster a closer look is for.

@@ -126,9 +126,10 @@ std::size_t SweepFrameOf(const MapTable& t, const std::vector<Eigen::Vector3d>& 
   const Eigen::Vector2d along(std::cos(t.pose.yaw_rad), std::sin(t.pose.yaw_rad));
   const double s = along.dot(point_W.head<2>() - t.pose.position());
   std::size_t best = 0;
-  for (std::size_t i = 1; i < sweep.size(); ++i) {
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
     const double d = std::abs(along.dot(sweep[i].head<2>() - t.pose.position()) - s);
-    if (d < std::abs(along.dot(sweep[best].head<2>() - t.pose.position()) - s)) best = i;
+    if (d < best_d) best = i, best_d = d;
   }
   return best;
 }
