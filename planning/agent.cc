@@ -28,6 +28,14 @@ void Agent::GrantPrivileges(Privileged* privileged, PrivilegeSet which) {
   ctx_.privileges = std::move(which);
 }
 
+void Agent::SetSearchPolicy(std::unique_ptr<SearchPolicy> policy) {
+  if (state() == QueryState::kSearching) {
+    throw std::logic_error("Agent::SetSearchPolicy during a query");
+  }
+  policy_ = std::move(policy);
+  executive_.SetPolicy(policy_.get());
+}
+
 void Agent::SetWordVectors(std::shared_ptr<const perception::WordVectors> words) {
   words_ = std::move(words);
   perception::SemanticMemory memory(words_.get(), k_.memory.containers(),

@@ -43,6 +43,10 @@ class Agent {
   /// Swaps modules for ground truth (the scenario's `privileges`, for ablations).
   /// @throws std::invalid_argument if `which` is not empty and `privileged` is null.
   void GrantPrivileges(Privileged* privileged, PrivilegeSet which);
+  /// Another search policy takes over, between queries (nothing before the first query asks
+  /// the policy: episodes of several policies share their passive phase).
+  /// @pre state() is not kSearching.
+  void SetSearchPolicy(std::unique_ptr<SearchPolicy> policy);
   /// The semantic model (word vectors) of the PLSA and of query understanding; without one,
   /// requests must name a label and only direct matching ranks tables.
   void SetWordVectors(std::shared_ptr<const perception::WordVectors> words);

@@ -64,6 +64,8 @@ class Executive {
   Executive(AgentContext* ctx, SearchPolicy* policy, Rng* rng,
             std::vector<BehaviourRow> table = BehaviourTable());
   void SetWordVectors(const perception::WordVectors* words) { words_ = words; }
+  /// The policy the next ask_policy behaviour asks (`policy` outlives the executive).
+  void SetPolicy(SearchPolicy* policy) { policy_ = policy; }
   /// A new query for the request already resolved into the knowledge.
   void StartQuery();
   /// The PLSA's passive phase: wander from table to table (chosen at random with `wander_rng`)

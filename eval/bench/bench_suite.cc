@@ -32,14 +32,17 @@ scenarios::Suite SuiteFor(const BenchSuiteArgs& a, const std::string& seeds) {
   return LoadSuiteFile(a.scenario, {"seeds=" + seeds, "policies=" + a.policies});
 }
 
+// `share_passive`: the episodes of a seed share their passive phase (the runner's default);
+// off, every episode is the work of one bare RunEpisode.
 SuiteOutcome RunFresh(const scenarios::Suite& suite, const BenchSuiteArgs& a,
-                      const std::string& out, int workers) {
+                      const std::string& out, int workers, bool share_passive) {
   fs::remove_all(out);
   SuiteOptions opt;
   opt.out_dir = out;
   opt.models_path = a.models;
   opt.workers = workers;
   opt.pictures = true;
+  opt.share_passive = share_passive;
   return RunSuite(suite, opt);
 }
 
@@ -97,21 +100,23 @@ int BenchSuiteVerb(const BenchSuiteArgs& a) {
     std::cerr << "bench suite: bare loop of " << bare_episodes << " episodes: " << Fixed(bare_s, 1)
               << " s\n";
   }
-  // 2. The same episodes through the harness, with 1 and with N workers.
-  const SuiteOutcome one = RunFresh(small, a, out + "/workers_1", 1);
+  // 2. The same episodes through the harness, with 1 and with N workers, each episode with its
+  // own passive phase as in the bare loop.
+  const SuiteOutcome one = RunFresh(small, a, out + "/workers_1", 1, false);
   const SuiteOutcome many =
-      RunFresh(small, a, out + "/workers_" + std::to_string(workers), workers);
+      RunFresh(small, a, out + "/workers_" + std::to_string(workers), workers, false);
   const double rate_1 = one.episodes_run / one.timing.wall_s * 60.0;
   const double rate_n = many.episodes_run / many.timing.wall_s * 60.0;
   const double scaling = rate_n / (workers * rate_1);
   const double vs_bare = one.timing.wall_s / bare_s - 1.0;
-  // 3. The whole suite with N workers.
   std::optional<SuiteOutcome> all;
-  if (!a.skip_full) all = RunFresh(full, a, out + "/full", workers);
+  // 3. The whole suite with N workers, as users run it (a seed's passive phase once).
+  if (!a.skip_full) all = RunFresh(full, a, out + "/full", workers, true);
 
   text << "bench suite: " << a.scenario << ", policies " << a.policies << ", " << workers
        << " workers on " << DefaultWorkers() << " cores\n"
-       << "  scaling episodes (seeds " << a.scaling_seeds << ", " << bare_episodes << "):\n"
+       << "  scaling episodes (seeds " << a.scaling_seeds << ", " << bare_episodes
+       << ", each with its own passive phase):\n"
        << "    bare in-process loop      " << Fixed(bare_s, 1) << " s\n"
        << "    harness, 1 worker         " << Fixed(one.timing.wall_s, 1) << " s  ("
        << Fixed(rate_1, 2) << " episodes/min; " << Fixed(100.0 * vs_bare, 1)
@@ -122,8 +127,9 @@ int BenchSuiteVerb(const BenchSuiteArgs& a) {
        << " x the 1-worker rate; target >= 0.9)\n";
   if (all) {
     const SuiteTiming& t = all->timing;
-    text << "  full suite (seeds " << a.seeds << ", " << all->episodes_run << " episodes, "
-         << all->episodes_failed << " failed to run): " << Fixed(t.wall_s / 60.0, 1)
+    text << "  full suite (seeds " << a.seeds << ", a seed's passive phase once, "
+         << all->episodes_run << " episodes, " << all->episodes_failed
+         << " failed to run): " << Fixed(t.wall_s / 60.0, 1)
          << " min (target <= 30 min on 2 cores); " << Fixed(all->episodes_run / t.wall_s * 60.0, 2)
          << " episodes/min = " << Fixed(all->episodes_run / t.wall_s * 60.0 / (workers * rate_1), 3)
          << " x " << workers << " x the 1-worker rate\n"

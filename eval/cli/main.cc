@@ -64,6 +64,13 @@ int main(int argc, char** argv) {
                   "Also keep every RGB-D frame (JPEG RGB, millimetre PNG depth) and laser scan "
                   "the agent received in the episodes' replay logs (`video` then shows the "
                   "recorded head camera)");
+    cmd->add_flag("--no-shared-passive", run.unshared,
+                  "Run every episode's passive phase in its own process; by default it runs once "
+                  "per seed for all policies, with the same rows");
+    cmd->add_flag("--test-thread-at-fork", run.thread_at_fork,
+                  "Leave a thread running where a seed's process would fork (tests the way "
+                  "around it)")
+        ->group("");
   };
   auto* run_cmd = app.add_subcommand(
       "run",

@@ -46,6 +46,8 @@ int RunVerb(const RunArgs& a) {
   opt.workers = a.workers;
   opt.pictures = !a.no_pictures;
   opt.replay_sensors = a.log_sensors;
+  opt.share_passive = !a.unshared;
+  opt.thread_at_fork = a.thread_at_fork;
   opt.rerun_failed = a.rerun_failed;
   opt.store_max_pages = a.store_max_pages;
   const SuiteOutcome outcome = RunSuite(suite, opt);

@@ -21,7 +21,9 @@ struct RunArgs {
   long long store_max_pages{0};
   bool json{false};
   bool no_pictures{false};
-  bool log_sensors{false};  // RGB-D frames and laser scans in the replay logs
+  bool log_sensors{false};     // RGB-D frames and laser scans in the replay logs
+  bool unshared{false};        // every episode runs its own passive phase
+  bool thread_at_fork{false};  // tests: SuiteOptions::thread_at_fork
 };
 /// The summary on stdout: one table (or JSON object) per suite; per variant for a sweep.
 void PrintSuiteSummary(const scenarios::Suite& suite, const std::vector<ResultRow>& rows,

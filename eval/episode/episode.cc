@@ -278,6 +278,30 @@ std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, lon
 
 namespace {
 
+// @throws std::invalid_argument if `policy` (or the scenario's wording) needs word vectors
+// and the models have none.
+void RequireWordVectors(const scenarios::Scenario& scenario, const std::string& policy,
+                        bool have_words) {
+  if (const std::string why = NeedsWordVectors(scenario, {policy}); !why.empty() && !have_words) {
+    throw std::invalid_argument(why + ", and the models have none (`seekbench semantics convert`)");
+  }
+}
+
+scenes::SceneSpec CheckedScene(const scenarios::Scenario& scenario, long long seed,
+                               const perception::Recognizer& models) {
+  scenes::SceneSpec spec = EpisodeScene(scenario, seed);
+  for (const auto& o : spec.objects) {
+    const auto& labels = models.labels();
+    if (std::find(labels.begin(), labels.end(), o.category) == labels.end()) {
+      throw std::invalid_argument("the recognizer has no label '" + o.category +
+                                  "'; retrain it with `seekbench train recognizer`");
+    }
+  }
+  return spec;
+}
+
+}  // namespace
+
 // One episode, as its phases: build the home, settle and check it, the passive phase, then each
 // query (place the robot, run the agent, judge the outcome).
 class EpisodeRun {
@@ -285,9 +309,21 @@ class EpisodeRun {
   // Builds the home: the scene, the world, the queries, the policy and the agent.
   EpisodeRun(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
              const AgentModels& models, const EpisodeHooks& hooks);
-  EpisodeTrace Run();
+  EpisodeTrace Run() {
+    Prepare();
+    return Queries();
+  }
+  // Settles and checks the home, then the passive phase; false if the episode ended there.
+  bool Prepare();
+  // The queries (after Prepare), and the trace.
+  EpisodeTrace Queries();
+  void SwitchPolicy(const std::string& policy);
+  void ReleaseCamera() { camera_.reset(); }
 
  private:
+  // The search policy `policy` (handed the oracle only if it declares a privilege); the trace's
+  // privileges are its own and the scenario's.
+  std::unique_ptr<planning::SearchPolicy> MakePolicy(const std::string& policy);
   // Every object must rest where the scene put it, and the world settle; else the episode ends
   // with the reason (false).
   bool SettleAndCheck(std::string* reason);
@@ -328,7 +364,11 @@ class EpisodeRun {
 
   const scenarios::Scenario& scenario_;
   const EpisodeHooks& hooks_;
-  const std::chrono::steady_clock::time_point wall_start_{std::chrono::steady_clock::now()};
+  std::chrono::steady_clock::time_point wall_start_{std::chrono::steady_clock::now()};
+  double prepare_wall_s_{0};     // Prepare's wall time
+  std::string prepare_failure_;  // why the episode ended in Prepare, "" if it did not
+  planning::PolicyOptions policy_options_;
+  bool has_words_;
   const Rng root_;
   EpisodeTrace trace_;
   const scenes::SceneSpec& spec_{trace_.spec};
@@ -350,24 +390,12 @@ class EpisodeRun {
   Observation obs_;
 };
 
-scenes::SceneSpec CheckedScene(const scenarios::Scenario& scenario, long long seed,
-                               const perception::Recognizer& models) {
-  scenes::SceneSpec spec = EpisodeScene(scenario, seed);
-  for (const auto& o : spec.objects) {
-    const auto& labels = models.labels();
-    if (std::find(labels.begin(), labels.end(), o.category) == labels.end()) {
-      throw std::invalid_argument("the recognizer has no label '" + o.category +
-                                  "'; retrain it with `seekbench train recognizer`");
-    }
-  }
-  return spec;
-}
-
 EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
                        const std::string& policy, const AgentModels& agent_models,
                        const EpisodeHooks& hooks)
     : scenario_(scenario),
       hooks_(hooks),
+      has_words_(agent_models.words != nullptr),
       root_(static_cast<std::uint64_t>(seed)),
       trace_([&] {
         EpisodeTrace t;
@@ -387,22 +415,14 @@ EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
   world_.SetBasePose(spec_.robot_start);
   Rng query_rng = root_.Child("queries");
   trace_.queries = PickQueries(spec_, scenario.queries, &query_rng);
-  planning::PolicyOptions policy_options;
-  policy_options.fallback = scenario.semantics.fallback;
-  policy_options.temperature = scenario.semantics.temperature;
-  policy_options.travel_speed_mps = scenario.semantics.travel_speed_mps;
-  policy_options.inspection_s = scenario.semantics.inspection_s;
-  // Only a policy that declares a privilege is handed the oracle.
-  auto search = planning::MakeSearchPolicy(
-      policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle_, policy_options);
-  trace_.privileges = search->privileges();
+  policy_options_.fallback = scenario.semantics.fallback;
+  policy_options_.temperature = scenario.semantics.temperature;
+  policy_options_.travel_speed_mps = scenario.semantics.travel_speed_mps;
+  policy_options_.inspection_s = scenario.semantics.inspection_s;
   const planning::PrivilegeSet swaps{scenario.privileges};
-  for (const auto& [name, p] : planning::PrivilegeNames()) {
-    if (swaps.Has(p)) trace_.privileges.push_back(name);
-  }
   const planning::AgentParams agent_params = AgentParamsFor(scenario, robot_);
   agent_ = std::make_unique<planning::Agent>(PriorMapFromScene(spec_, scenario.prior_map), robot_,
-                                             agent_models.recognizer, std::move(search),
+                                             agent_models.recognizer, MakePolicy(policy),
                                              agent_params, root_.Child("policy"));
   agent_->SetWordVectors(agent_models.words);
   agent_->GrantPrivileges(swaps.on.empty() ? nullptr : &oracle_, swaps);
@@ -421,6 +441,25 @@ EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
       trace_.approach_poses.push_back(views.empty() ? t.pose : views.front());
     }
   }
+}
+
+std::unique_ptr<planning::SearchPolicy> EpisodeRun::MakePolicy(const std::string& policy) {
+  auto search = planning::MakeSearchPolicy(
+      policy, planning::DeclaredPrivileges(policy).empty() ? nullptr : &oracle_, policy_options_);
+  trace_.privileges = search->privileges();
+  const planning::PrivilegeSet swaps{scenario_.privileges};
+  for (const auto& [name, p] : planning::PrivilegeNames()) {
+    if (swaps.Has(p)) trace_.privileges.push_back(name);
+  }
+  return search;
+}
+
+void EpisodeRun::SwitchPolicy(const std::string& policy) {
+  RequireWordVectors(scenario_, policy, has_words_);
+  agent_->SetSearchPolicy(MakePolicy(policy));
+  wall_start_ = std::chrono::steady_clock::now() -
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(prepare_wall_s_));
 }
 
 EpisodeTrace EpisodeRun::Finish(const std::string& reason) {
@@ -763,12 +802,18 @@ void EpisodeRun::Judge(QueryRecord* q, bool timed_out) {
   if (timed_out) q->outcome = "timeout";
 }
 
-EpisodeTrace EpisodeRun::Run() {
-  std::string reason;
-  if (!SettleAndCheck(&reason)) return Finish(reason);
-  if (scenario_.passive_learning.wander_s > 0 && !PassivePhase()) {
-    return Finish(world_.diverged_reason());
+bool EpisodeRun::Prepare() {
+  if (SettleAndCheck(&prepare_failure_) && scenario_.passive_learning.wander_s > 0 &&
+      !PassivePhase()) {
+    prepare_failure_ = world_.diverged_reason();
   }
+  prepare_wall_s_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  return prepare_failure_.empty();
+}
+
+EpisodeTrace EpisodeRun::Queries() {
+  if (!prepare_failure_.empty()) return Finish(prepare_failure_);
   for (std::size_t qi = 0; qi < trace_.queries.size(); ++qi) {
     const QueryEnd end = RunQuery(qi);
     if (end == QueryEnd::kDiverged) return Finish(world_.diverged_reason());
@@ -777,15 +822,21 @@ EpisodeTrace EpisodeRun::Run() {
   return Finish("");
 }
 
-}  // namespace
+EpisodePhases::EpisodePhases(const scenarios::Scenario& scenario, long long seed,
+                             const std::string& policy, const AgentModels& models,
+                             const EpisodeHooks& hooks)
+    : run_((RequireWordVectors(scenario, policy, models.words != nullptr),
+            std::make_unique<EpisodeRun>(scenario, seed, policy, models, hooks))) {}
+EpisodePhases::~EpisodePhases() = default;
+bool EpisodePhases::Prepare() { return run_->Prepare(); }
+void EpisodePhases::SwitchPolicy(const std::string& policy) { run_->SwitchPolicy(policy); }
+void EpisodePhases::ReleaseCamera() { run_->ReleaseCamera(); }
+EpisodeTrace EpisodePhases::Queries() { return run_->Queries(); }
 
 EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,
                         const std::string& policy, const AgentModels& agent_models,
                         const EpisodeHooks& hooks) {
-  if (const std::string why = NeedsWordVectors(scenario, {policy});
-      !why.empty() && !agent_models.words) {
-    throw std::invalid_argument(why + ", and the models have none (`seekbench semantics convert`)");
-  }
+  RequireWordVectors(scenario, policy, agent_models.words != nullptr);
   return EpisodeRun(scenario, seed, policy, agent_models, hooks).Run();
 }
 

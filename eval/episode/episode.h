@@ -177,6 +177,35 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
 /// The queries episode `seed` will ask (no simulation; for rows of an episode that crashed).
 std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed);
 
+class EpisodeRun;
+
+/// One episode in its phases, for the episodes of several policies on one seed. Nothing before
+/// the first query asks the policy: the home, its check and the passive phase are the same for
+/// every policy, so they can run once, and a forked copy of the process per policy switches to
+/// it and runs the queries, with the trace RunEpisode gives (eval/run/episode_group.h).
+class EpisodePhases {
+ public:
+  /// Builds the home and the agent with `policy`; what RunEpisode throws, this throws.
+  EpisodePhases(const scenarios::Scenario& scenario, long long seed, const std::string& policy,
+                const AgentModels& models, const EpisodeHooks& hooks = {});
+  ~EpisodePhases();
+  /// Settles and checks the home, then runs the passive phase; false if the episode ended there
+  /// (Queries then gives the trace, every query with the reason).
+  bool Prepare();
+  /// Another policy takes over. From here the trace's wall time is Prepare's and this
+  /// process's own (siblings forked before this one are not counted).
+  /// @pre Prepare ran and Queries did not.
+  void SwitchPolicy(const std::string& policy);
+  /// Drops the head camera and its GL context (and the renderer's threads), for fork(); the
+  /// next frame makes another, with the same pictures.
+  void ReleaseCamera();
+  /// The queries (none if Prepare failed) and the episode's trace.
+  EpisodeTrace Queries();
+
+ private:
+  std::unique_ptr<EpisodeRun> run_;
+};
+
 /// Runs the episode in this process. Failures inside it (divergence) are recorded in the
 /// trace; misuse (unknown policy, models missing a label) throws.
 EpisodeTrace RunEpisode(const scenarios::Scenario& scenario, long long seed,

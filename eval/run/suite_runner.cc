@@ -22,30 +22,32 @@
 
 #include "core/code_version.h"
 #include "eval/episode/episode.h"
-#include "eval/episode/judge.h"
 #include "eval/episode/models.h"
-#include "eval/replay/replay_log.h"
-#include "eval/report/episode_files.h"
+#include "eval/run/episode_group.h"
+#include "eval/store/episode_id.h"
 #include "eval/store/result_store.h"
 #include "eval/store/row_io.h"
-#include "sim/world.h"
 
 namespace seekbench::eval {
 namespace fs = std::filesystem;
 
 namespace {
 
+// The episodes of one seed of one variant, under each of `policies`, run by one child
+// (eval/run/episode_group.h): one policy, or all those pending that share a passive phase.
 struct Job {
   int variant;  // index into suite.variants
   long long seed;
-  std::string policy;
+  std::vector<std::string> policies;
 };
 
 struct Running {
   Job job;
   pid_t pid;
   std::chrono::steady_clock::time_point start;
-  std::string result_path;
+  std::chrono::steady_clock::time_point last_progress;  // start, or the last rows handed over
+  std::vector<std::string> result_paths;                // per policy
+  std::vector<bool> stored;                             // per policy
   double peak_rss_mb{0.0};
 };
 
@@ -60,62 +62,10 @@ std::string FormatDuration(double s) {
   return buf;
 }
 
-// Resident memory of a process in MiB (0 if it is gone).
-double ResidentMb(pid_t pid) {
-  std::ifstream is("/proc/" + std::to_string(pid) + "/statm");
-  long long size = 0, resident = 0;
-  if (!(is >> size >> resident)) return 0.0;
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
-}
-
-// The child: run, score, draw, hand the rows over in a file; never returns.
-[[noreturn]] void RunChild(const scenarios::SuiteVariant& variant, const Job& job,
-                           const AgentModels& models, const SuiteOptions& opt,
-                           const std::string& out_dir, const std::string& result_path) {
-  int code = 0;
-  std::string text;
-  const scenarios::Scenario& scenario = variant.scenario;
-  const std::string base = out_dir + "/episodes/" + EpisodeId(variant.id, job.policy, job.seed);
-  EpisodeTiming timing;
-  try {
-    const auto t0 = std::chrono::steady_clock::now();
-    ReplayRecorder replay(opt.replay_hz);
-    EpisodeHooks hooks;
-    if (opt.replay_hz > 0) {
-      hooks.on_tick = [&replay](const sim::World& world, double t) {
-        replay.Record(world.model(), world.data(), t);
-      };
-      if (opt.replay_sensors) {
-        hooks.on_observation = [&replay](const Observation& obs) { replay.RecordObservation(obs); };
-      }
-    }
-    const EpisodeTrace trace = RunEpisode(scenario, job.seed, job.policy, models, hooks);
-    JudgeParams jp;
-    jp.exclude_inspection_time = scenario.metrics_exclude_inspection_time;
-    const std::vector<ResultRow> rows = Score(trace, jp);
-    const auto t1 = std::chrono::steady_clock::now();
-    timing.episode_s = std::chrono::duration<double>(t1 - t0).count();
-    WriteEpisodeFiles(trace, variant, job.policy, job.seed, models,
-                      opt.replay_hz > 0 ? &replay : nullptr, opt.pictures, base);
-    timing.outputs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    text = RowsToYaml(rows, trace.failure_reason, timing);
-  } catch (const std::exception& e) {
-    text = RowsToYaml({}, std::string("error: ") + e.what());
-    code = 3;
-  }
-  {
-    std::ofstream os(result_path + ".tmp");
-    os << text;
-  }
-  std::rename((result_path + ".tmp").c_str(), result_path.c_str());
-  std::fflush(nullptr);
-  _exit(code);
-}
-
-std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, const Job& job,
+std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, long long seed,
                                   const std::string& reason) {
   std::vector<ResultRow> rows;
-  for (const auto& q : PlannedQueries(scenario, job.seed)) {
+  for (const auto& q : PlannedQueries(scenario, seed)) {
     ResultRow r;
     r.query_index = q.index;
     r.query = q.category;
@@ -222,24 +172,42 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
   }
 
   std::vector<Job> jobs;
+  int total = 0;  // episodes
   int index = 0;
   for (int vi = 0; vi < static_cast<int>(suite.variants.size()); ++vi) {
     const scenarios::Scenario& sc = suite.variants[vi].scenario;
+    // The episodes of a seed share their passive phase: one job per seed (in seed order).
+    // A shard then takes whole seeds: the index of a seed's episodes is the seed's.
+    const bool share = options.share_passive && sc.passive_learning.wander_s > 0;
+    std::map<long long, std::size_t> job_of_seed;
+    const int first_index = index;
     for (const auto& policy : sc.policies) {
       for (long long seed = sc.seeds.first; seed <= sc.seeds.last; ++seed, ++index) {
-        if (index % options.shard.count != options.shard.index) continue;
+        const long long shard_index = share ? first_index + (seed - sc.seeds.first) : index;
+        if (shard_index % options.shard.count != options.shard.index) continue;
         const auto status =
             store.EpisodeStatus(suite.name, hashes[vi], seed, policy, CodeVersion());
         if (status && !(options.rerun_failed && *status == "failed")) {
           ++outcome.episodes_skipped;
+          continue;
+        }
+        ++total;
+        if (!share) {
+          jobs.push_back({vi, seed, {policy}});
+        } else if (const auto it = job_of_seed.find(seed); it != job_of_seed.end()) {
+          jobs[it->second].policies.push_back(policy);
         } else {
-          jobs.push_back({vi, seed, policy});
+          job_of_seed[seed] = jobs.size();
+          jobs.push_back({vi, seed, {policy}});
         }
       }
     }
+    if (share) {
+      std::sort(jobs.end() - static_cast<std::ptrdiff_t>(job_of_seed.size()), jobs.end(),
+                [](const Job& a, const Job& b) { return a.seed < b.seed; });
+    }
   }
   const bool tty = isatty(STDERR_FILENO);
-  const int total = static_cast<int>(jobs.size());
   if (outcome.episodes_skipped > 0) {
     std::cerr << "seekbench: " << outcome.episodes_skipped << " episodes already in "
               << store.path() << ", skipping them"
@@ -249,12 +217,11 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
   std::vector<Running> running;
   std::size_t next = 0;
   int done = 0;
-  auto report = [&](const Job& job, const std::string& status, double wall) {
+  auto report = [&](const std::string& id, const std::string& status, double wall) {
     ++done;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
     const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
-    const std::string id = EpisodeId(suite.variants[job.variant].id, job.policy, job.seed);
     std::ostringstream line;
     line << "[" << done << "/" << total << "] " << id << ": " << status << " ("
          << FormatDuration(wall) << ")";
@@ -276,120 +243,148 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
     running.clear();
     remove_work_dir();
   };
+  // Stores episode k of a running job: the rows its result file holds, or failed rows for
+  // `failure` when there is none.
+  auto store_episode = [&](Running& run, std::size_t k, const std::string& failure) {
+    const Job& job = run.job;
+    const std::string& policy = job.policies[k];
+    const scenarios::SuiteVariant& variant = suite.variants[job.variant];
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(now - run.last_progress).count();
+    run.last_progress = now;
+    run.stored[k] = true;
+    std::vector<ResultRow> rows;
+    std::string episode_failure = failure;
+    if (failure.empty()) {
+      std::ifstream is(run.result_paths[k]);
+      std::stringstream ss;
+      ss << is.rdbuf();
+      EpisodeTiming timing;
+      rows = RowsFromYaml(ss.str(), &episode_failure, &timing);
+      outcome.timing.episode_s += timing.episode_s;
+      outcome.timing.outputs_s += timing.outputs_s;
+    }
+    if (rows.empty()) rows = FailedRows(variant.scenario, job.seed, episode_failure);
+    EpisodeRecord ep;
+    ep.suite = suite.name;
+    ep.scenario_hash = hashes[job.variant];
+    ep.seed = job.seed;
+    ep.policy = policy;
+    ep.code_version = CodeVersion();
+    ep.config_yaml = configs[job.variant];
+    ep.failure_reason = episode_failure;
+    ep.variant = variant.id;
+    int successes = 0;
+    for (auto& row : rows) {
+      row.suite = suite.name;
+      row.scenario = variant.scenario.name;
+      row.scenario_hash = ep.scenario_hash;
+      row.variant = variant.id;
+      row.params = variant.ParamsJson();
+      row.seed = job.seed;
+      row.policy = policy;
+      row.code_version = CodeVersion();
+      successes += row.status == RowStatus::kSuccess;
+    }
+    ep.status = episode_failure.empty() ? "completed" : "failed";
+    ep.wall_time_s =
+        rows.empty() || rows.front().wall_time_s == 0 ? wall : rows.front().wall_time_s;
+    fs::remove(run.result_paths[k]);
+    outcome.timing.child_wall_s += wall;
+    try {
+      const auto s0 = std::chrono::steady_clock::now();
+      store.WriteEpisode(ep, rows);
+      outcome.timing.store_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    } catch (const std::runtime_error& e) {
+      const std::string why =
+          "cannot store episode " + EpisodeId(variant.id, policy, job.seed) + ": " + e.what() +
+          ". The store keeps the " + std::to_string(outcome.episodes_run) +
+          " episodes this run finished before (one transaction each) and everything stored "
+          "earlier; free space and run the same command again to resume.";
+      stop_all();  // `run` is gone with the others
+      throw std::runtime_error(why);
+    }
+    ++outcome.episodes_run;
+    if (!episode_failure.empty()) ++outcome.episodes_failed;
+    std::ostringstream st;
+    st << successes << "/" << rows.size()
+       << (variant.scenario.queries.task == scenarios::Task::kRank ? " ranked right" : " found");
+    if (!episode_failure.empty()) st << ", " << episode_failure;
+    report(EpisodeId(variant.id, policy, job.seed), st.str(), ep.wall_time_s);
+  };
   const int workers = options.workers > 0 ? options.workers : DefaultWorkers();
-  const double timeout_s = suite.limits.timeout_s;
-  const double memory_mb = suite.limits.memory_mb;
+  EpisodeLimits limits;
+  limits.timeout_s = suite.limits.timeout_s;
+  limits.memory_mb = suite.limits.memory_mb;
+  // A job of several episodes limits each of its episodes itself: it is killed here only when
+  // it hands nothing over for a whole episode's time and a margin.
+  const double group_margin_s = std::max(1.0, 0.05 * limits.timeout_s);
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < workers) {
-      const Job job = jobs[next++];
-      const std::string result_path = work_dir + "/" + std::to_string(next) + ".yaml";
-      fs::remove(result_path);
+      const Job& job = jobs[next++];
+      const scenarios::SuiteVariant& variant = suite.variants[job.variant];
+      std::vector<GroupEpisode> episodes;
+      for (std::size_t k = 0; k < job.policies.size(); ++k) {
+        GroupEpisode e;
+        e.policy = job.policies[k];
+        e.result_path = work_dir + "/" + std::to_string(next) + "_" + std::to_string(k) + ".yaml";
+        e.files_base = out_dir + "/episodes/" + EpisodeId(variant.id, e.policy, job.seed);
+        fs::remove(e.result_path);
+        episodes.push_back(e);
+      }
       std::fflush(nullptr);
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0)
-        RunChild(suite.variants[job.variant], job, models, options, out_dir, result_path);
-      running.push_back({job, pid, std::chrono::steady_clock::now(), result_path});
+      if (pid == 0) RunEpisodeGroup(variant, job.seed, episodes, models, options, limits);
+      Running run{job, pid, std::chrono::steady_clock::now(), {}, {}, {}, 0.0};
+      run.last_progress = run.start;
+      for (const auto& e : episodes) run.result_paths.push_back(e.result_path);
+      run.stored.assign(episodes.size(), false);
+      running.push_back(std::move(run));
     }
-    // Reap one finished child (or kill one past its limits).
-    bool reaped = false;
-    for (auto it = running.begin(); it != running.end() && !reaped;) {
+    // Store the episodes handed over, reap the children that ended (or kill those past their
+    // limits).
+    bool progressed = false;
+    for (auto it = running.begin(); it != running.end();) {
+      for (std::size_t k = 0; k < it->stored.size(); ++k) {
+        if (!it->stored[k] && fs::exists(it->result_paths[k])) {
+          store_episode(*it, k, "");
+          progressed = true;
+        }
+      }
       int status = 0;
-      const pid_t r = waitpid(it->pid, &status, WNOHANG);
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
       std::string killed;
-      if (r == 0) {
-        const double rss = ResidentMb(it->pid);
-        it->peak_rss_mb = std::max(it->peak_rss_mb, rss);
-        char buf[160];
-        if (wall > timeout_s) {
-          killed = "wall_timeout: killed after " + FormatDuration(wall);
-        } else if (memory_mb > 0 && rss > memory_mb) {
-          std::snprintf(buf, sizeof(buf),
-                        "memory_limit: killed at %.0f MiB resident (limit %.0f MiB)", rss,
-                        memory_mb);
-          killed = buf;
-        } else {
+      if (waitpid(it->pid, &status, WNOHANG) == 0) {
+        const bool group = it->stored.size() > 1;
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                          (group ? it->last_progress : it->start))
+                                .count();
+        EpisodeLimits own = limits;
+        if (group) own.timeout_s += group_margin_s;
+        killed = OverLimits(it->pid, wall, own, &it->peak_rss_mb);
+        if (killed.empty()) {
           ++it;
           continue;
         }
         kill(it->pid, SIGKILL);
         waitpid(it->pid, &status, 0);
       }
-      const Job job = it->job;
-      const scenarios::SuiteVariant& variant = suite.variants[job.variant];
-      std::vector<ResultRow> rows;
-      std::string episode_failure = killed;
-      if (killed.empty() && WIFSIGNALED(status)) {
-        episode_failure = std::string("crash: signal ") + std::to_string(WTERMSIG(status)) + " (" +
-                          strsignal(WTERMSIG(status)) + ")";
-        if (WTERMSIG(status) == SIGKILL) episode_failure += ", perhaps the kernel's OOM killer";
-      } else if (killed.empty()) {
-        std::ifstream is(it->result_path);
-        std::stringstream ss;
-        ss << is.rdbuf();
-        if (!is) {
-          episode_failure =
-              "crash: exit " + std::to_string(WEXITSTATUS(status)) + " without a result";
-        } else {
-          EpisodeTiming timing;
-          rows = RowsFromYaml(ss.str(), &episode_failure, &timing);
-          outcome.timing.episode_s += timing.episode_s;
-          outcome.timing.outputs_s += timing.outputs_s;
+      const bool apart = killed.empty() && WIFEXITED(status) && WEXITSTATUS(status) == kRunApart;
+      for (std::size_t k = 0; k < it->stored.size(); ++k) {
+        if (it->stored[k]) continue;
+        const bool handed = killed.empty() && fs::exists(it->result_paths[k]);
+        if (!handed && apart) {
+          jobs.insert(jobs.begin() + static_cast<std::ptrdiff_t>(next),
+                      Job{it->job.variant, it->job.seed, {it->job.policies[k]}});
+          continue;
         }
+        store_episode(*it, k, handed ? "" : killed.empty() ? ExitFailure(status) : killed);
       }
-      if (rows.empty()) rows = FailedRows(variant.scenario, job, episode_failure);
-      EpisodeRecord ep;
-      ep.suite = suite.name;
-      ep.scenario_hash = hashes[job.variant];
-      ep.seed = job.seed;
-      ep.policy = job.policy;
-      ep.code_version = CodeVersion();
-      ep.config_yaml = configs[job.variant];
-      ep.failure_reason = episode_failure;
-      ep.variant = variant.id;
-      int successes = 0;
-      for (auto& row : rows) {
-        row.suite = suite.name;
-        row.scenario = variant.scenario.name;
-        row.scenario_hash = ep.scenario_hash;
-        row.variant = variant.id;
-        row.params = variant.ParamsJson();
-        row.seed = job.seed;
-        row.policy = job.policy;
-        row.code_version = CodeVersion();
-        successes += row.status == RowStatus::kSuccess;
-      }
-      ep.status = episode_failure.empty() ? "completed" : "failed";
-      ep.wall_time_s =
-          rows.empty() || rows.front().wall_time_s == 0 ? wall : rows.front().wall_time_s;
-      fs::remove(it->result_path);
       it = running.erase(it);
-      reaped = true;
-      outcome.timing.child_wall_s += wall;
-      try {
-        const auto s0 = std::chrono::steady_clock::now();
-        store.WriteEpisode(ep, rows);
-        outcome.timing.store_s +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-      } catch (const std::runtime_error& e) {
-        stop_all();
-        throw std::runtime_error(
-            "cannot store episode " + EpisodeId(variant.id, job.policy, job.seed) + ": " +
-            e.what() + ". The store keeps the " + std::to_string(outcome.episodes_run) +
-            " episodes this run finished before (one transaction each) and everything stored "
-            "earlier; free space and run the same command again to resume.");
-      }
-      ++outcome.episodes_run;
-      if (!episode_failure.empty()) ++outcome.episodes_failed;
-      std::ostringstream st;
-      st << successes << "/" << rows.size()
-         << (variant.scenario.queries.task == scenarios::Task::kRank ? " ranked right" : " found");
-      if (!episode_failure.empty()) st << ", " << episode_failure;
-      report(job, st.str(), wall);
+      progressed = true;
     }
-    if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!progressed && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   remove_work_dir();
   outcome.timing.workers = workers;

@@ -32,6 +32,11 @@ struct SuiteOptions {
   long long store_max_pages{0};  // > 0: cap the store (simulates a full disk in tests)
   double replay_hz{10.0};        // episodes/<id>.replay frames per sim second; 0: none
   bool replay_sensors{false};    // the replay logs also hold every RGB-D frame and laser scan
+  /// The episodes of a seed share its passive phase: it runs once, and a copy of that process
+  /// per policy runs the queries (eval/run/episode_group.h); the same rows either way.
+  bool share_passive{true};
+  /// Tests: a thread is left running where a seed's process would fork (kRunApart's path).
+  bool thread_at_fork{false};
 };
 
 /// Where a suite run's time went (wall clock, seconds), to measure the harness itself.

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -177,6 +178,64 @@ TEST(SuiteRunTest, LimitsBecomeRecordedFailuresAndRerunFailedRetriesThem) {
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3);  // every planned query, failed
   EXPECT_NE(rows.find(R"("failure_reason":"wall_timeout: killed after)"), std::string::npos)
       << rows;
+}
+
+// Every file of the episodes' folder of `out`, name and bytes.
+std::map<std::string, std::string> EpisodeFiles(const std::string& out) {
+  std::map<std::string, std::string> files;
+  for (const auto& f : fs::recursive_directory_iterator(out + "/episodes")) {
+    if (f.is_regular_file()) {
+      files[fs::relative(f.path(), out).string()] = testing::Slurp(f.path().string());
+    }
+  }
+  return files;
+}
+
+TEST(SuiteRunTest, ThePassivePhaseRunsOncePerSeedWithTheSameRowsAndFiles) {
+  const std::string dir = Dir("shared");
+  std::ofstream(dir + "/learn.yaml")
+      << "name: learn\nrobot: {camera: {width: 320, height: 240}}\nqueries: {count: 1, start: "
+         "random}\npassive_learning: {wander_s: 30, buffer_images: 4}\nseeds: 0..1\n"
+         "policies: [tsp, random, ground_truth]\n";
+  const auto shared =
+      RunCli("run " + dir + "/learn.yaml" + Models() + " --workers 2 --out " + dir + "/shared");
+  ASSERT_EQ(shared.code, 0) << shared.err;
+  EXPECT_EQ(shared.err.find("threads left"), std::string::npos) << shared.err;
+  const auto alone = RunCli("run " + dir + "/learn.yaml" + Models() +
+                            " --workers 2 --no-shared-passive --out " + dir + "/alone");
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  const std::string rows = Rows(dir + "/alone");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 6);
+  EXPECT_EQ(Rows(dir + "/shared"), rows);
+  // The timelines (the passive phase's events too), replay logs and pictures are the same
+  // bytes.
+  const auto files = EpisodeFiles(dir + "/alone");
+  EXPECT_GE(files.size(), 6u * 3u);
+  EXPECT_EQ(EpisodeFiles(dir + "/shared"), files);
+  EXPECT_NE(files.at("episodes/learn/random_seed1.timeline.txt").find("wandering 30 s"),
+            std::string::npos);
+  // A process with another thread is not forked: its first episode ends in it, the others run
+  // on their own.
+  const auto apart = RunCli("run " + dir + "/learn.yaml" + Models() +
+                            " --workers 2 --test-thread-at-fork --out " + dir + "/apart");
+  ASSERT_EQ(apart.code, 0) << apart.err;
+  EXPECT_NE(apart.err.find("other episodes run on their own"), std::string::npos) << apart.err;
+  EXPECT_NE(apart.err.find("6 episodes run (0 failed to run)"), std::string::npos) << apart.err;
+  EXPECT_EQ(Rows(dir + "/apart"), rows);
+  // Each copy is an episode's process under the suite's limits.
+  std::ofstream(dir + "/limited.yaml") << "suite: limited\nscenarios: [learn.yaml]\nseeds: 0\n"
+                                          "episode: {timeout_s: 300, memory_mb: 1}\n";
+  const auto limited =
+      RunCli("suite run " + dir + "/limited.yaml" + Models() + " --out " + dir + "/limited");
+  ASSERT_EQ(limited.code, 0) << limited.err;
+  const std::string failed = Rows(dir + "/limited");
+  EXPECT_EQ(std::count(failed.begin(), failed.end(), '\n'), 3);
+  std::size_t killed = 0;
+  for (std::size_t at = 0; (at = failed.find("memory_limit: killed at", at)) != std::string::npos;
+       ++at) {
+    ++killed;
+  }
+  EXPECT_EQ(killed, 3u) << failed;
 }
 
 // An episode of suite small_suite from another code version ("v0-old").
