@@ -115,7 +115,7 @@ struct TrainArgs {
   std::vector<std::string> homes{"scenarios/thesis/ch9_policies.yaml",
                                  "scenarios/thesis/ch8_apartment.yaml",
                                  "scenarios/procedural/homes.yaml"};
-  std::string home_seeds{"120..149"};
+  std::string home_seeds{"120..179"};
   int home_views{4};  // per table
   bool no_homes{false};
   bool json{false};
