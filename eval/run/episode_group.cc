@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -28,15 +29,6 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string FormatDuration(double s) {
-  char buf[32];
-  if (s >= 60)
-    std::snprintf(buf, sizeof(buf), "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
-  else
-    std::snprintf(buf, sizeof(buf), "%.0fs", s);
-  return buf;
 }
 
 // The names of this process's threads other than the calling one.
@@ -131,6 +123,17 @@ int FinishEpisode(Recorded* r, const scenarios::SuiteVariant& variant, long long
 }
 
 }  // namespace
+
+std::string FormatDuration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
+  else if (s >= 60)
+    std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
+  else
+    std::snprintf(buf, sizeof(buf), "%.0fs", s);
+  return buf;
+}
 
 double ResidentMb(pid_t pid) {
   std::ifstream is("/proc/" + std::to_string(pid) + "/statm");

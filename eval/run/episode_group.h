@@ -24,6 +24,9 @@ struct EpisodeLimits {
   double memory_mb{0.0};   // resident; 0: none
 };
 
+/// "42s", "3m05s", "1h02m".
+std::string FormatDuration(double s);
+
 /// Resident memory of a process in MiB (0 if it is gone).
 double ResidentMb(pid_t pid);
 

@@ -51,17 +51,6 @@ struct Running {
   double peak_rss_mb{0.0};
 };
 
-std::string FormatDuration(double s) {
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
-  else if (s >= 60)
-    std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
-  else
-    std::snprintf(buf, sizeof(buf), "%.0fs", s);
-  return buf;
-}
-
 std::vector<ResultRow> FailedRows(const scenarios::Scenario& scenario, long long seed,
                                   const std::string& reason) {
   std::vector<ResultRow> rows;
