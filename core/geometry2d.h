@@ -25,6 +25,10 @@ double DistanceToSegment(const Vec& p, const Vec& a, const Vec& b) {
   return (ClosestPointOnSegment(p, a, b) - p).norm();
 }
 
+/// Whether segments a-b and c-d cross or touch.
+bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                       const Eigen::Vector2d& d);
+
 /// p in the frame of a rectangle centred at `centre`: x along its heading (its length), y
 /// across (its width).
 Eigen::Vector2d InRectFrame(const Pose2& centre, const Eigen::Vector2d& p);

@@ -118,6 +118,9 @@ struct AgentParams {
   double handover_release_m{0.02};
   double handover_retreat_m{0.10};
   double handover_back_off_m{0.30};
+  /// Carrying, the base faces where it drives until this much of the path is left
+  /// (PathFollower::SetFaceTravel; 0: it faces the goal's heading all the way).
+  double carry_face_travel_m{0.8};
   /// The drive to the person stops handover_approach_m short, facing them; the base covers the
   /// rest straight in at handover_drive_in_mps, within handover_drive_in_s.
   double handover_approach_m{0.40};
@@ -128,9 +131,22 @@ struct AgentParams {
   double station_max_speed_mps{0.05};
   double station_max_yaw_rate_radps{0.1};
   double grasp_look_match_m{0.12};  // the re-segmented object within this of the sighting
+  /// ... or after an empty grasp, an object of its size (largest extent within this fraction)
+  /// within grasp_look_rematch_m: the fingers may have pushed it.
+  double grasp_look_rematch_m{0.3};
+  double grasp_look_size_tolerance{0.4};
   /// The look before a grasp is taken this far behind the grasp pose: from closer, the
   /// tilting laser's housing hides the tabletop below the head.
   double grasp_look_back_m{0.35};
+  /// ... and the base turns up to this far off the grasp's heading where that housing would
+  /// still hide part of the object (the head pans to it).
+  double grasp_look_turn_max_rad{0.6};
+  /// At the grasp pose the base servos (station_gain_per_s) until within these of it, for at
+  /// most grasp_align_s: the drive's goal tolerance turns the shoulder's heading to a grasp
+  /// more than a slanted contact allows.
+  double grasp_align_tolerance_m{0.008};
+  double grasp_align_tolerance_rad{0.01};
+  double grasp_align_s{3.0};
   /// Exploring (a prior map without its containers): while driving, one RGB-D frame every
   /// detect_period_s is searched for tables (perception/table_detection.h); a plane is a new
   /// table if it is large enough and stands on legs.
@@ -216,6 +232,7 @@ struct AgentParams {
     a->Visit("handover_release_m", &handover_release_m, 0.0, 0.3);
     a->Visit("handover_retreat_m", &handover_retreat_m, 0.0, 0.5);
     a->Visit("handover_back_off_m", &handover_back_off_m, 0.0, 1.0);
+    a->Visit("carry_face_travel_m", &carry_face_travel_m, 0.0, 10.0);
     a->Visit("handover_approach_m", &handover_approach_m, 0.0, 2.0);
     a->Visit("handover_drive_in_mps", &handover_drive_in_mps, 0.01, 1.0);
     a->Visit("handover_drive_in_s", &handover_drive_in_s, 1.0, 120.0);
@@ -223,7 +240,13 @@ struct AgentParams {
     a->Visit("station_max_speed_mps", &station_max_speed_mps, 0.0, 1.0);
     a->Visit("station_max_yaw_rate_radps", &station_max_yaw_rate_radps, 0.0, 2.0);
     a->Visit("grasp_look_match_m", &grasp_look_match_m, 0.0, 1.2);
+    a->Visit("grasp_look_rematch_m", &grasp_look_rematch_m, 0.0, 3.0);
+    a->Visit("grasp_look_size_tolerance", &grasp_look_size_tolerance, 0.0, 10.0);
     a->Visit("grasp_look_back_m", &grasp_look_back_m, 0.0, 3.5);
+    a->Visit("grasp_look_turn_max_rad", &grasp_look_turn_max_rad, 0.0, 1.5707963267948966);
+    a->Visit("grasp_align_tolerance_m", &grasp_align_tolerance_m, 0.0, 0.5);
+    a->Visit("grasp_align_tolerance_rad", &grasp_align_tolerance_rad, 0.0, 1.0);
+    a->Visit("grasp_align_s", &grasp_align_s, 0.0, 60.0);
     a->Section("frontier", &frontier);
     a->Section("table_detection", &table_detection);
     a->Visit("table_wall_margin_m", &table_wall_margin_m, 0.0, 1.0);

@@ -1,6 +1,7 @@
 // Grasp and HandOver: the arm's part of the delivery.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -66,6 +67,31 @@ std::vector<ArmMotion::Move> AlongPath(const std::vector<robots::ArmQ>& path, do
     moves.push_back({path[k], gripper_m, std::max(1e-3, share * total_s), k + 1 == path.size()});
   }
   return moves;
+}
+
+// `pose` turned the least (in steps of a tenth of `max_turn_rad` either way, up to it) for the
+// head camera to see all of `target` past the robot's own body (robots::SightBlockedBy): below
+// the head, the tilting laser's housing hides what lies straight ahead. `pose` if no turn helps.
+Pose2 ClearSightPose(const robots::ShellyParams& robot, const Pose2& pose,
+                     const GraspTarget& target, double max_turn_rad) {
+  const Eigen::Vector3d c = target.centroid_W;
+  const Eigen::Vector2d along = (c.head<2>() - pose.position()).normalized();
+  const Eigen::Vector3d side =
+      0.5 * target.footprint_m.x() * Eigen::Vector3d(-along.y(), along.x(), 0);
+  const std::array<Eigen::Vector3d, 4> points = {c, Eigen::Vector3d(c.x(), c.y(), target.top_z_m),
+                                                 c + side, c - side};
+  constexpr int kSteps = 10;
+  for (int k = 0; k <= 2 * kSteps; ++k) {
+    // 0, +1, -1, +2, -2, ... tenths.
+    Pose2 turned = pose;
+    turned.yaw_rad += ((k + 1) / 2) * (k % 2 ? 1.0 : -1.0) * max_turn_rad / kSteps;
+    const Eigen::Isometry3d X_BW = turned.ToIsometry().inverse();
+    bool clear = true;
+    for (const auto& p_W : points)
+      clear = clear && robots::SightBlockedBy(robot, X_BW * p_W, 0.01).empty();
+    if (clear) return turned;
+  }
+  return pose;
 }
 
 // The obstacles with the object to grasp, its seen and completed surface in the octree: the
@@ -157,10 +183,12 @@ BehaviourResult Grasp::NextPose(AgentContext& ctx, double t) {
     const Eigen::Vector2d back =
         base.position() -
         p.grasp_look_back_m * Eigen::Vector2d(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
-    const Pose2 look{back.x(), back.y(), base.yaw_rad};
     const bool free = grid.Free(grid.ToCell(back)) && grid.SegmentFree(back, base.position());
-    drive_ = std::make_unique<Navigate>(
-        Navigate::Goal{free ? look : base, Navigate::Purpose::kGraspApproach, table_});
+    const Pose2 look =
+        ClearSightPose(ctx.robot, free ? Pose2{back.x(), back.y(), base.yaw_rad} : base,
+                       *ctx.k.found, p.grasp_look_turn_max_rad);
+    drive_ =
+        std::make_unique<Navigate>(Navigate::Goal{look, Navigate::Purpose::kGraspApproach, table_});
     if (drive_->Start(ctx, t).running()) {
       ++poses_tried_;
       step_ = Step::kApproach;
@@ -188,13 +216,24 @@ BehaviourResult Grasp::Tick(AgentContext& ctx, const Observation& obs, double dt
         return NextPose(ctx, t);
       }
       drive_.reset();
-      if (step_ == Step::kApproach) {
-        step_ = Step::kLook;
-        step_start_s_ = t;
-        return BehaviourResult::Running();
-      }
+      step_ = step_ == Step::kApproach ? Step::kLook : Step::kAlign;
+      step_start_s_ = t;
       *cmd = ctx.Hold();
-      return StartArm(ctx, obs, t);
+      return BehaviourResult::Running();
+    }
+    case Step::kAlign: {
+      // The drive stops within its tolerance; the grasp was chosen for the pose itself (the
+      // 4-DOF's fingers close across the shoulder's heading to it).
+      const AgentParams& p = ctx.params;
+      const Pose2& now = ctx.k.estimate;
+      *cmd = ctx.Hold();
+      if (((station_.position() - now.position()).norm() < p.grasp_align_tolerance_m &&
+           std::abs(WrapAngle(station_.yaw_rad - now.yaw_rad)) < p.grasp_align_tolerance_rad) ||
+          t - step_start_s_ >= p.grasp_align_s) {
+        return StartArm(ctx, obs, t);
+      }
+      KeepStation(ctx, cmd);
+      return BehaviourResult::Running();
     }
     case Step::kLook:
       return Look(ctx, obs, t, cmd);
@@ -266,19 +305,24 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
   } else {
     view = perception::SegmentView(*obs.rgbd, X_WC, k.RegionOf(table_), params);
   }
+  // The nearest object; after a grasp that held nothing (the fingers may have pushed it), the
+  // nearest of its size within grasp_look_rematch_m.
   const perception::ObjectCandidate* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
+  const double size = std::max(k.found->footprint_m.x(), k.found->height_m);
   for (const auto& o : view.segmentation.objects) {
     const double d = (o.centroid_W - k.found->centroid_W).head<2>().norm();
-    if (d < best_d) best_d = d, best = &o;
+    const bool alike = std::abs(o.extent_m.maxCoeff() - size) <= p.grasp_look_size_tolerance * size;
+    if (d < best_d && (d <= p.grasp_look_match_m || attempts_ == 0 || alike)) best_d = d, best = &o;
   }
+  const double match_m = attempts_ == 0 ? p.grasp_look_match_m : p.grasp_look_rematch_m;
   if (best) {
     const perception::TableRegion region = k.RegionOf(table_);
     const Eigen::Vector3d camera_W = X_WC.translation();
     obstacles_ = ObstaclesFromView(view, static_cast<int>(best - view.segmentation.objects.data()),
                                    p.arm_scene, &region, &camera_W, &rng_);
   }
-  if (best_d > p.grasp_look_match_m) {
+  if (best_d > match_m) {
     std::ostringstream why;
     why.precision(3);
     why << "the object is not where it was seen (" << view.segmentation.objects.size() << " objects"
@@ -318,6 +362,7 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
   drive_ =
       std::make_unique<Navigate>(Navigate::Goal{base, Navigate::Purpose::kGraspApproach, table_});
   if (drive_->Start(ctx, t).running()) {
+    station_ = base;
     step_ = Step::kDriveIn;
     return BehaviourResult::Running();
   }
@@ -477,7 +522,9 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose, const robo
   // Holding the object: its box in the gripper frame, shrunk so it may leave the table.
   checker.SetGripper(0.5 * site.width_m);
   checker.AttachBox(held_.X_GO, (held_.half_m - Eigen::Vector3d::Constant(0.005)).cwiseMax(0.005));
-  if (!PathFree(checker, w.way_up, step, &contact)) return "the lift collides (" + contact + ")";
+  if (!PathFree(*LiftChecker(ctx, pose, site, w.grasp), w.way_up, step, &contact)) {
+    return "the lift collides (" + contact + ")";
+  }
   // The carry pose: the ready pose, or farther out or higher if the object held there would
   // touch the robot (a long one, the tilting laser's housing). Carried nearer the head (0.18 m
   // out, 1.30 m up) the hand met no door frame on scene seeds 100..104, but three objects slipped
@@ -515,6 +562,38 @@ std::string Grasp::PlanArmMoves(AgentContext& ctx, const Pose2& pose, const robo
   const auto carry_moves = ArmMotion::PathMoves(back, 0.0);
   moves->insert(moves->end(), carry_moves.begin(), carry_moves.end());
   return "";
+}
+
+std::unique_ptr<ArmCollisionChecker> Grasp::LiftChecker(const AgentContext& ctx, const Pose2& pose,
+                                                        const GraspSite& site,
+                                                        const robots::ArmQ& grasp) const {
+  // A neighbour the held object already touches where it stands (a part of it segmented
+  // apart, or an object standing against it) does not stop a straight lift, which parts from
+  // it: such boxes are left out, one at a time.
+  ArmObstacles parted = obstacles_;
+  // Depth points inside the held object's box where it stands are its own (or what it leans
+  // on).
+  const Eigen::Isometry3d X_OW =
+      (pose.ToIsometry() * robots::ArmForwardKinematics(ctx.robot, grasp) * held_.X_GO).inverse();
+  std::erase_if(parted.points_W, [&](const Eigen::Vector3d& p_W) {
+    return ((X_OW * p_W).cwiseAbs() - held_.half_m).maxCoeff() < 0.0;
+  });
+  constexpr const char* kHeld = "held object - ";
+  for (;;) {
+    auto checker = std::make_unique<ArmCollisionChecker>(ctx.robot, pose, parted,
+                                                         ctx.params.arm_scene.padding_m);
+    checker->SetGripper(0.5 * site.width_m);
+    checker->AttachBox(held_.X_GO,
+                       (held_.half_m - Eigen::Vector3d::Constant(0.005)).cwiseMax(0.005));
+    const std::string contact = checker->Contact(grasp, false);
+    const auto touched =
+        contact.rfind(kHeld, 0) == 0
+            ? std::find_if(parted.boxes.begin(), parted.boxes.end(),
+                           [&](const auto& b) { return b.name == contact.substr(strlen(kHeld)); })
+            : parted.boxes.end();
+    if (touched == parted.boxes.end()) return checker;
+    parted.boxes.erase(touched);
+  }
 }
 
 BehaviourResult Grasp::ArmDone(AgentContext& ctx, const Observation& obs, double t) {

@@ -65,6 +65,7 @@ bool Navigate::Drive(AgentContext& ctx, double t, const std::string& why) {
   }
   replans_ = recoveries_ = 0;
   ctx.follower.SetPath(plan.waypoints, goal_.pose.yaw_rad);
+  ctx.follower.SetFaceTravel(k.Holding() ? p.carry_face_travel_m : 0.0);
   grid_revision_ = k.grid_revision;
   budget_s_ = p.nav_timeout_factor * (plan.length_m / p.follower.max_speed_mps + 5.0);
   start_s_ = t;

@@ -147,7 +147,7 @@ class Grasp : public Behaviour {
   void Abandon(AgentContext& ctx) override;
 
  private:
-  enum class Step { kApproach, kLook, kDriveIn, kArm, kRetract };
+  enum class Step { kApproach, kLook, kDriveIn, kAlign, kArm, kRetract };
   /// Drives toward the next base pose that has a path; Failed if none is left.
   BehaviourResult NextPose(AgentContext& ctx, double t);
   BehaviourResult Look(AgentContext& ctx, const Observation& obs, double t, Command* cmd);
@@ -162,6 +162,11 @@ class Grasp : public Behaviour {
   std::string PlanArmMoves(AgentContext& ctx, const Pose2& pose, const robots::ArmQ& from,
                            const GraspSite& site, const GraspWaypoints& w,
                            std::vector<ArmMotion::Move>* moves, double t);
+  /// The checks of the lift from joint angles `grasp`, holding the object (held_) closed on
+  /// `site`: the look's obstacles but those the object already touches there.
+  std::unique_ptr<ArmCollisionChecker> LiftChecker(const AgentContext& ctx, const Pose2& pose,
+                                                   const GraspSite& site,
+                                                   const robots::ArmQ& grasp) const;
   BehaviourResult ArmDone(AgentContext& ctx, const Observation& obs, double t);
   /// The base's twist back to where the arm's motion began: the arm's reaction and its contacts
   /// push the base, and the grasp was planned from there.
@@ -170,8 +175,8 @@ class Grasp : public Behaviour {
   Step step_{Step::kApproach};
   int table_{-1};  // the table the object stands on
   GraspPlan grasps_;
-  GraspSite site_;               // the grasp chosen at the look
-  Pose2 station_;                // where the base stood when the arm began to move
+  GraspSite site_;  // the grasp chosen at the look
+  Pose2 station_;   // the grasp pose while aligning; where the base stood when the arm began
   std::string retract_failure_;  // after folding the arm: fail with this ("": the next pose)
   std::size_t index_{0};
   int attempts_{0};

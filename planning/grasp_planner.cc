@@ -214,6 +214,10 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
           ++blocked;
           continue;
         }
+        if (grid.CrossesWall(p, tip)) {
+          ++blocked;
+          continue;
+        }
         const Pose2 base{p.x(), p.y(), bearing};
         const GraspWaypoints w = ReachableGrasp(site, base, robot, params);
         if (!w.ok) {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <queue>
 
+#include "core/geometry2d.h"
+
 namespace seekbench::planning {
 namespace {
 
@@ -26,6 +28,7 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
   height_ = static_cast<int>(
       std::ceil((map.footprint.y1_m - map.footprint.y0_m + 2 * pad) / p_.resolution_m));
   const int n = width_ * height_;
+  for (const auto& w : map.walls) walls_.emplace_back(w.a, w.b);
   occupied_.assign(n, 0);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
@@ -256,6 +259,11 @@ Eigen::Vector2i OccupancyGrid::ToCell(const Eigen::Vector2d& p_W) const {
 
 Eigen::Vector2d OccupancyGrid::ToWorld(const Eigen::Vector2i& c) const {
   return origin_ + (c.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * p_.resolution_m;
+}
+
+bool OccupancyGrid::CrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  return std::any_of(walls_.begin(), walls_.end(),
+                     [&](const auto& w) { return SegmentsIntersect(a, b, w.first, w.second); });
 }
 
 bool OccupancyGrid::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -90,6 +90,9 @@ class OccupancyGrid {
   void AddObstacle(const Pose2& pose, double length_m, double width_m);
   /// Distance (m) from the cell to the nearest raw obstacle of the prior map.
   double Clearance(const Eigen::Vector2i& c) const { return clearance_[Index(c)]; }
+  /// True if the straight segment a-b crosses a wall of the prior map (an arm does not reach
+  /// through one; the base may stand free beside a table on the wall's other side).
+  bool CrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// True if the straight segment a-b stays in free (or, with `comfortable`, comfortable) cells.
   bool SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    bool comfortable = false) const;
@@ -111,6 +114,7 @@ class OccupancyGrid {
   Eigen::Vector2d origin_;
   int width_{0}, height_{0};
   std::vector<std::uint8_t> occupied_, blocked_, tight_, known_;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls_;  // the prior map's, a to b
   std::vector<float> clearance_;
   std::vector<std::int8_t> evidence_;
   std::vector<std::uint8_t> pinned_;      // seen by the camera: never cleared

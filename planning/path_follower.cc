@@ -70,8 +70,11 @@ Command PathFollower::Update(const Pose2& pose, double dt_s) {
   const Eigen::Vector2d dv = v_des - v_world_;
   const double max_dv = p_.max_accel_mps2 * dt_s;
   v_world_ += dv.norm() > max_dv ? Eigen::Vector2d(dv.normalized() * max_dv) : dv;
+  const double heading_err = face_travel_m_ > 0 && remaining > face_travel_m_ && dir.norm() > 1e-6
+                                 ? WrapAngle(std::atan2(dir.y(), dir.x()) - pose.yaw_rad)
+                                 : yaw_err;
   const double wz_des =
-      std::clamp(p_.yaw_gain * yaw_err, -p_.max_yaw_rate_radps, p_.max_yaw_rate_radps);
+      std::clamp(p_.yaw_gain * heading_err, -p_.max_yaw_rate_radps, p_.max_yaw_rate_radps);
   const double max_dw = p_.max_yaw_accel_radps2 * dt_s;
   wz_ += std::clamp(wz_des - wz_, -max_dw, max_dw);
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);

@@ -50,6 +50,10 @@ class PathFollower {
   void Stop();
   /// Cautious driving where obstacles are near (a narrow door): see FollowerParams.
   void SetCautious(bool cautious) { cautious_ = cautious; }
+  /// Facing where the base drives, not the goal's heading, while more than `until_m` of the
+  /// path is left (0: never). Carrying, the hand and what it holds stand out in front of the
+  /// base: leading, they pass a door in its middle; sideways, they meet its frame.
+  void SetFaceTravel(double until_m) { face_travel_m_ = until_m; }
 
  private:
   Eigen::Vector2d Carrot(const Eigen::Vector2d& p);
@@ -59,6 +63,7 @@ class PathFollower {
   double goal_yaw_{0};
   bool arrived_{false};
   bool cautious_{false};
+  double face_travel_m_{0};
   Eigen::Vector2d v_world_{0, 0};
   double wz_{0};
 };

@@ -202,6 +202,10 @@ struct RobotShape {
 /// What does not move with the arm, in B: the base's cylinder, the torso and the tilting
 /// laser's housing.
 std::vector<RobotShape> BodyShapes(const ShellyParams& p);
+/// The first of BodyShapes (grown by margin_m) that hides `target_B` from the head camera
+/// pointed at it (HeadLookAt), or "" if the line of sight is clear: close below the head, the
+/// tilting laser's housing hides the floor and low tabletops straight ahead.
+std::string SightBlockedBy(const ShellyParams& p, const Eigen::Vector3d& target_B, double margin_m);
 /// Each arm link's shapes in its link frame (ArmLinkFrames order): the upper arm's capsule, the
 /// forearm's, then the hand's box and its fingers `gripper_m` from the middle.
 std::array<std::vector<RobotShape>, 3> ArmShapes(const ShellyParams& p, double gripper_m);

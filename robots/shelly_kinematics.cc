@@ -391,6 +391,25 @@ std::vector<RobotShape> BodyShapes(const ShellyParams& p) {
       Box({p.tilt_laser_forward_m, 0, p.tilt_laser_height_m}, {0.03, 0.03, 0.03}, "tilt_laser")};
 }
 
+std::string SightBlockedBy(const ShellyParams& p, const Eigen::Vector3d& target_B,
+                           double margin_m) {
+  const auto [pan, tilt] = HeadLookAt(p, target_B);
+  const Eigen::Vector3d camera_B = HeadCameraInBase(p, pan, tilt).translation();
+  const int n = std::max(2, static_cast<int>(std::ceil((target_B - camera_B).norm() / 0.01)));
+  for (const RobotShape& shape : BodyShapes(p)) {
+    const Eigen::Isometry3d X_SB = shape.X.inverse();
+    for (int i = 1; i < n; ++i) {
+      const Eigen::Vector3d q = X_SB * (camera_B + (target_B - camera_B) * i / n);
+      const bool inside = shape.kind == RobotShape::Kind::kBox
+                              ? (q.cwiseAbs() - shape.half).maxCoeff() < margin_m
+                              : q.head<2>().norm() < shape.half.x() + margin_m &&
+                                    std::abs(q.z()) < shape.half.z() + margin_m;
+      if (inside) return shape.name;
+    }
+  }
+  return "";
+}
+
 std::array<std::vector<RobotShape>, 3> ArmShapes(const ShellyParams& p, double gripper_m) {
   const double finger_x = p.hand_m - p.finger_half_m.x();
   return {std::vector<RobotShape>{

@@ -108,6 +108,12 @@ const EnumNames<QueryStart>& QueryStartNames() {
   return kNames;
 }
 
+const EnumNames<Targets>& TargetsNames() {
+  static const EnumNames<Targets> kNames = {{"any", Targets::kAny},
+                                            {"graspable", Targets::kGraspable}};
+  return kNames;
+}
+
 const EnumNames<Wording>& WordingNames() {
   static const EnumNames<Wording> kNames = {
       {"label", Wording::kLabel}, {"synonym", Wording::kSynonym}, {"mixed", Wording::kMixed}};

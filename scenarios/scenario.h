@@ -96,6 +96,14 @@ const EnumNames<QueryStart>& QueryStartNames();
 enum class Wording { kLabel, kSynonym, kMixed };
 const EnumNames<Wording>& WordingNames();
 
+/// Which objects a query may ask for: "any" object on a table, or only those the robot's arm
+/// can take ("graspable"): the harness plans grasps on the object's true surface as the agent
+/// plans them, the base on the home's free floor (eval/episode/true_grasps.h), and tables
+/// holding none are passed over. A fetch benchmark asks for what its robot can lift, as
+/// HomeRobot's OVMM draws its objects from graspable categories.
+enum class Targets { kAny, kGraspable };
+const EnumNames<Targets>& TargetsNames();
+
 struct QueriesConfig {
   int count{5};
   bool distinct_containers{true};
@@ -109,6 +117,7 @@ struct QueriesConfig {
   bool remember_sightings{false};
   Task task{Task::kFind};
   Wording wording{Wording::kLabel};
+  Targets targets{Targets::kAny};
   /// Deliveries (task deliver): the people living in the home (scenes/people.h), this share of
   /// them seated; each query is asked by one of them, drawn at random, who has gone somewhere
   /// else since their last request if people_move.
@@ -125,6 +134,7 @@ struct QueriesConfig {
     a->Visit("remember_sightings", &remember_sightings);
     a->VisitEnum("task", &task, TaskNames());
     a->VisitEnum("wording", &wording, WordingNames());
+    a->VisitEnum("targets", &targets, TargetsNames());
     a->Visit("people", &people, 1, 8);
     a->Visit("seated_share", &seated_share, 0.0, 1.0);
     a->Visit("people_move", &people_move);

@@ -33,5 +33,16 @@ TEST(Geometry2dTest, OrientedRectangles) {
   EXPECT_NEAR(DistanceToRect(centre, 2.0, 1.0, Eigen::Vector2d(5.5, 6.0)), 5.0, 1e-12);
 }
 
+TEST(Geometry2dTest, SegmentsIntersectWhenTheyCrossOrTouch) {
+  const Eigen::Vector2d a(0, 0), b(2, 0);
+  EXPECT_TRUE(SegmentsIntersect(a, b, Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1)));
+  EXPECT_FALSE(SegmentsIntersect(a, b, Eigen::Vector2d(3, -1), Eigen::Vector2d(3, 1)));
+  EXPECT_FALSE(SegmentsIntersect(a, b, Eigen::Vector2d(0, 1), Eigen::Vector2d(2, 1)));  // parallel
+  EXPECT_TRUE(SegmentsIntersect(a, b, Eigen::Vector2d(2, 0), Eigen::Vector2d(2, 3)));   // touching
+  EXPECT_TRUE(
+      SegmentsIntersect(a, b, Eigen::Vector2d(1, 0), Eigen::Vector2d(3, 0)));  // overlapping
+  EXPECT_FALSE(SegmentsIntersect(a, b, Eigen::Vector2d(3, 0), Eigen::Vector2d(4, 0)));  // collinear
+}
+
 }  // namespace
 }  // namespace seekbench

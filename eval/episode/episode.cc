@@ -12,6 +12,7 @@
 #include "eval/episode/ground_truth.h"
 #include "eval/episode/models.h"
 #include "eval/episode/scene_to_map.h"
+#include "eval/episode/true_grasps.h"
 #include "planning/table_views.h"
 #include "robots/shelly.h"
 #include "scenes/catalog.h"
@@ -214,13 +215,17 @@ std::string Wording(const std::string& category, scenarios::Wording wording, Rng
 }  // namespace
 
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
-                                     const scenarios::QueriesConfig& q, Rng* rng) {
+                                     const scenarios::QueriesConfig& q, Rng* rng,
+                                     const std::function<bool(int)>& eligible) {
   Rng wording_rng = rng->Child("wording");
-  // Tables that hold at least one object, in a seeded order.
+  const auto askable = [&](int i) {
+    return spec.objects[i].table >= 0 && (!eligible || eligible(i));
+  };
+  // Tables that hold at least one object that may be asked for, in a seeded order.
   std::vector<int> tables;
   for (int t = 0; t < static_cast<int>(spec.tables.size()); ++t) {
-    for (const auto& o : spec.objects) {
-      if (o.table == t) {
+    for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
+      if (spec.objects[i].table == t && askable(i)) {
         tables.push_back(t);
         break;
       }
@@ -232,7 +237,7 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
   // distinct_objects: every object on a table, once each, in a seeded order.
   std::vector<int> objects;
   for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
-    if (spec.objects[i].table >= 0) objects.push_back(i);
+    if (askable(i)) objects.push_back(i);
   }
   if (q.distinct_objects) {
     for (int i = static_cast<int>(objects.size()) - 1; i > 0; --i)
@@ -249,11 +254,12 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
         if (k >= static_cast<int>(tables.size())) break;
         table = tables[k];
       } else {
+        if (tables.empty()) break;
         table = tables[rng->UniformInt(0, static_cast<int>(tables.size()) - 1)];
       }
       std::vector<int> on;
       for (int i = 0; i < static_cast<int>(spec.objects.size()); ++i) {
-        if (spec.objects[i].table == table) on.push_back(i);
+        if (spec.objects[i].table == table && askable(i)) on.push_back(i);
       }
       obj = on[rng->UniformInt(0, static_cast<int>(on.size()) - 1)];
     }
@@ -269,11 +275,26 @@ std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
   return out;
 }
 
+std::function<bool(int)> AskableTargets(const scenarios::Scenario& scenario,
+                                        const scenes::SceneSpec& spec) {
+  if (scenario.queries.targets == scenarios::Targets::kAny) return nullptr;
+  // Planned once per object, when first asked about.
+  auto grid =
+      std::make_shared<planning::OccupancyGrid>(PriorMapFromScene(spec), scenario.agent.grid);
+  auto known = std::make_shared<std::vector<int>>(spec.objects.size(), -1);
+  return [&spec, grid, known, robot = RobotFor(scenario), params = scenario.agent.grasp](int i) {
+    int& k = (*known)[i];
+    if (k < 0)
+      k = !TrueSurfaceGrasps(spec, spec.objects[i], *grid, robot, params).candidates.empty();
+    return k == 1;
+  };
+}
+
 std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed) {
   const Rng root(static_cast<std::uint64_t>(seed));
   const scenes::SceneSpec spec = EpisodeScene(scenario, seed);
   Rng query_rng = root.Child("queries");
-  return PickQueries(spec, scenario.queries, &query_rng);
+  return PickQueries(spec, scenario.queries, &query_rng, AskableTargets(scenario, spec));
 }
 
 namespace {
@@ -414,7 +435,8 @@ EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
                        scenario.robot.odometry.drift_yaw_per_m} {
   world_.SetBasePose(spec_.robot_start);
   Rng query_rng = root_.Child("queries");
-  trace_.queries = PickQueries(spec_, scenario.queries, &query_rng);
+  trace_.queries =
+      PickQueries(spec_, scenario.queries, &query_rng, AskableTargets(scenario, spec_));
   policy_options_.fallback = scenario.semantics.fallback;
   policy_options_.temperature = scenario.semantics.temperature;
   policy_options_.travel_speed_mps = scenario.semantics.travel_speed_mps;

@@ -170,9 +170,17 @@ AgentModels LoadAgentModels(const std::string& folder_or_file);
 std::string NeedsWordVectors(const scenarios::Scenario& scenario,
                              const std::vector<std::string>& policies);
 
-/// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order.
+/// Picks the queries: `count` objects on distinct tables (when asked), in a seeded order,
+/// among the objects on tables that `eligible` (if set) accepts by index in spec.objects.
 std::vector<QueryRecord> PickQueries(const scenes::SceneSpec& spec,
-                                     const scenarios::QueriesConfig& q, Rng* rng);
+                                     const scenarios::QueriesConfig& q, Rng* rng,
+                                     const std::function<bool(int)>& eligible = nullptr);
+
+/// The objects a query of `scenario` may ask for in `spec` (queries.targets): null for any
+/// object, else a predicate on the index in spec.objects (the object's true-surface grasps,
+/// eval/episode/true_grasps.h). It refers to `spec`, which must outlive it.
+std::function<bool(int)> AskableTargets(const scenarios::Scenario& scenario,
+                                        const scenes::SceneSpec& spec);
 
 /// The queries episode `seed` will ask (no simulation; for rows of an episode that crashed).
 std::vector<QueryRecord> PlannedQueries(const scenarios::Scenario& scenario, long long seed);

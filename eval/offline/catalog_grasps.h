@@ -1,9 +1,7 @@
 #pragma once
 /// `seekbench catalog grasps`: whether each catalog model can be grasped by an arm
-/// (robots::ArmKind). Each model's seeded instance stands on a table of its own; grasps are
-/// synthesized on its true surface (the visual mesh, sampled every few millimetres: no
-/// camera) and planned as the agent plans them (planning/grasp_planner.h), with the base on
-/// the free floor around the table.
+/// (robots::ArmKind). Each model's seeded instance stands on a table of its own, with grasps
+/// planned on its true surface (eval/episode/true_grasps.h).
 
 #include <cstdint>
 #include <string>
@@ -29,9 +27,5 @@ struct ModelGrasps {
 std::vector<ModelGrasps> CatalogGrasps(const robots::ShellyParams& robot,
                                        const planning::GraspParams& params, std::uint64_t seed,
                                        const std::vector<std::string>& models = {});
-
-/// The model's true surface at its place in `spec`, a point every `step_m` or closer.
-std::vector<Eigen::Vector3d> SampledSurface(const scenes::CategoryModel& model,
-                                            const scenes::ObjectInstance& o, double step_m);
 
 }  // namespace seekbench::eval

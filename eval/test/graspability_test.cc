@@ -3,7 +3,13 @@
 #include <algorithm>
 #include <set>
 
+#include "eval/episode/episode.h"
+#include "eval/episode/load.h"
+#include "eval/episode/scene_to_map.h"
+#include "eval/episode/true_grasps.h"
 #include "eval/offline/catalog_grasps.h"
+#include "eval/test/test_paths.h"
+#include "scenarios/scenario.h"
 #include "scenes/catalog.h"
 
 namespace seekbench::eval {
@@ -56,6 +62,32 @@ TEST(GraspabilityTest, EveryArmGraspsTheCatalogAndTheLongerArmsAtLeastWhatTheSho
     }
     EXPECT_LT(missed[k].size(), missed[0].size());
   }
+}
+
+// queries.targets: graspable asks only for what the arm can take where it stands in its home;
+// `any` (the default) also for what it cannot, as draws of the same seeds show.
+TEST(GraspabilityTest, GraspableTargetsAreObjectsWithAGraspOnTheirTrueSurface) {
+  const std::string path = std::string(testing::kSourceDir) + "/scenarios/thesis/ch8_deliver.yaml";
+  const scenarios::Scenario any = LoadScenarioFile(path, {"queries.targets=any"});
+  const scenarios::Scenario graspable = LoadScenarioFile(path, {"queries.targets=graspable"});
+  const robots::ShellyParams robot;
+  int any_without = 0, asked = 0;
+  for (long long seed = 0; seed < 4; ++seed) {
+    const scenes::SceneSpec spec = EpisodeScene(graspable, seed);
+    const planning::OccupancyGrid grid(PriorMapFromScene(spec), graspable.agent.grid);
+    auto grasps_of = [&](const QueryRecord& q) {
+      return TrueSurfaceGrasps(spec, spec.objects[q.target_index], grid, robot,
+                               graspable.agent.grasp)
+          .candidates.size();
+    };
+    for (const QueryRecord& q : PlannedQueries(graspable, seed)) {
+      ++asked;
+      EXPECT_GT(grasps_of(q), 0u) << "seed " << seed << ": " << q.target_object;
+    }
+    for (const QueryRecord& q : PlannedQueries(any, seed)) any_without += grasps_of(q) == 0;
+  }
+  EXPECT_GE(asked, 16);  // 4 homes with 4 or more tables to ask at
+  EXPECT_GT(any_without, 0);
 }
 
 }  // namespace

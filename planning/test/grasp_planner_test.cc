@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planning/test/test_map.h"
@@ -52,6 +53,30 @@ TEST_F(GraspPlannerTest, ACupNearTheEdgeIsGraspedFromTheFreeSideWithinReach) {
   const Eigen::Vector3d above =
       best.base.ToIsometry() * robots::ArmForwardKinematics(robot, w.pregrasp).translation();
   EXPECT_NEAR(above.z(), cup.top_z_m - 0.05 + params.pregrasp_m, 1e-6);
+}
+
+// A wide table against the wall between the rooms: the object at its far corner is in the arm's
+// reach only from the other room, through the wall, where the floor is free; no such base pose.
+TEST_F(GraspPlannerTest, NoBasePoseReachesThroughAWall) {
+  PriorMap against = map;
+  against.tables.push_back({"C", 0, Pose2{4.5, 3.2, 0.0}, 0.9, 0.6, 0.75});
+  const GraspTarget cup = Object(4.9, 3.45, 0.07, 0.07, 0.1);
+  const GraspPlan plan =
+      PlanGrasps(cup, OccupancyGrid{against, GridParams{}}, robot, Eigen::Vector2d(2, 1), params);
+  for (const GraspCandidate& c : plan.candidates) EXPECT_LT(c.base.x_m, 5.0);
+  // Without that wall, the other room's floor serves.
+  PriorMap open = against;
+  open.walls.erase(std::remove_if(open.walls.begin(), open.walls.end(),
+                                  [](const MapWall& w) { return w.a.x() == 5 && w.a.y() == 2.5; }),
+                   open.walls.end());
+  const GraspPlan through =
+      PlanGrasps(cup, OccupancyGrid{open, GridParams{}}, robot, Eigen::Vector2d(2, 1), params);
+  EXPECT_TRUE(std::any_of(through.candidates.begin(), through.candidates.end(),
+                          [](const GraspCandidate& c) { return c.base.x_m > 5.0; }));
+  EXPECT_TRUE(OccupancyGrid(against, GridParams{})
+                  .CrossesWall(Eigen::Vector2d(5.4, 3.4), Eigen::Vector2d(4.9, 3.45)));
+  EXPECT_FALSE(OccupancyGrid(against, GridParams{})
+                   .CrossesWall(Eigen::Vector2d(4.4, 2.4), Eigen::Vector2d(4.9, 3.45)));
 }
 
 TEST_F(GraspPlannerTest, ALongObjectIsApproachedAlongItsLengthSoTheFingersCloseAcrossIt) {

@@ -205,5 +205,14 @@ TEST(ShellyKinematicsTest, AWristRollTurnsTheFingersOfATopGrasp) {
   EXPECT_TRUE(ArmInverseKinematics(WithArm(ArmKind::k7Dof), X));
 }
 
+// Close below the head, the tilting laser's housing hides what lies straight ahead; off to the
+// side or farther away the camera sees past it.
+TEST(ShellyKinematicsTest, TheLaserHousingHidesTheTabletopJustAheadButNotBesideOrFarther) {
+  const ShellyParams p;
+  EXPECT_EQ(SightBlockedBy(p, Eigen::Vector3d(0.5, 0.0, 0.5), 0.0), "tilt_laser");
+  EXPECT_EQ(SightBlockedBy(p, Eigen::Vector3d(0.5, 0.3, 0.5), 0.0), "");
+  EXPECT_EQ(SightBlockedBy(p, Eigen::Vector3d(1.2, 0.0, 0.5), 0.0), "");
+}
+
 }  // namespace
 }  // namespace seekbench::robots
