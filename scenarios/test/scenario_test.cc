@@ -169,6 +169,10 @@ TEST(ScenarioTest, PassiveLearningSemanticsAndWordingKeysAreStrict) {
             std::string::npos);
   EXPECT_NE(ErrorOf(p, {"queries.wording=poetry"}).find("key 'queries.wording'"),
             std::string::npos);
+  EXPECT_EQ(s.queries.targets, Targets::kAny);
+  EXPECT_EQ(LoadScenario(p, {"queries.targets=graspable"}, Known()).queries.targets,
+            Targets::kGraspable);
+  EXPECT_NE(ErrorOf(p, {"queries.targets=heavy"}).find("key 'queries.targets'"), std::string::npos);
   EXPECT_NE(
       ErrorOf(p, {"passive_learning.buffer_images=0"}).find("key 'passive_learning.buffer_images'"),
       std::string::npos);
