@@ -242,7 +242,7 @@ TEST(ScenarioParamsTest, EveryFieldRoundTripsAndMovesTheHash) {
       "continue",     "deliver", "rank",     "mixed",
       "synonym",      "random",  "frontier", "egl",
       prior,          "[1, 2]",  "[door_1]", "[kitchen, kitchen, kitchen, kitchen, kitchen]",
-      "[perception]", "BiTRRT",  "7dof"};
+      "[perception]", "BiTRRT",  "7dof",     "graspable"};
   std::vector<std::string> unmoved;
   for (const auto& [key, node] : leaves) {
     if (key == "name" || key == "policies" || key == "seeds" || key == "training_seeds")
