@@ -77,7 +77,7 @@ Command Agent::Step(const Observation& obs) {
                          : localizer_.Update(ctx_, obs);
   UpdateRobotNode(k_, pose, t);
   // The magic grasp holds without touch.
-  if (!learning && !ctx_.privileges.Has(Privilege::kGrasp)) WatchHold(k_, p_, obs, t);
+  if (!learning && !ctx_.privileges.Has(Privilege::kGrasp)) WatchHold(k_, p_, ctx_.robot, obs, t);
   if (place_person_ && !learning) {
     place_person_ = false;
     Node& person = k_.graph.mutable_node(k_.person);

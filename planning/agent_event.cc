@@ -72,6 +72,8 @@ const char* EventTypeName(EventType type) {
       return "grasp_failed";
     case EventType::kGraspEmpty:
       return "grasp_empty";
+    case EventType::kSlipped:
+      return "slipped";
     case EventType::kGoToPerson:
       return "go_to_person";
     case EventType::kHandOver:
@@ -119,6 +121,7 @@ const std::vector<EventType>& AllEventTypes() {
                                           EventType::kGrasped,
                                           EventType::kGraspFailed,
                                           EventType::kGraspEmpty,
+                                          EventType::kSlipped,
                                           EventType::kGoToPerson,
                                           EventType::kHandOver,
                                           EventType::kPassiveLearning,

@@ -51,6 +51,7 @@ enum class EventType {
   kGrasped,
   kGraspFailed,  // a grasp pose or an arm path given up before the fingers closed (why)
   kGraspEmpty,   // the fingers closed, lifted and met: the arm's grasp held nothing
+  kSlipped,      // the held object left the hand on the way (why); sought again where it was
   kGoToPerson,
   kHandOver,
   // The PLSA's passive phase.

@@ -106,9 +106,12 @@ struct AgentParams {
   double min_grip_opening_m{0.004};
   /// A finger pad whose touch sensor reads less than this touches nothing (N). An object held
   /// needs both pads on it; one carried is lost once neither pad has touched it for
-  /// hold_lost_s (a slip: the query ends `slipped`).
+  /// hold_lost_s (a slip).
   double min_touch_n{1.0};
   double hold_lost_s{0.3};
+  /// After a slip the object is sought again where it was taken from and grasped again, up to
+  /// max_regrasps times a query; then (or when it is not there) the query ends `slipped`.
+  int max_regrasps{1};
   /// The hand-over to a person who told where their hands are (Caller): the base stops
   /// handover_reach_m from their palms, facing them; the arm brings the object over the palms
   /// and lowers it until its lowest point is handover_release_m above them, opens, rises
@@ -121,6 +124,10 @@ struct AgentParams {
   /// Carrying, the base faces where it drives until this much of the path is left
   /// (PathFollower::SetFaceTravel; 0: it faces the goal's heading all the way).
   double carry_face_travel_m{0.8};
+  /// ... and turns toward its travel only where the hand and what it holds (their boxes'
+  /// corners at the carry pose) keep this far off the map's walls, none beyond one
+  /// (PathFollower::SetTurnGuard; negative: no guard).
+  double carry_turn_margin_m{0.08};
   /// The drive to the person stops handover_approach_m short, facing them; the base covers the
   /// rest straight in at handover_drive_in_mps, within handover_drive_in_s.
   double handover_approach_m{0.40};
@@ -228,11 +235,13 @@ struct AgentParams {
     a->Visit("min_grip_opening_m", &min_grip_opening_m, 0.0, 1.0);
     a->Visit("min_touch_n", &min_touch_n, 0.0, 100.0);
     a->Visit("hold_lost_s", &hold_lost_s, 0.0, 10.0);
+    a->Visit("max_regrasps", &max_regrasps, 0, 10);
     a->Visit("handover_reach_m", &handover_reach_m, 0.2, 1.0);
     a->Visit("handover_release_m", &handover_release_m, 0.0, 0.3);
     a->Visit("handover_retreat_m", &handover_retreat_m, 0.0, 0.5);
     a->Visit("handover_back_off_m", &handover_back_off_m, 0.0, 1.0);
     a->Visit("carry_face_travel_m", &carry_face_travel_m, 0.0, 10.0);
+    a->Visit("carry_turn_margin_m", &carry_turn_margin_m, -1.0, 1.0);
     a->Visit("handover_approach_m", &handover_approach_m, 0.0, 2.0);
     a->Visit("handover_drive_in_mps", &handover_drive_in_mps, 0.01, 1.0);
     a->Visit("handover_drive_in_s", &handover_drive_in_s, 1.0, 120.0);

@@ -305,17 +305,18 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
   } else {
     view = perception::SegmentView(*obs.rgbd, X_WC, k.RegionOf(table_), params);
   }
-  // The nearest object; after a grasp that held nothing (the fingers may have pushed it), the
-  // nearest of its size within grasp_look_rematch_m.
+  // The nearest object; after a grasp that held nothing (the fingers may have pushed it) or a
+  // slip, the nearest of its size within grasp_look_rematch_m.
+  const bool again = attempts_ > 0 || k.regrasps > 0;
   const perception::ObjectCandidate* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
   const double size = std::max(k.found->footprint_m.x(), k.found->height_m);
   for (const auto& o : view.segmentation.objects) {
     const double d = (o.centroid_W - k.found->centroid_W).head<2>().norm();
     const bool alike = std::abs(o.extent_m.maxCoeff() - size) <= p.grasp_look_size_tolerance * size;
-    if (d < best_d && (d <= p.grasp_look_match_m || attempts_ == 0 || alike)) best_d = d, best = &o;
+    if (d < best_d && (d <= p.grasp_look_match_m || !again || alike)) best_d = d, best = &o;
   }
-  const double match_m = attempts_ == 0 ? p.grasp_look_match_m : p.grasp_look_rematch_m;
+  const double match_m = again ? p.grasp_look_rematch_m : p.grasp_look_match_m;
   if (best) {
     const perception::TableRegion region = k.RegionOf(table_);
     const Eigen::Vector3d camera_W = X_WC.translation();

@@ -29,6 +29,40 @@ EventType StartEvent(Navigate::Purpose p) {
   return EventType::kChoose;
 }
 
+// Whether the hand and what it holds at the carry pose (the corners of their boxes) keep
+// `margin_m` off the map's walls at base pose `at`, none beyond a wall. Only what stands out
+// past the base counts: the base itself keeps off walls by the grid's inflation.
+std::function<bool(const Pose2&)> CarryTurnGuard(const Knowledge& k,
+                                                 const robots::ShellyParams& robot,
+                                                 double margin_m) {
+  if (!k.held_box || margin_m < 0) return {};
+  const Eigen::Isometry3d X_BG = robots::ArmForwardKinematics(robot, k.carry_arm_rad);
+  std::vector<Eigen::Vector2d> out_B;
+  auto add_box = [&](const Eigen::Isometry3d& X_BF, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi) {
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                                   c & 4 ? hi.z() : lo.z());
+      const Eigen::Vector2d xy = (X_BF * corner).head<2>();
+      if (xy.norm() + margin_m > robot.base_radius_m) out_B.push_back(xy);
+    }
+  };
+  add_box(X_BG * k.held_box->X_GO, -k.held_box->half_m, k.held_box->half_m);
+  add_box(X_BG, Eigen::Vector3d(-robot.hand_m, -robot.hand_half_m.y(), -robot.hand_half_m.z()),
+          Eigen::Vector3d(0, robot.hand_half_m.y(), robot.hand_half_m.z()));
+  if (out_B.empty()) return {};
+  const OccupancyGrid* grid = &k.grid;
+  return [grid, out_B, margin_m](const Pose2& at) {
+    const Eigen::Isometry2d X_WB =
+        Eigen::Translation2d(at.position()) * Eigen::Rotation2Dd(at.yaw_rad);
+    for (const auto& c : out_B) {
+      const Eigen::Vector2d c_W = X_WB * c;
+      if (grid->WallGap(c_W) < margin_m || grid->CrossesWall(at.position(), c_W)) return false;
+    }
+    return true;
+  };
+}
+
 }  // namespace
 
 bool Navigate::searching() const {
@@ -66,6 +100,8 @@ bool Navigate::Drive(AgentContext& ctx, double t, const std::string& why) {
   replans_ = recoveries_ = 0;
   ctx.follower.SetPath(plan.waypoints, goal_.pose.yaw_rad);
   ctx.follower.SetFaceTravel(k.Holding() ? p.carry_face_travel_m : 0.0);
+  ctx.follower.SetTurnGuard(k.Holding() ? CarryTurnGuard(k, ctx.robot, p.carry_turn_margin_m)
+                                        : std::function<bool(const Pose2&)>{});
   grid_revision_ = k.grid_revision;
   budget_s_ = p.nav_timeout_factor * (plan.length_m / p.follower.max_speed_mps + 5.0);
   start_s_ = t;

@@ -140,6 +140,9 @@ void Executive::StartQuery() {
   k.hold_lost_since_s = -1.0;
   k.slipped.clear();
   k.held_box.reset();
+  k.grasped_from = NodeId{};
+  k.regrasps = 0;
+  k.first_slip.clear();
   k.letting_go = false;
   k.glimpse_pending = false;
   k.frontiers_exhausted = false;
@@ -299,6 +302,7 @@ bool Executive::Ended(const BehaviourResult& r, double t) {
   const int table = k.TableOf(serving_.target);
   if (r.status == BehaviourStatus::kSucceeded) {
     if (name == "navigate") k.graph.SetEdge(EdgeKind::kAt, k.robot, serving_.target, 1.0, t);
+    if (serving_.kind == ActionKind::kGrasp) k.grasped_from = serving_.target;
     if (name == "ask_policy" && ctx_->params.rank_only) {
       state_ = QueryState::kRanked;
       return false;
@@ -317,7 +321,10 @@ bool Executive::Ended(const BehaviourResult& r, double t) {
       return false;
     case ActionKind::kGrasp: {
       const auto colon = r.reason.find(": ");
-      if (colon == std::string::npos) {
+      if (k.regrasps > 0) {
+        // Grasping it again after a slip: it did not fall where a grasp reaches.
+        Fail(t, "slipped", k.first_slip + "; grasped again: " + r.reason);
+      } else if (colon == std::string::npos) {
         Fail(t, "grasp_failed", r.reason);
       } else {
         Fail(t, r.reason.substr(0, colon), r.reason.substr(colon + 2));
@@ -327,6 +334,44 @@ bool Executive::Ended(const BehaviourResult& r, double t) {
     default:
       return true;  // explore: the frontier is blacklisted, or none is left; plan again
   }
+}
+
+bool Executive::Slipped(double t) {
+  Knowledge& k = ctx_->k;
+  const std::string why = k.slipped;
+  k.slipped.clear();
+  k.held_box.reset();
+  k.hold_lost_since_s = -1.0;
+  if (k.first_slip.empty()) k.first_slip = why;
+  const int table = k.TableOf(k.grasped_from);
+  // Where the hand lost it, over the table it was taken from, it fell onto the table; anywhere
+  // else onto the floor, out of the arm's reach.
+  bool over_table = false;
+  if (table >= 0) {
+    const perception::TableRegion region = k.RegionOf(table);
+    const Eigen::Vector2d d = Eigen::Rotation2Dd(-region.yaw_rad) *
+                              (k.hold_lost_at_W.head<2>() - region.center_W);
+    over_table =
+        std::abs(d.x()) <= 0.5 * region.length_m && std::abs(d.y()) <= 0.5 * region.width_m;
+  }
+  if (k.regrasps >= ctx_->params.max_regrasps || !k.found || !over_table) {
+    std::string detail = why;
+    if (!over_table) detail += "; it fell where no grasp reaches (no table under the hand)";
+    if (k.regrasps > 0) {
+      detail += " (after " + std::to_string(k.regrasps) + " re-grasp" +
+                (k.regrasps == 1 ? ")" : "s)");
+    }
+    Fail(t, "slipped", detail);
+    return false;
+  }
+  // It fell onto the table it was taken from: the grasp looks there again for an object of its
+  // size (Grasp::Look) and fails if there is none.
+  ++k.regrasps;
+  Stop();
+  k.graph.SetEdge(EdgeKind::kOn, k.found_node, k.grasped_from, 1.0, t);
+  ctx_->Log(t, EventType::kSlipped, table,
+            why + "; grasping it again on " + k.map.tables[table].name);
+  return true;  // nothing runs: the tick plans anew
 }
 
 bool Executive::DecideLearning(double t) {
@@ -385,11 +430,7 @@ Command Executive::Tick(const Observation& obs, double dt) {
   Command cmd = ctx_->Hold();
   std::string name;
   try {
-    if (searching && !ctx_->k.slipped.empty()) {
-      // The object left the hand on the way: it lies where no grasp plan reaches (the floor).
-      Fail(t, "slipped", ctx_->k.slipped);
-      return ctx_->Hold();
-    }
+    if (searching && !ctx_->k.slipped.empty() && !Slipped(t)) return ctx_->Hold();
     if (!running_) {
       if (!Decide(t)) return ctx_->Hold();
     } else if (searching && ctx_->k.revision != revision_) {

@@ -101,6 +101,9 @@ class Executive {
   /// After a behaviour ended: updates the world model for what it did; false if the query ended.
   bool Ended(const BehaviourResult& r, double t);
   bool DecideLearning(double t);
+  /// The held object left the hand: the plan goes back to grasping it on the container it was
+  /// taken from, while re-grasps are left (true); else the query ends `slipped`.
+  bool Slipped(double t);
   void Fail(double t, const std::string& code, const std::string& detail);
   void Stop();
 

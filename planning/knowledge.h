@@ -93,8 +93,12 @@ struct Knowledge {
   /// While the robot holds an object: since when no finger pad has touched it (-1: they do);
   /// once it is lost, why ("" while held or holding nothing).
   double hold_lost_since_s{-1.0};
+  Eigen::Vector3d hold_lost_at_W{0, 0, 0};  // where the hand was then (estimated)
   std::string slipped;
   std::optional<HeldBox> held_box;  // set by the grasp that holds it
+  NodeId grasped_from;              // the container the held object was taken from
+  int regrasps{0};                  // grasps again after a slip, this query
+  std::string first_slip;           // the first slip's account, this query
   bool letting_go{false};           // the hand opens to give it away: no slip
 
   // The delivery's person, if they said where they are (else they stand where the query began).

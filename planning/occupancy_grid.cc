@@ -28,7 +28,10 @@ OccupancyGrid::OccupancyGrid(const PriorMap& map, const GridParams& params) : p_
   height_ = static_cast<int>(
       std::ceil((map.footprint.y1_m - map.footprint.y0_m + 2 * pad) / p_.resolution_m));
   const int n = width_ * height_;
-  for (const auto& w : map.walls) walls_.emplace_back(w.a, w.b);
+  for (const auto& w : map.walls) {
+    walls_.emplace_back(w.a, w.b);
+    wall_half_m_.push_back(0.5 * w.thickness_m);
+  }
   occupied_.assign(n, 0);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
@@ -264,6 +267,14 @@ Eigen::Vector2d OccupancyGrid::ToWorld(const Eigen::Vector2i& c) const {
 bool OccupancyGrid::CrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   return std::any_of(walls_.begin(), walls_.end(),
                      [&](const auto& w) { return SegmentsIntersect(a, b, w.first, w.second); });
+}
+
+double OccupancyGrid::WallGap(const Eigen::Vector2d& p) const {
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    gap = std::min(gap, DistanceToSegment(p, walls_[i].first, walls_[i].second) - wall_half_m_[i]);
+  }
+  return gap;
 }
 
 bool OccupancyGrid::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -93,6 +93,9 @@ class OccupancyGrid {
   /// True if the straight segment a-b crosses a wall of the prior map (an arm does not reach
   /// through one; the base may stand free beside a table on the wall's other side).
   bool CrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  /// Distance (m) from `p` to the nearest face of a wall of the prior map (negative inside
+  /// one); infinity on a map without walls.
+  double WallGap(const Eigen::Vector2d& p) const;
   /// True if the straight segment a-b stays in free (or, with `comfortable`, comfortable) cells.
   bool SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    bool comfortable = false) const;
@@ -115,6 +118,7 @@ class OccupancyGrid {
   int width_{0}, height_{0};
   std::vector<std::uint8_t> occupied_, blocked_, tight_, known_;
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls_;  // the prior map's, a to b
+  std::vector<double> wall_half_m_;                                  // half their thickness
   std::vector<float> clearance_;
   std::vector<std::int8_t> evidence_;
   std::vector<std::uint8_t> pinned_;      // seen by the camera: never cleared

@@ -12,6 +12,7 @@ void PathFollower::SetPath(std::vector<Eigen::Vector2d> waypoints, double goal_y
   segment_ = 0;
   goal_yaw_ = goal_yaw_rad;
   arrived_ = path_.empty();
+  turn_sign_ = 0;
 }
 
 void PathFollower::Stop() {
@@ -19,6 +20,7 @@ void PathFollower::Stop() {
   arrived_ = false;
   v_world_.setZero();
   wz_ = 0;
+  turn_sign_ = 0;
 }
 
 Eigen::Vector2d PathFollower::Carrot(const Eigen::Vector2d& p) {
@@ -70,11 +72,30 @@ Command PathFollower::Update(const Pose2& pose, double dt_s) {
   const Eigen::Vector2d dv = v_des - v_world_;
   const double max_dv = p_.max_accel_mps2 * dt_s;
   v_world_ += dv.norm() > max_dv ? Eigen::Vector2d(dv.normalized() * max_dv) : dv;
-  const double heading_err = face_travel_m_ > 0 && remaining > face_travel_m_ && dir.norm() > 1e-6
-                                 ? WrapAngle(std::atan2(dir.y(), dir.x()) - pose.yaw_rad)
-                                 : yaw_err;
-  const double wz_des =
+  const bool facing_travel = face_travel_m_ > 0 && remaining > face_travel_m_ && dir.norm() > 1e-6;
+  const double heading_err =
+      facing_travel ? WrapAngle(std::atan2(dir.y(), dir.x()) - pose.yaw_rad) : yaw_err;
+  double wz_des =
       std::clamp(p_.yaw_gain * heading_err, -p_.max_yaw_rate_radps, p_.max_yaw_rate_radps);
+  if (!facing_travel || std::abs(heading_err) < p_.yaw_tolerance_rad) turn_sign_ = 0;
+  if (facing_travel && turn_clear_) {
+    // Where a turn at `wz` would bring the base's heading: turn_lookahead_s on, then braked.
+    auto clear = [&](double wz) {
+      const double reach = wz * p_.turn_lookahead_s + wz * std::abs(wz) / (2 * p_.max_yaw_accel_radps2);
+      return turn_clear_(Pose2{p.x(), p.y(), pose.yaw_rad + reach});
+    };
+    // Blocked one way, a turn of more than a right angle goes the other way round, and keeps to
+    // it until it faces the travel; a smaller one waits while the base drives on.
+    if (turn_sign_ != 0) wz_des = turn_sign_ * std::abs(wz_des);
+    if (std::abs(wz_des) > 1e-6 && turn_clear_(pose) && !clear(wz_des)) {
+      if (turn_sign_ == 0 && std::abs(heading_err) > M_PI / 2 && clear(-wz_des)) {
+        turn_sign_ = wz_des > 0 ? -1 : 1;
+        wz_des = -wz_des;
+      } else {
+        wz_des = 0.0;
+      }
+    }
+  }
   const double max_dw = p_.max_yaw_accel_radps2 * dt_s;
   wz_ += std::clamp(wz_des - wz_, -max_dw, max_dw);
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);

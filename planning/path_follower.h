@@ -4,6 +4,7 @@
 /// goal heading while driving (the omnidirectional base needs no turning in place).
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "core/types.h"
@@ -17,6 +18,7 @@ struct FollowerParams {
   double max_yaw_accel_radps2{2.0};
   double lookahead_m{0.4};
   double yaw_gain{2.0};
+  double turn_lookahead_s{0.3};  // how far ahead a turn guard looks (SetTurnGuard)
   double goal_tolerance_m{0.04};
   double yaw_tolerance_rad{0.04};
   /// Near obstacles (SetCautious): a shorter lookahead cuts corners less, at a lower speed.
@@ -28,6 +30,7 @@ struct FollowerParams {
   void Serialize(Archive* a) {
     a->Visit("lookahead_m", &lookahead_m, 0.001, 4.0);
     a->Visit("yaw_gain", &yaw_gain, 0.0, 20.0);
+    a->Visit("turn_lookahead_s", &turn_lookahead_s, 0.0, 5.0);
     a->Visit("goal_tolerance_m", &goal_tolerance_m, 0.001, 1.0);
     a->Visit("yaw_tolerance_rad", &yaw_tolerance_rad, 0.001, 3.2);
     a->Visit("cautious_lookahead_m", &cautious_lookahead_m, 0.001, 1.5);
@@ -54,6 +57,10 @@ class PathFollower {
   /// path is left (0: never). Carrying, the hand and what it holds stand out in front of the
   /// base: leading, they pass a door in its middle; sideways, they meet its frame.
   void SetFaceTravel(double until_m) { face_travel_m_ = until_m; }
+  /// While facing travel, the base turns only toward headings where `clear` holds of the pose
+  /// it would have turn_lookahead_s later (what the hand holds sweeps a wider circle than the
+  /// base; next to a wall it drives on unturned until the turn is clear). Empty: no guard.
+  void SetTurnGuard(std::function<bool(const Pose2&)> clear) { turn_clear_ = std::move(clear); }
 
  private:
   Eigen::Vector2d Carrot(const Eigen::Vector2d& p);
@@ -64,6 +71,8 @@ class PathFollower {
   bool arrived_{false};
   bool cautious_{false};
   double face_travel_m_{0};
+  std::function<bool(const Pose2&)> turn_clear_;
+  int turn_sign_{0};  // a guarded turn going the other way round (+1 left, -1 right), or 0
   Eigen::Vector2d v_world_{0, 0};
   double wz_{0};
 };

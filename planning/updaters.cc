@@ -67,7 +67,8 @@ void Localizer::Reset() {
   last_match_s_ = -1e18;
 }
 
-void WatchHold(Knowledge& k, const AgentParams& params, const Observation& obs, double t) {
+void WatchHold(Knowledge& k, const AgentParams& params, const robots::ShellyParams& robot,
+               const Observation& obs, double t) {
   const std::vector<NodeId> held = k.graph.Targets(EdgeKind::kHolds, k.robot);
   if (held.empty() || !k.slipped.empty() || k.letting_go) {
     k.hold_lost_since_s = -1.0;
@@ -78,7 +79,14 @@ void WatchHold(Knowledge& k, const AgentParams& params, const Observation& obs, 
     k.hold_lost_since_s = -1.0;
     return;
   }
-  if (k.hold_lost_since_s < 0) k.hold_lost_since_s = t;
+  if (k.hold_lost_since_s < 0) {
+    k.hold_lost_since_s = t;
+    Eigen::Vector3d hand_B = Eigen::Vector3d::Zero();
+    if (!obs.joints.arm_rad.empty()) {
+      hand_B = robots::ArmForwardKinematics(robot, robots::ArmQOf(obs.joints.arm_rad)).translation();
+    }
+    k.hold_lost_at_W = k.estimate.ToIsometry() * hand_B;
+  }
   if (t - k.hold_lost_since_s < params.hold_lost_s - 1e-9) return;
   std::ostringstream why;
   why.precision(3);

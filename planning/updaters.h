@@ -35,8 +35,9 @@ void UpdateRobotNode(Knowledge& k, const Pose2& pose, double t);
 
 /// The hold: while the robot holds an object, the finger pads' touch sensors. When neither pad
 /// has touched it for hold_lost_s, the robot holds nothing and the knowledge says why
-/// (Knowledge::slipped).
-void WatchHold(Knowledge& k, const AgentParams& params, const Observation& obs, double t);
+/// (Knowledge::slipped) and where the hand was when the pads lost it.
+void WatchHold(Knowledge& k, const AgentParams& params, const robots::ShellyParams& robot,
+               const Observation& obs, double t);
 
 /// The base scan: its returns in the base frame, and (with laser_obstacles) the occupancy
 /// grid's seen obstacles and free space, then the doors' state (door_blocked, door_open).

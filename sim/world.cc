@@ -351,6 +351,25 @@ std::vector<int> World::ObjectsTouching(int body) const {
   return objects;
 }
 
+std::vector<std::string> World::ContactNamesBesidesHand(int body) const {
+  std::vector<std::string> names;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    int g1 = c.geom1, g2 = c.geom2;
+    int b1 = m_->geom_bodyid[g1], b2 = m_->geom_bodyid[g2];
+    if (const int o = resting_->CarriedObjectBody(b1); o >= 0) b1 = o;
+    if (const int o = resting_->CarriedObjectBody(b2); o >= 0) b2 = o;
+    if (b2 == body) std::swap(b1, b2), std::swap(g1, g2);
+    if (b1 != body || b2 == body || IsHandBody(m_->geom_bodyid[g2])) continue;
+    const char* g = mj_id2name(m_, mjOBJ_GEOM, g2);
+    const char* b = mj_id2name(m_, mjOBJ_BODY, b2);
+    names.push_back(g ? g : b ? b : "geom " + std::to_string(g2));
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
 void World::GiveToPerson(int index) {
   const int body = BodyId("obj_" + std::to_string(index));
   if (body < 0) throw std::invalid_argument("GiveToPerson: no object obj_" + std::to_string(index));

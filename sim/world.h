@@ -96,6 +96,10 @@ class World {
   /// The objects ("obj_<index>", by index, carriers counted as their objects) touching a geom
   /// of body `body` now, sorted, without repeats.
   std::vector<int> ObjectsTouching(int body) const;
+  /// What body `body` (an object: its carrier counts as it) touches now other than the hand
+  /// and the fingers: each other geom's name, or its body's, or "geom <id>"; sorted, without
+  /// repeats.
+  std::vector<std::string> ContactNamesBesidesHand(int body) const;
   /// A person's hands close on object "obj_<index>", as an equality constraint switched on at
   /// contact would hold it: it stays where it is now, kinematically, colliding with nothing,
   /// until RemoveObject. In a model without carriers (objects are plain free bodies) it is left

@@ -366,6 +366,7 @@ class EpisodeRun {
     bool touching{false}, arm_touching{false};
     std::optional<PickWatch> pick;
     bool handed{false};   // the target reached the person's palms in the hand
+    std::vector<std::string> carried_touches;  // what the target in the hand touched
     int person_body{-1};  // who asked, for a delivery
   };
   // Who asks query `qi` for a delivery (drawn; moved elsewhere since their last request if
@@ -665,6 +666,20 @@ void EpisodeRun::WatchStages(QueryRecord* q, Watch* watch) {
   }
   const bool in_hand =
       world_.attached_object() == q->target_index || world_.HandTouches(watch->target_body);
+  // What the target in the hand runs into on the way (a door frame, a wall, the table): each
+  // once while it is held.
+  if (in_hand && watch->pick->holding() && !watch->handed) {
+    for (const auto& name : world_.ContactNamesBesidesHand(watch->target_body)) {
+      if (std::find(watch->carried_touches.begin(), watch->carried_touches.end(), name) !=
+          watch->carried_touches.end()) {
+        continue;
+      }
+      watch->carried_touches.push_back(name);
+      q->stage_log.emplace_back(t, "the target in the hand touches " + name + " (judge)");
+    }
+  } else {
+    watch->carried_touches.clear();
+  }
   const double z = world_.Body(watch->target_body).position_W.z();
   switch (watch->pick->Update(t, z, in_hand)) {
     case PickWatch::Change::kPicked:

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,7 @@ struct Script {
   std::vector<int> unreachable;  // tables whose drive fails
   bool navigate_forever{false};
   bool inspect_throws{false};
+  int grasps_ok{100};            // grasps that hold; later ones fail
   std::vector<std::string> log;  // "behaviour(target)" per start, "abandon" per abandon
 };
 
@@ -67,6 +69,7 @@ class Fake : public Behaviour {
         k.Drop(table);
         return BehaviourResult::Succeeded("miss");
       case ActionKind::kGrasp:
+        if (s_->grasps_ok-- <= 0) return BehaviourResult::Failed("grasp_failed: nothing there");
         k.graph.RemoveEdgesFrom(EdgeKind::kOn, k.found_node);
         k.graph.SetEdge(EdgeKind::kHolds, k.robot, k.found_node);
         return BehaviourResult::Succeeded("grasped");
@@ -248,29 +251,96 @@ TEST(ExecutiveTest, ABehaviourThatThrowsFailsTheQueryWithItsMessage) {
   EXPECT_EQ(r.exec.state(), QueryState::kFound);
 }
 
-TEST(ExecutiveTest, AnObjectThatLeavesTheHandOnTheWayEndsTheQuerySlipped) {
-  Rig r(/*deliver=*/true);
-  r.script.answers = {1};
+// Ticks `r` until the query ends, the finger pads touching what is held for 0.05 s after each
+// of the first `slips` grasps (then nothing: it slipped) and all the time after later ones; the
+// arm stretched out ahead over table B's middle, or (`over_table` false) over the floor.
+void RunSlipping(Rig& r, int slips, bool over_table = true) {
   r.params.hold_lost_s = 0.1;
-  r.exec.StartQuery();
+  const std::vector<double> arm(robots::ArmJoints(r.robot.arm).size(), 0.0);
+  const double reach =
+      robots::ArmForwardKinematics(r.robot, robots::ArmQOf(arm)).translation().x();
+  r.k.estimate = Pose2{(over_table ? 8.0 : 6.0) - reach, 0.8, 0.0};
   double held_since = -1;
-  for (int i = 0; i < 400 && r.exec.state() == QueryState::kSearching; ++i) {
+  int grasps = 0;
+  for (int i = 0; i < 600 && r.exec.state() == QueryState::kSearching; ++i) {
     Observation obs;
     obs.stamp_s = 0.05 * i;
     const bool holds = !r.k.graph.Targets(EdgeKind::kHolds, r.k.robot).empty();
-    if (holds && held_since < 0) held_since = obs.stamp_s;
-    // The pads touch it for 0.05 s after the grasp, then nothing.
-    const double touch = holds && obs.stamp_s - held_since < 0.06 ? 20.0 : 0.0;
-    obs.joints.finger_touch_n = {touch, touch};
-    WatchHold(r.k, r.params, obs, obs.stamp_s);
+    if (holds && held_since < 0) held_since = obs.stamp_s, ++grasps;
+    if (!holds) held_since = -1;
+    const bool touch = holds && (grasps > slips || obs.stamp_s - held_since < 0.06);
+    obs.joints.finger_touch_n = {touch ? 20.0 : 0.0, touch ? 20.0 : 0.0};
+    obs.joints.arm_rad = arm;
+    WatchHold(r.k, r.params, r.robot, obs, obs.stamp_s);
     r.exec.Tick(obs, 0.05);
   }
-  ASSERT_GE(held_since, 0.0);
+}
+
+int Occurrences(const std::vector<std::string>& log, const std::string& entry) {
+  return static_cast<int>(std::count(log.begin(), log.end(), entry));
+}
+
+TEST(ExecutiveTest, AnObjectThatLeavesTheHandOverItsTableIsGraspedThereAgain) {
+  Rig r(/*deliver=*/true);
+  r.script.answers = {1};
+  r.exec.StartQuery();
+  RunSlipping(r, /*slips=*/1);
+  EXPECT_EQ(r.exec.state(), QueryState::kDelivered) << r.exec.failure_reason();
+  EXPECT_EQ(Occurrences(r.script.log, "grasp(table_B)"), 2);
+  EXPECT_EQ(r.Count(EventType::kSlipped, 1), 1);
+  EXPECT_EQ(r.k.regrasps, 1);
+  EXPECT_EQ(r.script.log.back(), "hand_over(person)");
+}
+
+TEST(ExecutiveTest, AnObjectThatSlipsAgainAfterItsReGraspEndsTheQuerySlipped) {
+  Rig r(/*deliver=*/true);
+  r.script.answers = {1};
+  r.exec.StartQuery();
+  RunSlipping(r, /*slips=*/2);
   EXPECT_EQ(r.exec.state(), QueryState::kFailed);
-  EXPECT_EQ(r.exec.failure_reason().rfind("slipped: mug left the hand", 0), 0u)
-      << r.exec.failure_reason();
+  const std::string& why = r.exec.failure_reason();
+  EXPECT_EQ(why.rfind("slipped: mug left the hand", 0), 0u) << why;
+  EXPECT_NE(why.find("(after 1 re-grasp)"), std::string::npos) << why;
+  EXPECT_EQ(Occurrences(r.script.log, "grasp(table_B)"), 2);
   EXPECT_TRUE(r.k.graph.Targets(EdgeKind::kHolds, r.k.robot).empty());
   EXPECT_EQ(r.script.log.back(), "abandon");  // the behaviour under way is stopped
+}
+
+TEST(ExecutiveTest, AReGraspThatFindsNothingEndsTheQuerySlippedWithBothReasons) {
+  Rig r(/*deliver=*/true);
+  r.script.answers = {1};
+  r.script.grasps_ok = 1;
+  r.exec.StartQuery();
+  RunSlipping(r, /*slips=*/1);
+  EXPECT_EQ(r.exec.state(), QueryState::kFailed);
+  const std::string& why = r.exec.failure_reason();
+  EXPECT_EQ(why.rfind("slipped: mug left the hand", 0), 0u) << why;
+  EXPECT_NE(why.find("; grasped again: grasp_failed: nothing there"), std::string::npos) << why;
+}
+
+TEST(ExecutiveTest, AnObjectThatLeavesTheHandOverTheFloorEndsTheQuerySlipped) {
+  Rig r(/*deliver=*/true);
+  r.script.answers = {1};
+  r.exec.StartQuery();
+  RunSlipping(r, /*slips=*/1, /*over_table=*/false);
+  EXPECT_EQ(r.exec.state(), QueryState::kFailed);
+  const std::string& why = r.exec.failure_reason();
+  EXPECT_EQ(why.rfind("slipped: mug left the hand", 0), 0u) << why;
+  EXPECT_NE(why.find("no table under the hand"), std::string::npos) << why;
+  EXPECT_EQ(Occurrences(r.script.log, "grasp(table_B)"), 1);
+  EXPECT_EQ(r.Count(EventType::kSlipped, 1), 0);
+}
+
+TEST(ExecutiveTest, WithoutReGraspsASlipEndsTheQuery) {
+  Rig r(/*deliver=*/true);
+  r.params.max_regrasps = 0;
+  r.script.answers = {1};
+  r.exec.StartQuery();
+  RunSlipping(r, /*slips=*/1);
+  EXPECT_EQ(r.exec.state(), QueryState::kFailed);
+  EXPECT_EQ(r.exec.failure_reason().rfind("slipped: mug left the hand", 0), 0u);
+  EXPECT_EQ(Occurrences(r.script.log, "grasp(table_B)"), 1);
+  EXPECT_EQ(r.Count(EventType::kSlipped, 1), 0);
 }
 
 TEST(ExecutiveTest, AHeldObjectIsNotLostWhileAPadTouchesIt) {
@@ -282,7 +352,7 @@ TEST(ExecutiveTest, AHeldObjectIsNotLostWhileAPadTouchesIt) {
     Observation obs;
     obs.stamp_s = 0.05 * i;
     obs.joints.finger_touch_n = {0.0, 3.0};  // one pad on it: still in the hand
-    WatchHold(r.k, r.params, obs, obs.stamp_s);
+    WatchHold(r.k, r.params, r.robot, obs, obs.stamp_s);
     r.exec.Tick(obs, 0.05);
   }
   EXPECT_EQ(r.exec.state(), QueryState::kDelivered);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry2d.h"
+
 namespace seekbench::planning {
 namespace {
 
@@ -59,6 +61,47 @@ TEST(PathFollowerTest, FacingTravelTheBaseLeadsWithItsFrontUntilNearTheGoal) {
       EXPECT_LT(max_yaw_far, 0.05);
     } else {
       EXPECT_GT(max_yaw_far, 1.0);
+    }
+  }
+}
+
+TEST(PathFollowerTest, AGuardedTurnGoesTheWayWhatStandsOutInFrontKeepsOffTheWall) {
+  // The base faces +x with a wall 0.45 m to its left (y = 0.45, from x = -2 to 1); the path
+  // leads back, slightly left. What it holds stands 0.55 m out in front: turning left to face
+  // the travel would sweep it through the wall; guarded, the base turns right, the long way.
+  const Eigen::Vector2d wall_a(-2.0, 0.45), wall_b(1.0, 0.45);
+  auto crosses = [&](const Pose2& at) {
+    const Eigen::Vector2d tip =
+        at.position() + 0.55 * Eigen::Vector2d(std::cos(at.yaw_rad), std::sin(at.yaw_rad));
+    return SegmentsIntersect(at.position(), tip, wall_a, wall_b);
+  };
+  const Eigen::Vector2d goal(-3.0, 0.3);
+  for (const bool guarded : {false, true}) {
+    PathFollower f(FollowerParams{});
+    f.SetPath({{0, 0}, goal}, std::atan2(goal.y(), goal.x()));
+    f.SetFaceTravel(0.8);
+    if (guarded) f.SetTurnGuard([&](const Pose2& at) { return !crosses(at); });
+    Pose2 pose{0, 0, 0};
+    const double dt = 0.05;
+    int ticks_crossing = 0;
+    double min_yaw = 0;
+    for (int ticks = 0; ticks < 2000 && !f.arrived(); ++ticks) {
+      const Command c = f.Update(pose, dt);
+      const double cs = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
+      pose.x_m += (cs * c.vx_mps - sn * c.vy_mps) * dt;
+      pose.y_m += (sn * c.vx_mps + cs * c.vy_mps) * dt;
+      pose.yaw_rad = WrapAngle(pose.yaw_rad + c.wz_radps * dt);
+      ticks_crossing += crosses(pose);
+      min_yaw = std::min(min_yaw, pose.yaw_rad);
+    }
+    ASSERT_TRUE(f.arrived());
+    EXPECT_LT(std::abs(WrapAngle(pose.yaw_rad - std::atan2(goal.y(), goal.x()))),
+              FollowerParams{}.yaw_tolerance_rad);
+    if (guarded) {
+      EXPECT_EQ(ticks_crossing, 0);
+      EXPECT_LT(min_yaw, -M_PI / 2);  // it turned right, the long way round
+    } else {
+      EXPECT_GT(ticks_crossing, 0);  // the unguarded turn sweeps it through the wall
     }
   }
 }

@@ -51,5 +51,13 @@ TEST(PathPlannerTest, BlockedGoalIsAnOutcomeNotAThrow) {
             PlanStatus::kStartBlocked);
 }
 
+TEST(OccupancyGridTest, WallGapIsTheDistanceToTheNearestWallsFace) {
+  const OccupancyGrid grid(testing::TwoRoomMap(), GridParams{});
+  // The middle wall runs along x = 5 (0.1 m thick) from y = 0 to 1.5, and from 2.5 to 4.
+  EXPECT_NEAR(grid.WallGap(Eigen::Vector2d(4.5, 1.0)), 0.45, 1e-9);
+  EXPECT_NEAR(grid.WallGap(Eigen::Vector2d(5.0, 1.7)), 0.15, 1e-9);  // past the door's jamb
+  EXPECT_LT(grid.WallGap(Eigen::Vector2d(5.02, 1.0)), 0.0);          // inside it
+}
+
 }  // namespace
 }  // namespace seekbench::planning
