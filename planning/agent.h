@@ -31,7 +31,7 @@ namespace seekbench::planning {
 
 class Agent {
  public:
-  /// @throws std::runtime_error if a table of `map` has no free approach pose.
+  /// A table of `map` with no free approach pose is out of reach for good (Knowledge).
   Agent(PriorMap map, robots::ShellyParams robot, perception::Recognizer recognizer,
         std::unique_ptr<SearchPolicy> policy, AgentParams params, Rng rng);
   Agent(const Agent&) = delete;
@@ -87,6 +87,8 @@ class Agent {
   const char* behaviour() const { return executive_.running(); }
   /// The approach pose of table i (facing its centre).
   const Pose2& ApproachPose(int table) const { return k_.ApproachPose(table); }
+  /// False for a table of the prior map with no free approach pose (out of reach for good).
+  bool HasApproachPose(int table) const { return !k_.views.at(table).empty(); }
   /// All views of table i: the approach pose first, then the other free side, if any.
   const std::vector<Pose2>& Views(int table) const { return k_.views.at(table); }
   /// What the agent knows now: the prior map's rooms, doors and tables, where it believes it

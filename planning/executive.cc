@@ -123,10 +123,8 @@ void Executive::StartQuery() {
   // A new query: the sought object is believed nowhere yet; no table is searched.
   g.mutable_node(k.sought).label = k.request.label;
   g.RemoveEdgesFrom(EdgeKind::kBelievedAt, k.sought);
-  for (NodeId n : k.table_nodes) {
-    g.mutable_node(n).searched = false;
-    g.mutable_node(n).unreachable = false;
-  }
+  for (NodeId n : k.table_nodes) g.mutable_node(n).searched = false;
+  k.ResetReach();
   for (NodeId o : g.Nodes(NodeKind::kObject)) {
     g.mutable_node(o).verified = false;
     if (!ctx_->params.remember_sightings) g.RemoveEdgesFrom(EdgeKind::kOn, o);
@@ -156,10 +154,8 @@ void Executive::StartQuery() {
 void Executive::StartPassiveLearning(double until_s, Rng wander_rng) {
   Stop();
   Knowledge& k = ctx_->k;
-  for (NodeId n : k.table_nodes) {
-    k.graph.mutable_node(n).searched = false;
-    k.graph.mutable_node(n).unreachable = false;
-  }
+  for (NodeId n : k.table_nodes) k.graph.mutable_node(n).searched = false;
+  k.ResetReach();
   k.glimpse_pending = false;
   learn_until_s_ = until_s;
   wander_rng_ = wander_rng;
@@ -386,7 +382,7 @@ bool Executive::DecideLearning(double t) {
   // Each try either drives or rules a table out, so n tries settle it.
   std::vector<int> candidates;
   for (int i = 0; i < n; ++i) {
-    if (i != wander_table_ || n == 1) candidates.push_back(i);
+    if ((i != wander_table_ || n == 1) && !k.views[i].empty()) candidates.push_back(i);
   }
   while (!candidates.empty()) {
     const int pick = wander_rng_.UniformInt(0, static_cast<int>(candidates.size()) - 1);

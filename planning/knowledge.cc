@@ -31,12 +31,9 @@ Knowledge::Knowledge(PriorMap prior, const robots::ShellyParams& robot_params, c
   laser_segments = LaserMapSegments(map);
   guard_segments = laser_segments;
   for (const auto& t : map.tables) GuardTable(t);
-  for (const auto& t : map.tables) {
-    views.push_back(TableViews(map, grid, t, p.approach_distance_m));
-    if (views.back().empty()) {
-      throw std::runtime_error("table " + t.name + " has no free approach pose on the prior map");
-    }
-  }
+  // A table with no free approach pose stays on the map, out of reach for good.
+  for (const auto& t : map.tables) views.push_back(TableViews(map, grid, t, p.approach_distance_m));
+  ResetReach();
   distances_stale = true;
   RefreshTableDistances(p.plan);
 }
@@ -55,7 +52,7 @@ std::vector<int> Knowledge::Candidates() const {
   std::vector<int> out;
   for (int k = 0; k < static_cast<int>(table_nodes.size()); ++k) {
     const Node& n = graph.node(table_nodes[k]);
-    if (!n.searched && !n.unreachable) out.push_back(k);
+    if (!n.searched && !n.unreachable && !views[k].empty()) out.push_back(k);
   }
   return out;
 }
@@ -63,9 +60,17 @@ std::vector<int> Knowledge::Candidates() const {
 std::vector<std::string> Knowledge::Unreachable() const {
   std::vector<std::string> out;
   for (std::size_t k = 0; k < table_nodes.size(); ++k) {
-    if (graph.node(table_nodes[k]).unreachable) out.push_back(map.tables[k].name);
+    if (graph.node(table_nodes[k]).unreachable || views[k].empty()) {
+      out.push_back(map.tables[k].name);
+    }
   }
   return out;
+}
+
+void Knowledge::ResetReach() {
+  for (std::size_t i = 0; i < table_nodes.size(); ++i) {
+    graph.mutable_node(table_nodes[i]).unreachable = views[i].empty();
+  }
 }
 
 void Knowledge::Drop(int table) {
@@ -87,7 +92,9 @@ void Knowledge::RefreshTableDistances(const PathPlanParams& params) {
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       table_distance[i][j] = table_distance[j][i] =
-          PathLength(ApproachPose(i).position(), ApproachPose(j).position(), params);
+          views[i].empty() || views[j].empty()
+              ? std::numeric_limits<double>::infinity()
+              : PathLength(ApproachPose(i).position(), ApproachPose(j).position(), params);
     }
   }
   distances_stale = false;

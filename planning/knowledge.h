@@ -10,6 +10,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,8 +63,8 @@ struct TableSightings {
 };
 
 struct Knowledge {
-  /// The prior map's rooms, doors and tables as graph nodes and grid cells, and a view of every
-  /// table. @throws std::runtime_error if a table has no free approach pose.
+  /// The prior map's rooms, doors and tables as graph nodes and grid cells, and the views of
+  /// every table (none for a table with no free approach pose: it is unreachable for good).
   Knowledge(PriorMap map, const robots::ShellyParams& robot, const AgentParams& params);
 
   // The graph and its metric layers.
@@ -127,7 +128,15 @@ struct Knowledge {
   std::vector<std::vector<double>> table_distance;
   bool distances_stale{false};
 
-  const Pose2& ApproachPose(int table) const { return views.at(table).front(); }
+  /// @throws std::logic_error for a table with no view (never a candidate).
+  const Pose2& ApproachPose(int table) const {
+    if (views.at(table).empty()) {
+      throw std::logic_error("table " + map.tables.at(table).name + " has no free approach pose");
+    }
+    return views[table].front();
+  }
+  /// Every table reachable again but those with no view (a new query or passive phase).
+  void ResetReach();
   perception::TableRegion RegionOf(int table) const;
   /// The map table whose node is `id`, or -1.
   int TableOf(NodeId id) const;

@@ -451,7 +451,8 @@ EpisodeRun::EpisodeRun(const scenarios::Scenario& scenario, long long seed,
   agent_->GrantPrivileges(swaps.on.empty() ? nullptr : &oracle_, swaps);
   if (scenario.prior_map == scenarios::PriorMapKind::kRoomsAndTables) {
     for (int i = 0; i < static_cast<int>(spec_.tables.size()); ++i) {
-      trace_.approach_poses.push_back(agent_->ApproachPose(i));
+      trace_.approach_poses.push_back(agent_->HasApproachPose(i) ? agent_->ApproachPose(i)
+                                                                  : spec_.tables[i].pose);
     }
   } else {
     // The agent finds the tables itself: the judge's approach poses come from the full map.

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planning/test/test_map.h"
@@ -357,6 +359,33 @@ TEST(ExecutiveTest, AHeldObjectIsNotLostWhileAPadTouchesIt) {
   }
   EXPECT_EQ(r.exec.state(), QueryState::kDelivered);
   EXPECT_TRUE(r.k.slipped.empty());
+}
+
+TEST(ExecutiveTest, ATableWithNoFreeApproachPoseIsOutOfReachForGood) {
+  PriorMap map = testing::TwoRoomMap();
+  // Table C boxed in by walls 0.2 m from its edges: the base stands nowhere near it.
+  map.tables.push_back({"C", 0, Pose2{2.0, 1.0, 0.0}, 0.6, 0.4, 0.75});
+  for (const auto& [a, b] : {std::pair{Eigen::Vector2d(1.5, 0.6), Eigen::Vector2d(2.5, 0.6)},
+                             std::pair{Eigen::Vector2d(1.5, 1.4), Eigen::Vector2d(2.5, 1.4)},
+                             std::pair{Eigen::Vector2d(1.5, 0.6), Eigen::Vector2d(1.5, 1.4)},
+                             std::pair{Eigen::Vector2d(2.5, 0.6), Eigen::Vector2d(2.5, 1.4)}}) {
+    map.walls.push_back({a, b, 0.1});
+  }
+  const AgentParams params;
+  const robots::ShellyParams robot;
+  Knowledge k(map, robot, params);  // no throw: the episode goes on
+  ASSERT_EQ(k.views.size(), 3u);
+  EXPECT_TRUE(k.views[2].empty());
+  EXPECT_FALSE(k.views[0].empty());
+  EXPECT_EQ(k.Candidates(), (std::vector<int>{0, 1}));
+  EXPECT_EQ(k.Unreachable(), std::vector<std::string>{"C"});
+  EXPECT_TRUE(std::isinf(k.table_distance[0][2]));
+  EXPECT_THROW(k.ApproachPose(2), std::logic_error);
+  // A new query makes the other tables reachable again, not this one.
+  k.graph.mutable_node(k.table_nodes[0]).unreachable = true;
+  k.ResetReach();
+  EXPECT_FALSE(k.graph.node(k.table_nodes[0]).unreachable);
+  EXPECT_TRUE(k.graph.node(k.table_nodes[2]).unreachable);
 }
 
 TEST(ExecutiveTest, EveryActionKindHasOneBehaviour) {
