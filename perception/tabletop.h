@@ -5,6 +5,7 @@
 /// one cluster per object candidate, each back-projected to an image region.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "core/types.h"
@@ -22,6 +23,13 @@ struct TableRegion {
   /// From a map's table: the top's centre and heading, its extents and height.
   static TableRegion Of(const Pose2& pose, double length_m, double width_m, double height_m) {
     return {pose.position(), pose.yaw_rad, length_m, width_m, height_m};
+  }
+  /// Whether `p_W` lies over the top (grown by `margin_m` on every side), seen from above.
+  bool Contains(const Eigen::Vector2d& p_W, double margin_m = 0.0) const {
+    const Eigen::Vector2d d = p_W - center_W;
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return std::abs(c * d.x() + s * d.y()) <= 0.5 * length_m + margin_m &&
+           std::abs(-s * d.x() + c * d.y()) <= 0.5 * width_m + margin_m;
   }
 };
 

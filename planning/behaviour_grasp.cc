@@ -656,10 +656,7 @@ std::optional<Eigen::Vector3d> ReleaseTip(const robots::ShellyParams& robot,
     if (held) {
       const Eigen::Isometry3d X_BO = X_BG * held->X_GO;
       centre = X_BO.translation();
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner((c & 1 ? 1 : -1) * held->half_m.x(),
-                                     (c & 2 ? 1 : -1) * held->half_m.y(),
-                                     (c & 4 ? 1 : -1) * held->half_m.z());
+      for (const Eigen::Vector3d& corner : BoxCorners(-held->half_m, held->half_m)) {
         lowest = std::min(lowest, (X_BO * corner).z());
       }
     }

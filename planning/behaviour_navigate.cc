@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "planning/behaviours.h"
+#include "planning/grasp_synthesis.h"
 #include "planning/path_planner.h"
 #include "planning/updaters.h"
 
@@ -40,9 +41,7 @@ std::function<bool(const Pose2&)> CarryTurnGuard(const Knowledge& k,
   std::vector<Eigen::Vector2d> out_B;
   auto add_box = [&](const Eigen::Isometry3d& X_BF, const Eigen::Vector3d& lo,
                      const Eigen::Vector3d& hi) {
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3d corner(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
-                                   c & 4 ? hi.z() : lo.z());
+    for (const Eigen::Vector3d& corner : BoxCorners(lo, hi)) {
       const Eigen::Vector2d xy = (X_BF * corner).head<2>();
       if (xy.norm() + margin_m > robot.base_radius_m) out_B.push_back(xy);
     }

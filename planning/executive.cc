@@ -342,20 +342,13 @@ bool Executive::Slipped(double t) {
   const int table = k.TableOf(k.grasped_from);
   // Where the hand lost it, over the table it was taken from, it fell onto the table; anywhere
   // else onto the floor, out of the arm's reach.
-  bool over_table = false;
-  if (table >= 0) {
-    const perception::TableRegion region = k.RegionOf(table);
-    const Eigen::Vector2d d = Eigen::Rotation2Dd(-region.yaw_rad) *
-                              (k.hold_lost_at_W.head<2>() - region.center_W);
-    over_table =
-        std::abs(d.x()) <= 0.5 * region.length_m && std::abs(d.y()) <= 0.5 * region.width_m;
-  }
+  const bool over_table = table >= 0 && k.RegionOf(table).Contains(k.hold_lost_at_W.head<2>());
   if (k.regrasps >= ctx_->params.max_regrasps || !k.found || !over_table) {
     std::string detail = why;
     if (!over_table) detail += "; it fell where no grasp reaches (no table under the hand)";
     if (k.regrasps > 0) {
-      detail += " (after " + std::to_string(k.regrasps) + " re-grasp" +
-                (k.regrasps == 1 ? ")" : "s)");
+      detail +=
+          " (after " + std::to_string(k.regrasps) + " re-grasp" + (k.regrasps == 1 ? ")" : "s)");
     }
     Fail(t, "slipped", detail);
     return false;

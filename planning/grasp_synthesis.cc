@@ -260,6 +260,15 @@ std::optional<GraspSite> ReevaluateGrasp(const GraspSite& site,
                   site.pitch_rad, v, R, robot, params, any_width, why);
 }
 
+std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  std::array<Eigen::Vector3d, 8> out;
+  for (int c = 0; c < 8; ++c) {
+    out[c] =
+        Eigen::Vector3d(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z());
+  }
+  return out;
+}
+
 std::vector<Eigen::Vector3d> BoxSurfacePoints(const Eigen::Vector3d& centre_W,
                                               const Eigen::Vector3d& size_m, double yaw_rad,
                                               double step_m) {

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,6 +83,9 @@ std::optional<GraspSite> ReevaluateGrasp(const GraspSite& site,
                                          double azimuth_rad, const robots::ShellyParams& robot,
                                          const GraspParams& params, bool any_width,
                                          GraspRejections* why);
+
+/// The eight corners of the axis-aligned box from `lo` to `hi`.
+std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
 /// Points on a box's surface every `step_m`: an object known only by its box (ground-truth
 /// segmentation gives no points).

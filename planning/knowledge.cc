@@ -52,7 +52,7 @@ std::vector<int> Knowledge::Candidates() const {
   std::vector<int> out;
   for (int k = 0; k < static_cast<int>(table_nodes.size()); ++k) {
     const Node& n = graph.node(table_nodes[k]);
-    if (!n.searched && !n.unreachable && !views[k].empty()) out.push_back(k);
+    if (!n.searched && !n.unreachable) out.push_back(k);
   }
   return out;
 }
@@ -60,9 +60,7 @@ std::vector<int> Knowledge::Candidates() const {
 std::vector<std::string> Knowledge::Unreachable() const {
   std::vector<std::string> out;
   for (std::size_t k = 0; k < table_nodes.size(); ++k) {
-    if (graph.node(table_nodes[k]).unreachable || views[k].empty()) {
-      out.push_back(map.tables[k].name);
-    }
+    if (graph.node(table_nodes[k]).unreachable) out.push_back(map.tables[k].name);
   }
   return out;
 }

@@ -81,7 +81,8 @@ Command PathFollower::Update(const Pose2& pose, double dt_s) {
   if (facing_travel && turn_clear_) {
     // Where a turn at `wz` would bring the base's heading: turn_lookahead_s on, then braked.
     auto clear = [&](double wz) {
-      const double reach = wz * p_.turn_lookahead_s + wz * std::abs(wz) / (2 * p_.max_yaw_accel_radps2);
+      const double reach =
+          wz * p_.turn_lookahead_s + wz * std::abs(wz) / (2 * p_.max_yaw_accel_radps2);
       return turn_clear_(Pose2{p.x(), p.y(), pose.yaw_rad + reach});
     };
     // Blocked one way, a turn of more than a right angle goes the other way round, and keeps to

@@ -83,7 +83,8 @@ void WatchHold(Knowledge& k, const AgentParams& params, const robots::ShellyPara
     k.hold_lost_since_s = t;
     Eigen::Vector3d hand_B = Eigen::Vector3d::Zero();
     if (!obs.joints.arm_rad.empty()) {
-      hand_B = robots::ArmForwardKinematics(robot, robots::ArmQOf(obs.joints.arm_rad)).translation();
+      hand_B =
+          robots::ArmForwardKinematics(robot, robots::ArmQOf(obs.joints.arm_rad)).translation();
     }
     k.hold_lost_at_W = k.estimate.ToIsometry() * hand_B;
   }

@@ -10,6 +10,14 @@
 namespace seekbench::planning {
 namespace {
 
+// Integrates the commanded twist (base frame) for dt, exactly as a perfect base would.
+void Drive(Pose2* pose, const Command& c, double dt) {
+  const double cs = std::cos(pose->yaw_rad), sn = std::sin(pose->yaw_rad);
+  pose->x_m += (cs * c.vx_mps - sn * c.vy_mps) * dt;
+  pose->y_m += (sn * c.vx_mps + cs * c.vy_mps) * dt;
+  pose->yaw_rad = WrapAngle(pose->yaw_rad + c.wz_radps * dt);
+}
+
 TEST(PathFollowerTest, ReachesGoalWithinLimits) {
   FollowerParams p;
   PathFollower f(p);
@@ -24,11 +32,7 @@ TEST(PathFollowerTest, ReachesGoalWithinLimits) {
     EXPECT_LE(speed, p.max_speed_mps + 1e-9);
     EXPECT_LE(speed - prev_speed, p.max_accel_mps2 * dt + 1e-9);
     prev_speed = speed;
-    // Integrate the commanded twist (base frame) exactly as a perfect base would.
-    const double cs = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
-    pose.x_m += (cs * c.vx_mps - sn * c.vy_mps) * dt;
-    pose.y_m += (sn * c.vx_mps + cs * c.vy_mps) * dt;
-    pose.yaw_rad = WrapAngle(pose.yaw_rad + c.wz_radps * dt);
+    Drive(&pose, c, dt);
   }
   ASSERT_TRUE(f.arrived());
   EXPECT_NEAR(pose.x_m, 2.0, p.goal_tolerance_m);
@@ -49,10 +53,7 @@ TEST(PathFollowerTest, FacingTravelTheBaseLeadsWithItsFrontUntilNearTheGoal) {
     double max_yaw_far = 0;
     for (int ticks = 0; ticks < 2000 && !f.arrived(); ++ticks) {
       const Command c = f.Update(pose, dt);
-      const double cs = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
-      pose.x_m += (cs * c.vx_mps - sn * c.vy_mps) * dt;
-      pose.y_m += (sn * c.vx_mps + cs * c.vy_mps) * dt;
-      pose.yaw_rad = WrapAngle(pose.yaw_rad + c.wz_radps * dt);
+      Drive(&pose, c, dt);
       if (pose.x_m < 2.0) max_yaw_far = std::max(max_yaw_far, std::abs(pose.yaw_rad));
     }
     ASSERT_TRUE(f.arrived());
@@ -87,10 +88,7 @@ TEST(PathFollowerTest, AGuardedTurnGoesTheWayWhatStandsOutInFrontKeepsOffTheWall
     double min_yaw = 0;
     for (int ticks = 0; ticks < 2000 && !f.arrived(); ++ticks) {
       const Command c = f.Update(pose, dt);
-      const double cs = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
-      pose.x_m += (cs * c.vx_mps - sn * c.vy_mps) * dt;
-      pose.y_m += (sn * c.vx_mps + cs * c.vy_mps) * dt;
-      pose.yaw_rad = WrapAngle(pose.yaw_rad + c.wz_radps * dt);
+      Drive(&pose, c, dt);
       ticks_crossing += crosses(pose);
       min_yaw = std::min(min_yaw, pose.yaw_rad);
     }
