@@ -127,11 +127,15 @@ int BenchCompletionVerb(const BenchCompletionArgs& a) {
   const CompletionEvaluation e = EvaluateCompletion(
       p, [&](int done, int total, const std::string&) { progress(done, total); });
   std::map<std::string, Group> by_category;
+  std::map<std::string, int> round_by_category;
   Group all, round;  // round: rotational objects 10-20 cm across
   for (const auto& s : e.samples) {
     Add(&by_category[s.category], s);
     Add(&all, s);
-    if (s.rotational && s.diameter_m >= 0.10 && s.diameter_m <= 0.20) Add(&round, s);
+    if (s.rotational && s.diameter_m >= 0.10 && s.diameter_m <= 0.20) {
+      Add(&round, s);
+      ++round_by_category[s.category];
+    }
   }
   std::ostringstream text;
   char line[256];
@@ -148,6 +152,7 @@ int BenchCompletionVerb(const BenchCompletionArgs& a) {
     worst_mm = std::max(worst_mm, Quantile(g.error_mm, 0.5));
     Json c = GroupJson(g);
     c["category"] = name;
+    c["round_10_20cm_objects"] = round_by_category[name];
     categories.push_back(c);
   }
   std::snprintf(line, sizeof(line),
