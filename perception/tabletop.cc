@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -94,6 +95,61 @@ void Describe(const PointCloud& cloud, double h, const TabletopParams& params, s
   o->points_W.reserve(idx.size());
   for (int i : idx) o->points_W.push_back(cloud.points[i]);
   o->point_indices = std::move(idx);
+}
+
+// Nothing on a table floats: a cluster whose lowest point is floating_m above the plane was cut
+// from what carries it where that lies hidden under it (a lamp's stem under its shade, a glass's
+// under its bowl). It takes in the clusters below its bottom whose points stand, most of them,
+// under its footprint (cells of cluster_tolerance_m, grown by one).
+std::vector<std::vector<int>> MergeOverhangs(const PointCloud& cloud, double h,
+                                             const TabletopParams& params,
+                                             std::vector<std::vector<int>> members) {
+  const double cell = params.cluster_tolerance_m;
+  auto key = [cell](const Eigen::Vector3f& p, int dx, int dy) {
+    return std::make_pair(static_cast<long>(std::floor(p.x() / cell)) + dx,
+                          static_cast<long>(std::floor(p.y() / cell)) + dy);
+  };
+  auto bottom = [&](const std::vector<int>& idx) {
+    float z = std::numeric_limits<float>::infinity();
+    for (int i : idx) z = std::min(z, cloud.points[i].z());
+    return z;
+  };
+  auto top = [&](const std::vector<int>& idx) {
+    float z = -std::numeric_limits<float>::infinity();
+    for (int i : idx) z = std::max(z, cloud.points[i].z());
+    return z;
+  };
+  // The largest floating clusters first: each takes what stands under it.
+  std::vector<std::size_t> order(members.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return members[a].size() > members[b].size();
+  });
+  std::vector<bool> taken(members.size(), false);
+  for (const std::size_t a : order) {
+    if (taken[a] || static_cast<int>(members[a].size()) < params.min_cluster_points) continue;
+    const float floor_z = bottom(members[a]);
+    if (floor_z - h < params.floating_m) continue;
+    std::set<std::pair<long, long>> footprint;
+    for (int i : members[a]) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) footprint.insert(key(cloud.points[i], dx, dy));
+      }
+    }
+    for (std::size_t b = 0; b < members.size(); ++b) {
+      if (b == a || taken[b] || top(members[b]) > floor_z + cell) continue;
+      int under = 0;
+      for (int i : members[b]) under += footprint.count(key(cloud.points[i], 0, 0)) > 0;
+      if (2 * under <= static_cast<int>(members[b].size())) continue;
+      members[a].insert(members[a].end(), members[b].begin(), members[b].end());
+      taken[b] = true;
+    }
+  }
+  std::vector<std::vector<int>> out;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    if (!taken[i]) out.push_back(std::move(members[i]));
+  }
+  return out;
 }
 
 }  // namespace
@@ -181,7 +237,7 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
   std::vector<pcl::PointIndices> clusters;
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
   ec.setClusterTolerance(params.cluster_tolerance_m);
-  ec.setMinClusterSize(params.min_cluster_points);
+  ec.setMinClusterSize(1);
   ec.setMaxClusterSize(std::numeric_limits<int>::max());
   ec.setSearchMethod(tree);
   ec.setInputCloud(objects);
@@ -195,9 +251,11 @@ TabletopResult SegmentTabletop(const PointCloud& cloud_W, const TableRegion& tab
     for (int j : c.indices) idx.push_back(candidates[in_prism.indices[j]]);
     members.push_back(std::move(idx));
   }
+  members = MergeOverhangs(cloud_W, h, params, std::move(members));
   for (auto& idx : members) std::sort(idx.begin(), idx.end());
   std::sort(members.begin(), members.end());
   for (auto& idx : members) {
+    if (static_cast<int>(idx.size()) < params.min_cluster_points) continue;
     ObjectCandidate o;
     Describe(cloud_W, h, params, std::move(idx), &o);
     if (o.extent_m.y() < params.min_cluster_thickness_m) continue;

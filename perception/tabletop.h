@@ -45,6 +45,9 @@ struct TabletopParams {
   double cluster_tolerance_m{0.01};  // Euclidean clustering
   int min_cluster_points{40};
   double min_cluster_thickness_m{0.004};  // thinner clusters are grazing-angle fragments
+  /// A cluster this far above the plane rests on the clusters under it (seen apart where the
+  /// part between them is hidden).
+  double floating_m{0.015};
   /// A cluster whose footprint's major extent exceeds this is flagged as merged (objects
   /// touching each other).
   double max_object_extent_m{0.5};
@@ -65,6 +68,7 @@ struct TabletopParams {
     a->Visit("cluster_tolerance_m", &cluster_tolerance_m, 0.002, 0.1);
     a->Visit("min_cluster_points", &min_cluster_points, 1, 100000);
     a->Visit("min_cluster_thickness_m", &min_cluster_thickness_m, 0.0, 1.0);
+    a->Visit("floating_m", &floating_m, 0.0, 1.0);
     a->Visit("max_object_extent_m", &max_object_extent_m, 0.0, 5.0);
   }
 };

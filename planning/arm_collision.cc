@@ -99,7 +99,9 @@ struct ArmCollisionChecker::Impl {
   double gripper_m{0.0};
   std::vector<Part> parts;  // the arm's, and a held object last
   bool holding{false};
+  bool arm_only{false};  // the hand and fingers not checked
   std::vector<Obstacle> body;       // in W, at the base pose
+  std::vector<Eigen::Isometry3d> body_X_BS;  // each body shape in the base frame
   std::vector<Obstacle> obstacles;  // in W
   std::shared_ptr<octomap::OcTree> tree;
   mutable long long checks{0};
@@ -118,6 +120,7 @@ struct ArmCollisionChecker::Impl {
     const auto links = robots::ArmLinkFrames(robot, q);
     const Eigen::Isometry3d X_BG = robots::ArmForwardKinematics(robot, q);
     for (const Part& p : parts) {
+      if (arm_only && p.link == 2) continue;
       const Eigen::Isometry3d X_WP = X_WB * (p.link < 3 ? links[p.link] : X_BG) * p.X;
       // The exact shape always (the body's check), the padded one when asked.
       p.exact->setTransform(X_WP);
@@ -165,6 +168,7 @@ ArmCollisionChecker::ArmCollisionChecker(const robots::ShellyParams& robot, cons
     o.object->setTransform(m.X_WB * s.X);
     o.object->computeAABB();
     m.body.push_back(std::move(o));
+    m.body_X_BS.push_back(s.X);
   }
   for (const auto& b : obstacles.boxes) {
     Obstacle o{b.name, std::make_unique<fcl::CollisionObjectd>(
@@ -215,6 +219,17 @@ void ArmCollisionChecker::DetachBox() {
   if (!impl_->holding) return;
   impl_->parts.pop_back();
   impl_->holding = false;
+}
+
+void ArmCollisionChecker::SetArmOnly(bool arm_only) { impl_->arm_only = arm_only; }
+
+void ArmCollisionChecker::SetBase(const Pose2& base_W) {
+  Impl& m = *impl_;
+  m.X_WB = base_W.ToIsometry();
+  for (std::size_t i = 0; i < m.body.size(); ++i) {
+    m.body[i].object->setTransform(m.X_WB * m.body_X_BS[i]);
+    m.body[i].object->computeAABB();
+  }
 }
 
 bool ArmCollisionChecker::Free(const robots::ArmQ& q, bool padded) const {

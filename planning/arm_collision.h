@@ -96,6 +96,11 @@ class ArmCollisionChecker {
   /// obstacles and the robot's body.
   void AttachBox(const Eigen::Isometry3d& X_GO, const Eigen::Vector3d& half);
   void DetachBox();
+  /// Checks that follow leave out the hand and fingers (the way in to a grasp: they go to the
+  /// object, the arm behind them must not).
+  void SetArmOnly(bool arm_only);
+  /// The robot standing at `base_W` for the checks that follow (the obstacles stay).
+  void SetBase(const Pose2& base_W);
 
   bool Free(const robots::ArmQ& q, bool padded = true) const;
   /// "<arm part> - <obstacle>" of the first collision at `q`, or "" when free.

@@ -425,9 +425,13 @@ std::optional<GraspSite> Grasp::ChooseSite(AgentContext& ctx, const GraspCandida
     ArmCollisionChecker at(ctx.robot, base, obstacles_, ctx.params.arm_scene.padding_m);
     at.SetGripper(ctx.robot.gripper_max_m);
     if (!PathFree(at, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) continue;
-    // The pre-grasp is the planner's goal: free with padding, of the object too.
+    // Nor the arm behind the hand through the object (a lamp's shade over the grasp).
     ArmCollisionChecker goal(ctx.robot, base, with_target, ctx.params.arm_scene.padding_m);
     goal.SetGripper(ctx.robot.gripper_max_m);
+    goal.SetArmOnly(true);
+    if (!PathFree(goal, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) continue;
+    goal.SetArmOnly(false);
+    // The pre-grasp is the planner's goal: free with padding, of the object too.
     if (goal.Free(w.pregrasp)) return s;
     contact = "the pre-grasp: " + goal.Contact(w.pregrasp);
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "perception/shape_completion.h"
+#include "planning/arm_collision.h"
 
 namespace seekbench::planning {
 
@@ -191,7 +192,24 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
       SynthesizeGrasps(target.SurfacePoints(params.voxel_m), target.centroid_W,
                        target.plane_height_m(), robot, params, any_width, &rejected);
   const double scale = ArmManipulabilityScale(robot);
-  int blocked = 0, unreachable = 0;
+  int blocked = 0, unreachable = 0, through = 0;
+  // The arm behind the hand must stay off the object on the way in (the hand and fingers go to
+  // it): its surface in octree cells of object_cell_m.
+  ArmObstacles object;
+  object.points_W = target.SurfacePoints(params.voxel_m);
+  object.octree_resolution_m = params.object_cell_m;
+  ArmCollisionChecker arm(robot, Pose2{}, object, 0.0);
+  arm.SetGripper(robot.gripper_max_m);
+  arm.SetArmOnly(true);
+  auto arm_clear = [&](const Pose2& base, const GraspWaypoints& w) {
+    arm.SetBase(base);
+    for (std::size_t k = 1; k < w.way_in.size(); ++k) {
+      if (!arm.SegmentFree(w.way_in[k - 1], w.way_in[k], params.arm_check_step_rad, false)) {
+        return false;
+      }
+    }
+    return true;
+  };
   for (const GraspSite& site : sites) {
     // Where the base may stand: behind the grasp on its heading, and for an arm that turns its
     // fingers, off it too.
@@ -224,6 +242,10 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
           ++unreachable;
           continue;
         }
+        if (!arm_clear(base, w)) {
+          ++through;
+          continue;
+        }
         GraspCandidate g;
         g.site = site;
         g.base = base;
@@ -247,7 +269,8 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
           << rejected.Describe() << ")";
     } else {
       why << "no base pose for any of " << sites.size() << " grasps: " << blocked
-          << " base poses blocked, " << unreachable << " out of the arm's reach";
+          << " base poses blocked, " << unreachable << " out of the arm's reach, " << through
+          << " with the arm through the object";
     }
     plan.reason = why.str();
   }

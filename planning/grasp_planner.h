@@ -82,6 +82,8 @@ struct GraspParams {
   double widening_tolerance_m{0.006};  // a side grasp's slab wider past the tips than this: none
   double voxel_m{0.005};               // the object's points, downsampled
   double completion_max_residual_m{0.008};  // a completed shape fitting worse is not used
+  double object_cell_m{0.01};      // the object's octree cells, the arm kept off them
+  double arm_check_step_rad{0.02};  // the way in checked at this joint step
   // Ranking: metres of travel each is worth.
   double width_weight_per_m{20.0};      // per m of width across the fingers
   double offset_weight_per_m{4.0};      // per m of the contact from the object's centre
@@ -128,6 +130,8 @@ struct GraspParams {
     a->Visit("widening_tolerance_m", &widening_tolerance_m, 0.0, 1.0);
     a->Visit("voxel_m", &voxel_m, 0.001, 0.1);
     a->Visit("completion_max_residual_m", &completion_max_residual_m, 0.0, 1.0);
+    a->Visit("object_cell_m", &object_cell_m, 0.002, 0.2);
+    a->Visit("arm_check_step_rad", &arm_check_step_rad, 0.001, 0.5);
     a->Visit("width_weight_per_m", &width_weight_per_m, 0.0, 200.0);
     a->Visit("offset_weight_per_m", &offset_weight_per_m, 0.0, 200.0);
     a->Visit("side_cost_m", &side_cost_m, 0.0, 100.0);

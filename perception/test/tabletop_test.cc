@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/rng.h"
 
 namespace seekbench::perception {
@@ -74,6 +77,48 @@ TEST(TabletopTest, TouchingObjectsAreOneClusterFlaggedMerged) {
   ASSERT_TRUE(r.plane_found);
   ASSERT_EQ(r.objects.size(), 1u);
   EXPECT_TRUE(r.objects[0].merged);
+}
+
+// A lamp seen from above: its shade's side and top, its stem's near side below, and between
+// them the part the shade hides (3 cm of stem). One object, not a floating shade and a stem
+// too small to keep; a box beside the stem but clear of the shade stays apart.
+TEST(TabletopTest, AShadeSeenApartFromItsStemIsOneObject) {
+  PointCloud c;
+  for (double x = 1.4; x <= 2.6; x += 0.005)
+    for (double y = 0.7; y <= 1.3; y += 0.005) c.points.emplace_back(x, y, 0.75);
+  const double cx = 2.0, cy = 1.0;
+  // The shade: a 12 cm disc on top at 1.05 m, its near half side from 0.93 to 1.05 m.
+  for (double r = 0; r <= 0.06; r += 0.004)
+    for (double a = 0; a < 2 * M_PI; a += 0.004 / std::max(r, 0.004))
+      c.points.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a), 1.05);
+  for (double a = M_PI; a < 2 * M_PI; a += 0.06)
+    for (double z = 0.93; z <= 1.05; z += 0.004)
+      c.points.emplace_back(cx + 0.06 * std::cos(a), cy + 0.06 * std::sin(a), z);
+  // The stem, 1.6 cm across, seen from 0.76 to 0.90 m: 30 points, under the min cluster size.
+  for (double a = M_PI; a < 2 * M_PI; a += M_PI / 5)
+    for (double z = 0.76; z <= 0.90; z += 0.025)
+      c.points.emplace_back(cx + 0.008 * std::cos(a), cy + 0.008 * std::sin(a), z);
+  // A box standing 10 cm off the stem, outside the shade's footprint.
+  for (double x = 2.12; x <= 2.18; x += 0.004)
+    for (double y = 0.97; y <= 1.03; y += 0.004) c.points.emplace_back(x, y, 0.85);
+  TableRegion t;
+  t.center_W = Eigen::Vector2d(2.0, 1.0);
+  TabletopParams p;
+  const TabletopResult r = SegmentTabletop(c, t, p);
+  ASSERT_TRUE(r.plane_found);
+  ASSERT_EQ(r.objects.size(), 2u);
+  const auto& lamp = r.objects[0].extent_m.z() > r.objects[1].extent_m.z() ? r.objects[0] : r.objects[1];
+  EXPECT_NEAR(lamp.extent_m.z(), 0.30, 0.005);
+  EXPECT_NEAR(lamp.centroid_W.x(), cx, 0.01);
+  EXPECT_NEAR(lamp.centroid_W.y(), cy, 0.01);
+  double lowest = 1e9;
+  for (const auto& q : lamp.points_W) lowest = std::min(lowest, static_cast<double>(q.z()));
+  EXPECT_LT(lowest, 0.77);  // the stem's points are the lamp's
+  // Without the rule the shade floats alone and the stem is lost.
+  p.floating_m = 1.0;
+  const TabletopResult apart = SegmentTabletop(c, t, p);
+  ASSERT_EQ(apart.objects.size(), 2u);
+  for (const auto& o : apart.objects) EXPECT_LT(o.num_points, lamp.num_points);
 }
 
 TEST(TabletopTest, DegenerateInputIsDefined) {

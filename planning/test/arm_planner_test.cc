@@ -148,6 +148,33 @@ TEST_F(ArmPlannerTest, DepthPointsBlockThroughTheOctree) {
   EXPECT_NE(checker.Contact(Reach(0.45, 0.0, 0.85)).find("depth"), std::string::npos);
 }
 
+TEST_F(ArmPlannerTest, TheArmAloneLeavesOutTheHandAndAMovedBaseMovesTheChecks) {
+  // A box about the finger tips at a top grasp: the hand is in it, the forearm above is not.
+  ArmObstacles o;
+  o.boxes.push_back(Box(0.45, 0.0, 0.85, 0.04, 0.1, 0.04, "object"));
+  ArmCollisionChecker checker(robot, Pose2{}, o);
+  const auto grasp = Reach(0.45, 0.0, 0.85);
+  EXPECT_NE(checker.Contact(grasp, false).find("object"), std::string::npos);
+  checker.SetArmOnly(true);
+  EXPECT_EQ(checker.Contact(grasp, false), "");
+  // Lowered 15 cm the forearm reaches in too.
+  EXPECT_NE(checker.Contact(Reach(0.45, 0.0, 0.70), false).find("forearm - object"),
+            std::string::npos);
+  checker.SetArmOnly(false);
+  // The robot moved 1 m back: the box is out of reach of the same joint angles, as it is for a
+  // checker built there.
+  const Pose2 back{-1.0, 0.0, 0.0};
+  checker.SetBase(back);
+  const ArmCollisionChecker built(robot, back, o);
+  EXPECT_TRUE(checker.Free(grasp, false));
+  EXPECT_TRUE(built.Free(grasp, false));
+  // The robot's own body moved with it: the folded arm rests free of it there too.
+  EXPECT_TRUE(checker.Free(robots::ArmFold(robot), false));
+  // Back where it stood, the box is in the hand's way again.
+  checker.SetBase(Pose2{});
+  EXPECT_FALSE(checker.Free(grasp, false));
+}
+
 TEST_F(ArmPlannerTest, AHeldObjectMustClearTheTableAndPaddingOnlyAppliesWhenAsked) {
   ArmObstacles o;
   o.prisms.push_back({{{0.3, -0.5}, {0.9, -0.5}, {0.9, 0.5}, {0.3, 0.5}}, 0.71, 0.75, "table"});

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "planning/arm_collision.h"
 #include "planning/grasp_planner.h"
 #include "planning/test/test_map.h"
 
@@ -168,6 +169,60 @@ TEST(GraspPlanTest, ABottleBeyondATopGraspsReachIsGraspedFromTheSide) {
   // Cheapest first.
   for (std::size_t i = 1; i < plan.candidates.size(); ++i) {
     EXPECT_LE(plan.candidates[i - 1].cost, plan.candidates[i].cost);
+  }
+}
+
+// A lamp on a table's near edge: a 24 cm shade from 9 to 29 cm over a 2 cm stem. The fingers
+// fit under the shade, but the forearm behind the hand, reaching down to a low table, would come
+// up through it: no candidate takes that way in.
+GraspTarget Lamp(double table_m, double shade_from_m) {
+  GraspTarget lamp;
+  const double top = shade_from_m + 0.20;
+  lamp.centroid_W = Eigen::Vector3d(2.0, 3.0, table_m + 0.5 * top);
+  lamp.footprint_m = Eigen::Vector2d(0.24, 0.24);
+  lamp.top_z_m = table_m + top;
+  lamp.height_m = top;
+  lamp.points_W = Cylinder(2.0, 3.0, 0.01, top);
+  for (auto& p : lamp.points_W) p.z() += table_m - kTable;
+  for (const Eigen::Vector3d& p : Cylinder(2.0, 3.0, 0.12, 0.20)) {
+    lamp.points_W.push_back(p + Eigen::Vector3d(0, 0, table_m - kTable + shade_from_m));
+  }
+  for (double r = 0.015; r < 0.12; r += 0.005) {
+    for (double a = 0; a < 2 * M_PI; a += 0.005 / r) {
+      lamp.points_W.emplace_back(2.0 + r * std::cos(a), 3.0 + r * std::sin(a),
+                                 table_m + shade_from_m);
+    }
+  }
+  return lamp;
+}
+
+TEST(GraspPlanTest, NoCandidateTakesTheArmThroughTheObject) {
+  const PriorMap map = testing::TwoRoomMap();  // table A: (2, 3.2), 1.2 x 0.6, against a wall
+  const OccupancyGrid grid(map, GridParams{});
+  const robots::ShellyParams robot;
+  const GraspParams params;
+  const GraspTarget lamp = Lamp(0.52, 0.09);  // a bedside table
+  const GraspPlan plan = PlanGrasps(lamp, grid, robot, Eigen::Vector2d(2, 1), params);
+  EXPECT_TRUE(plan.candidates.empty());
+  EXPECT_NE(plan.reason.find("with the arm through the object"), std::string::npos) << plan.reason;
+  // A bottle as tall on the same low table is taken, its arm clear of it all the way in.
+  GraspTarget bottle = lamp;
+  bottle.footprint_m = Eigen::Vector2d(0.07, 0.07);
+  bottle.points_W = Cylinder(2.0, 3.0, 0.035, lamp.height_m);
+  for (auto& p : bottle.points_W) p.z() += 0.52 - kTable;
+  const GraspPlan taken = PlanGrasps(bottle, grid, robot, Eigen::Vector2d(2, 1), params);
+  ASSERT_FALSE(taken.candidates.empty()) << taken.reason;
+  ArmObstacles object;
+  object.points_W = bottle.points_W;
+  object.octree_resolution_m = params.object_cell_m;
+  ArmCollisionChecker arm(robot, Pose2{}, object, 0.0);
+  arm.SetGripper(robot.gripper_max_m);
+  arm.SetArmOnly(true);
+  for (const GraspCandidate& c : taken.candidates) {
+    arm.SetBase(c.base);
+    const GraspWaypoints w = GraspArmWaypoints(c.site, c.base, robot, params);
+    ASSERT_TRUE(w.ok);
+    for (const robots::ArmQ& q : w.way_in) EXPECT_TRUE(arm.Free(q, false)) << arm.Contact(q, false);
   }
 }
 
