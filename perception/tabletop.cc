@@ -109,16 +109,15 @@ std::vector<std::vector<int>> MergeOverhangs(const PointCloud& cloud, double h,
     return std::make_pair(static_cast<long>(std::floor(p.x() / cell)) + dx,
                           static_cast<long>(std::floor(p.y() / cell)) + dy);
   };
-  auto bottom = [&](const std::vector<int>& idx) {
-    float z = std::numeric_limits<float>::infinity();
-    for (int i : idx) z = std::min(z, cloud.points[i].z());
-    return z;
-  };
-  auto top = [&](const std::vector<int>& idx) {
-    float z = -std::numeric_limits<float>::infinity();
-    for (int i : idx) z = std::max(z, cloud.points[i].z());
-    return z;
-  };
+  // Each cluster's lowest and highest point, as clustered.
+  std::vector<float> bottom(members.size(), std::numeric_limits<float>::infinity());
+  std::vector<float> top(members.size(), -std::numeric_limits<float>::infinity());
+  for (std::size_t c = 0; c < members.size(); ++c) {
+    for (int i : members[c]) {
+      bottom[c] = std::min(bottom[c], cloud.points[i].z());
+      top[c] = std::max(top[c], cloud.points[i].z());
+    }
+  }
   // The largest floating clusters first: each takes what stands under it.
   std::vector<std::size_t> order(members.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -128,7 +127,7 @@ std::vector<std::vector<int>> MergeOverhangs(const PointCloud& cloud, double h,
   std::vector<bool> taken(members.size(), false);
   for (const std::size_t a : order) {
     if (taken[a] || static_cast<int>(members[a].size()) < params.min_cluster_points) continue;
-    const float floor_z = bottom(members[a]);
+    const float floor_z = bottom[a];
     if (floor_z - h < params.floating_m) continue;
     std::set<std::pair<long, long>> footprint;
     for (int i : members[a]) {
@@ -137,7 +136,7 @@ std::vector<std::vector<int>> MergeOverhangs(const PointCloud& cloud, double h,
       }
     }
     for (std::size_t b = 0; b < members.size(); ++b) {
-      if (b == a || taken[b] || top(members[b]) > floor_z + cell) continue;
+      if (b == a || taken[b] || top[b] > floor_z + cell) continue;
       int under = 0;
       for (int i : members[b]) under += footprint.count(key(cloud.points[i], 0, 0)) > 0;
       if (2 * under <= static_cast<int>(members[b].size())) continue;

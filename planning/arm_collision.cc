@@ -269,6 +269,19 @@ int ArmCollisionChecker::octree_leaves() const {
   return n;
 }
 
+bool PathFree(const ArmCollisionChecker& checker, const std::vector<robots::ArmQ>& path,
+              double step_rad, std::string* contact) {
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    if (!checker.SegmentFree(path[k - 1], path[k], step_rad, false)) {
+      if (contact) {
+        *contact = checker.Contact(checker.Free(path[k], false) ? path[k - 1] : path[k], false);
+      }
+      return false;
+    }
+  }
+  return true;
+}
+
 ArmObstacles ObstaclesFromView(const perception::SegmentedView& view, int target,
                                const ArmSceneParams& params, const perception::TableRegion* region,
                                const Eigen::Vector3d* camera_W, Rng* rng) {

@@ -79,6 +79,13 @@ ArmObstacles ObstaclesFromView(const perception::SegmentedView& view, int target
                                const perception::TableRegion* region = nullptr,
                                const Eigen::Vector3d* camera_W = nullptr, Rng* rng = nullptr);
 
+class ArmCollisionChecker;
+
+/// Whether every segment of `path` is free, checked exactly every `step_rad`; else the first
+/// contact in `contact` (if given).
+bool PathFree(const ArmCollisionChecker& checker, const std::vector<robots::ArmQ>& path,
+              double step_rad, std::string* contact = nullptr);
+
 /// Checks arm configurations of a robot standing at `base_W` against `obstacles` and its own
 /// body. Arm shapes are grown by `padding_m` in padded checks (free motion: cover what the
 /// motion's samples step over), not in exact ones (the approach to a grasp).

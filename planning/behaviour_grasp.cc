@@ -11,18 +11,6 @@
 namespace seekbench::planning {
 namespace {
 
-// Whether every segment of `path` is free; else the first contact.
-bool PathFree(const ArmCollisionChecker& checker, const std::vector<robots::ArmQ>& path,
-              double step_rad, std::string* contact) {
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    if (!checker.SegmentFree(path[k - 1], path[k], step_rad, false)) {
-      *contact = checker.Contact(checker.Free(path[k], false) ? path[k - 1] : path[k], false);
-      return false;
-    }
-  }
-  return true;
-}
-
 // The object's box in the gripper frame once the fingers close at joint angles `grasp` with
 // the base at `pose`.
 HeldBox HeldBoxOf(const robots::ShellyParams& robot, const Pose2& pose, const robots::ArmQ& grasp,

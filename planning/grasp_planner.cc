@@ -188,28 +188,19 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
                      const GraspParams& params, bool any_width) {
   GraspPlan plan;
   GraspRejections rejected;
-  const std::vector<GraspSite> sites =
-      SynthesizeGrasps(target.SurfacePoints(params.voxel_m), target.centroid_W,
-                       target.plane_height_m(), robot, params, any_width, &rejected);
+  std::vector<Eigen::Vector3d> surface = target.SurfacePoints(params.voxel_m);
+  const std::vector<GraspSite> sites = SynthesizeGrasps(
+      surface, target.centroid_W, target.plane_height_m(), robot, params, any_width, &rejected);
   const double scale = ArmManipulabilityScale(robot);
   int blocked = 0, unreachable = 0, through = 0;
   // The arm behind the hand must stay off the object on the way in (the hand and fingers go to
-  // it): its surface in octree cells of object_cell_m.
+  // it): its surface in octree cells of object_cell_m (none to build without a site).
   ArmObstacles object;
-  object.points_W = target.SurfacePoints(params.voxel_m);
+  if (!sites.empty()) object.points_W = std::move(surface);
   object.octree_resolution_m = params.object_cell_m;
   ArmCollisionChecker arm(robot, Pose2{}, object, 0.0);
   arm.SetGripper(robot.gripper_max_m);
   arm.SetArmOnly(true);
-  auto arm_clear = [&](const Pose2& base, const GraspWaypoints& w) {
-    arm.SetBase(base);
-    for (std::size_t k = 1; k < w.way_in.size(); ++k) {
-      if (!arm.SegmentFree(w.way_in[k - 1], w.way_in[k], params.arm_check_step_rad, false)) {
-        return false;
-      }
-    }
-    return true;
-  };
   for (const GraspSite& site : sites) {
     // Where the base may stand: behind the grasp on its heading, and for an arm that turns its
     // fingers, off it too.
@@ -242,7 +233,8 @@ GraspPlan PlanGrasps(const GraspTarget& target, const OccupancyGrid& grid,
           ++unreachable;
           continue;
         }
-        if (!arm_clear(base, w)) {
+        arm.SetBase(base);
+        if (!PathFree(arm, w.way_in, params.arm_check_step_rad)) {
           ++through;
           continue;
         }
