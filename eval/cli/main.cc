@@ -186,6 +186,12 @@ int main(int argc, char** argv) {
   video_cmd->add_option("--speed", video.speed, "Sim seconds per video second")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 100.0));
+  video_cmd->add_option("--from", video.from_s, "Start at this sim time (s; default: the log's start)")
+      ->check(CLI::NonNegativeNumber);
+  video_cmd->add_option("--to", video.to_s, "End at this sim time (s; default: the log's end)")
+      ->check(CLI::NonNegativeNumber);
+  video_cmd->add_option("--distance", video.distance_m, "Following camera's distance from the robot (m)")
+      ->check(CLI::Range(0.5, 50.0));
   video_cmd->add_option("--width", video.width, "Width")
       ->capture_default_str()
       ->check(CLI::Range(64, 4096));

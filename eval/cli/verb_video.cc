@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
 #include "eval/cli/verbs.h"
@@ -31,6 +32,14 @@ namespace fs = std::filesystem;
 int VideoVerb(const VideoArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   ReplayScene scene(a.dir, a.episode, a.width, a.height);
+  const double log0 = scene.log.frames.front().stamp_s, log1 = scene.log.frames.back().stamp_s;
+  const double t0 = a.from_s >= 0.0 ? a.from_s : log0, t1 = a.to_s >= 0.0 ? a.to_s : log1;
+  if (t0 >= t1 || t0 > log1 || t1 < log0) {
+    char why[160];
+    std::snprintf(why, sizeof(why), "--from %g --to %g: expected a span inside the log's %g..%g s",
+                  t0, t1, log0, log1);
+    throw std::runtime_error(why);
+  }
   const sim::GlBackend backend =
       sim::ParseGlBackend(a.backend.empty() ? scene.scenario.sim.render_backend : a.backend);
   const mjModel* m = scene.world->model();
@@ -41,7 +50,6 @@ int VideoVerb(const VideoArgs& a) {
   const int head_camera = scene.world->CameraId(robots::ShellyNames::kCamera);
   const std::string tmp = a.out + ".tmp.mp4";
   sim::VideoWriter video(tmp, a.fps, a.width, a.height);
-  const double t0 = scene.log.frames.front().stamp_s, t1 = scene.log.frames.back().stamp_s;
   double azimuth = std::nan("");
   sim::RenderedFrame frame, inset;
   const ReplayCameraFrame* shown = nullptr;  // the recorded frame `recorded` holds
@@ -56,7 +64,7 @@ int VideoVerb(const VideoArgs& a) {
     const double behind = base.yaw_rad * 180.0 / M_PI + 180.0;
     if (std::isnan(azimuth)) azimuth = behind;
     azimuth += std::remainder(behind - azimuth, 360.0) * 0.15;
-    main.RenderOrbit(d, Eigen::Vector3d(base.x_m, base.y_m, 0.5), 4.5, azimuth, -58.0,
+    main.RenderOrbit(d, Eigen::Vector3d(base.x_m, base.y_m, 0.5), a.distance_m, azimuth, -58.0,
                      sim::RenderRequest{true, false, false}, &frame);
     cv::Mat img(a.height, a.width, CV_8UC3, frame.rgb.data.data());
     // The text at the top, where a player's controls do not cover it; the inset below it.

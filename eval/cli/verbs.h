@@ -84,6 +84,8 @@ struct VideoArgs {
   std::string dir, episode, out;
   double fps{10.0};
   double speed{1.0};  // sim seconds per video second
+  double from_s{-1.0}, to_s{-1.0};  // the clip's sim-time span; negative: the log's ends
+  double distance_m{4.5};            // the following camera's distance from the robot
   int width{960}, height{540};
   std::string backend;  // default: the scenario's
 };

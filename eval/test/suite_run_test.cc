@@ -436,6 +436,18 @@ TEST(ReplayTest, VideoAndViewerReplayAnEpisodeFromItsLog) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("no episode 'small/tsp_seed9'"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir + "/x.mp4"));
+  // A clip: 2 s of sim time at 10 fps, closer in; a span outside the log is refused.
+  const auto clip = RunCli("video " + dir + "/out --episode " + id + " --out " + dir +
+                           "/clip.mp4 --width 320 --height 240 --from 3 --to 5 --distance 1.5");
+  ASSERT_EQ(clip.code, 0) << clip.err;
+  EXPECT_NE(clip.err.find("(21 frames at 10 fps, 2.0 s of sim time"), std::string::npos)
+      << clip.err;
+  const auto outside = RunCli("video " + dir + "/out --episode " + id + " --out " + dir +
+                              "/late.mp4 --from 100000");
+  EXPECT_NE(outside.code, 0);
+  EXPECT_NE(outside.err.find("expected a span inside the log's"), std::string::npos)
+      << outside.err;
+  EXPECT_FALSE(fs::exists(dir + "/late.mp4"));
   // The interactive viewer, on a virtual display, draws the episode at t = 10 s.
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "no xvfb-run";
   const std::string shot = dir + "/view.png";
