@@ -282,6 +282,33 @@ bool PathFree(const ArmCollisionChecker& checker, const std::vector<robots::ArmQ
   return true;
 }
 
+int DropOwnPoints(ArmObstacles* obstacles, const robots::ShellyParams& robot, const Pose2& base_W,
+                  const robots::ArmQ& q, double gripper_m, double margin_m) {
+  // Each shape with the transform from B to the frame it stands in.
+  std::vector<std::pair<robots::RobotShape, Eigen::Isometry3d>> shapes;
+  for (const auto& s : robots::BodyShapes(robot)) shapes.emplace_back(s, Eigen::Isometry3d::Identity());
+  const auto links = robots::ArmLinkFrames(robot, q);
+  const auto arm = robots::ArmShapes(robot, gripper_m);
+  for (int link = 0; link < 3; ++link) {
+    for (const auto& s : arm[link]) shapes.emplace_back(s, links[link].inverse());
+  }
+  const Eigen::Isometry3d X_BW = base_W.ToIsometry().inverse();
+  // Nothing of the robot is farther from its base's axis than the arm's length and the hand.
+  const double reach = std::max(robot.base_radius_m, robot.arm_mount_B.head<2>().norm() +
+                                                         robot.upper_arm_m + robot.forearm_m +
+                                                         robot.hand_m) +
+                       margin_m;
+  const auto before = obstacles->points_W.size();
+  std::erase_if(obstacles->points_W, [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector3d p_B = X_BW * p_W;
+    if (p_B.head<2>().norm() > reach) return false;
+    return std::any_of(shapes.begin(), shapes.end(), [&](const auto& s) {
+      return robots::ShapeContains(s.first, s.second * p_B, margin_m);
+    });
+  });
+  return static_cast<int>(before - obstacles->points_W.size());
+}
+
 ArmObstacles ObstaclesFromView(const perception::SegmentedView& view, int target,
                                const ArmSceneParams& params, const perception::TableRegion* region,
                                const Eigen::Vector3d* camera_W, Rng* rng) {

@@ -4,7 +4,8 @@
 /// perception only: the table's top from its plane and hull, every other segmented object as
 /// its box, and the rest of the observed depth as an octree (FCL's OcTree over octomap). The
 /// robot's own base, torso and laser housing are checked against the forearm and hand, and an
-/// object the hand holds moves with it. FCL and octomap stay inside arm_collision.cc.
+/// object the hand holds moves with it; depth points on the robot itself are no obstacle
+/// (DropOwnPoints). FCL and octomap stay inside arm_collision.cc.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -52,6 +53,8 @@ struct ArmSceneParams {
   double octree_resolution_m{0.02};
   double padding_m{0.02};         // the arm's shapes grown in free motion (ArmCollisionChecker)
   double complete_within_m{0.3};  // neighbours this close to the target are completed
+  double own_margin_m{0.02};  // depth points this close to the robot's own arm (beyond the
+                              // padding and an octree cell) are its: the base's shift, noise
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("table_thickness_m", &table_thickness_m, 0.0, 0.5);
@@ -62,6 +65,7 @@ struct ArmSceneParams {
     a->Visit("octree_resolution_m", &octree_resolution_m, 0.005, 0.2);
     a->Visit("padding_m", &padding_m, 0.0, 0.2);
     a->Visit("complete_within_m", &complete_within_m, 0.0, 5.0);
+    a->Visit("own_margin_m", &own_margin_m, 0.0, 0.2);
   }
 };
 
@@ -78,6 +82,13 @@ ArmObstacles ObstaclesFromView(const perception::SegmentedView& view, int target
                                const ArmSceneParams& params,
                                const perception::TableRegion* region = nullptr,
                                const Eigen::Vector3d* camera_W = nullptr, Rng* rng = nullptr);
+
+/// Leaves out of obstacles->points_W what lies within `margin_m` of the robot's own body and
+/// arm at `q` (its fingers `gripper_m` from the middle), the robot standing at `base_W`: the
+/// head camera looking down at a table sees the hand and forearm held aside, and they are no
+/// obstacle to themselves. Returns how many points were left out.
+int DropOwnPoints(ArmObstacles* obstacles, const robots::ShellyParams& robot, const Pose2& base_W,
+                  const robots::ArmQ& q, double gripper_m, double margin_m);
 
 class ArmCollisionChecker;
 

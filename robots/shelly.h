@@ -199,6 +199,9 @@ struct RobotShape {
   Eigen::Vector3d half{0, 0, 0};  // box: half extents; capsule and cylinder: radius, -, half length
   const char* name{""};
 };
+/// Whether `p_F`, in the frame `s` stands in (s.X places it there), lies within `margin_m` of
+/// the shape.
+bool ShapeContains(const RobotShape& s, const Eigen::Vector3d& p_F, double margin_m);
 /// What does not move with the arm, in B: the base's cylinder, the torso and the tilting
 /// laser's housing.
 std::vector<RobotShape> BodyShapes(const ShellyParams& p);

@@ -377,6 +377,21 @@ std::array<Eigen::Isometry3d, 3> ArmLinkFrames(const ShellyParams& p, const ArmQ
   return links;
 }
 
+bool ShapeContains(const RobotShape& s, const Eigen::Vector3d& p_F, double margin_m) {
+  const Eigen::Vector3d p = s.X.inverse() * p_F;
+  switch (s.kind) {
+    case RobotShape::Kind::kBox:
+      return ((p.cwiseAbs() - s.half).array() <= margin_m).all();
+    case RobotShape::Kind::kCapsule: {
+      const double z = std::clamp(p.z(), -s.half.z(), s.half.z());
+      return (p - Eigen::Vector3d(0, 0, z)).norm() <= s.half.x() + margin_m;
+    }
+    case RobotShape::Kind::kCylinder:
+      return std::abs(p.z()) <= s.half.z() + margin_m && p.head<2>().norm() <= s.half.x() + margin_m;
+  }
+  return false;
+}
+
 std::vector<RobotShape> BodyShapes(const ShellyParams& p) {
   RobotShape base;
   base.kind = RobotShape::Kind::kCylinder;

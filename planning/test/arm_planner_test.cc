@@ -202,6 +202,30 @@ TEST_F(ArmPlannerTest, AHeldObjectClearsTheLaserHousingFartherOut) {
   EXPECT_EQ(checker.Contact(ArmReadyPose(robot, 0.34, 1.22)), "");
 }
 
+TEST_F(ArmPlannerTest, TheCameraSeeingItsOwnArmIsNoObstacle) {
+  // Depth points on the arm held aside (as the head camera sees it over a table), on the
+  // torso, and one 10 cm clear of everything: the arm's points put the arm in collision where
+  // it stands; dropped, only the clear point is left and the arm is free.
+  const Pose2 base{1.0, 2.0, 0.5};
+  const robots::ArmQ aside = ArmAsidePose(robot);
+  const auto links = robots::ArmLinkFrames(robot, aside);
+  const Eigen::Isometry3d X_WB = base.ToIsometry();
+  ArmObstacles o;
+  o.octree_resolution_m = 0.01;
+  for (double s : {0.2, 0.5, 0.8}) {
+    o.points_W.push_back(X_WB * links[0] * Eigen::Vector3d(s * robot.upper_arm_m, 0, 0));
+    o.points_W.push_back(X_WB * links[1] * Eigen::Vector3d(s * robot.forearm_m, 0, 0.01));
+  }
+  o.points_W.push_back(X_WB * Eigen::Vector3d(robot.torso_forward_m, 0, 0.8 * robot.torso_top_m));
+  const Eigen::Vector3d clear_W = X_WB * Eigen::Vector3d(1.2, 0.0, 0.8);
+  o.points_W.push_back(clear_W);
+  EXPECT_NE(ArmCollisionChecker(robot, base, o, 0.0).Contact(aside, false), "");
+  EXPECT_EQ(DropOwnPoints(&o, robot, base, aside, 0.0, 0.03), 7);
+  ASSERT_EQ(o.points_W.size(), 1u);
+  EXPECT_TRUE(o.points_W[0].isApprox(clear_W));
+  EXPECT_EQ(ArmCollisionChecker(robot, base, o, 0.0).Contact(aside, false), "");
+}
+
 TEST_F(ArmPlannerTest, TimingKeepsEveryJointWithinItsLimits) {
   const std::vector<robots::ArmQ> w = {robots::MakeArmQ({0, 0, 0, 0}),
                                        robots::MakeArmQ({0.5, -0.2, 1.0, 0.1}),

@@ -180,9 +180,12 @@ TEST(ShellyKinematicsTest, TheSevenDofElbowSwivelsAboutTheShoulderWristLine) {
     // theta = 0: the elbow above the line, in its vertical plane; positive: to its left.
     const Eigen::Vector3d off = (elbow - p.arm_mount_B) - (elbow - p.arm_mount_B).dot(u) * u;
     const double side = u.cross(Eigen::Vector3d::UnitZ()).normalized().dot(off);
-    if (theta == 0.0) EXPECT_NEAR(side, 0.0, 1e-9);
-    if (theta == 0.0) EXPECT_GT(off.z(), 0.0);
-    if (theta != 0.0) EXPECT_EQ(side<0, theta> 0) << theta;  // u x z points right
+    if (theta == 0.0) {
+      EXPECT_NEAR(side, 0.0, 1e-9);
+      EXPECT_GT(off.z(), 0.0);
+    } else {
+      EXPECT_EQ(side < 0, theta > 0) << theta;  // u x z points right
+    }
     elbows.push_back(elbow);
   }
   EXPECT_GT((elbows.front() - elbows.back()).norm(), 0.1);
@@ -212,6 +215,24 @@ TEST(ShellyKinematicsTest, TheLaserHousingHidesTheTabletopJustAheadButNotBesideO
   EXPECT_EQ(SightBlockedBy(p, Eigen::Vector3d(0.5, 0.0, 0.5), 0.0), "tilt_laser");
   EXPECT_EQ(SightBlockedBy(p, Eigen::Vector3d(0.5, 0.3, 0.5), 0.0), "");
   EXPECT_EQ(SightBlockedBy(p, Eigen::Vector3d(1.2, 0.0, 0.5), 0.0), "");
+}
+
+TEST(ShellyKinematicsTest, AShapeContainsWhatLiesWithinItsMargin) {
+  const ShellyParams p;
+  // The upper arm's capsule lies along its link's x from the shoulder.
+  const RobotShape arm = ArmShapes(p, 0.0)[0].front();
+  const double r = p.upper_arm_radius_m;
+  EXPECT_TRUE(ShapeContains(arm, Eigen::Vector3d(0.5 * p.upper_arm_m, 0, r + 0.02), 0.03));
+  EXPECT_FALSE(ShapeContains(arm, Eigen::Vector3d(0.5 * p.upper_arm_m, 0, r + 0.04), 0.03));
+  EXPECT_TRUE(ShapeContains(arm, Eigen::Vector3d(p.upper_arm_m + r + 0.02, 0, 0), 0.03));  // its cap
+  EXPECT_FALSE(ShapeContains(arm, Eigen::Vector3d(p.upper_arm_m + r + 0.04, 0, 0), 0.03));
+  // The base's cylinder and the torso's box, in the base frame.
+  const auto body = BodyShapes(p);
+  const double top = p.base_clearance_m + p.base_height_m;
+  EXPECT_TRUE(ShapeContains(body[0], Eigen::Vector3d(p.base_radius_m + 0.01, 0, 0.5 * top), 0.02));
+  EXPECT_FALSE(ShapeContains(body[0], Eigen::Vector3d(p.base_radius_m + 0.03, 0, 0.5 * top), 0.02));
+  EXPECT_FALSE(ShapeContains(body[0], Eigen::Vector3d(0, 0, top + 0.03), 0.02));
+  EXPECT_TRUE(ShapeContains(body[1], Eigen::Vector3d(p.torso_forward_m, 0, 0.8 * p.torso_top_m), 0.0));
 }
 
 }  // namespace
