@@ -284,13 +284,15 @@ bool PathFree(const ArmCollisionChecker& checker, const std::vector<robots::ArmQ
 
 int DropOwnPoints(ArmObstacles* obstacles, const robots::ShellyParams& robot, const Pose2& base_W,
                   const robots::ArmQ& q, double gripper_m, double margin_m) {
-  // Each shape with the transform from B to the frame it stands in.
-  std::vector<std::pair<robots::RobotShape, Eigen::Isometry3d>> shapes;
-  for (const auto& s : robots::BodyShapes(robot)) shapes.emplace_back(s, Eigen::Isometry3d::Identity());
+  // Every shape placed in B.
+  std::vector<robots::RobotShape> shapes = robots::BodyShapes(robot);
   const auto links = robots::ArmLinkFrames(robot, q);
   const auto arm = robots::ArmShapes(robot, gripper_m);
   for (int link = 0; link < 3; ++link) {
-    for (const auto& s : arm[link]) shapes.emplace_back(s, links[link].inverse());
+    for (robots::RobotShape s : arm[link]) {
+      s.X = links[link] * s.X;
+      shapes.push_back(s);
+    }
   }
   const Eigen::Isometry3d X_BW = base_W.ToIsometry().inverse();
   // Nothing of the robot is farther from its base's axis than the arm's length and the hand.
@@ -302,8 +304,8 @@ int DropOwnPoints(ArmObstacles* obstacles, const robots::ShellyParams& robot, co
   std::erase_if(obstacles->points_W, [&](const Eigen::Vector3d& p_W) {
     const Eigen::Vector3d p_B = X_BW * p_W;
     if (p_B.head<2>().norm() > reach) return false;
-    return std::any_of(shapes.begin(), shapes.end(), [&](const auto& s) {
-      return robots::ShapeContains(s.first, s.second * p_B, margin_m);
+    return std::any_of(shapes.begin(), shapes.end(), [&](const robots::RobotShape& s) {
+      return robots::ShapeContains(s, p_B, margin_m);
     });
   });
   return static_cast<int>(before - obstacles->points_W.size());

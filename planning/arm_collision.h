@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,12 @@ struct ArmSceneParams {
   double complete_within_m{0.3};  // neighbours this close to the target are completed
   double own_margin_m{0.02};  // depth points this close to the robot's own arm (beyond the
                               // padding and an octree cell) are its: the base's shift, noise
+  /// How near the robot a depth point is its own (DropOwnPoints): own_margin_m grown by what
+  /// the checks add, the padding and an octree cell's half-diagonal (a point's cell reaches
+  /// that much closer than the point).
+  double OwnPointsMargin() const {
+    return own_margin_m + padding_m + 0.5 * std::sqrt(3.0) * octree_resolution_m;
+  }
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("table_thickness_m", &table_thickness_m, 0.0, 0.5);

@@ -310,12 +310,8 @@ BehaviourResult Grasp::Look(AgentContext& ctx, const Observation& obs, double t,
     const Eigen::Vector3d camera_W = X_WC.translation();
     obstacles_ = ObstaclesFromView(view, static_cast<int>(best - view.segmentation.objects.data()),
                                    p.arm_scene, &region, &camera_W, &rng_);
-    // Grown by what the planner's checks add: the arm's padding and an octree cell's
-    // half-diagonal (a point's cell reaches that much closer than the point).
-    const ArmSceneParams& scene = p.arm_scene;
     DropOwnPoints(&obstacles_, ctx.robot, pose, robots::ArmQOf(obs.joints.arm_rad),
-                  obs.joints.gripper_m,
-                  scene.own_margin_m + scene.padding_m + 0.5 * std::sqrt(3.0) * scene.octree_resolution_m);
+                  obs.joints.gripper_m, p.arm_scene.OwnPointsMargin());
   }
   if (best_d > match_m) {
     std::ostringstream why;
