@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "perception/inspect.h"
@@ -401,31 +402,39 @@ std::optional<GraspSite> Grasp::ChooseSite(AgentContext& ctx, const GraspCandida
   }
   // The first whose approach and grasp are free of what the look saw, with open fingers.
   const ArmObstacles with_target = WithTarget(obstacles_, target, gp.voxel_m);
-  std::string contact;
+  std::map<std::string, int> contacts;  // why each grasp is not free
   for (const auto& [cost, s] : same) {
     Pose2 base = candidate.base;
     const Eigen::Vector2d to = s.tip_W.head<2>() - base.position();
     base.yaw_rad = std::atan2(to.y(), to.x());
     const GraspWaypoints w = ReachableGrasp(s, base, ctx.robot, gp);
     if (!w.ok) {
-      contact = "out of the arm's reach";
+      ++contacts["out of the arm's reach"];
       continue;
     }
     if (!ctx.params.plan_arm) return s;
+    std::string contact;
     ArmCollisionChecker at(ctx.robot, base, obstacles_, ctx.params.arm_scene.padding_m);
     at.SetGripper(ctx.robot.gripper_max_m);
-    if (!PathFree(at, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) continue;
     // Nor the arm behind the hand through the object (a lamp's shade over the grasp).
     ArmCollisionChecker goal(ctx.robot, base, with_target, ctx.params.arm_scene.padding_m);
     goal.SetGripper(ctx.robot.gripper_max_m);
     goal.SetArmOnly(true);
-    if (!PathFree(goal, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) continue;
-    goal.SetArmOnly(false);
-    // The pre-grasp is the planner's goal: free with padding, of the object too.
-    if (goal.Free(w.pregrasp)) return s;
-    contact = "the pre-grasp: " + goal.Contact(w.pregrasp);
+    if (PathFree(at, w.way_in, ctx.params.arm_plan.resolution_rad, &contact) &&
+        PathFree(goal, w.way_in, ctx.params.arm_plan.resolution_rad, &contact)) {
+      goal.SetArmOnly(false);
+      // The pre-grasp is the planner's goal: free with padding, of the object too.
+      if (goal.Free(w.pregrasp)) return s;
+      contact = "the pre-grasp: " + goal.Contact(w.pregrasp);
+    }
+    ++contacts[contact];
   }
-  *why = std::to_string(same.size()) + " grasps of this approach, none free (" + contact + ")";
+  std::ostringstream s;
+  s << same.size() << " grasps of this approach, none free (";
+  for (auto it = contacts.begin(); it != contacts.end(); ++it) {
+    s << (it == contacts.begin() ? "" : ", ") << it->second << " " << it->first;
+  }
+  *why = s.str() + ")";
   return std::nullopt;
 }
 
@@ -455,9 +464,15 @@ BehaviourResult Grasp::StartArm(AgentContext& ctx, const Observation& obs, doubl
     if (w.ok) break;
   }
   if (!w.ok) {
+    std::ostringstream off;
+    off.precision(3);
+    off << "; the shoulder's heading " << WrapAngle(headings.back() - site_.azimuth_rad)
+        << " rad off the grasp's, the base " << (pose.position() - station_.position()).norm()
+        << " m from its pose";
     ctx.Log(t, EventType::kGraspFailed, table_,
-            !site ? "the grasp does not fit from here (" + rejected.Describe() + ")"
-                  : "out of the arm's reach from here");
+            (!site ? "the grasp does not fit from here (" + rejected.Describe() + ")"
+                   : "out of the arm's reach from here") +
+                off.str());
     ++index_;
     return NextPose(ctx, t);
   }

@@ -152,7 +152,7 @@ class Grasp : public Behaviour {
   BehaviourResult NextPose(AgentContext& ctx, double t);
   BehaviourResult Look(AgentContext& ctx, const Observation& obs, double t, Command* cmd);
   /// The grasp of the candidate's approach on what the look saw, its way in free of the
-  /// obstacles; none if no such grasp.
+  /// obstacles; none if no such grasp (`why` counts each grasp's reason).
   std::optional<GraspSite> ChooseSite(AgentContext& ctx, const GraspCandidate& candidate,
                                       const Eigen::Vector3d& shift_W, std::string* why);
   /// At the base pose: the arm's moves, or the next pose if out of reach.

@@ -90,12 +90,12 @@ TEST(RecognizerTest, ItsCalibrationScalesEachCueOfThePosterior) {
   const std::vector<double> p = CalibratedPosterior(raw.geometry_score, raw.appearance_score, {});
   for (const auto& [label, posterior] : raw.top_k) EXPECT_NEAR(p[index(label)], posterior, 1e-6);
   // Sharper temperatures keep the ranking and raise the confidence, as their softmax says.
-  rec.set_calibration({3.0, 2.0});
+  rec.set_calibration({3.0, 2.0, {}});
   const Recognition sharp = rec.Recognize(f, RecognizerParams{});
   EXPECT_EQ(sharp.label, raw.label);
   EXPECT_GT(sharp.confidence, raw.confidence);
   const std::vector<double> q =
-      CalibratedPosterior(raw.geometry_score, raw.appearance_score, {3.0, 2.0});
+      CalibratedPosterior(raw.geometry_score, raw.appearance_score, {3.0, 2.0, {}});
   EXPECT_NEAR(sharp.confidence, q[index(sharp.label)], 1e-6);
   EXPECT_EQ(sharp.geometry_score, raw.geometry_score);  // scores are before calibration
 }

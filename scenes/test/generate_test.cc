@@ -61,7 +61,9 @@ TEST(ThesisTwoRoomsTest, ObjectsDoNotTouchAndStayOnTheTop) {
           EXPECT_LT(std::abs(tc * d.x() + ts * d.y()), 0.5 * t.length_m) << "seed " << seed;
           EXPECT_LT(std::abs(-ts * d.x() + tc * d.y()), 0.5 * t.width_m) << "seed " << seed;
           for (const auto& b : s.objects) {
-            if (&a != &b) EXPECT_FALSE(inside(b, corner, 0.04)) << a.name << " " << b.name;
+            if (&a != &b) {
+              EXPECT_FALSE(inside(b, corner, 0.04)) << a.name << " " << b.name;
+            }
           }
         }
       }

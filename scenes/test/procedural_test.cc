@@ -63,7 +63,9 @@ TEST(ProceduralTest, LayoutInvariantsOver200Seeds) {
       EXPECT_TRUE(s.rooms[t.room].rect.Contains(t.pose.position())) << "seed " << seed;
       table_kinds.insert(t.kind);
       round_tables += t.round;
-      if (t.round) EXPECT_EQ(t.length_m, t.width_m);
+      if (t.round) {
+        EXPECT_EQ(t.length_m, t.width_m);
+      }
     }
     // Objects on a round table stand on its inscribed square (what it collides with).
     for (const auto& o : s.objects) {
