@@ -109,6 +109,19 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"csv", "jsonl"}))
       ->capture_default_str();
   export_cmd->add_option("--out", results.out, "Write to this file (default: stdout)");
+  CompareArgs compare;
+  auto* compare_cmd = app.add_subcommand(
+      "compare",
+      "Two results folders of one suite, query by query: each policy's success paired on the "
+      "queries both ran (difference with its interval and p-value, queries gained and lost, "
+      "failure reasons side by side)");
+  compare_cmd->add_option("a", compare.a, "Results folder (the reference, e.g. main)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  compare_cmd->add_option("b", compare.b, "Results folder (the change)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  compare_cmd->add_flag("--json", compare.json, "Print the comparison as one JSON object");
   RegressArgs regress;
   auto* regress_cmd = app.add_subcommand(
       "regress",
@@ -588,6 +601,7 @@ int main(int argc, char** argv) {
     if (export_cmd->parsed()) return ExportVerb(results);
     if (merge_cmd->parsed()) return MergeVerb(merge);
     if (regress_cmd->parsed()) return RegressVerb(regress);
+    if (compare_cmd->parsed()) return CompareVerb(compare);
     if (slurm_cmd->parsed()) return SlurmVerb(slurm);
     if (train_recognizer->parsed()) return TrainRecognizerVerb(train);
     if (train_calibration->parsed()) return TrainCalibrationVerb(calibrate);

@@ -1,4 +1,4 @@
-// Verbs over a results folder: report, export, merge.
+// Verbs over a results folder: report, export, merge, regress, compare.
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +14,7 @@
 #include "eval/episode/load.h"
 #include "eval/report/report.h"
 #include "eval/report/summary_format.h"
+#include "eval/stats/compare_stores.h"
 #include "eval/stats/regress.h"
 #include "eval/stats/stats.h"
 #include "eval/store/episode_id.h"
@@ -115,6 +116,50 @@ int ReportVerb(const ResultsArgs& a) {
   PrintSuiteSummary(suite, rows, a.json);
   std::cerr << "seekbench: " << rows.size() << " rows of code version '" << version
             << "'; report in " << a.dir << "/report.md\n";
+  return 0;
+}
+
+namespace {
+
+// A results folder's rows of one code version (this build's if stored, else the newest), read
+// from its store alone: a folder another build wrote may hold settings this build does not
+// know. Its suite's name in `suite`.
+std::vector<ResultRow> StoredRows(const std::string& dir, std::string* suite,
+                                  std::string* version) {
+  const ResultStore store = OpenExisting(dir);
+  const std::vector<ResultRow> all = store.AllRows();
+  std::set<std::string> suites;
+  for (const auto& r : all) suites.insert(r.suite);
+  if (suites.size() != 1) {
+    throw ConfigError(dir + "/results.sqlite: " + std::to_string(suites.size()) +
+                      " suites stored; compare takes a folder of one suite");
+  }
+  *suite = *suites.begin();
+  *version = PickCodeVersion(store.EpisodesPerCodeVersion(*suite), "",
+                             store.LatestCodeVersion(*suite));
+  std::vector<ResultRow> rows;
+  for (const auto& r : all) {
+    if (r.code_version == *version) rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+int CompareVerb(const CompareArgs& a) {
+  std::string suite_a, suite_b, version_a, version_b;
+  const std::vector<ResultRow> rows_a = StoredRows(a.a, &suite_a, &version_a);
+  const std::vector<ResultRow> rows_b = StoredRows(a.b, &suite_b, &version_b);
+  if (suite_a != suite_b) {
+    throw ConfigError(a.b + ": results of suite '" + suite_b + "', but " + a.a +
+                      " holds suite '" + suite_a + "'");
+  }
+  const std::vector<StoreComparison> c = CompareStores(rows_a, rows_b);
+  if (c.empty()) throw ConfigError(a.b + ": no policy's queries in common with " + a.a);
+  const std::string name_a = a.a + " (code " + version_a + ")";
+  const std::string name_b = a.b + " (code " + version_b + ")";
+  std::cout << (a.json ? StoreComparisonJson(c, name_a, name_b) + "\n"
+                       : FormatStoreComparison(c, name_a, name_b));
   return 0;
 }
 

@@ -46,6 +46,13 @@ int ReportVerb(const ResultsArgs& a);
 /// `export DIR`: every stored row as CSV or JSON Lines.
 int ExportVerb(const ResultsArgs& a);
 
+/// `compare A B`: two results folders of one suite, query by query (eval/stats/compare_stores.h).
+struct CompareArgs {
+  std::string a, b;
+  bool json{false};
+};
+int CompareVerb(const CompareArgs& a);
+
 struct RegressArgs {
   std::string dir;
   std::string baseline;

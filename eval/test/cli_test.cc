@@ -49,6 +49,7 @@ TEST(CliTest, HelpExplainsEveryVerb) {
                            "export",
                            "merge",
                            "regress",
+                           "compare",
                            "slurm",
                            "video",
                            "bench suite"}) {
@@ -162,6 +163,15 @@ TEST(CliTest, RunWritesStoreReportPicturesAndResumes) {
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.err.find("4 episodes already in"), std::string::npos) << again.err;
   EXPECT_EQ(again.out, r.out);
+  // The folder against itself, query by query: the same outcomes.
+  const Result same = RunCli("compare " + out + " " + out + " --json");
+  ASSERT_EQ(same.code, 0) << same.err;
+  for (const char* key : {R"("policy":"tsp")", R"("policy":"ground_truth")", R"("pairs":2)",
+                          R"("gained":0,"lost":0)", R"("p_value":1)"}) {
+    EXPECT_NE(same.out.find(key), std::string::npos) << key << " in " << same.out;
+  }
+  const Result not_results = RunCli("compare " + out + " " + ::testing::TempDir());
+  EXPECT_EQ(not_results.code, 2);
 }
 
 TEST(CliTest, RenderStillWithoutDisplay) {
