@@ -5,6 +5,8 @@
 #include <sstream>
 #include <tuple>
 
+#include <nlohmann/json.hpp>
+
 namespace seekbench::eval {
 namespace {
 
@@ -13,21 +15,6 @@ using Key = std::tuple<std::string, std::string, long long, int>;  // scenario, 
 // "not_found: 2 tables searched" -> "not_found".
 std::string ReasonOf(const ResultRow& r) {
   return r.failure_reason.substr(0, r.failure_reason.find(':'));
-}
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      std::ostringstream hex;
-      hex << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c);
-      out += hex.str();
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -107,33 +94,27 @@ std::string FormatStoreComparison(const std::vector<StoreComparison>& cs, const 
 
 std::string StoreComparisonJson(const std::vector<StoreComparison>& cs, const std::string& a,
                                 const std::string& b) {
-  std::ostringstream os;
-  os << std::setprecision(6) << "{\"a\":" << JsonString(a) << ",\"b\":" << JsonString(b)
-     << ",\"policies\":[";
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    const StoreComparison& c = cs[i];
+  nlohmann::ordered_json policies = nlohmann::ordered_json::array();
+  for (const StoreComparison& c : cs) {
     const PairedComparison& s = c.success;
-    os << (i ? "," : "") << "{\"policy\":" << JsonString(c.policy) << ",\"pairs\":" << s.pairs
-       << ",\"seeds\":" << s.seeds << ",\"mismatched\":" << c.mismatched
-       << ",\"successes_a\":" << c.successes_a << ",\"successes_b\":" << c.successes_b
-       << ",\"gained\":" << c.gained << ",\"lost\":" << c.lost
-       << ",\"success_difference\":" << s.mean_difference << ",\"success_difference_ci95\":["
-       << s.ci95.lo << "," << s.ci95.hi << "],\"p_value\":" << s.p_value << ",\"seeds_needed\":";
-    if (s.seeds_needed) {
-      os << *s.seeds_needed;
-    } else {
-      os << "null";
-    }
-    os << ",\"failures\":{";
-    bool first = true;
-    for (const auto& [reason, n] : c.failures) {
-      os << (first ? "" : ",") << JsonString(reason) << ":[" << n.first << "," << n.second << "]";
-      first = false;
-    }
-    os << "}}";
+    nlohmann::ordered_json failures = nlohmann::ordered_json::object();
+    for (const auto& [reason, n] : c.failures) failures[reason] = {n.first, n.second};
+    policies.push_back({{"policy", c.policy},
+                        {"pairs", s.pairs},
+                        {"seeds", s.seeds},
+                        {"mismatched", c.mismatched},
+                        {"successes_a", c.successes_a},
+                        {"successes_b", c.successes_b},
+                        {"gained", c.gained},
+                        {"lost", c.lost},
+                        {"success_difference", s.mean_difference},
+                        {"success_difference_ci95", {s.ci95.lo, s.ci95.hi}},
+                        {"p_value", s.p_value},
+                        {"seeds_needed", s.seeds_needed ? nlohmann::ordered_json(*s.seeds_needed)
+                                                        : nlohmann::ordered_json(nullptr)},
+                        {"failures", failures}});
   }
-  os << "]}";
-  return os.str();
+  return nlohmann::ordered_json{{"a", a}, {"b", b}, {"policies", policies}}.dump();
 }
 
 }  // namespace seekbench::eval
