@@ -13,7 +13,8 @@ add_subdirectory(bench)
 add_subdirectory(cli)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc
-               test/paired_test.cc test/compare_stores_test.cc test/regress_test.cc test/stages_test.cc)
+               test/paired_test.cc test/compare_stores_test.cc test/regress_test.cc test/stages_test.cc
+               test/report_test.cc)
 target_link_libraries(eval_test PRIVATE seekbench::eval_stats seekbench::eval_report
                       seekbench::eval_store SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(eval_test PRIVATE

@@ -1,6 +1,6 @@
 # What users read: the summary, report.md and report.html, plots, an episode's pictures and
 # timeline, and the one function that writes an episode's files.
-add_library(seekbench_eval_report report.cc report_html.cc plots.cc summary_format.cc
+add_library(seekbench_eval_report report.cc report_html.cc markdown.cc plots.cc summary_format.cc
             buffer_curve.cc timeline.cc topdown.cc world_picture.cc episode_files.cc
             stage_funnel.cc outcomes.cc)
 add_library(seekbench::eval_report ALIAS seekbench_eval_report)

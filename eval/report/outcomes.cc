@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <set>
 
+#include "eval/report/markdown.h"
 #include "eval/stats/stats.h"
 
 namespace seekbench::eval {
@@ -54,13 +55,13 @@ void WriteOutcomes(std::ostream& os, const std::vector<ResultRow>& rows) {
     for (const auto& [reason, n] : o.failures) reasons.insert(reason);
   os << "How each policy's queries ended, over every variant: the count and share of queries.\n\n"
      << "| policy | queries | success [95% Wilson] |";
-  for (const auto& reason : reasons) os << " " << reason << " |";
+  for (const auto& reason : reasons) os << " " << MarkdownText(reason) << " |";
   os << "\n|---|---|---|";
   for (std::size_t i = 0; i < reasons.size(); ++i) os << "---|";
   os << "\n";
   for (const auto& [policy, o] : by_policy) {
     const Interval ci = WilsonInterval(o.successes, o.queries);
-    os << "| " << policy << " | " << o.queries << " | " << o.successes << " ("
+    os << "| " << MarkdownText(policy) << " | " << o.queries << " | " << o.successes << " ("
        << Share(o.successes, o.queries) << ") [" << Fixed(ci.lo) << ", " << Fixed(ci.hi) << "] |";
     for (const auto& reason : reasons) {
       const auto it = o.failures.find(reason);
@@ -101,7 +102,7 @@ void WriteVerification(std::ostream& os, const std::vector<ResultRow>& rows) {
       const int n = it == v.decisions.end() ? 0 : it->second;
       return std::to_string(n) + " (" + Share(n, v.queries) + ")";
     };
-    os << "| " << policy << " | " << v.visits << " | "
+    os << "| " << MarkdownText(policy) << " | " << v.visits << " | "
        << (v.visits ? Fixed(static_cast<double>(v.views) / v.visits) : "-") << " | "
        << (v.visits ? Fixed(v.seconds / v.visits) : "-") << " | " << count("found") << " | "
        << count("absent") << " | " << count("undecided") << " | " << count("") << " |\n";

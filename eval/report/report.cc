@@ -11,6 +11,7 @@
 
 #include "core/code_version.h"
 #include "eval/report/buffer_curve.h"
+#include "eval/report/markdown.h"
 #include "eval/report/outcomes.h"
 #include "eval/report/plots.h"
 #include "eval/report/report_html.h"
@@ -234,10 +235,10 @@ void WriteSweep(std::ostream& os, const std::string& out_dir, const scenarios::S
   for (const auto& v : suite.variants) {
     for (const auto& s : Summarize(RowsOf(rows, v.id), v.scenario.policies)) {
       if (s.episodes == 0) continue;
-      os << "| " << v.id << " | " << s.policy << " | " << Fmt(s.p_first_correct) << " ["
-         << Fmt(s.p_first_correct_ci95.lo) << ", " << Fmt(s.p_first_correct_ci95.hi) << "] | "
-         << Fmt(s.success_rate) << " [" << Fmt(s.success_rate_ci95.lo) << ", "
-         << Fmt(s.success_rate_ci95.hi) << "] | "
+      os << "| " << MarkdownText(v.id) << " | " << MarkdownText(s.policy) << " | "
+         << Fmt(s.p_first_correct) << " [" << Fmt(s.p_first_correct_ci95.lo) << ", "
+         << Fmt(s.p_first_correct_ci95.hi) << "] | " << Fmt(s.success_rate) << " ["
+         << Fmt(s.success_rate_ci95.lo) << ", " << Fmt(s.success_rate_ci95.hi) << "] | "
          << (s.mean_time_to_container_s
                  ? Fmt(*s.mean_time_to_container_s, "%.1f") + " [" +
                        Fmt(s.mean_time_to_container_ci95->lo, "%.1f") + ", " +
@@ -404,9 +405,9 @@ void WriteAblation(std::ostream& os, const std::vector<ResultRow>& rows) {
       }
       const int n = static_cast<int>(by_key.size());
       const Interval ci = WilsonInterval(ok, n);
-      os << "| " << policy << " | " << (swaps.empty() ? "none" : swaps) << " | " << n << " | "
-         << Fmt(n ? static_cast<double>(ok) / n : 0.0) << " [" << Fmt(ci.lo) << ", " << Fmt(ci.hi)
-         << "] | ";
+      os << "| " << MarkdownText(policy) << " | " << (swaps.empty() ? "none" : swaps) << " | " << n
+         << " | " << Fmt(n ? static_cast<double>(ok) / n : 0.0) << " [" << Fmt(ci.lo) << ", "
+         << Fmt(ci.hi) << "] | ";
       if (none != by_swaps.end() && !swaps.empty()) {
         std::vector<double> gains;  // per query both ran: +1, 0 or -1
         for (const auto& [key, r] : by_key) {
@@ -444,9 +445,10 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   const std::string path = out_dir + "/report.md";
   std::filesystem::create_directories(out_dir + "/plots");
   std::ofstream os(path + ".tmp");
-  os << "# seekbench report: " << suite.name << "\n\n"
-     << "- " << (suite.variants.size() == 1 ? "scenario" : "suite") << " file: `"
-     << suite.source_file << "` (resolved: `suite.resolved.yaml`, `resolved/`)\n"
+  os << "# seekbench report: " << MarkdownText(suite.name) << "\n\n"
+     << "- " << (suite.variants.size() == 1 ? "scenario" : "suite")
+     << " file: " << MarkdownCode(suite.source_file)
+     << " (resolved: `suite.resolved.yaml`, `resolved/`)\n"
      << "- code version `"
      << (rows.empty() ? std::string(CodeVersion()) : rows.front().code_version)
      << "`, results in `results.sqlite`";
@@ -454,7 +456,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
   os << "\n\n";
   const bool one = suite.variants.size() == 1;
   for (const auto& v : suite.variants) {
-    if (!one) os << "## " << v.id << "\n\n";
+    if (!one) os << "## " << MarkdownText(v.id) << "\n\n";
     WriteVariant(os, one ? "##" : "###", out_dir, v, RowsOf(rows, v.id));
   }
   WritePlots(os, out_dir, suite, rows);
@@ -489,10 +491,10 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
                                  : t == scenarios::Task::kDeliver ? " delivered"
                                                                   : " found");
     if (shown++ >= kEpisodesShown) {
-      os << "- " << id << ": " << outcome << "\n";
+      os << "- " << MarkdownText(id) << ": " << outcome << "\n";
       continue;
     }
-    os << "### " << id << ": " << outcome << "\n\n";
+    os << "### " << MarkdownText(id) << ": " << outcome << "\n\n";
     if (std::filesystem::exists(out_dir + "/episodes/" + id + ".png")) {
       os << "![" << id << "](episodes/" << id << ".png)\n\n";
     }
@@ -506,7 +508,8 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
       text << timeline.rdbuf();
       std::string t = text.str();
       if (!t.empty() && t.back() != '\n') t += '\n';
-      os << "```text\n" << t << "```\n\n";
+      const std::string fence = MarkdownFence(t);  // a line of the timeline never closes it
+      os << fence << "text\n" << t << fence << "\n\n";
     }
   }
   os.close();

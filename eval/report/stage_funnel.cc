@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "eval/report/markdown.h"
 #include "eval/report/plots.h"
 #include "eval/stats/stats.h"
 
@@ -79,10 +80,10 @@ void WriteStageFunnels(std::ostream& os, const std::string& out_dir, const scena
       const StageFunnel f = FunnelOf(of, policy);
       if (f.queries == 0) continue;
       const int n = f.queries;
-      os << "| " << policy << " | " << Share(f.found, n) << " | " << Share(f.picked, n) << " | "
-         << Share(f.carried, n) << " | " << Share(f.delivered, n) << " | "
-         << Share(f.picked, f.found) << " | " << f.grasp_attempts << " | " << f.drops << " | "
-         << Fmt(static_cast<double>(f.arm_collisions) / n, "%.3f") << " | "
+      os << "| " << MarkdownText(policy) << " | " << Share(f.found, n) << " | "
+         << Share(f.picked, n) << " | " << Share(f.carried, n) << " | " << Share(f.delivered, n)
+         << " | " << Share(f.picked, f.found) << " | " << f.grasp_attempts << " | " << f.drops
+         << " | " << Fmt(static_cast<double>(f.arm_collisions) / n, "%.3f") << " | "
          << (f.delivered_s.empty() ? std::string("-") : Fmt(Median(f.delivered_s), "%.1f"))
          << " |\n";
       series.push_back(

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "eval/report/markdown.h"
 
 namespace seekbench::eval {
 namespace {
@@ -101,22 +102,6 @@ Json SummaryObject(const std::string& suite, const std::vector<PolicySummary>& s
   return {{"suite", suite}, {"policies", std::move(policies)}};
 }
 
-// Escapes what would break a Markdown table cell.
-std::string MarkdownCell(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '|' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string MarkdownRow(const std::array<std::string, kColumns>& cells) {
   std::string out = "|";
   for (const std::string& cell : cells) out += " " + cell + " |";
@@ -185,7 +170,7 @@ std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {
   out += "|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PolicySummary& s : summaries) {
     std::array<std::string, kColumns> cells = Cells(s);
-    cells[0] = MarkdownCell(cells[0]);
+    cells[0] = MarkdownText(cells[0]);
     out += MarkdownRow(cells);
   }
   return out;

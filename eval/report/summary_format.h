@@ -39,7 +39,7 @@ struct VariantSummaries {
 std::string SuiteSummaryJson(const std::string& suite, const std::vector<PolicySummary>& pooled,
                              const std::vector<VariantSummaries>& variants);
 
-/// A GitHub Markdown table, each line ending in '\n'; `|` in policy names is escaped.
+/// A GitHub Markdown table, each line ending in '\n'; policy names as MarkdownText.
 std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries);
 
 /// A bench verb's output: `json` to `json_out` when named; on stdout `json` (with `text` on

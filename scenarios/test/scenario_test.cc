@@ -75,6 +75,13 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(ErrorOf("/no/such/file.yaml").find("no such file"), std::string::npos);
   EXPECT_NE(ErrorOf(Write("ok.yaml", "name: x\n"), {"queries.count=0"}).find("queries.count"),
             std::string::npos);
+  // A name becomes a folder and a heading of the report: markup or a path in it is refused.
+  for (const char* name : {"'<script>alert(1)</script>'", "../../etc", "'a b'"}) {
+    const std::string hostile = Write("hostile.yaml", std::string("name: ") + name + "\n");
+    EXPECT_NE(ErrorOf(hostile).find("hostile.yaml:1: key 'name': expected letters, digits"),
+              std::string::npos)
+        << name << ": " << ErrorOf(hostile);
+  }
 }
 
 TEST(ScenarioTest, PerceptionKeysAreStrict) {
