@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::perception {
 namespace {
 
@@ -166,12 +168,10 @@ double ExpectedCalibrationError(const std::vector<std::pair<double, bool>>& top1
 }
 
 void SaveCalibration(const CalibrationRecord& r, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path out(path);
-  const fs::path tmp = out.parent_path() / (".tmp." + out.filename().string());
+  AtomicFile file(path);
   {
-    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
-    if (!fs.isOpened()) throw std::runtime_error("cannot write " + tmp.string());
+    cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw std::runtime_error("cannot write " + path);
     fs << "recognizer_provenance" << r.recognizer_provenance;
     fs << "provenance" << r.provenance;
     fs << "geometry_scale" << r.calibration.geometry;
@@ -188,9 +188,7 @@ void SaveCalibration(const CalibrationRecord& r, const std::string& path) {
     fs << "verify_decisions" << r.verify_decisions;
     fs << "verify_precision" << r.verify_precision << "verify_recall" << r.verify_recall;
   }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  file.Commit();
 }
 
 CalibrationRecord LoadCalibration(const std::string& path) {

@@ -10,6 +10,8 @@
 #include <opencv2/ml.hpp>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::perception {
 
 void RecognizerParams::Validate() const {
@@ -216,13 +218,11 @@ Recognizer Recognizer::Train(const std::vector<LabelledView>& views, const Featu
 
 void Recognizer::Save(const std::string& path) const {
   if (!impl_) throw std::logic_error("Recognizer::Save: untrained");
-  namespace fs = std::filesystem;
-  const fs::path out(path);
-  // The temporary keeps the extension, which selects the format (and .gz compression).
-  const fs::path tmp = out.parent_path() / (".tmp." + out.filename().string());
+  // The temporary keeps the extensions, which select the format (and .gz compression).
+  AtomicFile file(path);
   {
-    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
-    if (!fs.isOpened()) throw std::runtime_error("cannot write " + tmp.string());
+    cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw std::runtime_error("cannot write " + path);
     fs << "provenance" << impl_->provenance;
     fs << "labels" << impl_->labels;
     fs << "training_homes" << impl_->training_homes;
@@ -244,9 +244,7 @@ void Recognizer::Save(const std::string& path) const {
     impl_->shape_forest->write(fs);
     fs << "}";
   }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  file.Commit();
 }
 
 Recognizer Recognizer::Load(const std::string& path) {

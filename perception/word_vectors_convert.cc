@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "core/atomic_file.h"
 #include "perception/word_vectors.h"
 #include "perception/word_vectors_format.h"
 
@@ -156,9 +157,9 @@ void WordVectors::Convert(const std::string& json_path, const std::string& out_p
   h.provenance_offset = h.matrix_offset + entries.size() * h.dimensions * sizeof(float);
   h.provenance_bytes = static_cast<std::uint32_t>(provenance.size());
 
-  const std::string tmp = out_path + ".tmp";
+  AtomicFile file(out_path);
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(out_path + ": cannot write");
     std::uint64_t at = 0;
     out.write(reinterpret_cast<const char*>(&h), sizeof(h));
@@ -177,12 +178,9 @@ void WordVectors::Convert(const std::string& json_path, const std::string& out_p
                 static_cast<std::streamsize>(e.v.size() * sizeof(float)));
     }
     out.write(provenance.data(), static_cast<std::streamsize>(provenance.size()));
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(out_path + ": write failed (disk full?)");
-    }
+    if (!out.flush()) throw std::runtime_error(out_path + ": write failed (disk full?)");
   }
-  std::filesystem::rename(tmp, out_path);
+  file.Commit();
 }
 
 }  // namespace seekbench::perception

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "scenes/catalog.h"
 #include "scenes/object_geometry.h"
 #include "scenes/people.h"
@@ -361,14 +362,9 @@ MjcfModel ToMjcf(const SceneSpec& spec, const robots::ShellyParams& robot, const
 std::string WriteMjcfFiles(const MjcfModel& model, const std::string& dir,
                            const std::string& xml_name) {
   std::filesystem::create_directories(dir);
-  const auto write = [&](const std::string& name, const std::string& bytes) {
-    const std::string path = dir + "/" + name;
-    std::ofstream os(path, std::ios::binary);
-    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!os) throw std::runtime_error("cannot write " + path);
-  };
-  for (const auto& [name, bytes] : model.assets) write(name, bytes);
-  write(xml_name, model.xml);
+  // The scene's file last: whoever finds it finds every asset it names.
+  for (const auto& [name, bytes] : model.assets) WriteFileAtomically(dir + "/" + name, bytes);
+  WriteFileAtomically(dir + "/" + xml_name, model.xml);
   return dir + "/" + xml_name;
 }
 

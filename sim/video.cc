@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::sim {
 namespace {
 cv::Mat ToBgr(const RgbImage& image) {
@@ -112,22 +114,31 @@ void MoveMoovFirst(const std::string& path) {
 }
 
 void WritePng(const std::string& path, const RgbImage& image) {
-  if (!cv::imwrite(path, ToBgr(image))) throw std::runtime_error("cannot write image " + path);
+  AtomicFile file(path);
+  if (!cv::imwrite(file.temp_path(), ToBgr(image))) {
+    throw std::runtime_error("cannot write image " + path);
+  }
+  file.Commit();
 }
 
 struct VideoWriter::Impl {
+  explicit Impl(const std::string& path) : file(path) {}
+  AtomicFile file;
   cv::VideoWriter writer;
 };
 
 VideoWriter::VideoWriter(const std::string& path, double fps, int width, int height)
-    : impl_(std::make_unique<Impl>()), path_(path), width_(width), height_(height) {
+    : impl_(std::make_unique<Impl>(path)),
+      path_(impl_->file.temp_path()),
+      width_(width),
+      height_(height) {
   // H.264 (FFmpeg's libx264 behind OpenCV; yuv420p): what browsers play. Its macroblocks
   // need even sides.
   if (width % 2 != 0 || height % 2 != 0) {
     throw std::invalid_argument("video " + path + ": H.264 needs an even width and height, not " +
                                 std::to_string(width) + "x" + std::to_string(height));
   }
-  impl_->writer.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps,
+  impl_->writer.open(path_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps,
                      cv::Size(width, height));
   if (!impl_->writer.isOpened()) {
     throw std::runtime_error("cannot open video " + path +
@@ -136,17 +147,14 @@ VideoWriter::VideoWriter(const std::string& path, double fps, int width, int hei
 }
 
 VideoWriter::~VideoWriter() {
-  try {
-    Close();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seekbench: %s\n", e.what());
-  }
+  if (impl_->writer.isOpened()) impl_->writer.release();  // the AtomicFile removes it
 }
 
 void VideoWriter::Close() {
   if (!impl_->writer.isOpened()) return;
   impl_->writer.release();
   MoveMoovFirst(path_);
+  impl_->file.Commit();
 }
 
 void VideoWriter::Add(const RgbImage& frame) {

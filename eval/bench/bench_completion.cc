@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/json.h"
 #include "eval/bench/bench.h"
 #include "eval/offline/completion_eval.h"
@@ -109,7 +110,9 @@ void WriteSheet(const std::vector<CompletionSample>& samples, const std::string&
                   cv::Rect(c * tiles[0].cols, r * tiles[0].rows, tiles[0].cols, tiles[0].rows),
                   cv::Scalar(200, 200, 200));
   }
-  if (!cv::imwrite(path, sheet)) throw std::runtime_error("cannot write " + path);
+  AtomicFile file(path);
+  if (!cv::imwrite(file.temp_path(), sheet)) throw std::runtime_error("cannot write " + path);
+  file.Commit();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include "core/atomic_file.h"
 #include "core/json.h"
 #include "eval/bench/bench.h"
 #include "eval/episode/episode.h"
@@ -87,7 +88,7 @@ int BenchPerceptionVerb(const PerceptionArgs& a) {
   j["plain_pcl_recall"] = ra;
   j["pipeline_recall"] = rb;
   const std::string json = DumpJson(j);
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json << "\n";
+  if (!a.json_out.empty()) WriteFileAtomically(a.json_out, json + "\n");
   if (a.json) {
     std::cout << json << std::endl;
     return 0;

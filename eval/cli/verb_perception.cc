@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include "core/atomic_file.h"
 #include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/episode.h"
@@ -80,7 +81,7 @@ int EvalPerceptionVerb(const PerceptionArgs& a) {
   j["calibration"] = {{"geometry", recognizer.calibration().geometry},
                       {"appearance", recognizer.calibration().appearance}};
   const std::string json = DumpJson(j);
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << json << "\n";
+  if (!a.json_out.empty()) WriteFileAtomically(a.json_out, json + "\n");
   if (a.json) {
     std::cout << json << std::endl;
     return 0;

@@ -62,8 +62,7 @@ int RenderVerb(const RenderArgs& a) {
     const auto models = LoadAgentModels(a.models);
     scenario.sim.render_backend = sim::GlBackendName(backend);
     std::unique_ptr<sim::Renderer> renderer;
-    const std::string tmp = a.video + ".tmp.mp4";
-    sim::VideoWriter video(tmp, a.fps, a.width, a.height);
+    sim::VideoWriter video(a.video, a.fps, a.width, a.height);
     double next_frame_s = -1.0;
     sim::RenderedFrame frame;
     EpisodeHooks hooks;
@@ -82,7 +81,6 @@ int RenderVerb(const RenderArgs& a) {
     const EpisodeTrace trace = RunEpisode(scenario, a.seed, a.policy, models, hooks);
     const int frames = video.frames();
     video.Close();
-    std::filesystem::rename(tmp, a.video);
     std::cerr << "seekbench: wrote " << a.video << " (" << frames << " frames at " << a.fps
               << " fps, " << a.camera << " camera, policy " << a.policy << ")\n";
     if (!trace.failure_reason.empty())

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/atomic_file.h"
 #include "core/code_version.h"
 #include "core/error.h"
 #include "eval/cli/verbs.h"
@@ -135,8 +136,8 @@ std::vector<ResultRow> StoredRows(const std::string& dir, std::string* suite,
                       " suites stored; compare takes a folder of one suite");
   }
   *suite = *suites.begin();
-  *version = PickCodeVersion(store.EpisodesPerCodeVersion(*suite), "",
-                             store.LatestCodeVersion(*suite));
+  *version =
+      PickCodeVersion(store.EpisodesPerCodeVersion(*suite), "", store.LatestCodeVersion(*suite));
   std::vector<ResultRow> rows;
   for (const auto& r : all) {
     if (r.code_version == *version) rows.push_back(r);
@@ -151,8 +152,8 @@ int CompareVerb(const CompareArgs& a) {
   const std::vector<ResultRow> rows_a = StoredRows(a.a, &suite_a, &version_a);
   const std::vector<ResultRow> rows_b = StoredRows(a.b, &suite_b, &version_b);
   if (suite_a != suite_b) {
-    throw ConfigError(a.b + ": results of suite '" + suite_b + "', but " + a.a +
-                      " holds suite '" + suite_a + "'");
+    throw ConfigError(a.b + ": results of suite '" + suite_b + "', but " + a.a + " holds suite '" +
+                      suite_a + "'");
   }
   const std::vector<StoreComparison> c = CompareStores(rows_a, rows_b);
   if (c.empty()) throw ConfigError(a.b + ": no policy's queries in common with " + a.a);
@@ -179,13 +180,7 @@ int RegressVerb(const RegressArgs& a) {
     if (old)
       std::cout << "changes against the old baseline:\n"
                 << FormatRegress(Regress(*old, current, false), false);
-    const std::string tmp = a.baseline + ".tmp";
-    {
-      std::ofstream os(tmp);
-      os << BaselineJson(current);
-      if (!os) throw std::runtime_error("cannot write " + a.baseline);
-    }
-    fs::rename(tmp, a.baseline);
+    WriteFileAtomically(a.baseline, BaselineJson(current));
     std::cerr << "seekbench: baseline " << a.baseline << " written from " << rows.size()
               << " rows of code version '" << version << "'\n";
     return 0;
@@ -216,12 +211,7 @@ int ExportVerb(const ResultsArgs& a) {
   if (a.out.empty()) {
     std::cout << text << std::flush;
   } else {
-    {
-      std::ofstream os(a.out + ".tmp", std::ios::binary);
-      os << text;
-      if (!os) throw std::runtime_error("cannot write " + a.out);
-    }
-    fs::rename(a.out + ".tmp", a.out);
+    WriteFileAtomically(a.out, text);
     std::cerr << "seekbench: " << rows.size() << " rows to " << a.out << "\n";
   }
   return 0;
@@ -250,39 +240,54 @@ int MergeVerb(const MergeArgs& a) {
                       "}; a merged store would mix them. Rerun the shards with one build, or "
                       "pass --allow-mixed-versions (rows stay keyed by code version)");
   }
-  fs::create_directories(a.out);
-  fs::copy(inputs.front() + "/suite.resolved.yaml", a.out + "/suite.resolved.yaml",
+  // The merged folder is built beside the output (a copy of it, when merging into one), report
+  // included, and then put in its place in one step: a merge killed or failing midway leaves
+  // the output as it was.
+  fs::path target = fs::path(a.out).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  const std::string staging = target.string() + ".merging";
+  fs::remove_all(staging);  // what a merge killed before left
+  if (fs::is_directory(target)) fs::copy(target, staging, fs::copy_options::recursive);
+  fs::create_directories(staging);
+  fs::copy(inputs.front() + "/suite.resolved.yaml", staging + "/suite.resolved.yaml",
            fs::copy_options::overwrite_existing);
-  ResultStore out = ResultStore::Open(a.out + "/results.sqlite");
   int episodes = 0, rows_merged = 0;
-  for (const auto& dir : inputs) {
-    for (const char* sub : {"resolved", "episodes"}) {
-      if (fs::is_directory(dir + "/" + sub)) {
-        fs::copy(dir + "/" + sub, a.out + "/" + sub,
-                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  {
+    ResultStore out = ResultStore::Open(staging + "/results.sqlite");
+    for (const auto& dir : inputs) {
+      for (const char* sub : {"resolved", "episodes"}) {
+        if (fs::is_directory(dir + "/" + sub)) {
+          fs::copy(dir + "/" + sub, staging + "/" + sub,
+                   fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+        }
+      }
+      const ResultStore in = OpenExisting(dir);
+      std::map<std::tuple<std::string, std::string, long long, std::string, std::string>,
+               std::vector<ResultRow>>
+          by_episode;
+      for (auto& r : in.AllRows()) {
+        by_episode[{r.suite, r.scenario_hash, r.seed, r.policy, r.code_version}].push_back(r);
+      }
+      for (const auto& ep : in.Episodes()) {
+        const auto& rows =
+            by_episode[{ep.suite, ep.scenario_hash, ep.seed, ep.policy, ep.code_version}];
+        out.WriteEpisode(ep, rows);
+        ++episodes;
+        rows_merged += static_cast<int>(rows.size());
       }
     }
-    const ResultStore in = OpenExisting(dir);
-    std::map<std::tuple<std::string, std::string, long long, std::string, std::string>,
-             std::vector<ResultRow>>
-        by_episode;
-    for (auto& r : in.AllRows()) {
-      by_episode[{r.suite, r.scenario_hash, r.seed, r.policy, r.code_version}].push_back(r);
-    }
-    for (const auto& ep : in.Episodes()) {
-      const auto& rows =
-          by_episode[{ep.suite, ep.scenario_hash, ep.seed, ep.policy, ep.code_version}];
-      out.WriteEpisode(ep, rows);
-      ++episodes;
-      rows_merged += static_cast<int>(rows.size());
-    }
-  }
+  }  // the store is closed (its write-ahead log checkpointed) before the folder moves
+  const scenarios::Suite suite = LoadResultsSuite(staging);
+  std::string version;
+  const std::vector<ResultRow> rows = SuiteRows(staging, suite, "", &version);
+  WriteReport(staging, suite, rows);
+  ReplaceFolder(staging, target.string());
   std::cerr << "seekbench: merged " << episodes << " episodes (" << rows_merged << " rows) from "
             << inputs.size() << " folders into " << a.out << "/results.sqlite\n";
-  ResultsArgs report;
-  report.dir = a.out;
-  report.json = a.json;
-  return ReportVerb(report);
+  PrintSuiteSummary(suite, rows, a.json);
+  std::cerr << "seekbench: " << rows.size() << " rows of code version '" << version
+            << "'; report in " << a.out << "/report.md\n";
+  return 0;
 }
 
 }  // namespace seekbench::eval

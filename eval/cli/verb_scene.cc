@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/json.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/episode.h"
@@ -25,15 +26,6 @@
 namespace seekbench::eval {
 namespace fs = std::filesystem;
 namespace {
-
-void WriteFile(const std::string& path, const std::string& text) {
-  {
-    std::ofstream os(path + ".tmp");
-    os << text;
-    if (!os) throw std::runtime_error("cannot write " + path);
-  }
-  fs::rename(path + ".tmp", path);
-}
 
 // A settled world of `spec` with the robot at its start, rendered from camera `name`.
 RgbImage RenderSettled(const scenes::SceneSpec& spec, const MjcfModel& mjcf,
@@ -61,7 +53,7 @@ int ScenePreviewVerb(const SceneArgs& a) {
   scenario.sim.sleep_radius_m = 0;
   const MjcfModel mjcf = EpisodeMjcf(scenario, spec);
   fs::create_directories(a.out);
-  WriteFile(a.out + "/scene.json", scenes::SceneToJson(spec));
+  WriteFileAtomically(a.out + "/scene.json", scenes::SceneToJson(spec));
   scenes::WriteMjcfFiles(mjcf, a.out, "scene.xml");
   EpisodeTrace trace;
   trace.spec = spec;

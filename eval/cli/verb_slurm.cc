@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "eval/cli/verbs.h"
 #include "eval/episode/load.h"
@@ -30,12 +31,7 @@ std::string SelfPath() {
 }
 
 void WriteScript(const std::string& path, const std::string& text) {
-  {
-    std::ofstream os(path + ".tmp");
-    os << text;
-    if (!os) throw std::runtime_error("cannot write " + path);
-  }
-  fs::rename(path + ".tmp", path);
+  WriteFileAtomically(path, text);
   fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
 }

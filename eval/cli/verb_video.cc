@@ -48,8 +48,7 @@ int VideoVerb(const VideoArgs& a) {
   sim::Renderer main(m, backend, a.width, a.height);
   sim::Renderer head(m, backend, inset_w, inset_h);
   const int head_camera = scene.world->CameraId(robots::ShellyNames::kCamera);
-  const std::string tmp = a.out + ".tmp.mp4";
-  sim::VideoWriter video(tmp, a.fps, a.width, a.height);
+  sim::VideoWriter video(a.out, a.fps, a.width, a.height);
   double azimuth = std::nan("");
   sim::RenderedFrame frame, inset;
   const ReplayCameraFrame* shown = nullptr;  // the recorded frame `recorded` holds
@@ -104,7 +103,6 @@ int VideoVerb(const VideoArgs& a) {
   }
   const int frames = video.frames();
   video.Close();
-  fs::rename(tmp, a.out);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string inset_from =

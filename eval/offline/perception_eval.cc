@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/atomic_file.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/scene_to_map.h"
 #include "eval/offline/staged_view.h"
@@ -380,7 +381,9 @@ void WriteConfusionPng(const PerceptionFigures& f, const std::vector<std::string
   rotated.copyTo(canvas(cv::Rect(margin, 0, n * cell, margin)));
   cv::putText(canvas, "true (rows) x predicted (columns)", cv::Point(4, 14), cv::FONT_HERSHEY_PLAIN,
               0.9, cv::Scalar(0, 0, 0));
-  if (!cv::imwrite(path, canvas)) throw std::runtime_error("cannot write " + path);
+  AtomicFile file(path);
+  if (!cv::imwrite(file.temp_path(), canvas)) throw std::runtime_error("cannot write " + path);
+  file.Commit();
 }
 
 }  // namespace seekbench::eval
@@ -438,7 +441,9 @@ void WriteReliabilityPng(const PerceptionFigures& f, const std::string& title,
       canvas,
       "top-1 confidence (x) vs accuracy (y), n = " + std::to_string(f.top1_confidence.size()),
       cv::Point(8, top + size + 38), cv::FONT_HERSHEY_PLAIN, 0.9, black);
-  if (!cv::imwrite(path, canvas)) throw std::runtime_error("cannot write " + path);
+  AtomicFile file(path);
+  if (!cv::imwrite(file.temp_path(), canvas)) throw std::runtime_error("cannot write " + path);
+  file.Commit();
 }
 
 }  // namespace seekbench::eval

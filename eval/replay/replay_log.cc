@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -302,12 +304,7 @@ void ReplayRecorder::Write(const std::string& path, const std::string& scenario_
   records(kFrames, frames_, frames_bytes_);
   if (camera_frames_ > 0) records(kCamera, camera_frames_, camera_bytes_);
   if (scans_ > 0) records(kScans, scans_, scan_bytes_);
-  {
-    std::ofstream os(path + ".tmp", std::ios::binary);
-    os << out;
-    if (!os) throw std::runtime_error("cannot write " + path);
-  }
-  std::filesystem::rename(path + ".tmp", path);
+  WriteFileAtomically(path, out);
 }
 
 ReplayLog ReadReplayLog(const std::string& path) {

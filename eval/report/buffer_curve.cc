@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "perception/semantic_memory.h"
 
 namespace seekbench::eval {
@@ -46,7 +47,7 @@ std::vector<BufferPoint> BufferCurve(const EpisodeTrace& trace,
 
 void WriteBufferCsv(const std::vector<BufferPoint>& points, const scenes::SceneSpec& spec,
                     const std::string& path) {
-  std::ofstream os(path + ".tmp");
+  std::ostringstream os;
   os << "table,images,present,absent\n";
   for (const auto& p : points) {
     char buf[128];
@@ -54,8 +55,7 @@ void WriteBufferCsv(const std::vector<BufferPoint>& points, const scenes::SceneS
                   p.images, p.present, p.absent);
     os << buf;
   }
-  os.close();
-  std::filesystem::rename(path + ".tmp", path);
+  WriteFileAtomically(path, os.str());
 }
 
 std::vector<MeanBufferPoint> MeanBufferCurve(const std::vector<std::string>& csv_paths,
@@ -95,13 +95,15 @@ bool PlotBufferCurve(const std::vector<MeanBufferPoint>& curve, const std::strin
     return false;
   }
   const std::string data = png + ".dat", script = png + ".gp";
+  AtomicFile file(png);
   {
-    std::ofstream d(data);
+    std::ostringstream d;
     for (const auto& p : curve)
       d << p.images << " " << p.present << " " << p.absent << " " << p.episodes << "\n";
+    WriteFileAtomically(data, d.str());
     std::ofstream g(script);
     g << "set terminal pngcairo size 800,480 font 'sans,11'\n"
-      << "set output '" << png << "'\n"
+      << "set output '" << file.temp_path() << "'\n"
       << "set title \"" << title << "\" noenhanced\n"
       << "set xlabel 'pictures of the table in the buffer'\n"
       << "set ylabel 'semantic similarity to the table (SS)'\n"
@@ -111,10 +113,11 @@ bool PlotBufferCurve(const std::vector<MeanBufferPoint>& curve, const std::strin
   }
   const int rc = std::system(("gnuplot '" + script + "' 2>/dev/null").c_str());
   std::filesystem::remove(script);
-  if (rc != 0 || !std::filesystem::exists(png)) {
+  if (rc != 0 || !std::filesystem::exists(file.temp_path())) {
     *why = "gnuplot failed";
     return false;
   }
+  file.Commit();
   return true;
 }
 

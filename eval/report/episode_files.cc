@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "core/atomic_file.h"
 #include "eval/report/buffer_curve.h"
 #include "eval/report/timeline.h"
 #include "eval/report/topdown.h"
@@ -13,7 +14,7 @@ void WriteEpisodeFiles(const EpisodeTrace& trace, const scenarios::SuiteVariant&
                        const std::string& policy, long long seed, const AgentModels& models,
                        const ReplayRecorder* replay, bool pictures, const std::string& base) {
   // What the agent believed at the end: its world model.
-  std::ofstream(base + ".world.json") << trace.world_model.ToJson() << "\n";
+  WriteFileAtomically(base + ".world.json", trace.world_model.ToJson() + "\n");
   // The executive's timeline, one event a line, next to the picture.
   WriteTimeline(trace, base + ".timeline.txt");
   // Enough to replay the episode (video, view) without re-running the stack.

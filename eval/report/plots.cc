@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -38,18 +40,20 @@ bool Run(const std::string& body, const std::string& title, const std::string& p
     return false;
   }
   const std::string script = png + ".gp";
+  AtomicFile file(png);
   {
     std::ofstream g(script);
-    g << kTerminal << "set output " << Label(png) << "\nset title " << Label(title)
+    g << kTerminal << "set output " << Label(file.temp_path()) << "\nset title " << Label(title)
       << " noenhanced\nset grid\nset key noenhanced\n"
       << body;
   }
   const int rc = std::system(("gnuplot '" + script + "' 2>/dev/null").c_str());
   std::filesystem::remove(script);
-  if (rc != 0 || !std::filesystem::exists(png)) {
+  if (rc != 0 || !std::filesystem::exists(file.temp_path())) {
     *why = "gnuplot failed";
     return false;
   }
+  file.Commit();
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/atomic_file.h"
 #include "core/code_version.h"
 #include "eval/report/buffer_curve.h"
 #include "eval/report/markdown.h"
@@ -444,7 +445,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
                  const std::vector<ResultRow>& rows) {
   const std::string path = out_dir + "/report.md";
   std::filesystem::create_directories(out_dir + "/plots");
-  std::ofstream os(path + ".tmp");
+  std::ostringstream os;
   os << "# seekbench report: " << MarkdownText(suite.name) << "\n\n"
      << "- " << (suite.variants.size() == 1 ? "scenario" : "suite")
      << " file: " << MarkdownCode(suite.source_file)
@@ -512,9 +513,7 @@ void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
       os << fence << "text\n" << t << fence << "\n\n";
     }
   }
-  os.close();
-  if (!os) throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(path + ".tmp", path);
+  WriteFileAtomically(path, os.str());
   WriteHtmlReport(out_dir);
 }
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::eval {
 namespace {
 
@@ -121,16 +123,12 @@ void WriteHtmlReport(const std::string& out_dir) {
   std::string title = "seekbench report";
   if (markdown.rfind("# ", 0) == 0) title = markdown.substr(2, markdown.find('\n') - 2);
   const std::string body = EmbedImages(MarkdownToHtml(markdown), out_dir);
-  const std::string path = out_dir + "/report.html";
-  {
-    std::ofstream os(path + ".tmp", std::ios::binary);
-    os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
-    for (char c : title) os << (c == '<' ? "&lt;" : c == '&' ? "&amp;" : std::string(1, c));
-    os << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
-       << body << "</body>\n</html>\n";
-    if (!os) throw std::runtime_error("cannot write " + path);
-  }
-  std::filesystem::rename(path + ".tmp", path);
+  std::ostringstream os;
+  os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
+  for (char c : title) os << (c == '<' ? "&lt;" : c == '&' ? "&amp;" : std::string(1, c));
+  os << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
+     << body << "</body>\n</html>\n";
+  WriteFileAtomically(out_dir + "/report.html", os.str());
 }
 
 }  // namespace seekbench::eval

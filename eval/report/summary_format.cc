@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/json.h"
 #include "eval/report/markdown.h"
 
@@ -178,7 +179,7 @@ std::string SummaryMarkdown(const std::vector<PolicySummary>& summaries) {
 
 void PrintFigures(const std::string& text, const std::string& json, bool as_json,
                   const std::string& json_out) {
-  if (!json_out.empty()) std::ofstream(json_out) << json << "\n";
+  if (!json_out.empty()) WriteFileAtomically(json_out, json + "\n");
   if (as_json) {
     std::cout << json << std::endl;
     std::cerr << text;

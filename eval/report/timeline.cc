@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace seekbench::eval {
 namespace {
@@ -41,8 +44,7 @@ void WriteEvent(const EpisodeTrace& trace, const planning::AgentEvent& ev, std::
 }  // namespace
 
 void WriteTimeline(const EpisodeTrace& trace, const std::string& path) {
-  std::ofstream tl(path);
-  if (!tl) throw std::runtime_error(path + ": cannot write the timeline");
+  std::ostringstream tl;
   if (trace.max_uncarried_objects > 0) {
     tl << "note: up to " << trace.max_uncarried_objects
        << " objects near the robot had no carrier and did not collide"
@@ -97,6 +99,7 @@ void WriteTimeline(const EpisodeTrace& trace, const std::string& path) {
     }
     notes_until(std::numeric_limits<double>::infinity());
   }
+  WriteFileAtomically(path, tl.str());
 }
 
 }  // namespace seekbench::eval

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "scenes/people.h"
 
 namespace seekbench::eval {
@@ -134,9 +135,9 @@ void WriteTopDown(const EpisodeTrace& trace, const std::string& title, const std
                              " on table " + s.tables[q.target_table].name + " -> " + q.outcome;
     cv::putText(img, text, {40, y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
   }
-  const std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, img)) throw std::runtime_error("cannot write " + tmp);
-  std::filesystem::rename(tmp, path);
+  AtomicFile file(path);
+  if (!cv::imwrite(file.temp_path(), img)) throw std::runtime_error("cannot write " + path);
+  file.Commit();
 }
 
 }  // namespace seekbench::eval

@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace seekbench::eval {
 
 using planning::EdgeKind;
@@ -89,9 +91,9 @@ void WriteWorldModelPicture(const planning::WorldModel& wm, const scenes::Rect& 
        cv::Point(10, y0 + 40), dark, 0.38);
   text("the policy's belief (believed_at, red); the robot where it believes it is (odometry)",
        cv::Point(10, y0 + 56), dark, 0.38);
-  const std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, img)) throw std::runtime_error("cannot write " + tmp);
-  std::filesystem::rename(tmp, path);
+  AtomicFile file(path);
+  if (!cv::imwrite(file.temp_path(), img)) throw std::runtime_error("cannot write " + path);
+  file.Commit();
 }
 
 }  // namespace seekbench::eval

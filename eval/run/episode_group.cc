@@ -14,6 +14,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/atomic_file.h"
 #include "eval/episode/judge.h"
 #include "eval/replay/replay_log.h"
 #include "eval/report/episode_files.h"
@@ -46,11 +47,7 @@ std::vector<std::string> OtherThreads() {
 }
 
 void WriteResult(const std::string& path, const std::string& text) {
-  {
-    std::ofstream os(path + ".tmp");
-    os << text;
-  }
-  std::rename((path + ".tmp").c_str(), path.c_str());
+  WriteFileAtomically(path, text);
 }
 
 // An episode's process state: the replay recorder its hooks feed, and the episode.

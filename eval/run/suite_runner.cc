@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/atomic_file.h"
 #include "core/code_version.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/models.h"
@@ -131,21 +132,13 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
     fs::remove(out_dir + "/.work", ignored);  // only if no other run uses it
   };
   fs::create_directories(out_dir + "/resolved");
-  auto write_atomic = [](const std::string& path, const std::string& text) {
-    {
-      std::ofstream os(path + ".tmp");
-      os << text;
-      if (!os) throw std::runtime_error("cannot write " + path);
-    }
-    fs::rename(path + ".tmp", path);
-  };
-  write_atomic(out_dir + "/suite.resolved.yaml", scenarios::ResolvedSuiteYaml(suite));
+  WriteFileAtomically(out_dir + "/suite.resolved.yaml", scenarios::ResolvedSuiteYaml(suite));
   std::vector<std::string> hashes, configs;
   for (const auto& v : suite.variants) {
     fs::create_directories(out_dir + "/episodes/" + v.id);
     configs.push_back(scenarios::ResolvedYaml(v.scenario));
     hashes.push_back(scenarios::ScenarioHash(v.scenario));
-    write_atomic(out_dir + "/resolved/" + v.id + ".yaml", configs.back());
+    WriteFileAtomically(out_dir + "/resolved/" + v.id + ".yaml", configs.back());
   }
   ResultStore store = ResultStore::Open(out_dir + "/results.sqlite");
   if (options.store_max_pages > 0) store.SetMaxPageCount(options.store_max_pages);

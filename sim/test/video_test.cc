@@ -59,6 +59,7 @@ TEST(VideoWriterTest, WritesH264WithTheIndexFirstThatDecodes) {
     VideoWriter video(path, 10.0, 96, 64);
     for (int k = 0; k < 25; ++k) video.Add(Frame(96, 64, k));
     EXPECT_EQ(video.frames(), 25);
+    video.Close();
   }
   const std::vector<char> bytes = ReadFile(path);
   const std::vector<std::string> atoms = TopLevelAtoms(bytes);
