@@ -47,14 +47,16 @@ set_tests_properties(derive_test_word_vectors PROPERTIES FIXTURES_SETUP test_mod
 add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/cli_test.cc
                test/perception_cli_test.cc
                test/stability_test.cc test/grasp_physics_test.cc
-               test/boundary_test.cc test/suite_run_test.cc test/graspability_test.cc)
+               test/boundary_test.cc test/suite_run_test.cc test/graspability_test.cc
+               test/kill_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval_cli seekbench::eval_run
                       seekbench::eval_episode seekbench::eval_offline seekbench::eval_replay
                       seekbench::eval_report seekbench::eval_stats seekbench::sim GTest::gtest_main
                       opencv::core opencv::imgcodecs opencv::videoio)
 target_compile_definitions(eval_scenario_test PRIVATE
   SEEKBENCH_TEST_MODELS="${SEEKBENCH_TEST_MODELS}"
-  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
+  SEEKBENCH_TEST_WORD_VECTORS="${SEEKBENCH_TEST_WORD_VECTORS}"
+  SEEKBENCH_WORD_VECTORS_JSON="${SEEKBENCH_WORD_VECTORS_JSON}" SEEKBENCH_BINARY="$<TARGET_FILE:seekbench>"
   SEEKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEEKBENCH_VIEW_BINARY="$<TARGET_FILE:seekbench-view>")
 add_dependencies(eval_scenario_test seekbench seekbench-view)
 # One fixture name for both set-up tests: a list value would not survive gtest_discover_tests.
