@@ -5,8 +5,12 @@
 
 namespace seekbench {
 
-YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix)
-    : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix,
+                 std::vector<std::string> overrides)
+    : node_(node),
+      file_(std::move(file)),
+      prefix_(std::move(prefix)),
+      overrides_(std::make_shared<const std::vector<std::string>>(std::move(overrides))) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     std::ostringstream os;
     os << file_ << ":" << node_.Mark().line + 1 << ": key '"
@@ -36,12 +40,21 @@ int YamlMap::LineOf(const std::string& key) const {
   return 0;
 }
 
+std::string YamlMap::Where(const std::string& key) const {
+  const std::string dotted = Dotted(key);
+  for (const std::string& ov : *overrides_) {
+    const std::string set = ov.substr(0, ov.find('='));
+    if (set == dotted || set.rfind(dotted + ".", 0) == 0) {
+      return "command line: override '" + ov + "' (on " + file_ + "): key '" + dotted + "'";
+    }
+  }
+  const int line = LineOf(key);
+  return file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": key '" + dotted + "'";
+}
+
 void YamlMap::Fail(const std::string& key, const std::string& expected) const {
   std::ostringstream os;
-  os << file_;
-  const int line = LineOf(key);
-  if (line > 0) os << ":" << line;
-  os << ": key '" << Dotted(key) << "': expected " << expected;
+  os << Where(key) << ": expected " << expected;
   const YAML::Node n = node_ && node_.IsMap() ? node_[key] : YAML::Node();
   if (n && n.IsScalar()) os << ", got '" << n.Scalar() << "'";
   throw ConfigError(os.str());
@@ -62,7 +75,9 @@ YamlMap YamlMap::Child(const std::string& key) {
   read_.insert(key);
   const YAML::Node n = node_ && node_.IsMap() ? node_[key] : YAML::Node();
   if (n && !n.IsNull() && !n.IsMap()) Fail(key, "a map of keys");
-  return YamlMap(n ? n : YAML::Node(), file_, Dotted(key));
+  YamlMap child(n ? n : YAML::Node(), file_, Dotted(key));
+  child.overrides_ = overrides_;
+  return child;
 }
 
 void YamlMap::CheckNoUnknownKeys() const {
@@ -71,8 +86,7 @@ void YamlMap::CheckNoUnknownKeys() const {
     const std::string key = kv.first.Scalar();
     if (!read_.count(key)) {
       std::ostringstream os;
-      os << file_ << ":" << kv.first.Mark().line + 1 << ": key '" << Dotted(key)
-         << "': unknown key";
+      os << Where(key) << ": unknown key";
       std::string known;
       for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
       if (!known.empty()) os << " (expected one of: " << known << ")";

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,8 +16,10 @@ namespace seekbench {
 class YamlMap {
  public:
   /// `node` must be a map (or null, read as empty). `file` is used in messages; `prefix` is
-  /// the dotted path of this map ("" at the top).
-  YamlMap(YAML::Node node, std::string file, std::string prefix = "");
+  /// the dotted path of this map ("" at the top). `overrides` are the "key=value" overrides
+  /// ApplyOverrides applied to it: an error about a key one of them set names the override.
+  YamlMap(YAML::Node node, std::string file, std::string prefix = "",
+          std::vector<std::string> overrides = {});
 
   bool Has(const std::string& key) const;
   /// Reads `key` into `*value` if present (the default stays otherwise).
@@ -35,6 +38,9 @@ class YamlMap {
   void CheckNoUnknownKeys() const;
   /// @throws ConfigError "file:line: key 'a.b': expected ..., got '...'".
   [[noreturn]] void Fail(const std::string& key, const std::string& expected) const;
+  /// Where `key` was set, for a message: "file:line: key 'a.b'", or "command line: override
+  /// 'a.b=3' (on file): key 'a.b'" for a key an override set.
+  std::string Where(const std::string& key) const;
 
   const std::string& file() const { return file_; }
   YAML::Node raw(const std::string& key) const { return node_[key]; }
@@ -46,6 +52,7 @@ class YamlMap {
   YAML::Node node_;
   std::string file_;
   std::string prefix_;
+  std::shared_ptr<const std::vector<std::string>> overrides_;
   std::set<std::string> read_;
 };
 

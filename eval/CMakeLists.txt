@@ -48,7 +48,7 @@ add_executable(eval_scenario_test test/judge_test.cc test/episode_test.cc test/c
                test/perception_cli_test.cc
                test/stability_test.cc test/grasp_physics_test.cc
                test/boundary_test.cc test/suite_run_test.cc test/graspability_test.cc
-               test/kill_test.cc)
+               test/kill_test.cc test/bad_inputs_test.cc)
 target_link_libraries(eval_scenario_test PRIVATE seekbench::eval_cli seekbench::eval_run
                       seekbench::eval_episode seekbench::eval_offline seekbench::eval_replay
                       seekbench::eval_report seekbench::eval_stats seekbench::sim GTest::gtest_main

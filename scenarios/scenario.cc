@@ -42,9 +42,7 @@ void ReadSeedRange(YamlMap* top, const char* key, SeedRange* range) {
   if (!top->Has(key)) return;
   std::string text;
   top->Get(key, &text);
-  const YAML::Node n = top->raw(key);
-  *range = ParseSeedRange(
-      text, top->file() + ":" + std::to_string(n.Mark().line + 1) + ": key '" + key + "'");
+  *range = ParseSeedRange(text, top->Where(key));
 }
 
 }  // namespace
@@ -124,9 +122,14 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
                       const LoadOptions& options) {
   YAML::Node root = LoadYamlFile(path);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // Checked before anything indexes it: yaml-cpp turns a list indexed by a key into a map.
+  if (!root.IsMap()) {
+    throw ConfigError(path + ":1: expected a map of keys at the top (name: ..., scene: ...), not " +
+                      (root.IsSequence() ? "a list" : "a single value"));
+  }
   ApplyOverrides(&root, overrides);
   UpgradeLegacyKeys(&root);
-  YamlMap top(root, path);
+  YamlMap top(root, path, "", overrides);
   Scenario s;
   s.source_file = path;
   top.Get("name", &s.name);

@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       ->add_option("--videos", results.videos,
                    "Replay the first N episodes into videos (episodes/<id>.mp4, 640x360, 4x) "
                    "and embed them in report.html")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100000));
   auto* export_cmd =
       app.add_subcommand("export", "Every stored result row as CSV or JSON Lines, all columns");
   export_cmd->add_option("dir", results.dir, "Results folder (run --out)")
@@ -199,11 +199,13 @@ int main(int argc, char** argv) {
   video_cmd->add_option("--speed", video.speed, "Sim seconds per video second")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 100.0));
-  video_cmd->add_option("--from", video.from_s, "Start at this sim time (s; default: the log's start)")
+  video_cmd
+      ->add_option("--from", video.from_s, "Start at this sim time (s; default: the log's start)")
       ->check(CLI::NonNegativeNumber);
   video_cmd->add_option("--to", video.to_s, "End at this sim time (s; default: the log's end)")
       ->check(CLI::NonNegativeNumber);
-  video_cmd->add_option("--distance", video.distance_m, "Following camera's distance from the robot (m)")
+  video_cmd
+      ->add_option("--distance", video.distance_m, "Following camera's distance from the robot (m)")
       ->check(CLI::Range(0.5, 50.0));
   video_cmd->add_option("--width", video.width, "Width")
       ->capture_default_str()
@@ -591,7 +593,23 @@ int main(int argc, char** argv) {
 
   const SemanticsCli semantics = AddSemanticsCli(&app);
 
-  CLI11_PARSE(app, argc, argv);
+  // A usage error exits 2, as bad input in a file does; a verb that does not exist says so.
+  std::string verbs;
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    verbs += " " + sub->get_name();
+    known = known || sub->check_name(argv[1]);
+  }
+  if (!known) {
+    std::cerr << "seekbench: error: no verb '" << argv[1] << "' (the verbs:" << verbs
+              << "; seekbench --help explains each)\n";
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help and --version exit 0
+  }
   try {
     if (const int code = RunSemanticsCli(semantics); code >= 0) return code;
     if (run_cmd->parsed() || suite_run_cmd->parsed()) return RunVerb(run);

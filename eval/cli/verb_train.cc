@@ -76,6 +76,9 @@ int TrainRecognizerVerb(const TrainArgs& a) {
       // Unreadable or older format: train again.
     }
   }
+  // The output's folder before the hours of training, so that a bad --out fails at once.
+  const auto parent = std::filesystem::path(out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
   const bool tty = isatty(fileno(stderr));
   const auto start = std::chrono::steady_clock::now();
   const perception::Recognizer r =
@@ -91,8 +94,6 @@ int TrainRecognizerVerb(const TrainArgs& a) {
           std::cerr << "training recognizer: " << done << "/" << total << " " << label << "\n";
         }
       });
-  const auto parent = std::filesystem::path(out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
   r.Save(out);
   report(r, false);
   return 0;

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 #include "core/code_version.h"
 #include "core/error.h"
 #include "perception/calibration.h"
+#include "scenes/catalog.h"
 
 namespace seekbench::eval {
 
@@ -50,6 +52,19 @@ perception::Recognizer LoadRecognizer(const std::string& folder_or_file) {
                              (code.empty() ? "of no version" : code) + ", this is code " +
                              CodeVersion() + ": retrain with `seekbench train recognizer --out " +
                              path + "`, then `seekbench train calibration --models " + path + "`");
+  }
+  // Each label names a model of this catalog: a recognizer of another catalog would look for
+  // objects no home holds, and judge by names no row can carry.
+  std::set<std::string> catalog;
+  for (const scenes::CategoryModel& m : scenes::Catalog()) catalog.insert(m.name);
+  for (const std::string& label : r.labels()) {
+    if (!catalog.count(label)) {
+      throw std::runtime_error(path + ": label '" + label +
+                               "' is no model of the catalog (scenes/catalog.cc): a recognizer "
+                               "of another catalog; retrain with `seekbench train recognizer "
+                               "--out " +
+                               path + "`");
+    }
   }
   if (!std::filesystem::exists(calibration)) {
     throw std::runtime_error(

@@ -3,6 +3,7 @@
 #include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -22,6 +23,7 @@
 
 #include "core/atomic_file.h"
 #include "core/code_version.h"
+#include "core/error.h"
 #include "eval/episode/episode.h"
 #include "eval/episode/models.h"
 #include "eval/run/episode_group.h"
@@ -116,6 +118,24 @@ SuiteOutcome RunSuite(const scenarios::Suite& suite, const SuiteOptions& options
   SuiteOutcome outcome;
   outcome.out_dir = options.out_dir.empty() ? "out/" + suite.name : options.out_dir;
   const std::string out_dir = outcome.out_dir;
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
+    throw ConfigError("--out " + out_dir + ": a file, not a folder (name a new folder, or one " +
+                      "this suite ran into)");
+  }
+  // A folder of another suite: its store and its settings are not this suite's to change.
+  if (fs::is_regular_file(out_dir + "/suite.resolved.yaml")) {
+    std::string other;
+    try {
+      other = YAML::LoadFile(out_dir + "/suite.resolved.yaml")["suite"].as<std::string>();
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(out_dir + "/suite.resolved.yaml: not a results folder's settings (" +
+                        e.what() + "); give another --out");
+    }
+    if (other != suite.name) {
+      throw ConfigError(out_dir + " holds the results of suite '" + other + "', not of '" +
+                        suite.name + "': give another --out (or merge the two folders later)");
+    }
+  }
   // Episodes hand their rows over in .work/<pid of the run>/; a killed run's folder is stale.
   const std::string work_dir = out_dir + "/.work/" + std::to_string(getpid());
   if (fs::is_directory(out_dir + "/.work")) {

@@ -349,6 +349,16 @@ ResultStore ResultStore::Open(const std::string& path) {
   if (sqlite3_busy_timeout(db, kBusyTimeoutMs) != SQLITE_OK) {
     ThrowSqlite(db, path, "setting the busy timeout");
   }
+  if (sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) !=
+          SQLITE_OK &&
+      (sqlite3_errcode(db) == SQLITE_NOTADB || sqlite3_errcode(db) == SQLITE_CORRUPT)) {
+    throw std::runtime_error(path +
+                             ": not a results store (not an SQLite database, or "
+                             "damaged: " +
+                             std::string(sqlite3_errmsg(db)) +
+                             "); it is left as it is: restore it from a copy, or move it away "
+                             "to start a new store");
+  }
   {
     Statement journal(db, store.path_, "PRAGMA journal_mode=WAL");
     std::string mode;

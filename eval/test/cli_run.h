@@ -28,7 +28,8 @@ inline std::string Slurp(const std::string& path) {
 /// Output files are named per test: ctest runs the tests of a file in parallel processes.
 inline CliResult RunCli(const std::string& args) {
   const std::string dir = ::testing::TempDir();
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& c : test) c = c == '/' ? '_' : c;  // a parameterized test's name holds one
   const std::string out = dir + "/cli_" + test + ".stdout", err = dir + "/cli_" + test + ".stderr";
   const std::string cmd = std::string(kSeekbench) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
