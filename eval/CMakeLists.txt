@@ -11,6 +11,7 @@ add_subdirectory(report)
 add_subdirectory(run)
 add_subdirectory(bench)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 add_executable(eval_test test/result_store_test.cc test/stats_test.cc test/semantic_eval_test.cc
                test/paired_test.cc test/compare_stores_test.cc test/regress_test.cc test/stages_test.cc

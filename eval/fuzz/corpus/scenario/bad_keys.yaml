@@ -1,0 +1,4 @@
+name: x
+queries:
+  cont: 3
+sim: {timestep_s: fast}
