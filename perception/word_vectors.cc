@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 
@@ -62,6 +63,10 @@ WordVectors WordVectors::Open(const std::string& path) {
                              " (convert it again)");
   }
   const std::uint64_t n = h.count, d = h.dimensions;
+  if (n > static_cast<std::uint64_t>(std::numeric_limits<int>::max()) || d > (1u << 16)) {
+    throw std::runtime_error(path + ": word-vector file corrupt (" + std::to_string(n) +
+                             " words of " + std::to_string(d) + " dimensions)");
+  }
   auto within = [&](std::uint64_t offset, std::uint64_t len) {
     return offset <= m->bytes && len <= m->bytes - offset;
   };
@@ -78,9 +83,12 @@ WordVectors WordVectors::Open(const std::string& path) {
   m->index = reinterpret_cast<const std::uint32_t*>(m->base + h.index_offset);
   m->rank = reinterpret_cast<const std::uint32_t*>(m->base + h.rank_offset);
   m->matrix = reinterpret_cast<const float*>(m->base + h.matrix_offset);
-  if (m->index[0] != 0 || m->index[n] != h.names_bytes) {
-    throw std::runtime_error(path + ": word-vector file corrupt (word index)");
-  }
+  // Every word's bytes inside the names section (a scan of the index, once per open).
+  bool ordered = m->index[0] == 0 && m->index[n] == h.names_bytes &&
+                 n <= static_cast<std::uint64_t>(std::numeric_limits<int>::max()) &&
+                 d <= static_cast<std::uint64_t>(std::numeric_limits<int>::max());
+  for (std::uint64_t i = 0; ordered && i < n; ++i) ordered = m->index[i] <= m->index[i + 1];
+  if (!ordered) throw std::runtime_error(path + ": word-vector file corrupt (word index)");
   m->provenance.assign(reinterpret_cast<const char*>(m->base + h.provenance_offset),
                        h.provenance_bytes);
   WordVectors out;

@@ -116,7 +116,9 @@ void AddWalls(SceneSpec* s) {
         {{r.x1_m, r.y0_m}, {r.x1_m, r.y1_m}},
         {{r.x0_m, r.y1_m}, {r.x1_m, r.y1_m}},
         {{r.x0_m, r.y0_m}, {r.x0_m, r.y1_m}}};
-    for (const auto& [a, b] : edges) {
+    for (const auto& edge : edges) {
+      const Eigen::Vector2d& a = edge.first;  // named, not bound: clang 14 captures no binding
+      const Eigen::Vector2d& b = edge.second;
       const bool vertical = std::abs(a.x() - b.x()) < eps;
       std::vector<std::pair<double, double>> covered;
       for (int j = 0; j < static_cast<int>(s->rooms.size()); ++j) {

@@ -67,10 +67,20 @@ class Reader {
     return s;
   }
   bool done() const { return at_ >= data_.size(); }
+  /// `count`, read from the log, checked against what is left: `count` records of at least
+  /// `bytes_each` bytes must fit (so that no count from a corrupt log reserves memory).
+  std::uint64_t Count(std::uint64_t count, std::size_t bytes_each) const {
+    if (count > (data_.size() - at_) / bytes_each) {
+      throw std::runtime_error(path_ + ": replay log corrupt (" + std::to_string(count) +
+                               " records of at least " + std::to_string(bytes_each) +
+                               " bytes in the " + std::to_string(data_.size() - at_) + " left)");
+    }
+    return count;
+  }
 
  private:
   void Need(std::size_t n) const {
-    if (at_ + n > data_.size()) {
+    if (n > data_.size() - at_) {
       throw std::runtime_error(path_ + ": truncated replay log (needs " + std::to_string(n) +
                                " bytes at offset " + std::to_string(at_) + ")");
     }
@@ -115,7 +125,7 @@ LaserScan GetScan(Reader* r) {
   scan.angle_min_rad = r->Get<double>();
   scan.angle_increment_rad = r->Get<double>();
   scan.range_max_m = r->Get<double>();
-  const auto n = r->Get<std::uint32_t>();
+  const auto n = r->Count(r->Get<std::uint32_t>(), sizeof(std::uint16_t));
   scan.ranges_m.reserve(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const auto mm = r->Get<std::uint16_t>();
@@ -323,10 +333,17 @@ ReplayLog ReadReplayLog(const std::string& path) {
                              std::to_string(kVersion));
   }
   ReplayLog log;
-  log.nq = static_cast<int>(r.Get<std::uint32_t>());
-  log.nmocap = static_cast<int>(r.Get<std::uint32_t>());
+  const std::uint32_t nq = r.Get<std::uint32_t>(), nmocap = r.Get<std::uint32_t>();
+  // A home's model has some tens of joint positions and mocap bodies: far below these, which
+  // bound what a frame expands to (its delta-encoded bytes may be few).
+  if (nq > (1u << 12) || nmocap > (1u << 12)) {
+    throw std::runtime_error(path + ": replay log corrupt (" + std::to_string(nq) +
+                             " joint positions, " + std::to_string(nmocap) + " mocap bodies)");
+  }
+  log.nq = static_cast<int>(nq);
+  log.nmocap = static_cast<int>(nmocap);
   log.rate_hz = r.Get<double>();
-  const std::size_t n = log.nq + 7 * log.nmocap;
+  const std::size_t n = static_cast<std::size_t>(log.nq) + 7 * static_cast<std::size_t>(log.nmocap);
   while (!r.done()) {
     const auto tag = r.Get<std::uint32_t>();
     const auto size = r.Get<std::uint64_t>();
@@ -364,7 +381,7 @@ ReplayLog ReadReplayLog(const std::string& path) {
         log.events.push_back(e);
       }
     } else if (tag == kFrames) {
-      const auto count = b.Get<std::uint64_t>();
+      const auto count = b.Count(b.Get<std::uint64_t>(), sizeof(double) + sizeof(std::uint32_t));
       std::vector<float> state(n, 0.0f);
       log.frames.reserve(count);
       for (std::uint64_t f = 0; f < count; ++f) {
