@@ -9,8 +9,21 @@
 #include <string>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace seekbench::sim {
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under the asan preset: Mesa's EGL driver keeps a few hundred bytes from display set-up to
+// exit and is unloaded before LeakSanitizer looks, so no suppression (cmake/lsan.supp) can name
+// it. What EGL allocates while a display is set up or torn down is not leak-checked.
+using EglAllocations = __lsan::ScopedDisabler;
+#else
+struct EglAllocations {};
+#endif
 
 // The backend's library is opened at run time, RTLD_GLOBAL, and only the chosen one: MuJoCo's
 // GL loader looks up eglGetProcAddress / OSMesaGetProcAddress among the loaded symbols once
@@ -99,6 +112,7 @@ class EglContext final : public GlContext {
     SEEKBENCH_EGL(eglDestroyContext);
     SEEKBENCH_EGL(eglTerminate);
 #undef SEEKBENCH_EGL
+    const EglAllocations egl_allocations;
     auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress_("eglGetPlatformDisplayEXT"));
     if (get_display)
@@ -140,6 +154,7 @@ class EglContext final : public GlContext {
     MakeCurrent();
   }
   ~EglContext() override {
+    const EglAllocations egl_allocations;
     eglMakeCurrent_(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext_(display_, ctx_);
     eglTerminate_(display_);
