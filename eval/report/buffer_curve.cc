@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "eval/report/plots.h"
 #include "perception/semantic_memory.h"
 
 namespace seekbench::eval {
@@ -90,8 +91,8 @@ std::vector<MeanBufferPoint> MeanBufferCurve(const std::vector<std::string>& csv
 
 bool PlotBufferCurve(const std::vector<MeanBufferPoint>& curve, const std::string& title,
                      const std::string& png, std::string* why) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    *why = "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
+  if (!GnuplotInstalled()) {
+    *why = kNoGnuplot;
     return false;
   }
   const std::string data = png + ".dat", script = png + ".gp";

@@ -32,11 +32,17 @@ std::string Number(double v) {
   return os.str();
 }
 
+}  // namespace
+
+bool GnuplotInstalled() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+namespace {
+
 // Runs `body` (datablocks and plot commands) into `png`.
 bool Run(const std::string& body, const std::string& title, const std::string& png,
          std::string* why) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    *why = "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
+  if (!GnuplotInstalled()) {
+    *why = kNoGnuplot;
     return false;
   }
   const std::string script = png + ".gp";

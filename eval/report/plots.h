@@ -16,6 +16,12 @@ struct Bar {
   double value, lo, hi;
 };
 
+/// Whether gnuplot, which draws every plot, is on the PATH.
+bool GnuplotInstalled();
+/// What a plot's `why` says when it is not.
+inline constexpr const char* kNoGnuplot =
+    "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
+
 /// Bars with interval whiskers, in order; values in [0, 1] when `unit_range`.
 bool PlotBars(const std::vector<Bar>& bars, const std::string& title, const std::string& ylabel,
               bool unit_range, const std::string& png, std::string* why);

@@ -445,9 +445,8 @@ void WriteAblation(std::ostream& os, const std::vector<ResultRow>& rows) {
 void WriteReport(const std::string& out_dir, const scenarios::Suite& suite,
                  const std::vector<ResultRow>& rows) {
   const std::string path = out_dir + "/report.md";
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    std::cerr << "seekbench: warning: gnuplot is not installed, so " << path
-              << " has no plots (scripts/setup.sh installs gnuplot-nox)\n";
+  if (!GnuplotInstalled()) {
+    std::cerr << "seekbench: warning: " << kNoGnuplot << ", so " << path << " has no plots\n";
   }
   std::filesystem::create_directories(out_dir + "/plots");
   std::ostringstream os;

@@ -21,6 +21,7 @@ namespace seekbench::eval {
 namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using testing::Rows;
 using testing::RunCli;
 using testing::Slurp;
 
@@ -89,21 +90,6 @@ int KillAtRandomPoints(const std::string& args, double seconds, unsigned seed, i
     after(k);
   }
   return midway;
-}
-
-// Every stored row without the wall-clock column, sorted.
-std::string Rows(const std::string& out) {
-  const auto r = RunCli("export " + out + " --format jsonl");
-  EXPECT_EQ(r.code, 0) << r.err;
-  std::vector<std::string> lines;
-  std::stringstream ss(r.out);
-  static const std::regex kWall(R"("wall_time_s":[^,]+,)");
-  for (std::string line; std::getline(ss, line);)
-    lines.push_back(std::regex_replace(line, kWall, ""));
-  std::sort(lines.begin(), lines.end());
-  std::string all;
-  for (const auto& l : lines) all += l + "\n";
-  return all;
 }
 
 // Files a writer leaves only while it writes: AtomicFile's temporaries, gnuplot's scripts.

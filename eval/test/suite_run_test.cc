@@ -32,6 +32,7 @@ namespace seekbench::eval {
 namespace {
 namespace fs = std::filesystem;
 
+using testing::Rows;
 using testing::RunCli;
 constexpr const char* kViewer = SEEKBENCH_VIEW_BINARY;
 
@@ -54,22 +55,6 @@ std::string WriteSuite(const std::string& dir, const std::string& episode = "{ti
 }
 
 std::string Models() { return std::string(" --models ") + testing::kModels; }
-
-// Every stored row without the wall-clock column, sorted: what must not depend on how the
-// suite was run.
-std::string Rows(const std::string& out) {
-  const auto r = RunCli("export " + out + " --format jsonl");
-  EXPECT_EQ(r.code, 0) << r.err;
-  std::vector<std::string> lines;
-  std::stringstream ss(r.out);
-  static const std::regex kWall(R"("wall_time_s":[^,]+,)");
-  for (std::string line; std::getline(ss, line);)
-    lines.push_back(std::regex_replace(line, kWall, ""));
-  std::sort(lines.begin(), lines.end());
-  std::string all;
-  for (const auto& l : lines) all += l + "\n";
-  return all;
-}
 
 TEST(SuiteRunTest, WorkersShardsAndMergeGiveTheSameRows) {
   const std::string dir = Dir("workers");
@@ -442,11 +427,10 @@ TEST(ReplayTest, VideoAndViewerReplayAnEpisodeFromItsLog) {
   ASSERT_EQ(clip.code, 0) << clip.err;
   EXPECT_NE(clip.err.find("(21 frames at 10 fps, 2.0 s of sim time"), std::string::npos)
       << clip.err;
-  const auto outside = RunCli("video " + dir + "/out --episode " + id + " --out " + dir +
-                              "/late.mp4 --from 100000");
+  const auto outside =
+      RunCli("video " + dir + "/out --episode " + id + " --out " + dir + "/late.mp4 --from 100000");
   EXPECT_NE(outside.code, 0);
-  EXPECT_NE(outside.err.find("expected a span inside the log's"), std::string::npos)
-      << outside.err;
+  EXPECT_NE(outside.err.find("expected a span inside the log's"), std::string::npos) << outside.err;
   EXPECT_FALSE(fs::exists(dir + "/late.mp4"));
   // The interactive viewer, on a virtual display, draws the episode at t = 10 s.
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "no xvfb-run";
